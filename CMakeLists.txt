@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.22)
+project(vfdesign VERSION 0.1.0 LANGUAGES CXX)
+
+option(VFD_BUILD_TESTS  "Build the GoogleTest suites" ON)
+option(VFD_BUILD_BENCH  "Build the Google Benchmark programs" OFF)
+option(VFD_BUILD_STUDIO "Build the interactive studio (GLFW, Dear ImGui, OpenGL)" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(VFD_CCACHE ccache)
+if(VFD_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${VFD_CCACHE})
+endif()
+
+# Per-target warnings: every project target calls vfd_warnings(<target>).
+function(vfd_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow=local
+                         -Wno-deprecated-enum-enum-conversion)
+endfunction()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.9 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(core)
+
+# Everything beyond the core is optional at configure time so that the core
+# builds and tests with only Eigen and nlohmann-json installed.
+find_package(OpenImageIO QUIET)
+find_package(OpenCV QUIET COMPONENTS core imgproc)
+find_package(CLI11 QUIET)
+if(OpenImageIO_FOUND AND OpenCV_FOUND)
+  set(VFD_HAVE_IMAGES ON)
+  foreach(module images render painterly hatching texsynth)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+      add_subdirectory(${module})
+    endif()
+  endforeach()
+  if(CLI11_FOUND AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
+    add_subdirectory(app)
+  else()
+    message(WARNING "CLI11 not found: the vfd command is not built (apt-get install libcli11-dev)")
+  endif()
+else()
+  message(WARNING "OpenImageIO or OpenCV not found: only vfd_core is built")
+endif()
+
+if(VFD_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(VFD_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,13 @@
+# vfd_core: Eigen and nlohmann-json only (no OpenCV, OIIO or GL).
+add_library(vfd_core
+  src/design.cpp
+  src/field_grid.cpp
+  src/generators.cpp
+  src/mesh.cpp
+  src/poincare_index.cpp
+  src/topology.cpp
+  src/vector_field.cpp
+)
+target_include_directories(vfd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(vfd_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
+vfd_warnings(vfd_core)
