@@ -1,5 +1,6 @@
 # vfd_core: Eigen and nlohmann-json only (no OpenCV, OIIO or GL).
 add_library(vfd_core
+  src/atomic_file.cpp
   src/design.cpp
   src/field_grid.cpp
   src/generators.cpp
