@@ -21,7 +21,9 @@ endif()
 # Per-target warnings: every project target calls vfd_warnings(<target>).
 function(vfd_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow=local
-                         -Wno-deprecated-enum-enum-conversion)
+                         -Wno-deprecated-enum-enum-conversion
+                         # GCC 12 reports false -Wrestrict positives inside std::string.
+                         -Wno-restrict)
 endfunction()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
