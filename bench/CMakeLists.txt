@@ -1,0 +1,13 @@
+# Google Benchmark programs (-DVFD_BUILD_BENCH=ON); never part of ctest.
+# Run e.g. `build/bench/vfd_bench_core --benchmark_repetitions=5 --benchmark_report_aggregates_only=true`.
+function(vfd_benchmark name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE VFD_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
+                                             VFD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  vfd_warnings(${name})
+endfunction()
+
+# Each module adds its benchmark executable below, e.g.
+#   vfd_benchmark(vfd_bench_core bench_mesh_io.cpp bench_planar.cpp)
+#   target_link_libraries(vfd_bench_core PRIVATE vfd_core)
