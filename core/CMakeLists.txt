@@ -5,7 +5,12 @@ add_library(vfd_core
   src/field_grid.cpp
   src/generators.cpp
   src/mesh.cpp
+  src/mesh_io.cpp
+  src/mesh_io_obj.cpp
+  src/mesh_io_off.cpp
+  src/mesh_io_ply.cpp
   src/poincare_index.cpp
+  src/subdivision.cpp
   src/topology.cpp
   src/vector_field.cpp
 )

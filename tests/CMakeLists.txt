@@ -17,7 +17,10 @@ function(vfd_test_executable name)
 endfunction()
 
 vfd_test_executable(vfd_core_tests
+  core/test_generators.cpp
   core/test_mesh.cpp
+  core/test_mesh_io.cpp
+  core/test_subdivision.cpp
   core/test_vector_field.cpp
 )
 target_link_libraries(vfd_core_tests PRIVATE vfd_core)

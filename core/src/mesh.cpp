@@ -5,7 +5,6 @@
 #include <numbers>
 #include <numeric>
 #include <string>
-#include <unordered_map>
 
 #include "vfd/core/errors.hpp"
 
@@ -68,22 +67,27 @@ void Mesh::buildAdjacency() {
   twin_.assign(nh, -1);
   edge_of_.assign(nh, -1);
   edge_halfedge_.clear();
-  std::unordered_map<long long, int> directed;
-  directed.reserve(static_cast<size_t>(nh) * 2);
-  auto key = [n](int a, int b) { return static_cast<long long>(a) * n + b; };
-  for (int h = 0; h < nh; ++h) {
-    auto [it, inserted] = directed.emplace(key(tail(h), head(h)), h);
-    if (!inserted) {
-      const int other = it->second;
-      throw InvalidInputError("edge (" + std::to_string(tail(h)) + ", " + std::to_string(head(h)) +
-                              ") is used in the same direction by faces " +
-                              std::to_string(faceOf(other)) + " and " + std::to_string(faceOf(h)) +
-                              " (non-manifold or inconsistently oriented)");
-    }
+  // Outgoing half-edges per vertex (CSR, in half-edge order); twins and
+  // repeated directed edges are found by scanning these short lists.
+  std::vector<int> out_start(n + 1, 0), out_list(nh);
+  for (int h = 0; h < nh; ++h) ++out_start[tail(h) + 1];
+  std::partial_sum(out_start.begin(), out_start.end(), out_start.begin());
+  {
+    std::vector<int> fill(out_start.begin(), out_start.end() - 1);
+    for (int h = 0; h < nh; ++h) out_list[fill[tail(h)]++] = h;
   }
   for (int h = 0; h < nh; ++h) {
-    auto it = directed.find(key(head(h), tail(h)));
-    if (it != directed.end()) twin_[h] = it->second;
+    const int a = tail(h), b = head(h);
+    for (int k = out_start[a]; k < out_start[a + 1]; ++k) {
+      const int other = out_list[k];
+      if (other < h && head(other) == b)
+        throw InvalidInputError("edge (" + std::to_string(a) + ", " + std::to_string(b) +
+                                ") is used in the same direction by faces " +
+                                std::to_string(faceOf(other)) + " and " + std::to_string(faceOf(h)) +
+                                " (non-manifold or inconsistently oriented)");
+    }
+    for (int k = out_start[b]; k < out_start[b + 1]; ++k)
+      if (head(out_list[k]) == a) twin_[h] = out_list[k];
   }
   for (int h = 0; h < nh; ++h) {
     if (edge_of_[h] >= 0) continue;
@@ -94,15 +98,15 @@ void Mesh::buildAdjacency() {
   num_edges_ = static_cast<int>(edge_halfedge_.size());
 
   // Vertex fans, counter-clockwise: h -> twin(prev(h)).
-  std::vector<std::vector<int>> out(n);
-  for (int h = 0; h < nh; ++h) out[tail(h)].push_back(h);
   outgoing_.assign(n, {});
   is_boundary_vertex_.assign(n, 0);
   for (int v = 0; v < n; ++v) {
-    if (out[v].empty()) continue;  // isolated vertex: no fan
-    int start = out[v][0];
+    const int begin = out_start[v], end = out_start[v + 1];
+    if (begin == end) continue;  // isolated vertex: no fan
+    int start = out_list[begin];
     int boundary_starts = 0;
-    for (int h : out[v]) {
+    for (int k = begin; k < end; ++k) {
+      const int h = out_list[k];
       if (twin_[h] < 0) {
         start = h;
         ++boundary_starts;
@@ -114,12 +118,14 @@ void Mesh::buildAdjacency() {
                               std::to_string(boundary_starts) + " separate fans)");
     is_boundary_vertex_[v] = boundary_starts == 1;
     auto& fan = outgoing_[v];
+    const std::size_t degree = static_cast<std::size_t>(end - begin);
+    fan.reserve(degree);
     int h = start;
     do {
       fan.push_back(h);
       h = twin_[prev(h)];
-    } while (h >= 0 && h != start && fan.size() <= out[v].size());
-    if (fan.size() != out[v].size())
+    } while (h >= 0 && h != start && fan.size() <= degree);
+    if (fan.size() != degree)
       throw InvalidInputError("vertex " + std::to_string(v) +
                               " is non-manifold (its faces form more than one fan)");
   }
@@ -148,13 +154,13 @@ void Mesh::buildAdjacency() {
     if (a != b) parent[a] = b;
   }
   face_component_.assign(numFaces(), -1);
-  std::unordered_map<int, int> ids;
+  std::vector<int> id_of_root(numFaces(), -1);
+  num_components_ = 0;
   for (int f = 0; f < numFaces(); ++f) {
-    const int r = findRoot(parent, f);
-    auto [it, inserted] = ids.emplace(r, static_cast<int>(ids.size()));
-    face_component_[f] = it->second;
+    int& id = id_of_root[findRoot(parent, f)];
+    if (id < 0) id = num_components_++;
+    face_component_[f] = id;
   }
-  num_components_ = static_cast<int>(ids.size());
 }
 
 void Mesh::buildGeometry(const MeshBuildOptions& options) {
