@@ -2,10 +2,12 @@
 add_library(vfd_core
   src/atomic_file.cpp
   src/design.cpp
+  src/design_io.cpp
   src/field_grid.cpp
   src/generators.cpp
   src/mesh.cpp
   src/poincare_index.cpp
+  src/report_io.cpp
   src/topology.cpp
   src/vector_field.cpp
 )

@@ -17,7 +17,31 @@ function(vfd_test_executable name)
 endfunction()
 
 vfd_test_executable(vfd_core_tests
+  core/test_design_io.cpp
   core/test_mesh.cpp
+  core/test_report_io.cpp
   core/test_vector_field.cpp
 )
 target_link_libraries(vfd_core_tests PRIVATE vfd_core)
+
+# CLI tests: run the built `vfd` binary (only when it is built).
+if(TARGET vfd)
+  vfd_test_executable(vfd_cli_tests
+    app/cli_runner.cpp
+    app/test_cli.cpp
+  )
+  target_compile_definitions(vfd_cli_tests PRIVATE VFD_CLI_PATH="$<TARGET_FILE:vfd>")
+  target_link_libraries(vfd_cli_tests PRIVATE nlohmann_json::nlohmann_json)
+  add_dependencies(vfd_cli_tests vfd)
+
+  # Every report the CLI writes, and every design document in the repository,
+  # checked against the JSON Schemas in docs/schema (python3-jsonschema).
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME vfd_schema_validation
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/validate_schemas.py
+                     --vfd $<TARGET_FILE:vfd> --source ${CMAKE_SOURCE_DIR}
+                     --work ${CMAKE_CURRENT_BINARY_DIR}/schema_validation)
+    set_tests_properties(vfd_schema_validation PROPERTIES TIMEOUT 300)
+  endif()
+endif()

@@ -1,0 +1,196 @@
+#include "cli_common.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <deque>
+#include <iostream>
+#include <new>
+#include <set>
+#include <unistd.h>
+
+#include "vfd/core/atomic_file.hpp"
+
+#ifndef VFD_VERSION
+#define VFD_VERSION "unknown"
+#endif
+
+namespace vfd::cli {
+
+namespace {
+
+std::vector<Command>& registry() {
+  static std::vector<Command> r;
+  return r;
+}
+
+std::string oneLine(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+void printError(const std::string& message) {
+  std::fflush(stdout);
+  std::cerr << "error: " << oneLine(message) << std::endl;
+}
+
+bool startsWithFile(const std::string& message, const fs::path& file) {
+  if (file.empty()) return false;
+  const std::string name = file.string() + ":";
+  return message.compare(0, name.size(), name) == 0;
+}
+
+}  // namespace
+
+bool registerCommand(Command command) {
+  registry().push_back(std::move(command));
+  return true;
+}
+
+std::vector<Command> commands() {
+  std::vector<Command> c = registry();
+  std::sort(c.begin(), c.end(), [](const Command& a, const Command& b) {
+    return a.order != b.order ? a.order < b.order : a.name < b.name;
+  });
+  return c;
+}
+
+void addCommonOptions(CLI::App& sub, CommonOptions& options) {
+  sub.add_option("--seed", options.seed, "Seed of every random choice (same seed, same bytes)")
+      ->capture_default_str();
+  sub.add_option("--threads", options.threads, "Worker threads (0 = all cores)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  sub.add_flag("-q,--quiet", options.quiet, "No progress bar and no summary on stdout");
+}
+
+int exitCodeOf(const std::exception& e) {
+  if (dynamic_cast<const InvalidInputError*>(&e) || dynamic_cast<const IoError*>(&e))
+    return kExitBadInput;
+  return kExitFailure;
+}
+
+std::string inFile(const fs::path& file, const std::string& message,
+                   const std::vector<fs::path>& named) {
+  if (startsWithFile(message, file)) return oneLine(message);
+  for (const auto& n : named)
+    if (startsWithFile(message, n)) return oneLine(message);
+  return oneLine(file.string() + ": " + message);
+}
+
+void requireInputFile(const fs::path& file) {
+  std::error_code ec;
+  const auto status = fs::status(file, ec);
+  if (!fs::exists(status)) throw IoError(file.string() + ": no such file");
+  if (fs::is_directory(status)) throw IoError(file.string() + ": is a folder, not a file");
+}
+
+void checkOutputs(const std::vector<fs::path>& outputs, const std::vector<fs::path>& inputs) {
+  std::set<fs::path> seen;
+  for (const auto& out : outputs) {
+    if (out.empty()) continue;
+    const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec))
+      throw IoError(out.string() + ": folder " + dir.string() + " does not exist");
+    if (fs::is_directory(out, ec)) throw IoError(out.string() + ": is a folder");
+    refuseOverwrite(out, inputs);
+    for (const auto& in : inputs)  // also before the input exists as a file (lexically)
+      if (!in.empty() && fs::absolute(in).lexically_normal() == fs::absolute(out).lexically_normal())
+        throw InvalidInputError(out.string() + ": refusing to overwrite an input file");
+    if (!seen.insert(fs::absolute(out).lexically_normal()).second)
+      throw InvalidInputError(out.string() + ": given for two different outputs");
+  }
+}
+
+// ---------------------------------------------------------------- progress
+
+ProgressBar::ProgressBar(bool quiet)
+    : enabled_(!quiet && ::isatty(STDERR_FILENO) == 1),
+      start_(std::chrono::steady_clock::now()),
+      last_draw_(start_) {}
+
+ProgressBar::~ProgressBar() { finish(); }
+
+ProgressFn ProgressBar::callback() {
+  return [this](double fraction, const std::string& stage) { update(fraction, stage); };
+}
+
+void ProgressBar::update(double fraction, const std::string& stage) {
+  if (!enabled_) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto now = std::chrono::steady_clock::now();
+  // Only for work longer than a second, redrawn at most 10 times a second.
+  if (now - start_ < std::chrono::seconds(1)) return;
+  if (drawn_ && now - last_draw_ < std::chrono::milliseconds(100) && fraction < 1.0) return;
+  last_draw_ = now;
+  const double f = std::clamp(fraction, 0.0, 1.0);
+  constexpr int kWidth = 30;
+  const int filled = static_cast<int>(f * kWidth + 0.5);
+  std::string bar = "\r[" + std::string(filled, '#') + std::string(kWidth - filled, '.') + "] ";
+  char pct[8];
+  std::snprintf(pct, sizeof pct, "%3d%%", static_cast<int>(f * 100 + 0.5));
+  bar += pct;
+  bar += " " + stage.substr(0, 40) + "\x1b[K";
+  std::fputs(bar.c_str(), stderr);
+  std::fflush(stderr);
+  drawn_ = true;
+}
+
+void ProgressBar::finish() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (drawn_) {
+    std::fputs("\r\x1b[K", stderr);
+    std::fflush(stderr);
+    drawn_ = false;
+  }
+}
+
+// ---------------------------------------------------------------- main
+
+int run(int argc, char** argv) {
+  CLI::App app("vfd: vector field design on planes and surfaces, and the apps that use the field\n"
+               "(painterly rendering, hatching, texture synthesis).",
+               "vfd");
+  app.set_version_flag("--version", std::string("vfd ") + VFD_VERSION);
+  app.require_subcommand(1);
+  std::deque<CommonOptions> common;  // stable addresses
+  std::vector<std::pair<CLI::App*, Action>> actions;
+  for (const Command& c : commands()) {
+    CLI::App* sub = app.add_subcommand(c.name, c.summary);
+    common.emplace_back();
+    addCommonOptions(*sub, common.back());
+    actions.emplace_back(sub, c.setup(*sub, common.back()));
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::string where = "vfd";
+    for (const CLI::App* sub : app.get_subcommands()) where += " " + sub->get_name();
+    printError(where + ": " + e.what() + " (see " + where + " --help)");
+    return kExitBadInput;
+  }
+  for (auto& [sub, action] : actions) {
+    if (!sub->parsed()) continue;
+    try {
+      action();
+      return kExitOk;
+    } catch (const std::bad_alloc&) {
+      printError("out of memory");
+      return kExitFailure;
+    } catch (const std::exception& e) {
+      printError(e.what());
+      return exitCodeOf(e);
+    }
+  }
+  return kExitOk;
+}
+
+}  // namespace vfd::cli

@@ -1,0 +1,5 @@
+// The `vfd` command line (DESIGN.md §6). Subcommands register themselves from
+// their own files (cmd_*.cpp); see cli_common.hpp.
+#include "cli_common.hpp"
+
+int main(int argc, char** argv) { return vfd::cli::run(argc, argv); }

@@ -1,0 +1,214 @@
+// CLI tests: run the built `vfd` binary and check exit codes, the single
+// `error:` line, outputs and the refusal to overwrite inputs.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
+#include "test_support.hpp"
+
+namespace vfd::test {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+fs::path goodDesigns() { return sourceDir() / "tests/app/designs"; }
+fs::path badDesigns() { return testData() / "bad/designs"; }
+
+/// Exactly one stderr line, "error: <file>: <expected...>".
+void expectOneErrorLine(const CliResult& r, const std::string& file, const std::string& expected) {
+  const auto lines = r.errLines();
+  ASSERT_EQ(lines.size(), 1u) << "stderr:\n" << r.err;
+  EXPECT_EQ(lines[0].rfind("error: " + file + ": ", 0), 0u) << lines[0];
+  EXPECT_NE(lines[0].find(expected), std::string::npos)
+      << "line: " << lines[0] << "\nexpected to contain: " << expected;
+}
+
+TEST(Cli, VersionAndHelp) {
+  const CliResult v = runVfd({"--version"});
+  EXPECT_EQ(v.exit_code, 0);
+  EXPECT_EQ(v.out.rfind("vfd ", 0), 0u) << v.out;
+  EXPECT_TRUE(v.err.empty());
+  const CliResult h = runVfd({"--help"});
+  EXPECT_EQ(h.exit_code, 0);
+  EXPECT_NE(h.out.find("design"), std::string::npos);
+  EXPECT_NE(h.out.find("demo"), std::string::npos);
+  EXPECT_TRUE(h.err.empty());
+}
+
+TEST(Cli, EverySubcommandHasHelp) {
+  const CliResult h = runVfd({"--help"});
+  // Subcommand names are listed after "Subcommands:", one per line.
+  const auto pos = h.out.find("Subcommands:");
+  ASSERT_NE(pos, std::string::npos) << h.out;
+  std::istringstream in(h.out.substr(pos));
+  std::string line;
+  std::getline(in, line);
+  int count = 0;
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::string name;
+    if (!(words >> name)) continue;
+    SCOPED_TRACE(name);
+    const CliResult sub = runVfd({name, "--help"});
+    EXPECT_EQ(sub.exit_code, 0);
+    EXPECT_NE(sub.out.find("Usage: vfd " + name), std::string::npos) << sub.out;
+    EXPECT_NE(sub.out.find("--quiet"), std::string::npos);
+    EXPECT_NE(sub.out.find("--seed"), std::string::npos);
+    EXPECT_NE(sub.out.find("--threads"), std::string::npos);
+    EXPECT_TRUE(sub.err.empty());
+    ++count;
+  }
+  EXPECT_GE(count, 2);
+}
+
+TEST(Cli, BadUsageExitsTwoWithOneErrorLine) {
+  const std::vector<std::vector<std::string>> cases = {
+      {},
+      {"frobnicate"},
+      {"design"},
+      {"design", "a.json", "--no-such-flag"},
+      {"design", "a.json", "--threads", "-3"},
+      {"design", "a.json", "--seed", "many"},
+  };
+  for (const auto& args : cases) {
+    std::string joined;
+    for (const auto& a : args) joined += a + " ";
+    SCOPED_TRACE(joined);
+    const CliResult r = runVfd(args);
+    EXPECT_EQ(r.exit_code, 2);
+    const auto lines = r.errLines();
+    ASSERT_EQ(lines.size(), 1u) << r.err;
+    EXPECT_EQ(lines[0].rfind("error: vfd", 0), 0u) << lines[0];
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
+}
+
+TEST(Cli, MissingDesignFile) {
+  const TempDir dir("missing");
+  const CliResult r = runVfd({"design", "nothere.json", "--report", "r.json"}, dir.path());
+  EXPECT_EQ(r.exit_code, 2);
+  expectOneErrorLine(r, "nothere.json", "no such file");
+  EXPECT_TRUE(dir.entries().empty());
+}
+
+TEST(Cli, EveryBadDesignInTheCorpusIsRejected) {
+  std::ifstream manifest(badDesigns() / "expected.tsv");
+  ASSERT_TRUE(manifest) << badDesigns();
+  std::map<std::string, std::string> expected;
+  for (std::string line; std::getline(manifest, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    const auto tab = line.find('\t');
+    ASSERT_NE(tab, std::string::npos) << line;
+    const auto tab2 = line.find('\t', tab + 1);
+    expected[line.substr(0, tab)] = line.substr(tab + 1, tab2 == std::string::npos ? std::string::npos : tab2 - tab - 1);
+  }
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(badDesigns())) {
+    if (entry.path().extension() != ".json") continue;
+    const std::string name = entry.path().filename().string();
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(expected.count(name)) << name << " is not listed in expected.tsv";
+    const TempDir out("bad");
+    const fs::path doc = out / name;
+    fs::copy_file(entry.path(), doc);
+    const CliResult r = runVfd({"design", name, "--report", "report.json"}, out.path());
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    expectOneErrorLine(r, name, expected[name]);
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_EQ(out.entries(), std::vector<std::string>{name}) << "an output was written";
+    ++checked;
+  }
+  EXPECT_EQ(checked, static_cast<int>(expected.size())) << "expected.tsv lists files that are missing";
+}
+
+TEST(Cli, DesignWritesItsReport) {
+  const TempDir dir("design");
+  const CliResult r = runVfd({"design", (goodDesigns() / "plane_elements.json").string(), "--report",
+                              (dir / "r.json").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;  // stderr is not a terminal: no progress bar
+  EXPECT_NE(r.out.find("plane 400 x 300"), std::string::npos) << r.out;
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"r.json"});  // no temporary files left
+  const json report = json::parse(readFile(dir / "r.json"));
+  // 64 x 48 cells on a 400 x 300 plane.
+  EXPECT_EQ(report["domain"]["vertices"], 65 * 49);
+  EXPECT_EQ(report["domain"]["faces"], 2 * 64 * 48);
+  EXPECT_EQ(report["domain"]["euler_characteristic"], 1);
+  EXPECT_EQ(report["domain"]["boundary_loops"], 1);
+  EXPECT_EQ(report["coordinates"], "document");
+}
+
+TEST(Cli, QuietPrintsNothing) {
+  const TempDir dir("quiet");
+  const CliResult r = runVfd({"design", (goodDesigns() / "plane_empty.json").string(), "--quiet",
+                              "--report", (dir / "r.json").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "r.json"));
+}
+
+TEST(Cli, RefusesToOverwriteAnInput) {
+  const TempDir dir("overwrite");
+  fs::copy_file(goodDesigns() / "plane_empty.json", dir / "d.json");
+  const std::string before = readFile(dir / "d.json");
+  const CliResult r = runVfd({"design", "d.json", "--report", "d.json"}, dir.path());
+  EXPECT_EQ(r.exit_code, 2);
+  expectOneErrorLine(r, "d.json", "refusing to overwrite an input");
+  EXPECT_EQ(readFile(dir / "d.json"), before);
+  // Also through another spelling of the same path.
+  const CliResult r2 = runVfd({"design", "d.json", "--report", "./d.json"}, dir.path());
+  EXPECT_EQ(r2.exit_code, 2);
+  EXPECT_EQ(readFile(dir / "d.json"), before);
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"d.json"});
+}
+
+TEST(Cli, OutputIntoAMissingFolderIsBadInput) {
+  const TempDir dir("nofolder");
+  const CliResult r = runVfd({"design", (goodDesigns() / "plane_empty.json").string(), "--report",
+                              (dir / "no/such/r.json").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  expectOneErrorLine(r, (dir / "no/such/r.json").string(), "does not exist");
+}
+
+TEST(Cli, ErrorsNameTheDocumentAsGiven) {
+  const TempDir dir("relative");
+  fs::create_directories(dir / "sub");
+  fs::copy_file(badDesigns() / "unknown_type.json", dir / "sub/u.json");
+  const CliResult r = runVfd({"design", "sub/u.json"}, dir.path());
+  EXPECT_EQ(r.exit_code, 2);
+  expectOneErrorLine(r, "sub/u.json", "elements[3].type: unknown type \"sorce\"");
+}
+
+TEST(Cli, DemoWritesAGallery) {
+  const TempDir dir("demo");
+  const CliResult r = runVfd({"demo", "-o", (dir / "out").string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  const std::string index = readFile(dir / "out/index.html");
+  ASSERT_FALSE(index.empty());
+  // Every file the gallery links exists, and every file written is linked.
+  int links = 0;
+  for (const auto& e : fs::directory_iterator(dir / "out")) {
+    const std::string name = e.path().filename().string();
+    if (name == "index.html") continue;
+    EXPECT_NE(index.find("href=\"" + name + "\""), std::string::npos) << name << " not in the gallery";
+    ++links;
+  }
+  EXPECT_GE(links, 2);
+  const json report = json::parse(readFile(dir / "out/plane_report.json"));
+  EXPECT_EQ(report["domain"]["euler_characteristic"], 1);
+  // The demo's design document is itself valid input.
+  const CliResult again = runVfd({"design", (dir / "out/plane_design.json").string(), "--quiet"});
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+}
+
+}  // namespace
+}  // namespace vfd::test
