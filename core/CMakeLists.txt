@@ -1,11 +1,19 @@
 # vfd_core: Eigen and nlohmann-json only (no OpenCV, OIIO or GL).
 add_library(vfd_core
+  src/analysis.cpp
   src/atomic_file.cpp
   src/design.cpp
+  src/design_field.cpp
+  src/elements.cpp
+  src/face_quantities.cpp
   src/field_grid.cpp
   src/generators.cpp
   src/mesh.cpp
   src/poincare_index.cpp
+  src/sample_grid.cpp
+  src/separatrices.cpp
+  src/singularities.cpp
+  src/surface_singularity.cpp
   src/topology.cpp
   src/vector_field.cpp
 )

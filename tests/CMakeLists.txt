@@ -17,7 +17,12 @@ function(vfd_test_executable name)
 endfunction()
 
 vfd_test_executable(vfd_core_tests
+  core/test_design_field.cpp
+  core/test_elements.cpp
   core/test_mesh.cpp
+  core/test_sample_grid.cpp
+  core/test_separatrices.cpp
+  core/test_singularities.cpp
   core/test_vector_field.cpp
 )
 target_link_libraries(vfd_core_tests PRIVATE vfd_core)

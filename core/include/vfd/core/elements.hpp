@@ -1,0 +1,63 @@
+#pragma once
+// Design elements as basis vector fields (paper §4.1, Eq. 3 and 4).
+//
+// Everything here is in the 2D coordinates of one tangent frame that is
+// right-handed about the domain normal. On a plane/image domain that frame is
+// the mesh's frame (e1 = +x, e2 = -y, normal -z), so a document point (x, y)
+// has frame coordinates (x, -y) and the paper's matrices hold as written:
+//   source  [[k, 0], [0, k]]      sink       [[-k, 0], [0, -k]]
+//   saddle  [[k, 0], [0, -k]]     ccw center [[0, -k], [k, 0]]
+//   cw center [[0, k], [-k, 0]]
+// ("ccw" is counter-clockwise about the normal, i.e. on screen).
+//
+// Rotation and anisotropic scale transform the element's matrix M as
+//   M' = R(rotation) * M * diag(scale) * R(rotation)^T,
+// with R the counter-clockwise rotation in the frame. M' is M's pattern turned
+// by `rotation` (V'(p) = R V_s(R^T p)), after stretching its response along its
+// own axes by `scale`: at p = t * R e1 the field is t * scale.x * R M e1, and
+// at p = t * R e2 it is t * scale.y * R M e2. A saddle's outgoing axis therefore
+// points along R e1 with eigenvalue k * scale.x and its incoming axis along
+// R e2 with eigenvalue -k * scale.y. Rotationally symmetric elements (an
+// isotropic source, sink or center) do not change under rotation alone.
+// Regular elements rotate their vector: V0' = R(rotation) V0, and ignore scale.
+// The decay factor exp(-d |p - p0|^2) stays isotropic.
+#include "vfd/core/design.hpp"
+
+namespace vfd {
+
+/// One element resolved into frame coordinates: V(p) = exp(-decay |p - center|^2)
+/// * (matrix (p - center) + vector). Singular elements have vector = 0,
+/// regular ones matrix = 0.
+struct BasisField {
+  ElementType type = ElementType::Source;
+  Vec2 center = Vec2::Zero();
+  Mat2 matrix = Mat2::Zero();
+  Vec2 vector = Vec2::Zero();
+  double decay = 0.0;
+
+  /// Field at frame position p (frame coordinates).
+  Vec2 operator()(const Vec2& p) const;
+};
+
+/// The paper's matrix of a singular element type with strength k, in a frame
+/// right-handed about the normal. Regular: the zero matrix.
+Mat2 elementMatrix(ElementType type, double k);
+
+/// Counter-clockwise rotation by angle (radians) in a right-handed frame.
+Mat2 rotation2(double angle);
+
+/// M' = R(rotation) * M * diag(scale) * R(rotation)^T (see above).
+Mat2 transformedElementMatrix(ElementType type, double strength, double rotation,
+                              const Vec2& scale);
+
+/// Resolves a document element into frame coordinates.
+///   center: the element position in frame coordinates;
+///   vector: a regular element's vector in frame coordinates (ignored otherwise);
+///   decay:  the decay constant to use (the element's, or the document default).
+BasisField makeBasisField(const Element& element, const Vec2& center, const Vec2& vector,
+                          double decay);
+
+/// Sum of basis fields at frame position p.
+Vec2 evaluateBasisFields(const std::vector<BasisField>& fields, const Vec2& p);
+
+}  // namespace vfd

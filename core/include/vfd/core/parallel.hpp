@@ -1,0 +1,45 @@
+#pragma once
+// Minimal data-parallel loop over std::thread (no thread pool: each call
+// starts and joins its workers, which is cheap next to the loops it serves).
+#include <algorithm>
+#include <thread>
+#include <vector>
+
+namespace vfd {
+
+/// Number of worker threads for a `threads` option: 0 means all hardware
+/// threads, anything else is taken as given (at least 1).
+inline int resolveThreads(int threads) {
+  if (threads > 0) return threads;
+  const unsigned hw = std::thread::hardware_concurrency();
+  return hw == 0 ? 1 : static_cast<int>(hw);
+}
+
+/// Calls fn(begin, end, worker) on contiguous chunks covering [0, n), one chunk
+/// per worker; worker is 0..workers-1 and chunks are in order, so per-worker
+/// results concatenated by worker id are in index order. Runs inline when one
+/// worker suffices or n is below min_per_thread per worker.
+template <class Fn>
+void parallelChunks(long long n, int threads, Fn&& fn, long long min_per_thread = 4096) {
+  if (n <= 0) return;
+  int workers = std::max(1, resolveThreads(threads));
+  workers = static_cast<int>(std::min<long long>(workers, std::max<long long>(1, n / min_per_thread)));
+  if (workers == 1) {
+    fn(0LL, n, 0);
+    return;
+  }
+  std::vector<std::thread> pool;
+  pool.reserve(workers - 1);
+  for (int w = 1; w < workers; ++w)
+    pool.emplace_back([&, w] { fn(n * w / workers, n * (w + 1) / workers, w); });
+  fn(0LL, n / workers, 0);
+  for (auto& t : pool) t.join();
+}
+
+/// Number of workers parallelChunks will use for n items.
+inline int chunkWorkers(long long n, int threads, long long min_per_thread = 4096) {
+  const int workers = std::max(1, resolveThreads(threads));
+  return static_cast<int>(std::min<long long>(workers, std::max<long long>(1, n / min_per_thread)));
+}
+
+}  // namespace vfd

@@ -1,0 +1,70 @@
+#pragma once
+// Locating and classifying singularities (paper §2, §4.2).
+//
+// Every face with a non-zero Poincaré index (poincareIndices' convention, so a
+// zero on an edge or a vertex belongs to exactly one face) yields one
+// singularity: on a linear face at the zero -M^-1 b of its affine form, on a
+// face with a non-Euclidean vertex at the zero found by
+// locateSingularityNonlinear; the point is clamped into the face. Its type
+// comes from the eigenvalues of the Jacobian J there (in the face frame,
+// right-handed about the normal):
+//   degenerate  sigma_min(J) <= degenerate_tolerance * sigma_max(J) (or J = 0);
+//   real eigenvalues: both > 0 source, both < 0 sink, opposite signs saddle;
+//   complex: |Re| <= center_tolerance * |lambda| center (ccw when J(1,0) >
+//   J(0,1), i.e. positive curl, else cw), otherwise repelling focus (Re > 0)
+//   or attracting focus (Re < 0).
+// The default center tolerance 1e-2 accepts a spiral whose radius changes by
+// less than ~6 % per turn as a center: sampling a designed center on the mesh
+// leaves a divergence of that relative order (its size scales with
+// decay * edge^2).
+#include <array>
+#include <complex>
+#include <vector>
+
+#include "vfd/core/poincare_index.hpp"
+#include "vfd/core/topology.hpp"
+#include "vfd/core/vector_field.hpp"
+
+namespace vfd {
+
+struct SingularityOptions {
+  /// Relative tolerance sigma_min / sigma_max of J below which a singularity
+  /// is degenerate.
+  double degenerate_tolerance = 1e-9;
+  /// Relative tolerance |Re lambda| / |lambda| below which complex
+  /// eigenvalues make a center rather than a focus.
+  double center_tolerance = 1e-2;
+  /// Worker threads for the per-face index pass (0 = all hardware threads).
+  int threads = 0;
+};
+
+/// Classification of a Jacobian (see the header comment).
+SingularityType classifyJacobian(const Mat2& jacobian, const SingularityOptions& options = {});
+
+/// Eigenvalues of a real 2x2 matrix, sorted by decreasing real part, then
+/// decreasing imaginary part.
+std::array<std::complex<double>, 2> eigenvalues2(const Mat2& m);
+
+/// Unit eigenvector of a real 2x2 matrix for a real eigenvalue.
+Vec2 eigenvector2(const Mat2& m, double lambda);
+
+/// Fills type, jacobian, eigenvalues and (saddles) the incoming/outgoing
+/// directions of a singularity at face-local x of face f.
+Singularity makeSingularity(const VectorField& field, int f, const Vec2& x, int index,
+                            const SingularityOptions& options = {});
+
+/// Zero of face f's field, clamped into the face (face-local coordinates).
+/// Linear faces: -M^-1 b (the least-squares point nearest the centroid when M
+/// is singular); otherwise locateSingularityNonlinear.
+Vec2 faceZero(const VectorField& field, int f);
+
+/// Per-face Poincaré indices, identical to poincareIndices(field) but
+/// multithreaded and skipping faces whose three corner values lie strictly in
+/// an open half-plane (index 0 by construction).
+PoincareIndexResult fastPoincareIndices(const VectorField& field, int threads = 0);
+
+/// All singularities, ids 0..n-1 in face order.
+std::vector<Singularity> findSingularities(const VectorField& field,
+                                           const SingularityOptions& options = {});
+
+}  // namespace vfd

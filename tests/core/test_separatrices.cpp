@@ -1,0 +1,157 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+
+#include "vfd/core/analysis.hpp"
+#include "vfd/core/design_field.hpp"
+#include "vfd/core/generators.hpp"
+#include "vfd/core/separatrices.hpp"
+
+namespace vfd {
+namespace {
+
+VectorField linearField(std::shared_ptr<const Mesh> mesh, const Mat2& a, const Vec2& b) {
+  VectorField f(mesh);
+  for (int v = 0; v < mesh->numVertices(); ++v)
+    f.setValue(v, a * mesh->vertexFrame(v).toLocal(mesh->position(v)) + b);
+  return f;
+}
+
+Element element(ElementType t, double x, double y) {
+  Element e;
+  e.type = t;
+  e.at = Vec3(x, y, 0);
+  return e;
+}
+
+// Saddle in the middle, sinks left and right on its outgoing axis, sources
+// above and below on its incoming axis: the outgoing separatrices run along
+// y = 256 into the sinks, the incoming ones along x = 256 from the sources.
+// The decay keeps each element's own singularity within one triangle of its
+// position (neighbours contribute e^-16 there).
+TEST(Separatrices, SaddleSourceSinkConfigurationEndsWhereTheoryPredicts) {
+  Design d;
+  d.domain.size = Vec2(512, 512);
+  d.domain.resolution = 128;
+  d.elements = {element(ElementType::Saddle, 256, 256), element(ElementType::Sink, 128, 256),
+                element(ElementType::Sink, 384, 256), element(ElementType::Source, 256, 128),
+                element(ElementType::Source, 256, 384)};
+  d.decay = 1e-3;
+  const DesignedField df = buildDesignField(d);
+  const Topology t = analyze(df.field);
+  int saddle = -1;
+  for (const auto& s : t.singularities)
+    if (s.type == SingularityType::Saddle && (s.position - Vec3(256, 256, 0)).norm() < 6)
+      saddle = s.id;
+  ASSERT_GE(saddle, 0);
+  int checked = 0;
+  for (const Separatrix& sep : t.separatrices) {
+    if (sep.saddle != saddle) continue;
+    ASSERT_EQ(sep.end, Separatrix::End::Singularity);
+    const Singularity& end = t.singularities[sep.end_singularity];
+    const Vec3 last = sep.points.back();
+    EXPECT_EQ(last, end.position);
+    if (sep.kind == Separatrix::Kind::Outgoing) {
+      EXPECT_EQ(end.type, SingularityType::Sink);
+      EXPECT_TRUE((end.position - Vec3(128, 256, 0)).norm() < 6 ||
+                  (end.position - Vec3(384, 256, 0)).norm() < 6);
+      for (const Vec3& p : sep.points) EXPECT_NEAR(p.y(), 256.0, 1.0);
+    } else {
+      EXPECT_EQ(end.type, SingularityType::Source);
+      EXPECT_TRUE((end.position - Vec3(256, 128, 0)).norm() < 6 ||
+                  (end.position - Vec3(256, 384, 0)).norm() < 6);
+      for (const Vec3& p : sep.points) EXPECT_NEAR(p.x(), 256.0, 1.0);
+    }
+    EXPECT_GT(sep.length, 122.0);
+    EXPECT_LT(sep.length, 134.0);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 4);
+  // The two outgoing separatrices reach different sinks.
+  std::vector<int> sinks;
+  for (const Separatrix& sep : t.separatrices)
+    if (sep.saddle == saddle && sep.kind == Separatrix::Kind::Outgoing)
+      sinks.push_back(sep.end_singularity);
+  ASSERT_EQ(sinks.size(), 2u);
+  EXPECT_NE(sinks[0], sinks[1]);
+}
+
+// On the linear saddle V = (x, -y) (exact on the grid) trajectories keep
+// x * y constant; every accepted RK45 step's error estimate stays below the
+// stated tolerance.
+TEST(Separatrices, Rk45ErrorStaysBelowToleranceAndFollowsHyperbolas) {
+  auto mesh = std::make_shared<const Mesh>(makePlaneGrid(20, 20, 20, 20));
+  Mat2 a;
+  a << 1, 0, 0, -1;
+  const Vec2 c(10, -10);  // frame coordinates of the saddle (10, 10)
+  const VectorField f = linearField(mesh, a, -a * c);
+  TraceOptions opt;
+  opt.tolerance = 1e-7;
+  const StreamlineTracer tracer(f, {}, opt);
+  EXPECT_DOUBLE_EQ(tracer.absoluteTolerance(), 1e-7 * mesh->meanEdgeLength());
+  const Vec2 start = Vec2(10.5, -16.3);  // frame position in face-local terms below
+  int face = 0;
+  Vec2 x = mesh->faceFrame(0).toLocal(Vec3(0, 0, 0) - mesh->position(mesh->face(0)[0]));
+  ASSERT_TRUE(tracer.moveStraight(face, x, start));
+  const Trajectory t = tracer.trace(face, x, true);
+  EXPECT_EQ(t.end, Separatrix::End::Boundary);
+  EXPECT_GT(t.accepted_steps, 10);
+  EXPECT_LE(t.max_error, tracer.absoluteTolerance());
+  EXPECT_GT(t.max_error, 0.0);
+  const double invariant = (start.x() - c.x()) * (start.y() - c.y());
+  for (const Vec3& p : t.points) {
+    const Vec2 q(p.x() - 10, -p.y() + 10);
+    EXPECT_NEAR(q.x() * q.y(), invariant, 1e-4);
+  }
+  // It leaves through the right side x = 20 (outgoing direction +x).
+  EXPECT_NEAR(t.points.back().x(), 20.0, 1e-9);
+}
+
+// A linear center: the trace closes on itself (Loop) on a circle.
+TEST(Separatrices, CenterOrbitClosesAsALoop) {
+  auto mesh = std::make_shared<const Mesh>(makePlaneGrid(20, 20, 20, 20));
+  Mat2 a;
+  a << 0, -1, 1, 0;
+  const Vec2 c(10.2, -9.7);
+  const VectorField f = linearField(mesh, a, -a * c);
+  const StreamlineTracer tracer(f, {});
+  int face = 0;
+  Vec2 x = Vec2::Zero();
+  ASSERT_TRUE(tracer.moveStraight(face, x, Vec2(16.2, -9.7)));
+  const Trajectory t = tracer.trace(face, x, false);
+  EXPECT_EQ(t.end, Separatrix::End::Loop);
+  for (const Vec3& p : t.points)
+    EXPECT_NEAR(Vec2(p.x() - 10.2, -p.y() + 9.7).norm(), 6.0, 1e-5);
+  // The loop closes at the first edge crossed again: within one edge of a turn.
+  EXPECT_GE(t.length, 2 * std::numbers::pi * 6.0 - 1e-6);
+  EXPECT_LE(t.length, 2 * std::numbers::pi * 6.0 + std::sqrt(2.0));
+}
+
+TEST(Separatrices, UniformFieldTraceEndsOnTheBoundary) {
+  auto mesh = std::make_shared<const Mesh>(makePlaneGrid(10, 10, 10, 10));
+  const VectorField f = linearField(mesh, Mat2::Zero(), Vec2(1, -0.3));
+  const StreamlineTracer tracer(f, {});
+  int face = 0;
+  Vec2 x = Vec2::Zero();
+  ASSERT_TRUE(tracer.moveStraight(face, x, Vec2(0.5, -5)));
+  const Trajectory t = tracer.trace(face, x, true);
+  EXPECT_EQ(t.end, Separatrix::End::Boundary);
+  EXPECT_NEAR(t.points.back().x(), 10.0, 1e-9);
+  EXPECT_NEAR(t.points.back().y(), 5 + 0.3 * 9.5, 1e-9);
+  EXPECT_NEAR(t.length, 9.5 * std::sqrt(1 + 0.09), 1e-9);
+  // Every recorded point lies on the straight line.
+  for (const Vec3& p : t.points) EXPECT_NEAR(p.y() - 5 - 0.3 * (p.x() - 0.5), 0.0, 1e-9);
+}
+
+TEST(Analysis, EmptyFieldHasNoTopology) {
+  Design d;
+  const Topology t = analyze(buildDesignField(d).field);
+  EXPECT_TRUE(t.singularities.empty());
+  EXPECT_TRUE(t.separatrices.empty());
+  EXPECT_EQ(t.index_sum, 0);
+}
+
+}  // namespace
+}  // namespace vfd
