@@ -11,3 +11,7 @@ endfunction()
 # Each module adds its benchmark executable below, e.g.
 #   vfd_benchmark(vfd_bench_core bench_mesh_io.cpp bench_planar.cpp)
 #   target_link_libraries(vfd_bench_core PRIVATE vfd_core)
+
+# Planar design and analysis (issue 3).
+vfd_benchmark(vfd_bench_planar bench_planar.cpp)
+target_link_libraries(vfd_bench_planar PRIVATE vfd_core)
