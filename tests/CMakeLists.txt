@@ -21,3 +21,14 @@ vfd_test_executable(vfd_core_tests
   core/test_vector_field.cpp
 )
 target_link_libraries(vfd_core_tests PRIVATE vfd_core)
+
+if(TARGET vfd_images)
+  vfd_test_executable(vfd_images_tests
+    images/test_bad_images.cpp
+    images/test_colour.cpp
+    images/test_cv_bridge.cpp
+    images/test_image_io.cpp
+    images/test_resize.cpp
+  )
+  target_link_libraries(vfd_images_tests PRIVATE vfd_images opencv_imgproc)
+endif()
