@@ -13,7 +13,9 @@ namespace {
 
 /// Image channel c sits at Mat channel matIndex(c): R and B swap for 3 and 4
 /// channels (OpenCV's BGR order), grey and grey+alpha keep their order.
-int matIndex(int c, int channels) { return channels >= 3 && c < 3 ? 2 - c : c; }
+int matIndex(int c, int channels) {
+  return channels >= 3 && c < 3 ? 2 - c : c;
+}
 
 double scaleOf(int depth) {
   if (depth == CV_8U) return 255.0;
@@ -30,7 +32,8 @@ cv::Mat toMat(const Image& image, int depth) {
   if (image.empty() || image.width <= 0 || image.height <= 0)
     throw InvalidInputError("toMat: empty image");
   if (image.channels < 1 || image.channels > 4)
-    throw InvalidInputError("toMat: image has " + std::to_string(image.channels) + " channels (use 1-4)");
+    throw InvalidInputError("toMat: image has " + std::to_string(image.channels) +
+                            " channels (use 1-4)");
   const int n = image.channels;
   // Interleaved float Mat in BGR(A) order, then one saturating, rounding
   // conversion to the requested depth.

@@ -41,7 +41,9 @@ constexpr FormatInfo kFormats[] = {
     {Format::EXR, "OpenEXR", "openexr"},
 };
 
-const FormatInfo& info(Format f) { return kFormats[static_cast<int>(f)]; }
+const FormatInfo& info(Format f) {
+  return kFormats[static_cast<int>(f)];
+}
 
 std::string lowerExtension(const fs::path& path) {
   std::string ext = path.extension().string();
@@ -66,9 +68,9 @@ Format formatOf(const fs::path& path) {
 /// line, without the file name OIIO likes to quote (the caller's message
 /// already starts with it).
 std::string detail(std::string text, const fs::path& path) {
-  for (const std::string& name : {"\"" + path.string() + "\"", path.string(),
-                                  "\"" + path.filename().string() + "\"",
-                                  path.filename().string()}) {
+  for (const std::string& name :
+       {"\"" + path.string() + "\"", path.string(), "\"" + path.filename().string() + "\"",
+        path.filename().string()}) {
     if (name.size() <= 2) continue;
     for (size_t at; (at = text.find(name)) != std::string::npos;) text.erase(at, name.size());
   }
@@ -86,7 +88,8 @@ std::string detail(std::string text, const fs::path& path) {
     for (size_t at; (at = line.find("  ")) != std::string::npos;) line.erase(at, 1);
     for (size_t at; (at = line.find(" .")) != std::string::npos;) line.erase(at, 1);
     while (!line.empty() && isJunk(static_cast<unsigned char>(line.back()))) line.pop_back();
-    if (line.size() >= 4 && line.compare(line.size() - 4, 4, " for") == 0) line.resize(line.size() - 4);
+    if (line.size() >= 4 && line.compare(line.size() - 4, 4, " for") == 0)
+      line.resize(line.size() - 4);
     const size_t first = line.find_first_not_of(" \t:.");
     if (first == std::string::npos) continue;
     line.erase(0, first);
@@ -164,17 +167,22 @@ void checkReadableFile(const fs::path& path) {
   if (!fs::is_regular_file(st)) throw IoError(path.string() + ": not a regular file");
   std::ifstream probe(path, std::ios::binary);
   if (!probe) throw IoError(path.string() + ": cannot open (" + std::strerror(errno) + ")");
-  if (fs::file_size(path, ec) == 0) throw InvalidInputError(path.string() + ": empty file (0 bytes)");
+  if (fs::file_size(path, ec) == 0)
+    throw InvalidInputError(path.string() + ": empty file (0 bytes)");
 }
 
 BitDepth depthOf(OIIO::TypeDesc t) {
   switch (t.basetype) {
     case OIIO::TypeDesc::UINT8:
-    case OIIO::TypeDesc::INT8: return BitDepth::U8;
+    case OIIO::TypeDesc::INT8:
+      return BitDepth::U8;
     case OIIO::TypeDesc::UINT16:
-    case OIIO::TypeDesc::INT16: return BitDepth::U16;
-    case OIIO::TypeDesc::HALF: return BitDepth::Half;
-    default: return BitDepth::Float;
+    case OIIO::TypeDesc::INT16:
+      return BitDepth::U16;
+    case OIIO::TypeDesc::HALF:
+      return BitDepth::Half;
+    default:
+      return BitDepth::Float;
   }
 }
 
@@ -274,8 +282,9 @@ OpenedInput openInput(const fs::path& path) {
                             ") are not supported");
   constexpr double kMaxSamples = 1u << 30;  // 4 GiB of floats
   if (static_cast<double>(s.width) * s.height * s.nchannels > kMaxSamples)
-    throw InvalidInputError(path.string() + ": image too large (" + std::to_string(s.width) + " x " +
-                            std::to_string(s.height) + " x " + std::to_string(s.nchannels) + ")");
+    throw InvalidInputError(path.string() + ": image too large (" + std::to_string(s.width) +
+                            " x " + std::to_string(s.height) + " x " + std::to_string(s.nchannels) +
+                            ")");
   result.map = channelMap(s, path);
   return result;
 }
@@ -295,20 +304,28 @@ std::vector<T> quantise(const std::vector<float>& samples) {
 
 bool formatSupports(Format f, BitDepth d) {
   switch (f) {
-    case Format::PNG: return d == BitDepth::U8 || d == BitDepth::U16;
-    case Format::JPEG: return d == BitDepth::U8;
-    case Format::TIFF: return d == BitDepth::U8 || d == BitDepth::U16 || d == BitDepth::Float;
-    case Format::EXR: return d == BitDepth::Half || d == BitDepth::Float;
+    case Format::PNG:
+      return d == BitDepth::U8 || d == BitDepth::U16;
+    case Format::JPEG:
+      return d == BitDepth::U8;
+    case Format::TIFF:
+      return d == BitDepth::U8 || d == BitDepth::U16 || d == BitDepth::Float;
+    case Format::EXR:
+      return d == BitDepth::Half || d == BitDepth::Float;
   }
   return false;
 }
 
 const char* supportedDepths(Format f) {
   switch (f) {
-    case Format::PNG: return "8-bit or 16-bit";
-    case Format::JPEG: return "8-bit";
-    case Format::TIFF: return "8-bit, 16-bit or float";
-    case Format::EXR: return "half or float";
+    case Format::PNG:
+      return "8-bit or 16-bit";
+    case Format::JPEG:
+      return "8-bit";
+    case Format::TIFF:
+      return "8-bit, 16-bit or float";
+    case Format::EXR:
+      return "half or float";
   }
   return "";
 }
@@ -317,11 +334,16 @@ const char* supportedDepths(Format f) {
 
 const char* toString(BitDepth depth) {
   switch (depth) {
-    case BitDepth::Auto: return "auto";
-    case BitDepth::U8: return "8-bit";
-    case BitDepth::U16: return "16-bit";
-    case BitDepth::Half: return "half";
-    case BitDepth::Float: return "float";
+    case BitDepth::Auto:
+      return "auto";
+    case BitDepth::U8:
+      return "8-bit";
+    case BitDepth::U16:
+      return "16-bit";
+    case BitDepth::Half:
+      return "half";
+    case BitDepth::Float:
+      return "float";
   }
   return "?";
 }
@@ -351,13 +373,16 @@ Image readImage(const fs::path& path, const ReadOptions& options) {
   // everything else is converted to float by OIIO.
   const bool asU8 = s.format.basetype == OIIO::TypeDesc::UINT8;
   const bool asU16 = s.format.basetype == OIIO::TypeDesc::UINT16;
-  const OIIO::TypeDesc readType =
-      asU8 ? OIIO::TypeDesc::UINT8 : asU16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::FLOAT;
+  const OIIO::TypeDesc readType = asU8    ? OIIO::TypeDesc::UINT8
+                                  : asU16 ? OIIO::TypeDesc::UINT16
+                                          : OIIO::TypeDesc::FLOAT;
   const size_t count = pixels * s.nchannels;
   std::vector<float> all(count);
   std::vector<uint8_t> u8(asU8 ? count : 0);
   std::vector<uint16_t> u16(asU16 ? count : 0);
-  void* buffer = asU8 ? static_cast<void*>(u8.data()) : asU16 ? static_cast<void*>(u16.data()) : all.data();
+  void* buffer = asU8    ? static_cast<void*>(u8.data())
+                 : asU16 ? static_cast<void*>(u16.data())
+                         : all.data();
   bool ok = false;
   {
     const QuietStderr quiet(in.png);
@@ -368,12 +393,13 @@ Image readImage(const fs::path& path, const ReadOptions& options) {
   if (!ok || in.input->has_error()) {
     const std::string why = detail(in.input->geterror(), path);
     in.input->close();
-    throw IoError(path.string() + ": cannot read the pixel data, the file is truncated or damaged (" +
-                  why + ")");
+    throw IoError(path.string() +
+                  ": cannot read the pixel data, the file is truncated or damaged (" + why + ")");
   }
   in.input->close();
   if (asU8) std::transform(u8.begin(), u8.end(), all.begin(), [](uint8_t v) { return v / 255.0f; });
-  if (asU16) std::transform(u16.begin(), u16.end(), all.begin(), [](uint16_t v) { return v / 65535.0f; });
+  if (asU16)
+    std::transform(u16.begin(), u16.end(), all.begin(), [](uint16_t v) { return v / 65535.0f; });
   const int channels = static_cast<int>(in.map.source.size());
   Image image(s.width, s.height, channels, encodingOf(s));
   for (size_t p = 0; p < pixels; ++p)
@@ -391,7 +417,8 @@ void writeImage(const fs::path& path, const Image& image, const WriteOptions& op
   const char* label = info(format).label;
   if (image.width <= 0 || image.height <= 0)
     throw InvalidInputError(path.string() + ": cannot write an empty image (" +
-                            std::to_string(image.width) + " x " + std::to_string(image.height) + ")");
+                            std::to_string(image.width) + " x " + std::to_string(image.height) +
+                            ")");
   if (image.channels < 1 || image.channels > 4)
     throw InvalidInputError(path.string() + ": cannot write an image with " +
                             std::to_string(image.channels) + " channels (use 1-4)");
@@ -407,11 +434,12 @@ void writeImage(const fs::path& path, const Image& image, const WriteOptions& op
     throw InvalidInputError(path.string() + ": " + label + " cannot store " + toString(depth) +
                             " samples (use " + supportedDepths(format) + ")");
   if (format == Format::JPEG && hasAlpha(image))
-    throw InvalidInputError(path.string() +
-                            ": JPEG cannot store an alpha channel (drop it with dropAlpha, or use PNG)");
+    throw InvalidInputError(
+        path.string() +
+        ": JPEG cannot store an alpha channel (drop it with dropAlpha, or use PNG)");
   if (format == Format::JPEG && (options.jpegQuality < 1 || options.jpegQuality > 100))
-    throw InvalidInputError(path.string() + ": JPEG quality " + std::to_string(options.jpegQuality) +
-                            " is outside 1..100");
+    throw InvalidInputError(path.string() + ": JPEG quality " +
+                            std::to_string(options.jpegQuality) + " is outside 1..100");
 
   const bool isInteger = depth == BitDepth::U8 || depth == BitDepth::U16;
   const Encoding natural = isInteger ? Encoding::SRGB : Encoding::Linear;
@@ -437,7 +465,8 @@ void writeImage(const fs::path& path, const Image& image, const WriteOptions& op
   spec.alpha_channel = hasAlpha(image) ? image.channels - 1 : -1;
   spec.attribute("oiio:ColorSpace", encoding == Encoding::Linear ? "Linear" : "sRGB");
   spec.attribute("oiio:UnassociatedAlpha", 1);  // our alpha is straight: store it as is
-  if (format == Format::JPEG) spec.attribute("Compression", "jpeg:" + std::to_string(options.jpegQuality));
+  if (format == Format::JPEG)
+    spec.attribute("Compression", "jpeg:" + std::to_string(options.jpegQuality));
   if (format == Format::EXR) spec.attribute("compression", "zip");
 
   // Integer files get samples quantised here (round to nearest, clamped);

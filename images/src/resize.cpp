@@ -35,7 +35,8 @@ Image resize(const Image& image, int width, int height, const ResizeOptions& opt
   if (image.empty() || image.width <= 0 || image.height <= 0)
     throw InvalidInputError("resize: empty image");
   if (image.channels < 1 || image.channels > 4)
-    throw InvalidInputError("resize: image has " + std::to_string(image.channels) + " channels (use 1-4)");
+    throw InvalidInputError("resize: image has " + std::to_string(image.channels) +
+                            " channels (use 1-4)");
   if (width < 1 || height < 1)
     throw InvalidInputError("resize: target size " + std::to_string(width) + " x " +
                             std::to_string(height) + " is not positive");
@@ -74,7 +75,8 @@ Image resize(const Image& image, int width, int height, const ResizeOptions& opt
 Image fitWithin(const Image& image, int maxSide, const ResizeOptions& options) {
   if (image.empty() || image.width <= 0 || image.height <= 0)
     throw InvalidInputError("fitWithin: empty image");
-  if (maxSide < 1) throw InvalidInputError("fitWithin: maximum side " + std::to_string(maxSide) + " < 1");
+  if (maxSide < 1)
+    throw InvalidInputError("fitWithin: maximum side " + std::to_string(maxSide) + " < 1");
   const int longest = std::max(image.width, image.height);
   if (longest <= maxSide) return image;
   const double s = static_cast<double>(maxSide) / longest;

@@ -2,11 +2,11 @@
 // Helpers shared by the vfd_images tests.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "vfd/images/image.hpp"
@@ -35,7 +35,8 @@ class TempDir {
   /// Names of the entries in the folder, sorted.
   std::vector<std::string> entries() const {
     std::vector<std::string> names;
-    for (const auto& e : std::filesystem::directory_iterator(path_)) names.push_back(e.path().filename().string());
+    for (const auto& e : std::filesystem::directory_iterator(path_))
+      names.push_back(e.path().filename().string());
     std::sort(names.begin(), names.end());
     return names;
   }
@@ -68,7 +69,8 @@ class Xorshift {
 inline Image quantisedNoise(int w, int h, int c, uint32_t levels, uint32_t seed, Encoding e) {
   Image img(w, h, c, e);
   Xorshift rng(seed);
-  for (float& v : img.pixels) v = static_cast<float>(rng.below(levels + 1)) / static_cast<float>(levels);
+  for (float& v : img.pixels)
+    v = static_cast<float>(rng.below(levels + 1)) / static_cast<float>(levels);
   return img;
 }
 

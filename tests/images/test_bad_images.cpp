@@ -18,10 +18,10 @@ namespace {
 enum class Kind { Io, InvalidInput };
 
 struct BadImage {
-  const char* file;       // under tests/data/bad/images
-  Kind kind;              // exception readImage must throw
-  const char* fragment;   // expected in the message
-  bool headerReadable;    // readImageSpec succeeds (damage is past the header)
+  const char* file;      // under tests/data/bad/images
+  Kind kind;             // exception readImage must throw
+  const char* fragment;  // expected in the message
+  bool headerReadable;   // readImageSpec succeeds (damage is past the header)
 };
 
 // How each file was made (from 64x64 / 32x32 noise images written by oiiotool):
@@ -49,13 +49,6 @@ const BadImage kCorpus[] = {
     {"no_extension", Kind::Io, "unsupported image format (no extension)", false},
 };
 
-std::string corpusName(const testing::TestParamInfo<BadImage>& info) {
-  std::string n = info.param.file;
-  for (char& c : n)
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  return n;
-}
-
 /// Runs f, which must throw exactly `kind`; checks the message and that
 /// nothing reached stderr.
 void expectOneLineError(const std::filesystem::path& file, Kind kind, const std::string& fragment,
@@ -68,7 +61,8 @@ void expectOneLineError(const std::filesystem::path& file, Kind kind, const std:
   } catch (const InvalidInputError& e) {
     threw = true;
     message = e.what();
-    if (kind != Kind::InvalidInput) ADD_FAILURE() << "InvalidInputError, expected IoError: " << message;
+    if (kind != Kind::InvalidInput)
+      ADD_FAILURE() << "InvalidInputError, expected IoError: " << message;
   } catch (const IoError& e) {
     threw = true;
     message = e.what();
@@ -82,35 +76,38 @@ void expectOneLineError(const std::filesystem::path& file, Kind kind, const std:
     ADD_FAILURE() << file << ": no exception";
     return;
   }
-  EXPECT_EQ(message.rfind(file.string() + ": ", 0), 0u) << "message must start with the file: " << message;
+  EXPECT_EQ(message.rfind(file.string() + ": ", 0), 0u)
+      << "message must start with the file: " << message;
   EXPECT_NE(message.find(fragment), std::string::npos) << message;
   EXPECT_EQ(message.find('\n'), std::string::npos) << "message must be one line: " << message;
   EXPECT_EQ(printed, "") << "the library printed to stderr";
 }
 
-class BadImageCorpus : public testing::TestWithParam<BadImage> {};
-
-TEST_P(BadImageCorpus, ReadGivesOneTypedLineNamingTheFile) {
-  const BadImage& bad = GetParam();
-  const auto file = test::testData() / "bad" / "images" / bad.file;
-  ASSERT_TRUE(std::filesystem::exists(file)) << file;
-  expectOneLineError(file, bad.kind, bad.fragment, [&] { readImage(file); });
-}
-
-TEST_P(BadImageCorpus, HeaderOnlyReadFailsOnlyWhenTheHeaderIsBad) {
-  const BadImage& bad = GetParam();
-  const auto file = test::testData() / "bad" / "images" / bad.file;
-  if (bad.headerReadable) {
-    // Damage past the header: readImageSpec does not read pixel data.
-    const ImageFileSpec spec = readImageSpec(file);
-    EXPECT_GT(spec.width, 0);
-    EXPECT_EQ(spec.channels, 3);
-  } else {
-    expectOneLineError(file, bad.kind, bad.fragment, [&] { readImageSpec(file); });
+// One test over the whole corpus rather than one per file: every test
+// process pays ~1 s to load OpenImageIO's shared libraries.
+TEST(BadImageCorpus, ReadGivesOneTypedLineNamingTheFile) {
+  for (const BadImage& bad : kCorpus) {
+    SCOPED_TRACE(bad.file);
+    const auto file = test::testData() / "bad" / "images" / bad.file;
+    ASSERT_TRUE(std::filesystem::exists(file)) << file;
+    expectOneLineError(file, bad.kind, bad.fragment, [&] { readImage(file); });
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Corpus, BadImageCorpus, testing::ValuesIn(kCorpus), corpusName);
+TEST(BadImageCorpus, HeaderOnlyReadFailsOnlyWhenTheHeaderIsBad) {
+  for (const BadImage& bad : kCorpus) {
+    SCOPED_TRACE(bad.file);
+    const auto file = test::testData() / "bad" / "images" / bad.file;
+    if (bad.headerReadable) {
+      // Damage past the header: readImageSpec does not read pixel data.
+      const ImageFileSpec spec = readImageSpec(file);
+      EXPECT_GT(spec.width, 0);
+      EXPECT_EQ(spec.channels, 3);
+    } else {
+      expectOneLineError(file, bad.kind, bad.fragment, [&] { readImageSpec(file); });
+    }
+  }
+}
 
 TEST(BadImages, CorpusHasNoUntestedFiles) {
   size_t files = 0;
@@ -126,10 +123,13 @@ TEST(BadImages, CorpusHasNoUntestedFiles) {
 
 TEST(BadImages, MissingFileAndFolderAreIoErrors) {
   test::TempDir dir;
-  expectOneLineError(dir / "missing.png", Kind::Io, "file not found", [&] { readImage(dir / "missing.png"); });
+  expectOneLineError(dir / "missing.png", Kind::Io, "file not found",
+                     [&] { readImage(dir / "missing.png"); });
   std::filesystem::create_directory(dir / "folder.png");
-  expectOneLineError(dir / "folder.png", Kind::Io, "is a folder", [&] { readImage(dir / "folder.png"); });
-  expectOneLineError(dir / "folder.png", Kind::Io, "is a folder", [&] { readImageSpec(dir / "folder.png"); });
+  expectOneLineError(dir / "folder.png", Kind::Io, "is a folder",
+                     [&] { readImage(dir / "folder.png"); });
+  expectOneLineError(dir / "folder.png", Kind::Io, "is a folder",
+                     [&] { readImageSpec(dir / "folder.png"); });
 }
 
 TEST(BadImages, MislabelledButValidFilesAreRead) {

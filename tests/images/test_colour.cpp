@@ -17,7 +17,7 @@ TEST(Srgb, KnownValuesOfTheStandardCurve) {
   EXPECT_NEAR(srgbToLinear(0.02f), 0.02 / 12.92, 1e-9);  // linear toe below 0.04045
   EXPECT_NEAR(srgbToLinear(0.04045f), 0.0031308, 1e-7);  // the breakpoint
   EXPECT_NEAR(linearToSrgb(0.5f), 0.7353570, 1e-6);
-  EXPECT_NEAR(linearToSrgb(0.18f), 0.4613561, 1e-6);     // photographic mid grey
+  EXPECT_NEAR(linearToSrgb(0.18f), 0.4613561, 1e-6);  // photographic mid grey
   EXPECT_NEAR(linearToSrgb(0.0031308f), 0.04045, 1e-6);
   EXPECT_NEAR(linearToSrgb(0.001f), 0.01292, 1e-8);
   EXPECT_FLOAT_EQ(linearToSrgb(1.0f), 1.0f);
@@ -69,7 +69,7 @@ TEST(Srgb, ImageConversionLeavesAlphaAndTagsEncoding) {
 
 TEST(Channels, GreyAndRgbConversions) {
   Image rgb(3, 1, 3, Encoding::SRGB);
-  rgb.pixels = {1, 0, 0,  0.4f, 0.4f, 0.4f,  1, 1, 1};
+  rgb.pixels = {1, 0, 0, 0.4f, 0.4f, 0.4f, 1, 1, 1};
   const Image grey = withChannels(rgb, 1);
   ASSERT_EQ(grey.channels, 1);
   EXPECT_NEAR(grey.pixels[0], 0.49843, 1e-4);  // sRGB-encoded luminance of pure red (Y = 0.2126)
@@ -80,7 +80,8 @@ TEST(Channels, GreyAndRgbConversions) {
   EXPECT_FLOAT_EQ(withChannels(linRed, 1).pixels[0], 0.2126f);
 
   const Image ga = withChannels(grey, 2);
-  EXPECT_EQ(ga.pixels, (std::vector<float>{grey.pixels[0], 1, grey.pixels[1], 1, grey.pixels[2], 1}));
+  EXPECT_EQ(ga.pixels,
+            (std::vector<float>{grey.pixels[0], 1, grey.pixels[1], 1, grey.pixels[2], 1}));
   const Image rgba = withChannels(ga, 4);
   EXPECT_EQ(rgba.channels, 4);
   EXPECT_EQ(rgba.at(0, 0, 0), rgba.at(0, 0, 2));

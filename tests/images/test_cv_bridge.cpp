@@ -20,9 +20,9 @@ TEST(CvBridge, ToMatIsBgr) {
   const cv::Mat m = toMat(pureRed(), CV_8U);
   ASSERT_EQ(m.type(), CV_8UC3);
   const cv::Vec3b first = m.at<cv::Vec3b>(0, 0);
-  EXPECT_EQ(first[0], 0);    // B
-  EXPECT_EQ(first[1], 128);  // G: 0.5 * 255 rounded
-  EXPECT_EQ(first[2], 255);  // R
+  EXPECT_EQ(first[0], 0);                    // B
+  EXPECT_EQ(first[1], 128);                  // G: 0.5 * 255 rounded
+  EXPECT_EQ(first[2], 255);                  // R
   EXPECT_EQ(m.at<cv::Vec3b>(0, 1)[0], 255);  // the blue pixel is blue to OpenCV
 }
 
@@ -59,7 +59,8 @@ TEST(CvBridge, RoundTripsEveryDepthAndLayout) {
     const Image q8 = test::quantisedNoise(13, 7, channels, 255, 40u + channels, Encoding::SRGB);
     EXPECT_EQ(fromMat(toMat(q8, CV_8U), Encoding::SRGB).pixels, q8.pixels);
     EXPECT_EQ(fromMat(toMat(q8, CV_32F), Encoding::SRGB).pixels, q8.pixels);
-    const Image q16 = test::quantisedNoise(13, 7, channels, 65535, 50u + channels, Encoding::Linear);
+    const Image q16 =
+        test::quantisedNoise(13, 7, channels, 65535, 50u + channels, Encoding::Linear);
     const Image back = fromMat(toMat(q16, CV_16U), Encoding::Linear);
     EXPECT_EQ(back.pixels, q16.pixels);
     EXPECT_EQ(back.width, 13);

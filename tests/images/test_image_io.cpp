@@ -17,26 +17,14 @@ namespace {
 
 using test::TempDir;
 
-struct RoundTripCase {
-  std::string ext;
-  BitDepth depth;
-  int channels;
-};
-
-std::string caseName(const testing::TestParamInfo<RoundTripCase>& info) {
-  const RoundTripCase& c = info.param;
-  std::string depth = toString(c.depth);
-  if (depth == "8-bit") depth = "u8";
-  if (depth == "16-bit") depth = "u16";
-  return c.ext.substr(1) + "_" + depth + "_" + std::to_string(c.channels) + "ch";
-}
-
 /// Test image holding values the file type stores exactly.
 Image exactImageFor(BitDepth depth, int channels, uint32_t seed) {
   const int w = 23, h = 17;  // odd sizes catch stride mistakes
   switch (depth) {
-    case BitDepth::U8: return test::quantisedNoise(w, h, channels, 255, seed, Encoding::SRGB);
-    case BitDepth::U16: return test::quantisedNoise(w, h, channels, 65535, seed, Encoding::SRGB);
+    case BitDepth::U8:
+      return test::quantisedNoise(w, h, channels, 255, seed, Encoding::SRGB);
+    case BitDepth::U16:
+      return test::quantisedNoise(w, h, channels, 65535, seed, Encoding::SRGB);
     case BitDepth::Half: {
       // k / 2048 in [0, 1] is exact in half; scale some pixels up to test range > 1.
       Image img = test::quantisedNoise(w, h, channels, 2048, seed, Encoding::Linear);
@@ -52,46 +40,48 @@ Image exactImageFor(BitDepth depth, int channels, uint32_t seed) {
   }
 }
 
-class ExactRoundTrip : public testing::TestWithParam<RoundTripCase> {};
+/// Writes and reads back one image per depth and channel layout the format
+/// stores losslessly. (One test per format rather than one per case: every
+/// test process pays ~1 s to load OpenImageIO's shared libraries.)
+void expectExactRoundTrips(const std::string& ext, std::initializer_list<BitDepth> depths) {
+  for (BitDepth depth : depths)
+    for (int channels = 1; channels <= 4; ++channels) {
+      SCOPED_TRACE(ext + " " + toString(depth) + " " + std::to_string(channels) + " channels");
+      TempDir dir;
+      const auto file = dir / ("img" + ext);
+      const Image original = exactImageFor(depth, channels, 1234u + channels);
+      WriteOptions opts;
+      opts.depth = depth;
+      writeImage(file, original, opts);
 
-TEST_P(ExactRoundTrip, ValuesLayoutAndHeaderSurvive) {
-  const RoundTripCase& c = GetParam();
-  TempDir dir;
-  const auto file = dir / ("img" + c.ext);
-  const Image original = exactImageFor(c.depth, c.channels, 1234u + c.channels);
-  WriteOptions opts;
-  opts.depth = c.depth;
-  writeImage(file, original, opts);
+      const ImageFileSpec spec = readImageSpec(file);
+      EXPECT_EQ(spec.width, original.width);
+      EXPECT_EQ(spec.height, original.height);
+      EXPECT_EQ(spec.channels, channels);
+      EXPECT_EQ(spec.depth, depth);
+      EXPECT_EQ(spec.encoding, original.encoding);
 
-  const ImageFileSpec spec = readImageSpec(file);
-  EXPECT_EQ(spec.width, original.width);
-  EXPECT_EQ(spec.height, original.height);
-  EXPECT_EQ(spec.channels, c.channels);
-  EXPECT_EQ(spec.depth, c.depth);
-  EXPECT_EQ(spec.encoding, original.encoding);
-
-  const Image back = readImage(file);
-  ASSERT_EQ(back.width, original.width);
-  ASSERT_EQ(back.height, original.height);
-  ASSERT_EQ(back.channels, original.channels);
-  EXPECT_EQ(back.encoding, original.encoding);
-  ASSERT_EQ(back.pixels.size(), original.pixels.size());
-  for (size_t i = 0; i < original.pixels.size(); ++i)
-    ASSERT_EQ(back.pixels[i], original.pixels[i]) << "sample " << i;
-  EXPECT_EQ(dir.entries(), std::vector<std::string>{"img" + c.ext});  // no temporary left
+      const Image back = readImage(file);
+      ASSERT_EQ(back.width, original.width);
+      ASSERT_EQ(back.height, original.height);
+      ASSERT_EQ(back.channels, original.channels);
+      EXPECT_EQ(back.encoding, original.encoding);
+      ASSERT_EQ(back.pixels.size(), original.pixels.size());
+      for (size_t i = 0; i < original.pixels.size(); ++i)
+        ASSERT_EQ(back.pixels[i], original.pixels[i]) << "sample " << i;
+      EXPECT_EQ(dir.entries(), std::vector<std::string>{"img" + ext});  // no temporary left
+    }
 }
 
-std::vector<RoundTripCase> exactCases() {
-  std::vector<RoundTripCase> cases;
-  for (int ch = 1; ch <= 4; ++ch) {
-    for (BitDepth d : {BitDepth::U8, BitDepth::U16}) cases.push_back({".png", d, ch});
-    for (BitDepth d : {BitDepth::U8, BitDepth::U16, BitDepth::Float}) cases.push_back({".tif", d, ch});
-    for (BitDepth d : {BitDepth::Half, BitDepth::Float}) cases.push_back({".exr", d, ch});
-  }
-  return cases;
+TEST(ExactRoundTrip, Png8And16Bit) {
+  expectExactRoundTrips(".png", {BitDepth::U8, BitDepth::U16});
 }
-
-INSTANTIATE_TEST_SUITE_P(AllLosslessFormats, ExactRoundTrip, testing::ValuesIn(exactCases()), caseName);
+TEST(ExactRoundTrip, Tiff8And16BitAndFloat) {
+  expectExactRoundTrips(".tif", {BitDepth::U8, BitDepth::U16, BitDepth::Float});
+}
+TEST(ExactRoundTrip, ExrHalfAndFloat) {
+  expectExactRoundTrips(".exr", {BitDepth::Half, BitDepth::Float});
+}
 
 /// Smooth colour image: JPEG's target content.
 Image smoothImage(int channels) {
@@ -104,38 +94,36 @@ Image smoothImage(int channels) {
   return img;
 }
 
-class JpegRoundTrip : public testing::TestWithParam<int> {};
-
-TEST_P(JpegRoundTrip, ErrorIsBoundedAndShrinksWithQuality) {
-  const int channels = GetParam();
-  TempDir dir;
-  const Image original = smoothImage(channels);
-  WriteOptions high, low;
-  high.jpegQuality = 95;
-  low.jpegQuality = 30;
-  writeImage(dir / "high.jpg", original, high);
-  writeImage(dir / "low.jpg", original, low);
-  const Image h = readImage(dir / "high.jpg");
-  const Image l = readImage(dir / "low.jpg");
-  ASSERT_EQ(h.channels, channels);
-  ASSERT_EQ(h.width, original.width);
-  EXPECT_EQ(h.encoding, Encoding::SRGB);
-  double sumHigh = 0, sumLow = 0;
-  for (size_t i = 0; i < original.pixels.size(); ++i) {
-    sumHigh += std::abs(h.pixels[i] - original.pixels[i]);
-    sumLow += std::abs(l.pixels[i] - original.pixels[i]);
+TEST(JpegRoundTrip, ErrorIsBoundedAndShrinksWithQuality) {
+  for (int channels : {1, 3}) {
+    SCOPED_TRACE(std::to_string(channels) + " channels");
+    TempDir dir;
+    const Image original = smoothImage(channels);
+    WriteOptions high, low;
+    high.jpegQuality = 95;
+    low.jpegQuality = 30;
+    writeImage(dir / "high.jpg", original, high);
+    writeImage(dir / "low.jpg", original, low);
+    const Image h = readImage(dir / "high.jpg");
+    const Image l = readImage(dir / "low.jpg");
+    ASSERT_EQ(h.channels, channels);
+    ASSERT_EQ(h.width, original.width);
+    EXPECT_EQ(h.encoding, Encoding::SRGB);
+    double sumHigh = 0, sumLow = 0;
+    for (size_t i = 0; i < original.pixels.size(); ++i) {
+      sumHigh += std::abs(h.pixels[i] - original.pixels[i]);
+      sumLow += std::abs(l.pixels[i] - original.pixels[i]);
+    }
+    const double meanHigh = sumHigh / original.pixels.size();
+    const double meanLow = sumLow / original.pixels.size();
+    EXPECT_LT(test::maxAbsDiff(h, original), 0.03f);
+    EXPECT_LT(meanHigh, 0.006);
+    EXPECT_GT(meanLow, meanHigh);
+    EXPECT_LT(std::filesystem::file_size(dir / "low.jpg"),
+              std::filesystem::file_size(dir / "high.jpg"));
+    EXPECT_EQ(readImageSpec(dir / "high.jpg").depth, BitDepth::U8);
   }
-  const double meanHigh = sumHigh / original.pixels.size();
-  const double meanLow = sumLow / original.pixels.size();
-  EXPECT_LT(test::maxAbsDiff(h, original), 0.03f);
-  EXPECT_LT(meanHigh, 0.006);
-  EXPECT_GT(meanLow, meanHigh);
-  EXPECT_LT(std::filesystem::file_size(dir / "low.jpg"), std::filesystem::file_size(dir / "high.jpg"));
-  EXPECT_EQ(readImageSpec(dir / "high.jpg").depth, BitDepth::U8);
 }
-
-INSTANTIATE_TEST_SUITE_P(GreyAndRgb, JpegRoundTrip, testing::Values(1, 3),
-                         [](const testing::TestParamInfo<int>& i) { return std::to_string(i.param) + "ch"; });
 
 TEST(ImageIo, AutoDepthIs8BitForPngAndHalfForExr) {
   TempDir dir;
@@ -243,7 +231,9 @@ TEST(ImageIo, QuantisationRoundsAndClamps) {
 
 // ---- writer validation and atomicity --------------------------------------
 
-void expectNoFiles(const TempDir& dir) { EXPECT_TRUE(dir.entries().empty()); }
+void expectNoFiles(const TempDir& dir) {
+  EXPECT_TRUE(dir.entries().empty());
+}
 
 template <typename E>
 void expectWriteError(const std::filesystem::path& file, const Image& img, const WriteOptions& o,
@@ -303,8 +293,8 @@ TEST(ImageIoWrite, FailedWriteLeavesExistingFileUntouched) {
   const Image grey = test::quantisedNoise(8, 8, 1, 255, 4, Encoding::SRGB);
   writeImage(file, grey);
   const auto before = std::filesystem::file_size(file);
-  expectWriteError<InvalidInputError>(file, test::quantisedNoise(8, 8, 2, 255, 4, Encoding::SRGB), {},
-                                      "alpha");
+  expectWriteError<InvalidInputError>(file, test::quantisedNoise(8, 8, 2, 255, 4, Encoding::SRGB),
+                                      {}, "alpha");
   EXPECT_EQ(std::filesystem::file_size(file), before);
   EXPECT_EQ(readImage(file).channels, 1);
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"keep.jpg"});
@@ -313,8 +303,8 @@ TEST(ImageIoWrite, FailedWriteLeavesExistingFileUntouched) {
 TEST(ImageIoWrite, TargetThatIsAFolderFailsAndLeavesNoTemporary) {
   TempDir dir;
   std::filesystem::create_directory(dir / "taken.png");
-  expectWriteError<IoError>(dir / "taken.png", test::quantisedNoise(4, 4, 3, 255, 1, Encoding::SRGB),
-                            {}, "cannot write");
+  expectWriteError<IoError>(
+      dir / "taken.png", test::quantisedNoise(4, 4, 3, 255, 1, Encoding::SRGB), {}, "cannot write");
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"taken.png"});
 }
 

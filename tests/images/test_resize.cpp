@@ -38,7 +38,8 @@ TEST(Resize, SrgbImagesAverageLightNotCodeValues) {
   for (float v : half.pixels) ASSERT_NEAR(v, linearToSrgb(0.5f), 1e-5f);
   ResizeOptions raw;
   raw.linearLight = false;
-  for (float v : resize(checker(16, 16, Encoding::SRGB), 8, 8, raw).pixels) ASSERT_NEAR(v, 0.5f, 1e-6f);
+  for (float v : resize(checker(16, 16, Encoding::SRGB), 8, 8, raw).pixels)
+    ASSERT_NEAR(v, 0.5f, 1e-6f);
 }
 
 TEST(Resize, ConstantImagesStayConstantBothWays) {
@@ -66,7 +67,7 @@ TEST(Resize, UpThenDownRecoversASmoothImage) {
 
 TEST(Resize, TransparentPixelsDoNotBleed) {
   Image img(2, 1, 4, Encoding::Linear);
-  img.pixels = {1, 0, 0, 1,   0, 1, 0, 0};  // opaque red, fully transparent green
+  img.pixels = {1, 0, 0, 1, 0, 1, 0, 0};  // opaque red, fully transparent green
   const Image one = resize(img, 1, 1);
   EXPECT_NEAR(one.pixels[0], 1.0f, 1e-6f);
   EXPECT_NEAR(one.pixels[1], 0.0f, 1e-6f);

@@ -17,10 +17,14 @@ float srgbToLinear(float encoded);
 float linearToSrgb(float linear);
 
 /// True for grey+alpha and RGBA images.
-inline bool hasAlpha(const Image& image) { return image.channels == 2 || image.channels == 4; }
+inline bool hasAlpha(const Image& image) {
+  return image.channels == 2 || image.channels == 4;
+}
 
 /// Number of colour (non-alpha) channels: 1 or 3.
-inline int colourChannels(const Image& image) { return hasAlpha(image) ? image.channels - 1 : image.channels; }
+inline int colourChannels(const Image& image) {
+  return hasAlpha(image) ? image.channels - 1 : image.channels;
+}
 
 /// The image with its colour samples converted to `encoding` (a copy when it
 /// already has that encoding). Throws InvalidInputError for a channel count
@@ -28,10 +32,14 @@ inline int colourChannels(const Image& image) { return hasAlpha(image) ? image.c
 Image withEncoding(const Image& image, Encoding encoding);
 
 /// withEncoding(image, Encoding::Linear).
-inline Image toLinear(const Image& image) { return withEncoding(image, Encoding::Linear); }
+inline Image toLinear(const Image& image) {
+  return withEncoding(image, Encoding::Linear);
+}
 
 /// withEncoding(image, Encoding::SRGB).
-inline Image toSrgb(const Image& image) { return withEncoding(image, Encoding::SRGB); }
+inline Image toSrgb(const Image& image) {
+  return withEncoding(image, Encoding::SRGB);
+}
 
 /// The image with `channels` channels (1 grey, 2 grey+alpha, 3 RGB, 4 RGBA):
 /// grey -> RGB replicates the grey value; RGB -> grey takes the Rec. 709 /
@@ -41,6 +49,8 @@ inline Image toSrgb(const Image& image) { return withEncoding(image, Encoding::S
 Image withChannels(const Image& image, int channels);
 
 /// The image without its alpha channel (a copy when it has none).
-inline Image dropAlpha(const Image& image) { return withChannels(image, colourChannels(image)); }
+inline Image dropAlpha(const Image& image) {
+  return withChannels(image, colourChannels(image));
+}
 
 }  // namespace vfd

@@ -53,10 +53,10 @@ enum class BitDepth {
 struct ImageFileSpec {
   int width = 0;
   int height = 0;
-  int channels = 0;                     ///< as readImage() will return them: 1-4
-  BitDepth depth = BitDepth::U8;        ///< sample type stored in the file
-  Encoding encoding = Encoding::SRGB;   ///< encoding of the stored samples
-  std::string format;                   ///< "png", "jpeg", "tiff" or "openexr"
+  int channels = 0;                    ///< as readImage() will return them: 1-4
+  BitDepth depth = BitDepth::U8;       ///< sample type stored in the file
+  Encoding encoding = Encoding::SRGB;  ///< encoding of the stored samples
+  std::string format;                  ///< "png", "jpeg", "tiff" or "openexr"
 };
 
 struct ReadOptions {
