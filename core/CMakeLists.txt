@@ -4,12 +4,14 @@ add_library(vfd_core
   src/atomic_file.cpp
   src/design.cpp
   src/design_field.cpp
+  src/design_io.cpp
   src/elements.cpp
   src/face_quantities.cpp
   src/field_grid.cpp
   src/generators.cpp
   src/mesh.cpp
   src/poincare_index.cpp
+  src/report_io.cpp
   src/sample_grid.cpp
   src/separatrices.cpp
   src/singularities.cpp
