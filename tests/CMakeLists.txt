@@ -32,6 +32,17 @@ vfd_test_executable(vfd_core_tests
 )
 target_link_libraries(vfd_core_tests PRIVATE vfd_core)
 
+if(TARGET vfd_images)
+  vfd_test_executable(vfd_images_tests
+    images/test_bad_images.cpp
+    images/test_colour.cpp
+    images/test_cv_bridge.cpp
+    images/test_image_io.cpp
+    images/test_resize.cpp
+  )
+  target_link_libraries(vfd_images_tests PRIVATE vfd_images opencv_imgproc)
+endif()
+
 # CLI tests: run the built `vfd` binary (only when it is built).
 if(TARGET vfd)
   vfd_test_executable(vfd_cli_tests
