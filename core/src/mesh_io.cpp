@@ -87,6 +87,24 @@ FileFormat detectFormat(const fs::path& path, std::string_view data) {
 
 // ---- repair steps. Vertex and face numbers in messages are the file's.
 
+// Items 0..count-1 grouped by a vertex key in [0, n) (counting sort, stable):
+// the items of vertex v are list[start[v] .. start[v+1]).
+struct Buckets {
+  std::vector<int> start, list;
+};
+
+template <class Key>
+Buckets bucketBy(int n, int count, Key key) {
+  Buckets b;
+  b.start.assign(static_cast<std::size_t>(n) + 1, 0);
+  for (int i = 0; i < count; ++i) ++b.start[key(i) + 1];
+  std::partial_sum(b.start.begin(), b.start.end(), b.start.begin());
+  b.list.resize(count);
+  std::vector<int> fill(b.start.begin(), b.start.end() - 1);
+  for (int i = 0; i < count; ++i) b.list[fill[key(i)]++] = i;
+  return b;
+}
+
 struct Soup {
   std::vector<Vec3> positions;
   std::vector<Tri> tris;
@@ -197,7 +215,7 @@ Soup triangulate(const RawMesh& raw, const std::vector<int>& rep, const MeshLoad
   s.tris.reserve(raw.indices.size() / 3 + 1);
   s.source_face.reserve(raw.indices.size() / 3 + 1);
   int repeated = 0, first_repeated = -1, zero = 0, first_zero = -1;
-  std::vector<int> poly, file_poly;
+  std::vector<int> poly, file_poly, sorted;
   for (int p = 0; p < raw.numPolygons(); ++p) {
     poly.clear();
     file_poly.clear();
@@ -205,7 +223,7 @@ Soup triangulate(const RawMesh& raw, const std::vector<int>& rep, const MeshLoad
       file_poly.push_back(static_cast<int>(raw.indices[k]));
       poly.push_back(rep[file_poly.back()]);
     }
-    std::vector<int> sorted = poly;
+    sorted.assign(poly.begin(), poly.end());
     std::sort(sorted.begin(), sorted.end());
     if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) {
       if (first_repeated < 0) first_repeated = p;
@@ -237,23 +255,31 @@ Soup triangulate(const RawMesh& raw, const std::vector<int>& rep, const MeshLoad
 }
 
 void dropDuplicates(Soup& s, std::vector<MeshWarning>& warnings) {
-  struct Hash {
-    std::size_t operator()(const std::array<int, 3>& k) const {
-      return static_cast<std::size_t>((static_cast<std::uint64_t>(k[0]) * 0x9E3779B97F4A7C15ull) ^
-                                      (static_cast<std::uint64_t>(k[1]) * 0xC2B2AE3D27D4EB4Full) ^
-                                      (static_cast<std::uint64_t>(k[2]) * 0x165667B19E3779F9ull));
-    }
-  };
-  std::unordered_map<std::array<int, 3>, int, Hash> seen;
-  seen.reserve(s.tris.size() * 2);
-  int dropped = 0, first = -1, first_of = -1;
-  std::size_t out = 0;
-  for (std::size_t t = 0; t < s.tris.size(); ++t) {
+  const int m = static_cast<int>(s.tris.size());
+  auto sorted = [&](int t) {
     std::array<int, 3> k{s.tris[t][0], s.tris[t][1], s.tris[t][2]};
     std::sort(k.begin(), k.end());
-    auto [it, inserted] = seen.emplace(k, s.source_face[t]);
-    if (!inserted) {
-      if (first < 0) first = s.source_face[t], first_of = it->second;
+    return k;
+  };
+  // A later triangle over the same three vertices as an earlier one is dropped.
+  const Buckets by_min = bucketBy(static_cast<int>(s.positions.size()), m, [&](int t) { return sorted(t)[0]; });
+  std::vector<char> drop(m, 0);
+  std::vector<int> dup_of(m, -1);
+  for (std::size_t v = 0; v + 1 < by_min.start.size(); ++v)
+    for (int i = by_min.start[v]; i < by_min.start[v + 1]; ++i)
+      for (int j = by_min.start[v]; j < i; ++j) {
+        const int t = by_min.list[i], u = by_min.list[j];
+        if (!drop[u] && sorted(t) == sorted(u)) {
+          drop[t] = 1;
+          dup_of[t] = u;
+          break;
+        }
+      }
+  int dropped = 0, first = -1, first_of = -1;
+  std::size_t out = 0;
+  for (int t = 0; t < m; ++t) {
+    if (drop[t]) {
+      if (first < 0) first = s.source_face[t], first_of = s.source_face[dup_of[t]];
       ++dropped;
       continue;
     }
@@ -273,51 +299,59 @@ void dropDuplicates(Soup& s, std::vector<MeshWarning>& warnings) {
 
 // Undirected edges with the triangles (and corners) that use them.
 struct EdgeUse {
+  int a = -1, b = -1;  // a < b
   int t0 = -1, c0 = -1, t1 = -1, c1 = -1, count = 0;
 };
 
-std::unordered_map<std::uint64_t, EdgeUse> collectEdges(const Soup& s) {
-  std::unordered_map<std::uint64_t, EdgeUse> edges;
-  edges.reserve(s.tris.size() * 3);
-  for (int t = 0; t < static_cast<int>(s.tris.size()); ++t)
-    for (int c = 0; c < 3; ++c) {
-      const auto a = static_cast<std::uint32_t>(s.tris[t][c]);
-      const auto b = static_cast<std::uint32_t>(s.tris[t][(c + 1) % 3]);
-      const std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
-      EdgeUse& e = edges[key];
-      if (e.count == 0) e.t0 = t, e.c0 = c;
-      else if (e.count == 1) e.t1 = t, e.c1 = c;
-      ++e.count;
+std::vector<EdgeUse> collectEdges(const Soup& s) {
+  const int corners = 3 * static_cast<int>(s.tris.size());
+  auto ends = [&](int k) {
+    const int x = s.tris[k / 3][k % 3], y = s.tris[k / 3][(k % 3 + 1) % 3];
+    return std::pair{std::min(x, y), std::max(x, y)};
+  };
+  const Buckets by_low = bucketBy(static_cast<int>(s.positions.size()), corners, [&](int k) { return ends(k).first; });
+  std::vector<EdgeUse> edges;
+  edges.reserve(corners / 2 + 16);
+  for (std::size_t v = 0; v + 1 < by_low.start.size(); ++v) {
+    const std::size_t first_edge = edges.size();
+    for (int i = by_low.start[v]; i < by_low.start[v + 1]; ++i) {
+      const int k = by_low.list[i];
+      const auto [lo, hi] = ends(k);
+      std::size_t e = first_edge;
+      while (e < edges.size() && edges[e].b != hi) ++e;
+      if (e == edges.size()) edges.push_back({lo, hi});
+      EdgeUse& use = edges[e];
+      if (use.count == 0) use.t0 = k / 3, use.c0 = k % 3;
+      else if (use.count == 1) use.t1 = k / 3, use.c1 = k % 3;
+      ++use.count;
     }
+  }
   return edges;
 }
 
-void checkManifoldEdges(const Soup& s, const std::unordered_map<std::uint64_t, EdgeUse>& edges) {
+void checkManifoldEdges(const Soup& s, const std::vector<EdgeUse>& edges) {
   int bad = 0;
-  std::uint64_t first = 0;
-  int first_count = 0;
-  for (const auto& [key, e] : edges)
+  const EdgeUse* first = nullptr;  // edges are ordered by (a, b)
+  for (const EdgeUse& e : edges)
     if (e.count > 2) {
-      if (bad == 0 || key < first) first = key, first_count = e.count;
+      if (!first) first = &e;
       ++bad;
     }
   if (bad > 0)
-    throw InvalidInputError(std::to_string(bad) + " non-manifold edges (first: edge between " +
-                            s.v(static_cast<std::int64_t>(first >> 32)) + " and " +
-                            s.v(static_cast<std::int64_t>(first & 0xffffffffu)) + " is used by " +
-                            std::to_string(first_count) + " faces)");
+    throw InvalidInputError(std::to_string(bad) + " non-manifold edges (first: edge between " + s.v(first->a) +
+                            " and " + s.v(first->b) + " is used by " + std::to_string(first->count) + " faces)");
 }
 
 // Orients each edge-connected component consistently by BFS (flipping the
 // smaller part), optionally turns closed inward-wound components outwards, and
 // reports the number of components.
-int orient(Soup& s, const std::unordered_map<std::uint64_t, EdgeUse>& edges,
+int orient(Soup& s, const std::vector<EdgeUse>& edges,
            const MeshLoadOptions& options, std::vector<MeshWarning>& warnings) {
   const int m = static_cast<int>(s.tris.size());
   // Triangle adjacency through manifold interior edges: (neighbour, same direction?).
   std::vector<std::array<int, 3>> nb(m, {-1, -1, -1});
   std::vector<std::array<char, 3>> same(m, {0, 0, 0});
-  for (const auto& [key, e] : edges) {
+  for (const EdgeUse& e : edges) {
     if (e.count != 2) continue;
     const bool same_dir = s.tris[e.t0][e.c0] == s.tris[e.t1][e.c1];
     nb[e.t0][e.c0] = e.t1;
@@ -406,20 +440,15 @@ std::vector<int> splitNonManifoldVertices(Soup& s, std::vector<char>& unwelded,
                                           std::vector<MeshWarning>& warnings) {
   const int n = static_cast<int>(s.positions.size());
   const int m = static_cast<int>(s.tris.size());
-  std::vector<int> start(n + 1, 0);
-  for (const Tri& t : s.tris)
-    for (int c = 0; c < 3; ++c) ++start[t[c] + 1];
-  std::partial_sum(start.begin(), start.end(), start.begin());
-  std::vector<int> corner(3 * static_cast<std::size_t>(m));
-  std::vector<int> fill(start.begin(), start.end() - 1);
-  for (int t = 0; t < m; ++t)
-    for (int c = 0; c < 3; ++c) corner[fill[s.tris[t][c]]++] = 3 * t + c;
+  const Buckets corners = bucketBy(n, 3 * m, [&](int k) { return s.tris[k / 3][k % 3]; });
+  const std::vector<int>& start = corners.start;
+  const std::vector<int>& corner = corners.list;
 
   std::vector<int> origin(n);
   std::iota(origin.begin(), origin.end(), 0);
   int split = 0, first = -1, first_fans = 0;
-  std::vector<int> parent, fan_of, fan_file;
-  std::unordered_map<int, int> other_seen, fan_index;
+  std::vector<int> parent, fan_of, fan_file, fan_of_root;
+  std::vector<std::pair<int, int>> other_seen;  // (neighbour vertex, corner) around v
   for (int v = 0; v < n; ++v) {
     const int b = start[v], e = start[v + 1];
     if (e - b <= 1) continue;
@@ -434,15 +463,19 @@ std::vector<int> splitNonManifoldVertices(Soup& s, std::vector<char>& unwelded,
     for (int k = b; k < e; ++k) {
       const int t = corner[k] / 3, c = corner[k] % 3;
       for (int w : {s.tris[t][(c + 1) % 3], s.tris[t][(c + 2) % 3]}) {
-        auto [it, inserted] = other_seen.emplace(w, k - b);
-        if (!inserted) parent[root(k - b)] = root(it->second);
+        auto it = std::find_if(other_seen.begin(), other_seen.end(), [w](const auto& o) { return o.first == w; });
+        if (it == other_seen.end()) other_seen.emplace_back(w, k - b);
+        else parent[root(k - b)] = root(it->second);
       }
     }
-    fan_index.clear();
+    fan_of_root.assign(e - b, -1);
     fan_of.assign(e - b, 0);
-    for (int k = b; k < e; ++k)
-      fan_of[k - b] = fan_index.emplace(root(k - b), static_cast<int>(fan_index.size())).first->second;
-    const int fans = static_cast<int>(fan_index.size());
+    int fans = 0;
+    for (int k = b; k < e; ++k) {
+      int& id = fan_of_root[root(k - b)];
+      if (id < 0) id = fans++;
+      fan_of[k - b] = id;
+    }
     if (fans == 1) continue;
     // The file vertex of each fan, or -1 when a fan mixes several.
     fan_file.assign(fans, -2);

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <functional>
 #include <optional>
+#include <random>
 #include <unistd.h>
 
 #include "mesh_checks.hpp"
@@ -374,6 +375,64 @@ TEST_F(MeshIo, EveryTruncationOfABinaryPlyIsAnError) {
     EXPECT_THROW(loadMesh(p), InvalidInputError) << n << " bytes";
   }
   expectTetra(loadMesh(write("cut.ply", bytes)).mesh);
+}
+
+// Random corruptions of valid files in every format either load or fail with
+// InvalidInputError/IoError: never a crash or another exception (run under
+// AddressSanitizer too).
+TEST_F(MeshIo, CorruptedFilesLoadOrFailCleanly) {
+  const Mesh m = makeIcosphere(1.0, 0);
+  SavePlyOptions ascii;
+  ascii.binary = false;
+  savePly(dir_ / "src_bin.ply", m);
+  savePly(dir_ / "src_ascii.ply", m, ascii);
+  auto slurp = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  std::string obj, off = "OFF\n12 20 0\n";
+  for (const Vec3& p : m.positions()) {
+    obj += "v " + std::to_string(p.x()) + " " + std::to_string(p.y()) + " " + std::to_string(p.z()) + "\n";
+    off += std::to_string(p.x()) + " " + std::to_string(p.y()) + " " + std::to_string(p.z()) + "\n";
+  }
+  for (const auto& f : m.faces()) {
+    obj += "f " + std::to_string(f[0] + 1) + "/1 " + std::to_string(f[1] + 1) + "//2 " + std::to_string(-12 + f[2]) + "\n";
+    off += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + "\n";
+  }
+  const std::vector<std::pair<std::string, std::string>> sources = {
+      {"bin.ply", slurp(dir_ / "src_bin.ply")}, {"ascii.ply", slurp(dir_ / "src_ascii.ply")},
+      {"t.obj", obj}, {"t.off", off}};
+  for (const auto& [name, good] : sources) ASSERT_EQ(loadMesh(write(name, good)).mesh.numFaces(), 20) << name;
+  std::mt19937 rng(20061);
+  const std::string alphabet = "0123456789 -+.e\n/#nanif\xff";
+  int loaded = 0, rejected = 0;
+  for (const auto& [name, good] : sources) {
+    for (int trial = 0; trial < 100; ++trial) {
+      std::string bytes = good;
+      const int edits = 1 + static_cast<int>(rng() % 4);
+      for (int e = 0; e < edits && !bytes.empty(); ++e) {
+        const std::size_t at = rng() % bytes.size();
+        switch (rng() % 4) {
+          case 0: bytes[at] = static_cast<char>(rng() % 256); break;
+          case 1: bytes[at] = alphabet[rng() % alphabet.size()]; break;
+          case 2: bytes.erase(at, 1 + rng() % 16); break;
+          default: bytes.insert(at, bytes.substr(rng() % bytes.size(), 1 + rng() % 16)); break;
+        }
+      }
+      const fs::path p = write(name, bytes);
+      try {
+        const MeshLoadResult r = loadMesh(p);
+        expectConsistentAdjacency(r.mesh);
+        ++loaded;
+      } catch (const InvalidInputError&) {
+        ++rejected;
+      } catch (const IoError&) {
+        ++rejected;
+      }
+    }
+  }
+  EXPECT_GT(loaded, 0);
+  EXPECT_GT(rejected, 0);
 }
 
 // ---- real meshes: bundled samples (always) and the shared set (when present)
