@@ -205,6 +205,63 @@ void reportWelds(const Soup& s, const std::vector<int>& rep, const std::vector<c
                             s.v(first) + " onto " + s.v(rep[first]) + ")"});
 }
 
+// Triangles (as polygon corner triples, in the polygon's winding) covering a
+// simple polygon: a fan when it is convex, else ear clipping in the plane of
+// its Newell normal; a fan again when the polygon is not simple enough for
+// ears (self-intersecting, or degenerate).
+std::vector<std::array<int, 3>> triangulatePolygon(const std::vector<Vec3>& pts) {
+  const int k = static_cast<int>(pts.size());
+  std::vector<std::array<int, 3>> tris;
+  auto fan = [&](const std::vector<int>& idx) {
+    for (std::size_t i = 1; i + 1 < idx.size(); ++i) tris.push_back({idx[0], idx[i], idx[i + 1]});
+  };
+  std::vector<int> remaining(k);
+  std::iota(remaining.begin(), remaining.end(), 0);
+  Vec3 normal = Vec3::Zero();
+  for (int i = 0; i < k; ++i) normal += pts[i].cross(pts[(i + 1) % k]);
+  if (k == 3 || !(normal.norm() > 0) || k > 1024) {
+    fan(remaining);
+    return tris;
+  }
+  const Frame frame = frameFromNormal(normal.normalized());
+  std::vector<Vec2> q(k);
+  for (int i = 0; i < k; ++i) q[i] = frame.toLocal(pts[i]);
+  auto turn = [&](int a, int b, int c) {
+    const Vec2 u = q[b] - q[a], w = q[c] - q[b];
+    return u.x() * w.y() - u.y() * w.x();
+  };
+  bool convex = true;
+  for (int i = 0; i < k; ++i) convex = convex && turn(i, (i + 1) % k, (i + 2) % k) > 0;
+  if (convex) {
+    fan(remaining);
+    return tris;
+  }
+  auto inside = [&](int p, int a, int b, int c) {  // closed triangle a, b, c (counter-clockwise)
+    return turn(a, b, p) >= 0 && turn(b, c, p) >= 0 && turn(c, a, p) >= 0;
+  };
+  while (remaining.size() > 3) {
+    const int r = static_cast<int>(remaining.size());
+    bool clipped = false;
+    for (int i = 0; i < r && !clipped; ++i) {
+      const int a = remaining[(i + r - 1) % r], b = remaining[i], c = remaining[(i + 1) % r];
+      if (!(turn(a, b, c) > 0)) continue;
+      bool ear = true;
+      for (int j : remaining)
+        if (j != a && j != b && j != c && inside(j, a, b, c) && q[j] != q[a] && q[j] != q[c]) {
+          ear = false;
+          break;
+        }
+      if (!ear) continue;
+      tris.push_back({a, b, c});
+      remaining.erase(remaining.begin() + i);
+      clipped = true;
+    }
+    if (!clipped) break;
+  }
+  fan(remaining);
+  return tris;
+}
+
 // Drops polygons naming a vertex twice, fan-triangulates the rest and drops
 // zero-area triangles.
 Soup triangulate(const RawMesh& raw, const std::vector<int>& rep, const MeshLoadOptions& options,
@@ -216,6 +273,7 @@ Soup triangulate(const RawMesh& raw, const std::vector<int>& rep, const MeshLoad
   s.source_face.reserve(raw.indices.size() / 3 + 1);
   int repeated = 0, first_repeated = -1, zero = 0, first_zero = -1;
   std::vector<int> poly, file_poly, sorted;
+  std::vector<Vec3> corners;
   for (int p = 0; p < raw.numPolygons(); ++p) {
     poly.clear();
     file_poly.clear();
@@ -230,18 +288,25 @@ Soup triangulate(const RawMesh& raw, const std::vector<int>& rep, const MeshLoad
       ++repeated;
       continue;
     }
-    for (std::size_t k = 1; k + 1 < poly.size(); ++k) {
-      const Vec3 &a = s.positions[poly[0]], &b = s.positions[poly[k]], &c = s.positions[poly[k + 1]];
+    auto emit = [&](int i, int j, int k) {
+      const Vec3 &a = s.positions[poly[i]], &b = s.positions[poly[j]], &c = s.positions[poly[k]];
       const double longest = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
       if ((b - a).cross(c - a).norm() <= options.zero_area_tolerance * longest) {
         if (first_zero < 0) first_zero = p;
         ++zero;
-        continue;
+        return;
       }
-      s.tris.emplace_back(poly[0], poly[k], poly[k + 1]);
-      s.file_tris.emplace_back(file_poly[0], file_poly[k], file_poly[k + 1]);
+      s.tris.emplace_back(poly[i], poly[j], poly[k]);
+      s.file_tris.emplace_back(file_poly[i], file_poly[j], file_poly[k]);
       s.source_face.push_back(p);
+    };
+    if (poly.size() == 3) {
+      emit(0, 1, 2);
+      continue;
     }
+    corners.clear();
+    for (int v : poly) corners.push_back(s.positions[v]);
+    for (const auto& [i, j, k] : triangulatePolygon(corners)) emit(i, j, k);
   }
   if (repeated > 0)
     warnings.push_back({MeshWarningKind::RepeatedVertexFace,

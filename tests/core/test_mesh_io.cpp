@@ -95,6 +95,39 @@ f 4 1 5 8
   expectConsistentAdjacency(r.mesh);
 }
 
+TEST_F(MeshIo, NonConvexPolygonsAreEarClipped) {
+  // An L-shaped hexagon (area 3) and a U-shaped octagon (area 5), not in the xy plane.
+  const auto p = write("l.obj", R"(v 0 0 0
+v 2 0 0
+v 2 1 0
+v 1 1 0
+v 1 2 0
+v 0 2 0
+v 0 0 5
+v 3 0 5
+v 3 2 5
+v 2 2 5
+v 2 1 5
+v 1 1 5
+v 1 2 5
+v 0 2 5
+f 3 4 5 6 1 2
+f 13 14 7 8 9 10 11 12
+)");
+  const MeshLoadResult r = loadMesh(p);
+  EXPECT_TRUE(r.has(MeshWarningKind::MultipleComponents));
+  const Mesh& m = r.mesh;
+  ASSERT_EQ(m.numFaces(), 4 + 6);
+  double area_l = 0, area_u = 0;
+  for (int f = 0; f < m.numFaces(); ++f) {
+    EXPECT_NEAR(m.faceNormal(f).z(), 1.0, 1e-12) << "face " << f << " folds over";
+    (m.position(m.face(f)[0]).z() == 0 ? area_l : area_u) += m.faceArea(f);
+  }
+  EXPECT_NEAR(area_l, 3.0, 1e-12);
+  EXPECT_NEAR(area_u, 5.0, 1e-12);
+  for (const auto& loop : m.boundaryLoops()) EXPECT_TRUE(loop.size() == 6 || loop.size() == 8);
+}
+
 TEST_F(MeshIo, ObjCrlfAndPlusSigns) {
   const auto p = write("t.obj", "v +0 0 0\r\nv 1 0 0\r\nv 0 1e0 0\r\nf 1 2 3\r\n");
   const Mesh m = loadMesh(p).mesh;

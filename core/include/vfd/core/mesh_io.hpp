@@ -72,7 +72,8 @@ struct MeshLoadResult {
 /// PLY (ascii, binary_little_endian, binary_big_endian; x y z of any scalar
 /// type, vertex_indices/vertex_index list of any types; other elements and
 /// properties skipped) or OFF file, chosen by extension or, failing that, by
-/// content. Polygons are fan-triangulated; see MeshLoadOptions for repairs.
+/// content. Polygons are triangulated (a fan when convex, else ear clipping in
+/// their plane); see MeshLoadOptions for repairs.
 /// Throws IoError when the file is missing or unreadable or of an unknown
 /// format, InvalidInputError for malformed or unusable content (empty, truncated,
 /// index out of range, NaN/inf coordinate, non-manifold edge, non-orientable).
