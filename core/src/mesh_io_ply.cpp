@@ -202,7 +202,7 @@ RawMesh readPly(std::string_view data) {
       if (p.name.empty()) throw InvalidInputError(at + "property without a name");
       elements.back().props.push_back(std::move(p));
     } else {
-      throw InvalidInputError(at + "unexpected " + quoted(key) + " in PLY header");
+      throw InvalidInputError(at + "unexpected " + quoted(key) + " in PLY header (missing end_header?)");
     }
   }
   if (!ended) throw InvalidInputError("PLY header has no end_header line");

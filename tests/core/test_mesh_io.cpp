@@ -6,7 +6,6 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
-#include <optional>
 #include <random>
 #include <unistd.h>
 
@@ -297,88 +296,66 @@ TEST_F(MeshIo, MissingOrUnreadableFilesAreIoErrors) {
 
 // ---- the bad-input corpus (tests/data/bad/meshes): exact categories
 
-enum class Category { InvalidInput, Io };
-
 struct BadCase {
-  const char* file;
-  // Either an error...
-  std::optional<Category> error;
-  // ...or a load with exactly these warnings.
-  std::vector<MeshWarningKind> warnings;
+  std::string file;
+  // "InvalidInputError", "IoError", or the warning kinds in order.
+  std::string outcome;
   // Text the error or first warning message must contain.
-  const char* mentions;
+  std::string mentions;
 };
 
-const std::vector<BadCase>& badCases() {
-  using K = MeshWarningKind;
-  static const std::vector<BadCase> cases = {
-      {"empty.obj", Category::InvalidInput, {}, "empty file"},
-      {"comments_only.obj", Category::InvalidInput, {}, "no vertices and no faces"},
-      {"no_faces.ply", Category::InvalidInput, {}, "no faces (3 vertices)"},
-      {"truncated_binary.ply", Category::InvalidInput, {}, "truncated binary PLY: 2 of 4 faces read"},
-      {"huge_list_count_be.ply", Category::InvalidInput, {}, "truncated binary PLY: 3 of 4 faces read"},
-      {"truncated_ascii.ply", Category::InvalidInput, {}, "truncated ASCII PLY: 1 of 2 faces read"},
-      {"truncated_counts.off", Category::InvalidInput, {}, "truncated OFF: 2 of 4 faces read"},
-      {"no_end_header.ply", Category::InvalidInput, {}, "end_header"},
-      {"index_out_of_range.obj", Category::InvalidInput, {}, "first: face 2 uses 7; the file has 4 vertices"},
-      {"zero_index.obj", Category::InvalidInput, {}, "line 5: face 1: bad vertex reference \"0\""},
-      {"negative_index_before_start.obj", Category::InvalidInput, {}, "reaches before the first vertex"},
-      {"two_vertex_face.off", Category::InvalidInput, {}, "fewer than 3 vertices (first: face 1 with 2)"},
-      {"nan_coordinate.obj", Category::InvalidInput, {}, "1 of 3 vertices have NaN/inf coordinates (first: vertex 3"},
-      {"inf_coordinate.ply", Category::InvalidInput, {}, "NaN/inf coordinates (first: vertex 1"},
-      {"bad_coordinate.obj", Category::InvalidInput, {}, "line 2: vertex 2: bad coordinate \"zero\""},
-      {"nonmanifold_edge.obj", Category::InvalidInput, {},
-       "1 non-manifold edges (first: edge between vertex 1 and vertex 2 is used by 3 faces)"},
-      {"moebius.obj", Category::InvalidInput, {}, "non-orientable surface"},
-      {"unknown_format.stl", Category::Io, {}, "unknown mesh format"},
-      {"repeated_vertex_face.obj", std::nullopt, {K::RepeatedVertexFace}, "first: face 3"},
-      {"zero_area_face.obj", std::nullopt, {K::ZeroAreaFace, K::UnreferencedVertices}, "from face 3"},
-      {"duplicate_face.obj", std::nullopt, {K::DuplicateFace}, "face 3 repeats face 1"},
-      {"inconsistent_orientation.obj", std::nullopt, {K::Reoriented}, "flipped 1 of 4 faces"},
-      {"inside_out.off", std::nullopt, {K::InsideOut}, "turned 1 closed"},
-      {"two_components.obj", std::nullopt, {K::MultipleComponents}, "2 connected components"},
-      {"nonmanifold_vertex.obj", std::nullopt, {K::NonManifoldVertex, K::MultipleComponents}, "first: vertex 1 with 2 fans"},
-      {"unreferenced_vertex.obj", std::nullopt, {K::UnreferencedVertices}, "first: vertex 4"},
-      {"seam_duplicates.obj", std::nullopt, {K::WeldedVertices}, "vertex 4 onto vertex 1"},
-  };
+// tests/data/bad/meshes/expected.tsv
+std::vector<BadCase> badCases() {
+  std::ifstream in(test::testData() / "bad/meshes/expected.tsv");
+  std::vector<BadCase> cases;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    const std::size_t t1 = line.find('\t'), t2 = line.find('\t', t1 + 1);
+    if (t1 == std::string::npos || t2 == std::string::npos) {
+      ADD_FAILURE() << "bad row in expected.tsv: " << line;
+      continue;
+    }
+    cases.push_back({line.substr(0, t1), line.substr(t1 + 1, t2 - t1 - 1), line.substr(t2 + 1)});
+  }
   return cases;
 }
 
 TEST(MeshBadCorpus, EveryFileHasItsExactCategory) {
   const fs::path dir = test::testData() / "bad/meshes";
-  std::set<std::string> covered;
-  for (const BadCase& c : badCases()) {
+  std::set<std::string> covered{"expected.tsv"};
+  const std::vector<BadCase> cases = badCases();
+  EXPECT_GE(cases.size(), 25u);
+  for (const BadCase& c : cases) {
     SCOPED_TRACE(c.file);
     const fs::path p = dir / c.file;
     covered.insert(c.file);
     ASSERT_TRUE(fs::exists(p));
-    if (c.error) {
-      std::string message;
-      std::optional<Category> got;
+    if (c.outcome == "InvalidInputError" || c.outcome == "IoError") {
+      std::string message, got = "no error";
       try {
         loadMesh(p);
       } catch (const InvalidInputError& e) {
-        got = Category::InvalidInput, message = e.what();
+        got = "InvalidInputError", message = e.what();
       } catch (const IoError& e) {
-        got = Category::Io, message = e.what();
+        got = "IoError", message = e.what();
       }
-      ASSERT_TRUE(got.has_value()) << "loaded without an error";
-      EXPECT_EQ(*got, *c.error) << message;
+      EXPECT_EQ(got, c.outcome) << message;
       EXPECT_EQ(message.rfind(p.string() + ": ", 0), 0u) << message;
-      EXPECT_NE(message.find(c.mentions), std::string::npos) << message;
+      // (after the path, which may itself contain the words)
+      EXPECT_NE(message.find(c.mentions, p.string().size()), std::string::npos) << message;
       EXPECT_EQ(message.find('\n'), std::string::npos) << message;
       continue;
     }
     const MeshLoadResult r = loadMesh(p);
-    std::vector<MeshWarningKind> kinds;
-    for (const auto& w : r.warnings) kinds.push_back(w.kind);
-    EXPECT_EQ(kinds, c.warnings) << (r.warnings.empty() ? "" : r.warnings[0].message);
+    std::string kinds;
+    for (const auto& w : r.warnings) kinds += std::string(kinds.empty() ? "" : ",") + toString(w.kind);
+    EXPECT_EQ(kinds, c.outcome) << (r.warnings.empty() ? "" : r.warnings[0].message);
     ASSERT_FALSE(r.warnings.empty());
     EXPECT_NE(r.warnings[0].message.find(c.mentions), std::string::npos) << r.warnings[0].message;
     expectConsistentAdjacency(r.mesh);
   }
   for (const auto& entry : fs::directory_iterator(dir))
-    EXPECT_TRUE(covered.count(entry.path().filename().string())) << entry.path() << " has no expectation";
+    EXPECT_TRUE(covered.count(entry.path().filename().string())) << entry.path() << " has no row in expected.tsv";
 }
 
 TEST(MeshBadCorpus, RepairsGiveTheExpectedMeshes) {
