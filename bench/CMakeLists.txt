@@ -15,3 +15,7 @@ endfunction()
 # Planar design and analysis (issue 3).
 vfd_benchmark(vfd_bench_planar bench_planar.cpp)
 target_link_libraries(vfd_bench_planar PRIVATE vfd_core)
+if(TARGET vfd_render)
+  target_sources(vfd_bench_planar PRIVATE bench_picture.cpp)
+  target_link_libraries(vfd_bench_planar PRIVATE vfd_render)
+endif()

@@ -26,3 +26,10 @@ vfd_test_executable(vfd_core_tests
   core/test_vector_field.cpp
 )
 target_link_libraries(vfd_core_tests PRIVATE vfd_core)
+
+if(TARGET vfd_render)
+  vfd_test_executable(vfd_render_tests
+    render/test_field_picture.cpp
+  )
+  target_link_libraries(vfd_render_tests PRIVATE vfd_render)
+endif()

@@ -151,7 +151,7 @@ TEST(Singularities, ClassificationTolerances) {
   EXPECT_EQ(classifyJacobian((Mat2() << 1, 0, 0, 1e-12).finished(), o),
             SingularityType::Degenerate);
   EXPECT_EQ(classifyJacobian((Mat2() << 1, 0, 0, 1e-6).finished(), o), SingularityType::Source);
-  // |Re| / |lambda| = 0.005 < 1e-2: center; 0.05: focus.
+  // |Re| / |lambda| = 0.005 < 2e-2: center; 0.05: focus.
   EXPECT_EQ(classifyJacobian((Mat2() << 0.005, -1, 1, 0.005).finished(), o),
             SingularityType::CcwCenter);
   EXPECT_EQ(classifyJacobian((Mat2() << 0.05, -1, 1, 0.05).finished(), o),

@@ -13,10 +13,12 @@
 //   complex: |Re| <= center_tolerance * |lambda| center (ccw when J(1,0) >
 //   J(0,1), i.e. positive curl, else cw), otherwise repelling focus (Re > 0)
 //   or attracting focus (Re < 0).
-// The default center tolerance 1e-2 accepts a spiral whose radius changes by
-// less than ~6 % per turn as a center: sampling a designed center on the mesh
-// leaves a divergence of that relative order (its size scales with
-// decay * edge^2).
+// The default center tolerance 2e-2 accepts a spiral whose radius changes by
+// less than ~13 % per turn as a center. Sampling a designed center (whose
+// analytic field is divergence-free) on triangles of edge h leaves a
+// discretisation error of about |Re| / |lambda| = 0.45 h^2 d for decay d
+// (measured): 0.7e-2 for h = 4 px and the document example d = 1e-3, so
+// lone centers up to d ~ 0.04 / h^2 are reported as centers.
 #include <array>
 #include <complex>
 #include <vector>
@@ -33,7 +35,7 @@ struct SingularityOptions {
   double degenerate_tolerance = 1e-9;
   /// Relative tolerance |Re lambda| / |lambda| below which complex
   /// eigenvalues make a center rather than a focus.
-  double center_tolerance = 1e-2;
+  double center_tolerance = 2e-2;
   /// Worker threads for the per-face index pass (0 = all hardware threads).
   int threads = 0;
 };
