@@ -4,15 +4,22 @@ add_library(vfd_core
   src/atomic_file.cpp
   src/design.cpp
   src/design_field.cpp
+  src/design_io.cpp
   src/elements.cpp
   src/face_quantities.cpp
   src/field_grid.cpp
   src/generators.cpp
   src/mesh.cpp
+  src/mesh_io.cpp
+  src/mesh_io_obj.cpp
+  src/mesh_io_off.cpp
+  src/mesh_io_ply.cpp
   src/poincare_index.cpp
+  src/report_io.cpp
   src/sample_grid.cpp
   src/separatrices.cpp
   src/singularities.cpp
+  src/subdivision.cpp
   src/surface_singularity.cpp
   src/topology.cpp
   src/vector_field.cpp
