@@ -11,3 +11,6 @@ endfunction()
 # Each module adds its benchmark executable below, e.g.
 #   vfd_benchmark(vfd_bench_core bench_mesh_io.cpp bench_planar.cpp)
 #   target_link_libraries(vfd_bench_core PRIVATE vfd_core)
+
+vfd_benchmark(vfd_bench_editing bench_editing.cpp)
+target_link_libraries(vfd_bench_editing PRIVATE vfd_core)

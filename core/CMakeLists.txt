@@ -1,11 +1,16 @@
 # vfd_core: Eigen and nlohmann-json only (no OpenCV, OIIO or GL).
 add_library(vfd_core
   src/atomic_file.cpp
+  src/conley.cpp
   src/design.cpp
   src/field_grid.cpp
   src/generators.cpp
+  src/matrix_actions.cpp
   src/mesh.cpp
   src/poincare_index.cpp
+  src/region.cpp
+  src/region_growing.cpp
+  src/smoothing.cpp
   src/topology.cpp
   src/vector_field.cpp
 )

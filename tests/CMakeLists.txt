@@ -17,7 +17,11 @@ function(vfd_test_executable name)
 endfunction()
 
 vfd_test_executable(vfd_core_tests
+  core/test_matrix_actions.cpp
   core/test_mesh.cpp
+  core/test_region.cpp
+  core/test_region_growing.cpp
+  core/test_smoothing.cpp
   core/test_vector_field.cpp
 )
 target_link_libraries(vfd_core_tests PRIVATE vfd_core)

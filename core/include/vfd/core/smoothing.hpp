@@ -1,0 +1,62 @@
+#pragma once
+// Flow smoothing (paper §5.2): the vector-valued Laplace equation (Eq. 7) on
+// the interior vertices of a region with the field fixed on its boundary,
+// discretised with Floater's (2003) mean-value-coordinate weights (Eq. 8):
+//   W(v_i) = sum_j w_ij T_ij W(v_j),  w_ij >= 0, sum_j w_ij = 1,
+// where T_ij carries a vector from v_j's frame into v_i's frame by the
+// rotation that keeps its angle to the edge (identity on a planar mesh, where
+// all vertex frames coincide). The weights are not symmetric, so the system is
+// factorised once per region with a sparse LU and reused for every solve.
+#include <complex>
+#include <memory>
+#include <vector>
+
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
+
+#include "vfd/core/region.hpp"
+#include "vfd/core/vector_field.hpp"
+
+namespace vfd {
+
+/// Mean-value weights of interior vertex v over its 1-ring neighbours
+/// (Floater 2003: w_j ∝ (tan(a_{j-1}/2) + tan(a_j/2)) / |v_j - v|, with the
+/// corner angles a at v), normalised to sum to 1. Returns (neighbour, weight)
+/// pairs in the order of Mesh::outgoing(v). Throws InvalidInputError when v is
+/// not an interior vertex.
+std::vector<std::pair<int, double>> meanValueWeights(const Mesh& mesh, int v);
+
+/// Factorised smoothing system of one region (stateful: factorise once, solve
+/// many times, e.g. in the gamma search of pair cancellation).
+class RegionSmoother {
+ public:
+  /// Prepares and factorises the system on the interior vertices of region
+  /// (interiorVertices: the region's boundary vertices and the mesh boundary
+  /// stay fixed). Throws SolverError when the factorisation fails.
+  RegionSmoother(std::shared_ptr<const Mesh> mesh, const FaceRegion& region);
+
+  /// Vertices the solve changes (sorted).
+  const std::vector<int>& freeVertices() const { return free_; }
+  int numFree() const { return static_cast<int>(free_.size()); }
+
+  /// The field with every free vertex replaced by the harmonic interpolation
+  /// of the field's values at the fixed vertices; every other value is copied
+  /// bit-for-bit. Throws InvalidInputError when the field lives on another
+  /// mesh, SolverError when the solve fails.
+  VectorField smooth(const VectorField& field) const;
+
+ private:
+  std::shared_ptr<const Mesh> mesh_;
+  std::vector<int> free_;
+  std::vector<int> slot_;  // vertex -> row, -1 when fixed
+  bool planar_ = true;
+  // Planar meshes: a real system with two right-hand sides (x and y).
+  Eigen::SparseMatrix<double> fixed_real_;  // rows: free vertices, cols: all vertices
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu_real_;
+  // Surfaces: one complex system (vertex values as complex numbers, transports
+  // as unit complex factors).
+  Eigen::SparseMatrix<std::complex<double>> fixed_complex_;
+  Eigen::SparseLU<Eigen::SparseMatrix<std::complex<double>>> lu_complex_;
+};
+
+}  // namespace vfd

@@ -1,0 +1,102 @@
+#include "vfd/core/conley.hpp"
+
+#include <algorithm>
+
+#include "vfd/core/region_growing.hpp"
+
+namespace vfd {
+
+std::string ConleyIndex::describe() const {
+  if (trivial()) return "trivial";
+  if (isSource()) return "source";
+  if (isSink()) return "sink";
+  if (isSaddle()) return "saddle";
+  return "(" + std::to_string(betti[0]) + ", " + std::to_string(betti[1]) + ", " +
+         std::to_string(betti[2]) + ")";
+}
+
+ConleyIndex conleyIndex(const VectorField& field, const FaceRegion& region) {
+  ConleyIndex ci;
+  const Mesh& m = field.mesh();
+  if (region.empty()) return ci;
+  const ComponentLabels labels = regionComponents(m, region);
+  const std::vector<int>& comp = labels.label;
+  const int ncomp = labels.count;
+  std::vector<int> arcs(ncomp, 0), loops(ncomp, 0), full(ncomp, 0), chi(ncomp, 0);
+  const auto boundary = regionBoundaryLoops(m, region);
+  ci.boundary_loops = static_cast<int>(boundary.size());
+  for (const auto& loop : boundary) {
+    const int k = comp[Mesh::faceOf(loop.front())];
+    ++loops[k];
+    // Exit signs at both ends of every edge, in boundary order (cyclic).
+    std::vector<char> s;
+    s.reserve(2 * loop.size());
+    for (int h : loop) {
+      const Vec2 fl = halfedgeFlux(field, h);
+      s.push_back(fl.x() > 0.0);
+      s.push_back(fl.y() > 0.0);
+    }
+    const size_t n = s.size();
+    const size_t exits = static_cast<size_t>(std::count(s.begin(), s.end(), 1));
+    if (exits == n) {
+      ++full[k];
+      ++ci.exit_loops;
+    } else {
+      int runs = 0;
+      for (size_t i = 0; i < n; ++i)
+        if (s[i] && !s[(i + n - 1) % n]) ++runs;
+      arcs[k] += runs;
+      ci.exit_arcs += runs;
+    }
+  }
+  // Euler characteristic per component: V - E + F, counting each vertex and
+  // edge once per component (components share no edge; a vertex shared by two
+  // components is counted in both, as their disjoint union would).
+  std::vector<std::vector<int>> comp_faces(ncomp);
+  for (int f : region.faces()) comp_faces[comp[f]].push_back(f);
+  for (int k = 0; k < ncomp; ++k) {
+    const FaceRegion part(m.numFaces(), comp_faces[k]);
+    chi[k] = regionTopology(m, part).euler;
+  }
+  for (int k = 0; k < ncomp; ++k) {
+    const int b0 = (arcs[k] == 0 && full[k] == 0) ? 1 : 0;
+    const int b2 = (full[k] == loops[k] && loops[k] > 0) ? 1 : 0;
+    const int b1 = b0 + b2 - (chi[k] - arcs[k]);
+    ci.betti[0] += b0;
+    ci.betti[1] += b1;
+    ci.betti[2] += b2;
+  }
+  return ci;
+}
+
+ConleyCheck checkConleyConditions(const VectorField& field, const PoincareIndexResult& indices,
+                                  const FaceRegion& region, const std::vector<int>& required,
+                                  BlockKind kind) {
+  ConleyCheck out;
+  const Mesh& m = field.mesh();
+  for (int f : required)
+    if (!region.contains(f)) {
+      out.reason = "the region does not contain the singularity in face " + std::to_string(f);
+      return out;
+    }
+  if (!regionTopology(m, region).simplyConnected()) {
+    out.reason = "the region is not simply connected";
+    return out;
+  }
+  for (int f : indices.singular_faces)
+    if (region.contains(f) && std::find(required.begin(), required.end(), f) == required.end()) {
+      out.reason = "the region contains another singularity (face " + std::to_string(f) + ")";
+      return out;
+    }
+  out.index = conleyIndex(field, region);
+  const bool good = kind == BlockKind::Trivial ? out.index.trivial() : out.index.isSource();
+  if (!good) {
+    out.reason = std::string("the region's Conley index is ") + out.index.describe() + ", not " +
+                 (kind == BlockKind::Trivial ? "trivial" : "that of a source");
+    return out;
+  }
+  out.ok = true;
+  return out;
+}
+
+}  // namespace vfd

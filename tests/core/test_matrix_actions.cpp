@@ -1,0 +1,170 @@
+#include <gtest/gtest.h>
+
+#include <numbers>
+#include <random>
+
+#include "core/edit_fixtures.hpp"
+#include "vfd/core/errors.hpp"
+#include "vfd/core/matrix_actions.hpp"
+#include "vfd/core/poincare_index.hpp"
+#include "vfd/core/region.hpp"
+
+namespace vfd {
+namespace {
+
+using test::LinearElement;
+constexpr double kPi = std::numbers::pi;
+
+VectorField busyField(std::shared_ptr<const Mesh> mesh) {
+  return test::elementField(mesh,
+                            {{{20, 20}, test::sourceJ()},
+                             {{44, 24}, test::saddleJ()},
+                             {{30, 44}, test::ccwCenterJ()},
+                             {{50, 50}, test::focusJ(-0.3, 1.0)}},
+                            0.004);
+}
+
+TEST(MatrixActions, MatricesMatchThePaper) {
+  EXPECT_TRUE(rotationMatrix(0).isApprox(Mat2::Identity()));
+  const Mat2 F0 = paperReflectionMatrix(0);
+  EXPECT_EQ(F0(0, 0), 1.0);
+  EXPECT_EQ(F0(1, 1), -1.0);
+  EXPECT_EQ(F0(0, 1), 0.0);
+  for (double t : {0.3, 1.2, -2.5}) {
+    const Mat2 F = paperReflectionMatrix(t);
+    EXPECT_NEAR((F * F - Mat2::Identity()).norm(), 0, 1e-15);
+    EXPECT_NEAR(F.determinant(), -1.0, 1e-15);
+    // F_theta fixes the line at angle -theta/2 and negates its normal.
+    const Vec2 axis(std::cos(-t / 2), std::sin(-t / 2));
+    EXPECT_NEAR((F * axis - axis).norm(), 0, 1e-15);
+    EXPECT_NEAR((F * Vec2(-axis.y(), axis.x()) + Vec2(-axis.y(), axis.x())).norm(), 0, 1e-15);
+    EXPECT_NEAR(rotationMatrix(t).determinant(), 1.0, 1e-15);
+  }
+  // mirrorMatrix(axis) fixes the line at +axis.
+  const double a = 0.7;
+  const Vec2 d(std::cos(a), std::sin(a));
+  EXPECT_NEAR((mirrorMatrix(a) * d - d).norm(), 0, 1e-15);
+}
+
+// Document conventions on a plane (frames e1 = +x, e2 = -y): a quarter turn
+// takes a rightward vector to an upward one on screen; the mirror with axis
+// pi/2 (vertical line) flips left and right.
+TEST(MatrixActions, DocumentConventionsOnThePlane) {
+  auto mesh = test::grid(4, 2);
+  VectorField field(mesh, std::vector<Vec2>(mesh->numVertices(), Vec2(1, 0)));
+  const FaceRegion all = regionFromSpec(*mesh, Region{});
+  const VectorField r = rotateField(field, kPi / 2, all);
+  const Vec3 up = r.valueWorld(0);
+  EXPECT_NEAR(up.x(), 0, 1e-15);
+  EXPECT_NEAR(up.y(), -1, 1e-15);  // y down: up on screen is -y
+  const VectorField m = reflectField(field, kPi / 2, all);
+  EXPECT_NEAR(m.valueWorld(0).x(), -1, 1e-15);
+  // axis 0 (horizontal): a downward vector becomes an upward one.
+  VectorField down(mesh, std::vector<Vec2>(mesh->numVertices(), Vec2(0, -1)));  // frame -y = down
+  EXPECT_NEAR(reflectField(down, 0.0, all).valueWorld(0).y(), -1, 1e-15);
+}
+
+TEST(MatrixActions, RotationKeepsEquationSixAndSingularities) {
+  auto mesh = test::grid(64, 32);
+  const VectorField field = busyField(mesh);
+  const auto before = poincareIndices(field);
+  ASSERT_GE(before.singular_faces.size(), 3u);
+  const FaceRegion all = regionFromSpec(*mesh, Region{});
+  for (double theta : {0.4, kPi / 2, 2.9, -1.3}) {
+    const VectorField rot = rotateField(field, theta, all);
+    for (int f = 0; f < mesh->numFaces(); ++f) {
+      const DivCurl a = faceDivCurl(field, f), b = faceDivCurl(rot, f);
+      const double s = a.div * a.div + a.curl * a.curl;
+      EXPECT_NEAR(b.div * b.div + b.curl * b.curl, s, 1e-12 * std::max(1.0, s));
+    }
+    const auto after = poincareIndices(rot);
+    ASSERT_EQ(after.singular_faces, before.singular_faces);
+    for (int f : before.singular_faces) {
+      EXPECT_EQ(after.face_index[f], before.face_index[f]);
+      EXPECT_NEAR((test::faceZero(rot, f) - test::faceZero(field, f)).norm(), 0, 1e-10);
+    }
+  }
+}
+
+TEST(MatrixActions, ReflectionNegatesIndicesAndKeepsPositions) {
+  auto mesh = test::grid(64, 32);
+  const VectorField field = busyField(mesh);
+  const auto before = poincareIndices(field);
+  const FaceRegion all = regionFromSpec(*mesh, Region{});
+  for (double axis : {0.0, 0.8, kPi / 2}) {
+    const VectorField ref = reflectField(field, axis, all);
+    const auto after = poincareIndices(ref);
+    ASSERT_EQ(after.singular_faces, before.singular_faces);
+    EXPECT_EQ(after.index_sum, -before.index_sum);
+    for (int f : before.singular_faces) {
+      EXPECT_EQ(after.face_index[f], -before.face_index[f]);
+      EXPECT_NEAR((test::faceZero(ref, f) - test::faceZero(field, f)).norm(), 0, 1e-10);
+    }
+  }
+}
+
+// The +1 singularity rotated by sourceRotationAngle has zero curl and positive
+// divergence: a center becomes a source, a sink too (by pi).
+TEST(MatrixActions, SourceRotationAngle) {
+  for (const Mat2& J : {test::ccwCenterJ(2), test::sinkJ(), test::focusJ(-0.2, 3.0),
+                        test::focusJ(0.5, -1.0), test::sourceJ()}) {
+    const Mat2 K = rotationMatrix(sourceRotationAngle(J)) * J;
+    EXPECT_NEAR(K(1, 0) - K(0, 1), 0, 1e-12);
+    EXPECT_GT(K.trace(), 0);
+    EXPECT_GT(K.determinant(), 0);
+  }
+  EXPECT_NEAR(std::abs(sourceRotationAngle(test::sinkJ())), kPi, 1e-15);
+  EXPECT_EQ(sourceRotationAngle(test::sourceJ()), 0.0);
+}
+
+TEST(MatrixActions, RegionActionChangesOnlyTheRegion) {
+  auto mesh = test::grid(64, 32);
+  const VectorField field = busyField(mesh);
+  Region disk;
+  disk.kind = Region::Kind::Disk;
+  disk.center = Vec3(30, 44, 0);
+  disk.radius = 12;
+  const FaceRegion region = regionFromSpec(*mesh, disk);
+  const auto verts = regionVertices(*mesh, region);
+  std::vector<char> in(mesh->numVertices(), 0);
+  for (int v : verts) in[v] = 1;
+  const VectorField rot = rotateField(field, 1.0, region);
+  int changed = 0;
+  for (int v = 0; v < mesh->numVertices(); ++v) {
+    if (in[v]) {
+      changed += rot.value(v) != field.value(v);
+    } else {
+      EXPECT_EQ(rot.value(v), field.value(v)) << v;  // bit for bit
+    }
+  }
+  EXPECT_GT(changed, 0);
+  // The center inside keeps its face, index and position.
+  const auto before = poincareIndices(field), after = poincareIndices(rot);
+  int inside = 0;
+  for (int f : before.singular_faces) {
+    if (!region.contains(f)) continue;
+    bool face_inside = true;
+    for (int c = 0; c < 3; ++c) face_inside = face_inside && in[mesh->face(f)[c]];
+    if (!face_inside) continue;
+    ++inside;
+    EXPECT_EQ(after.face_index[f], before.face_index[f]);
+    EXPECT_NEAR((test::faceZero(rot, f) - test::faceZero(field, f)).norm(), 0, 1e-10);
+  }
+  EXPECT_EQ(inside, 1);
+}
+
+TEST(MatrixActions, MirrorsNeedAPlanarMesh) {
+  std::vector<Vec3> pos{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  std::vector<Eigen::Vector3i> tri{{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  auto tet = std::make_shared<const Mesh>(pos, tri);
+  VectorField field(tet, std::vector<Vec2>(4, Vec2(1, 0)));
+  const FaceRegion all = regionFromSpec(*tet, Region{});
+  EXPECT_THROW(reflectField(field, 0.0, all), InvalidInputError);
+  // Rotation works on surfaces: each value turns in its own tangent plane.
+  const VectorField r = rotateField(field, kPi / 2, all);
+  for (int v = 0; v < 4; ++v) EXPECT_NEAR((r.value(v) - Vec2(0, 1)).norm(), 0, 1e-15);
+  EXPECT_THROW(applyMatrix(field, Mat2::Identity(), {7}), InvalidInputError);
+}
+
+}  // namespace
+}  // namespace vfd
