@@ -3,16 +3,12 @@
 #include <cmath>
 #include <string>
 
+#include "vfd/core/elements.hpp"
 #include "vfd/core/errors.hpp"
 
 namespace vfd {
 
-Mat2 rotationMatrix(double theta) {
-  const double c = std::cos(theta), s = std::sin(theta);
-  Mat2 R;
-  R << c, -s, s, c;
-  return R;
-}
+Mat2 rotationMatrix(double theta) { return rotation2(theta); }
 
 Mat2 paperReflectionMatrix(double theta) {
   const double c = std::cos(theta), s = std::sin(theta);
@@ -61,11 +57,6 @@ VectorField reflectField(const VectorField& field, double axis, const FaceRegion
     throw InvalidInputError("reflect: needs a plane/image domain (surface vertex frames are not "
                             "correlated)");
   return applyMatrix(field, mirrorMatrix(axis), regionVertices(field.mesh(), region));
-}
-
-DivCurl faceDivCurl(const VectorField& field, int f) {
-  const AffineForm af = field.affine(f);
-  return {af.M(0, 0) + af.M(1, 1), af.M(1, 0) - af.M(0, 1)};
 }
 
 double sourceRotationAngle(const Mat2& J) {

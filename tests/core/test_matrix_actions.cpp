@@ -5,6 +5,7 @@
 
 #include "core/edit_fixtures.hpp"
 #include "vfd/core/errors.hpp"
+#include "vfd/core/face_quantities.hpp"
 #include "vfd/core/matrix_actions.hpp"
 #include "vfd/core/poincare_index.hpp"
 #include "vfd/core/region.hpp"
@@ -73,9 +74,9 @@ TEST(MatrixActions, RotationKeepsEquationSixAndSingularities) {
   for (double theta : {0.4, kPi / 2, 2.9, -1.3}) {
     const VectorField rot = rotateField(field, theta, all);
     for (int f = 0; f < mesh->numFaces(); ++f) {
-      const DivCurl a = faceDivCurl(field, f), b = faceDivCurl(rot, f);
-      const double s = a.div * a.div + a.curl * a.curl;
-      EXPECT_NEAR(b.div * b.div + b.curl * b.curl, s, 1e-12 * std::max(1.0, s));
+      const FaceDivCurl a = faceDivCurl(field, f), b = faceDivCurl(rot, f);
+      const double s = a.divergence * a.divergence + a.curl * a.curl;
+      EXPECT_NEAR(b.divergence * b.divergence + b.curl * b.curl, s, 1e-12 * std::max(1.0, s));
     }
     const auto after = poincareIndices(rot);
     ASSERT_EQ(after.singular_faces, before.singular_faces);

@@ -16,7 +16,9 @@
 
 namespace vfd {
 
-/// R_theta of §5.1: [[cos, -sin], [sin, cos]], counter-clockwise by theta (radians).
+/// R_theta of §5.1: [[cos, -sin], [sin, cos]], counter-clockwise by theta
+/// (radians); the same matrix as elements.hpp's rotation2. Per-face curl and
+/// divergence (face_quantities.hpp) then satisfy Eq. 6.
 Mat2 rotationMatrix(double theta);
 
 /// The paper's flow reflector F_theta = [[cos, -sin], [-sin, -cos]]. It
@@ -48,14 +50,6 @@ VectorField rotateField(const VectorField& field, double theta, const FaceRegion
 /// Throws InvalidInputError on a non-planar mesh (vertex frames are not
 /// correlated there; the paper's global polar map is not implemented).
 VectorField reflectField(const VectorField& field, double axis, const FaceRegion& region);
-
-/// Per-face divergence and curl of a linear face's affine form (trace and
-/// antisymmetric part of its Jacobian in the face frame).
-struct DivCurl {
-  double div = 0.0;
-  double curl = 0.0;
-};
-DivCurl faceDivCurl(const VectorField& field, int f);
 
 /// Rotation angle theta for which R_theta J has zero curl and positive
 /// divergence: the most source-like rotation of a singularity with Jacobian J
