@@ -12,6 +12,9 @@ endfunction()
 #   vfd_benchmark(vfd_bench_core bench_mesh_io.cpp bench_planar.cpp)
 #   target_link_libraries(vfd_bench_core PRIVATE vfd_core)
 
+vfd_benchmark(vfd_bench_core bench_mesh_io.cpp)
+target_link_libraries(vfd_bench_core PRIVATE vfd_core)
+
 # Planar design and analysis (issue 3).
 vfd_benchmark(vfd_bench_planar bench_planar.cpp)
 target_link_libraries(vfd_bench_planar PRIVATE vfd_core)

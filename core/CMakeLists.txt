@@ -12,6 +12,10 @@ add_library(vfd_core
   src/generators.cpp
   src/matrix_actions.cpp
   src/mesh.cpp
+  src/mesh_io.cpp
+  src/mesh_io_obj.cpp
+  src/mesh_io_off.cpp
+  src/mesh_io_ply.cpp
   src/poincare_index.cpp
   src/region.cpp
   src/region_growing.cpp
@@ -20,6 +24,7 @@ add_library(vfd_core
   src/separatrices.cpp
   src/singularities.cpp
   src/smoothing.cpp
+  src/subdivision.cpp
   src/surface_singularity.cpp
   src/topology.cpp
   src/vector_field.cpp

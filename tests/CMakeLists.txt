@@ -20,8 +20,10 @@ vfd_test_executable(vfd_core_tests
   core/test_design_field.cpp
   core/test_design_io.cpp
   core/test_elements.cpp
+  core/test_generators.cpp
   core/test_matrix_actions.cpp
   core/test_mesh.cpp
+  core/test_mesh_io.cpp
   core/test_region.cpp
   core/test_region_growing.cpp
   core/test_report_io.cpp
@@ -29,9 +31,21 @@ vfd_test_executable(vfd_core_tests
   core/test_separatrices.cpp
   core/test_singularities.cpp
   core/test_smoothing.cpp
+  core/test_subdivision.cpp
   core/test_vector_field.cpp
 )
 target_link_libraries(vfd_core_tests PRIVATE vfd_core)
+
+if(TARGET vfd_images)
+  vfd_test_executable(vfd_images_tests
+    images/test_bad_images.cpp
+    images/test_colour.cpp
+    images/test_cv_bridge.cpp
+    images/test_image_io.cpp
+    images/test_resize.cpp
+  )
+  target_link_libraries(vfd_images_tests PRIVATE vfd_images opencv_imgproc)
+endif()
 
 # CLI tests: run the built `vfd` binary (only when it is built).
 if(TARGET vfd)
