@@ -36,6 +36,7 @@ if(TARGET vfd_images)
     images/test_cv_bridge.cpp
     images/test_image_io.cpp
     images/test_resize.cpp
+    images/test_samples.cpp
   )
   target_link_libraries(vfd_images_tests PRIVATE vfd_images opencv_imgproc)
 endif()

@@ -29,6 +29,8 @@ struct BadImage {
 //   corrupt_data.png: 40 bytes of IDAT XOR-ed, so the chunk CRC fails;
 //   zero_width.png: IHDR width set to 0 with a recomputed, valid CRC;
 //   text_file.*: a few words of ASCII; random_bytes.png: 2 KiB of noise;
+//   corrupt_scan.jpg: 60 bytes of entropy-coded data scrambled;
+//   bmp_named.png: a valid BMP named .png; unsupported_format.gif: a valid GIF;
 //   unknown_extension.xyz / no_extension: a valid PNG under a wrong name.
 const BadImage kCorpus[] = {
     {"zero_byte.png", Kind::InvalidInput, "empty file (0 bytes)", false},
@@ -38,7 +40,9 @@ const BadImage kCorpus[] = {
     {"zero_width.png", Kind::InvalidInput, "not a valid PNG file", false},
     {"truncated_data.png", Kind::Io, "truncated or damaged", true},
     {"corrupt_data.png", Kind::Io, "CRC error", true},
+    {"bmp_named.png", Kind::InvalidInput, "not a valid PNG file (its content is bmp)", false},
     {"text_file.jpg", Kind::InvalidInput, "not a valid JPEG file", false},
+    {"corrupt_scan.jpg", Kind::Io, "Corrupt JPEG data", true},
     {"truncated_header.jpg", Kind::InvalidInput, "not a valid JPEG file", false},
     {"truncated_data.jpg", Kind::Io, "Premature end of JPEG file", true},
     {"text_file.tif", Kind::InvalidInput, "not a valid TIFF file", false},
@@ -47,6 +51,7 @@ const BadImage kCorpus[] = {
     {"truncated_data.exr", Kind::Io, "truncated or damaged", true},
     {"unknown_extension.xyz", Kind::Io, "unsupported image format \".xyz\"", false},
     {"no_extension", Kind::Io, "unsupported image format (no extension)", false},
+    {"unsupported_format.gif", Kind::Io, "unsupported image format \".gif\"", false},
 };
 
 /// Runs f, which must throw exactly `kind`; checks the message and that
