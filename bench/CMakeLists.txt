@@ -22,3 +22,7 @@ if(TARGET vfd_render)
   target_sources(vfd_bench_planar PRIVATE bench_picture.cpp)
   target_link_libraries(vfd_bench_planar PRIVATE vfd_render)
 endif()
+
+# Editing (issue 4).
+vfd_benchmark(vfd_bench_editing bench_editing.cpp)
+target_link_libraries(vfd_bench_editing PRIVATE vfd_core)
