@@ -21,3 +21,11 @@ vfd_test_executable(vfd_core_tests
   core/test_vector_field.cpp
 )
 target_link_libraries(vfd_core_tests PRIVATE vfd_core)
+
+if(TARGET vfd_painterly)
+  vfd_test_executable(vfd_painterly_tests
+    painterly/test_paint.cpp
+    painterly/test_style.cpp
+  )
+  target_link_libraries(vfd_painterly_tests PRIVATE vfd_painterly)
+endif()

@@ -1,0 +1,18 @@
+# vfd_painterly: Hertzmann 1998 layered painting steered by a designed field.
+# OpenCV (core, imgproc) is used inside only: blur, Sobel, parallel_for_.
+add_library(vfd_painterly
+  src/blend_weight.cpp
+  src/paint.cpp
+  src/painting_json.cpp
+  src/raster.cpp
+  src/style.cpp
+)
+target_include_directories(vfd_painterly PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(vfd_painterly PUBLIC vfd_core PRIVATE ${OpenCV_LIBS})
+if(TARGET vfd_images)
+  target_link_libraries(vfd_painterly PUBLIC vfd_images)
+else()
+  target_include_directories(vfd_painterly PUBLIC ${CMAKE_SOURCE_DIR}/images/include)
+endif()
+target_include_directories(vfd_painterly SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+vfd_warnings(vfd_painterly)

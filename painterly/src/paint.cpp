@@ -1,0 +1,493 @@
+#include "vfd/painterly/paint.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <string>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "raster.hpp"
+#include "random.hpp"
+#include "vfd/core/errors.hpp"
+
+namespace vfd::painterly {
+
+using detail::CanvasView;
+using detail::RasterStroke;
+using detail::Rng;
+using detail::Segment;
+
+const char* toString(Direction d) {
+  switch (d) {
+    case Direction::Field: return "field";
+    case Direction::Gradient: return "gradient";
+    case Direction::Blend: return "blend";
+  }
+  return "?";
+}
+
+Direction directionFromString(const std::string& name) {
+  if (name == "field") return Direction::Field;
+  if (name == "gradient") return Direction::Gradient;
+  if (name == "blend") return Direction::Blend;
+  throw InvalidInputError("unknown direction '" + name + "' (known: field, gradient, blend)");
+}
+
+namespace {
+
+using Vec2f = Eigen::Vector2f;
+
+/// Sets OpenCV's worker count for the lifetime of the object.
+class ThreadScope {
+ public:
+  explicit ThreadScope(int threads) : saved_(cv::getNumThreads()), active_(threads > 0) {
+    if (active_) cv::setNumThreads(threads);
+  }
+  ~ThreadScope() {
+    if (active_) cv::setNumThreads(saved_);
+  }
+  ThreadScope(const ThreadScope&) = delete;
+  ThreadScope& operator=(const ThreadScope&) = delete;
+
+ private:
+  int saved_;
+  bool active_;
+};
+
+template <class F>
+void parallelFor(int n, F&& body) {
+  if (n <= 0) return;
+  cv::parallel_for_(cv::Range(0, n), [&](const cv::Range& r) {
+    for (int i = r.start; i < r.end; ++i) body(i);
+  }, n);
+}
+
+// ---- colour -------------------------------------------------------------
+
+void rgbToHsv(const float* rgb, float& h, float& s, float& v) {
+  const float r = rgb[0], g = rgb[1], b = rgb[2];
+  const float mx = std::max({r, g, b}), mn = std::min({r, g, b}), c = mx - mn;
+  v = mx;
+  s = mx > 0 ? c / mx : 0;
+  if (c <= 0) {
+    h = 0;
+    return;
+  }
+  float hh;
+  if (mx == r) hh = (g - b) / c;
+  else if (mx == g) hh = 2 + (b - r) / c;
+  else hh = 4 + (r - g) / c;
+  hh /= 6;
+  h = hh - std::floor(hh);
+}
+
+void hsvToRgb(float h, float s, float v, float* rgb) {
+  const float hh = (h - std::floor(h)) * 6;
+  const int i = std::min(5, static_cast<int>(hh));
+  const float f = hh - i, p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
+  const float table[6][3] = {{v, t, p}, {q, v, p}, {p, v, t}, {p, q, v}, {t, p, v}, {v, p, q}};
+  for (int k = 0; k < 3; ++k) rgb[k] = table[i][k];
+}
+
+/// The jittered colour (0-255) of a stroke whose reference colour is c.
+std::array<float, 3> jitterColor(const std::array<float, 3>& c, const ColorJitter& j, Rng& rng) {
+  float u[6];
+  for (float& x : u) x = static_cast<float>(rng.uniform() - 0.5);
+  float rgb[3] = {c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f};
+  if (j.hue > 0 || j.saturation > 0 || j.value > 0) {
+    float h, s, v;
+    rgbToHsv(rgb, h, s, v);
+    h += static_cast<float>(j.hue) * u[0];
+    s = std::clamp(s + static_cast<float>(j.saturation) * u[1], 0.0f, 1.0f);
+    v = std::clamp(v + static_cast<float>(j.value) * u[2], 0.0f, 1.0f);
+    hsvToRgb(h, s, v, rgb);
+  }
+  const double f[3] = {j.red, j.green, j.blue};
+  std::array<float, 3> out;
+  for (int k = 0; k < 3; ++k)
+    out[k] = 255.0f * std::clamp(rgb[k] + static_cast<float>(f[k]) * u[3 + k], 0.0f, 1.0f);
+  return out;
+}
+
+inline float dist3(const float* a, const float* b) {
+  const float d0 = a[0] - b[0], d1 = a[1] - b[1], d2 = a[2] - b[2];
+  return std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+}
+
+// ---- directions ---------------------------------------------------------
+
+/// Unit stroke direction at a point, or false where it vanishes.
+class DirectionSampler {
+ public:
+  DirectionSampler(const StrokeGuide& guide, const FieldGrid* gradient)
+      : guide_(guide), gradient_(gradient) {
+    if (guide.direction != Direction::Gradient) {
+      float mx = 0;
+      for (const auto& v : guide.field.data) mx = std::max(mx, v.squaredNorm());
+      fieldEps2_ = std::max(1e-12f * mx, std::numeric_limits<float>::min());
+    }
+  }
+
+  bool operator()(const Vec2f& p, Vec2f& d) const {
+    switch (guide_.direction) {
+      case Direction::Field: return field(p, d);
+      case Direction::Gradient: return normal(p, d);
+      case Direction::Blend: {
+        Vec2f f = Vec2f::Zero(), g = Vec2f::Zero();
+        const bool hf = field(p, f), hg = normal(p, g);
+        if (!hf && !hg) return false;
+        if (!hf) return d = g, true;
+        if (!hg) return d = f, true;
+        const float w = guide_.weight[pixelIndex(p, guide_.field.width, guide_.field.height)];
+        if (g.dot(f) < 0) g = -g;
+        const Vec2f b = w * f + (1 - w) * g;
+        const float n = b.norm();
+        if (n <= 1e-6f) return d = f, true;
+        d = b / n;
+        return true;
+      }
+    }
+    return false;
+  }
+
+ private:
+  static size_t pixelIndex(const Vec2f& p, int w, int h) {
+    const int x = std::clamp(static_cast<int>(std::floor(p.x())), 0, w - 1);
+    const int y = std::clamp(static_cast<int>(std::floor(p.y())), 0, h - 1);
+    return static_cast<size_t>(y) * w + x;
+  }
+  bool field(const Vec2f& p, Vec2f& d) const {
+    const FieldGrid& f = guide_.field;
+    if (!f.valid[pixelIndex(p, f.width, f.height)]) return false;
+    const Vec2f v = f.bilinear(p.x(), p.y());
+    const float n2 = v.squaredNorm();
+    if (!(n2 > fieldEps2_)) return false;
+    d = v / std::sqrt(n2);
+    return true;
+  }
+  bool normal(const Vec2f& p, Vec2f& d) const {
+    const Vec2f g = gradient_->bilinear(p.x(), p.y());
+    const float n = g.norm();
+    // Sobel/8 of the 0-255 luminance: units per pixel.
+    if (!(n > 1e-4f)) return false;
+    d = Vec2f(-g.y(), g.x()) / n;
+    return true;
+  }
+
+  const StrokeGuide& guide_;
+  const FieldGrid* gradient_;
+  float fieldEps2_ = 0;
+};
+
+FieldGrid luminanceGradient(const cv::Mat& ref) {
+  cv::Mat lum;
+  cv::transform(ref, lum, cv::Matx13f(0.299f, 0.587f, 0.114f));
+  cv::Mat gx, gy;
+  cv::Sobel(lum, gx, CV_32F, 1, 0, 3, 1.0 / 8, 0, cv::BORDER_REPLICATE);
+  cv::Sobel(lum, gy, CV_32F, 0, 1, 3, 1.0 / 8, 0, cv::BORDER_REPLICATE);
+  FieldGrid g(ref.cols, ref.rows);
+  for (int y = 0; y < ref.rows; ++y) {
+    const float* px = gx.ptr<float>(y);
+    const float* py = gy.ptr<float>(y);
+    for (int x = 0; x < ref.cols; ++x) g.at(x, y) = Vec2f(px[x], py[x]);
+  }
+  return g;
+}
+
+// ---- strokes ------------------------------------------------------------
+
+/// Strokes of one row of cells.
+struct CellRowStrokes {
+  std::vector<RasterStroke> strokes;
+  std::vector<int> pointBegin;  // per stroke, into points (end = next begin)
+  std::vector<Vec2f> points;
+  std::vector<Segment> segments;
+};
+
+struct LayerContext {
+  int W = 0, H = 0;
+  float R = 0;
+  int g = 1;
+  const PaintStyle* style = nullptr;
+  const cv::Mat* ref = nullptr;  // CV_32FC3, 0-255
+  const float* canvas = nullptr;  // before the layer
+  const std::uint8_t* flags = nullptr;
+  const DirectionSampler* dir = nullptr;
+  std::uint64_t seed = 0;
+  int layer = 0;
+};
+
+/// Hertzmann's makeSplineStroke with the direction from `dir`.
+void makeStroke(const LayerContext& L, int x0, int y0, std::uint64_t cellId, CellRowStrokes& out) {
+  const float* refp = L.ref->ptr<float>(y0) + 3 * x0;
+  const std::array<float, 3> color{refp[0], refp[1], refp[2]};
+  const size_t first = out.points.size();
+  out.pointBegin.push_back(static_cast<int>(first));
+  Vec2f p(x0 + 0.5f, y0 + 0.5f);
+  out.points.push_back(p);
+  Vec2f last(0, 0);
+  const float fc = static_cast<float>(L.style->curvature);
+  for (int i = 1; i <= L.style->maxLength; ++i) {
+    const int px = static_cast<int>(p.x()), py = static_cast<int>(p.y());
+    const size_t pi = static_cast<size_t>(py) * L.W + px;
+    if (i > L.style->minLength && (L.flags[pi] & detail::kTouched)) {
+      const float* r = L.ref->ptr<float>(py) + 3 * px;
+      if (dist3(r, L.canvas + 3 * pi) < dist3(r, color.data())) break;
+    }
+    Vec2f d = Vec2f::Zero();
+    if (!(*L.dir)(p, d)) break;
+    if (last.dot(d) < 0) d = -d;
+    d = fc * d + (1 - fc) * last;
+    const float n = d.norm();
+    if (!(n > 1e-6f)) break;
+    d /= n;
+    const Vec2f q = p + L.R * d;
+    if (!(q.x() >= 0 && q.y() >= 0 && q.x() < L.W && q.y() < L.H)) break;
+    out.points.push_back(q);
+    last = d;
+    p = q;
+  }
+  RasterStroke s;
+  s.radius = L.R;
+  s.color = color;
+  if (L.style->jitter.any()) {
+    Rng rng(L.seed, static_cast<std::uint64_t>(L.layer), cellId);
+    s.color = jitterColor(color, L.style->jitter, rng);
+  }
+  s.segBegin = static_cast<int>(out.segments.size());
+  detail::appendSpline(out.points.data() + first, static_cast<int>(out.points.size() - first),
+                       out.segments);
+  s.segEnd = static_cast<int>(out.segments.size());
+  out.strokes.push_back(s);
+}
+
+/// Scans one row of cells and makes the strokes of the cells over threshold.
+void strokesOfCellRow(const LayerContext& L, int cy, CellRowStrokes& out) {
+  const int g = L.g;
+  const int ncx = (L.W + g - 1) / g;
+  const int ya = cy * g, yb = std::min(L.H, ya + g);
+  for (int cx = 0; cx < ncx; ++cx) {
+    const int xa = cx * g, xb = std::min(L.W, xa + g);
+    const float ccx = 0.5f * (xa + xb), ccy = 0.5f * (ya + yb);
+    double sum = 0;
+    float best = -1;
+    int bx = xa, by = ya;
+    float bestBare = std::numeric_limits<float>::max();
+    int ux = -1, uy = -1;  // unpainted pixel nearest the centre
+    for (int y = ya; y < yb; ++y) {
+      const float* r = L.ref->ptr<float>(y);
+      const size_t row = static_cast<size_t>(y) * L.W;
+      for (int x = xa; x < xb; ++x) {
+        if (!(L.flags[row + x] & detail::kTouched)) {
+          const float dx = x + 0.5f - ccx, dy = y + 0.5f - ccy, d2 = dx * dx + dy * dy;
+          if (d2 < bestBare) bestBare = d2, ux = x, uy = y;
+          continue;
+        }
+        const float e = dist3(r + 3 * x, L.canvas + 3 * (row + x));
+        sum += e;
+        if (e > best) best = e, bx = x, by = y;
+      }
+    }
+    const double area = static_cast<double>(xb - xa) * (yb - ya);
+    const std::uint64_t cellId = static_cast<std::uint64_t>(cy) * ncx + cx;
+    if (ux >= 0) makeStroke(L, ux, uy, cellId, out);
+    else if (sum > L.style->threshold * area) makeStroke(L, bx, by, cellId, out);
+  }
+}
+
+constexpr int kBandRows = 32;
+
+}  // namespace
+
+Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  if (photo.empty() || photo.width <= 0 || photo.height <= 0)
+    throw InvalidInputError("paint: the photo is empty (" + std::to_string(photo.width) + "x" +
+                            std::to_string(photo.height) + ")");
+  if (photo.channels < 1 || photo.channels > 4 ||
+      photo.pixels.size() != static_cast<size_t>(photo.width) * photo.height * photo.channels)
+    throw InvalidInputError("paint: the photo has " + std::to_string(photo.channels) +
+                            " channels and " + std::to_string(photo.pixels.size()) +
+                            " samples, which do not match its size");
+  const PaintStyle& style = options.style;
+  validate(style, "paint style");
+  const int W = photo.width, H = photo.height;
+  const size_t N = static_cast<size_t>(W) * H;
+  if (guide.direction != Direction::Gradient &&
+      (guide.field.width != W || guide.field.height != H || guide.field.data.size() != N ||
+       guide.field.valid.size() != N))
+    throw InvalidInputError("paint: the stroke field is " + std::to_string(guide.field.width) +
+                            "x" + std::to_string(guide.field.height) + " but the photo is " +
+                            std::to_string(W) + "x" + std::to_string(H));
+  if (guide.direction == Direction::Blend && guide.weight.size() != N)
+    throw InvalidInputError("paint: the blend weight has " + std::to_string(guide.weight.size()) +
+                            " values for a " + std::to_string(W) + "x" + std::to_string(H) +
+                            " photo");
+  ThreadScope threadScope(options.threads);
+
+  // The photo as RGB on the 0-255 scale, and its alpha.
+  const int C = photo.channels;
+  const bool hasAlpha = C == 2 || C == 4;
+  cv::Mat src(H, W, CV_32FC3);
+  std::vector<float> alpha(hasAlpha ? N : 0);
+  for (int y = 0; y < H; ++y) {
+    float* d = src.ptr<float>(y);
+    for (int x = 0; x < W; ++x) {
+      const float* s = photo.pixels.data() + (static_cast<size_t>(y) * W + x) * C;
+      for (int k = 0; k < 3; ++k) d[3 * x + k] = 255.0f * (C >= 3 ? s[k] : s[0]);
+      if (hasAlpha) alpha[static_cast<size_t>(y) * W + x] = s[C - 1];
+    }
+  }
+
+  std::vector<float> canvas(3 * N);
+  for (size_t i = 0; i < N; ++i)
+    for (int k = 0; k < 3; ++k) canvas[3 * i + k] = 255.0f * options.canvas[k];
+  std::vector<std::uint8_t> flags(N, 0);
+  const CanvasView view{canvas.data(), flags.data(), W, H};
+
+  Painting result;
+  const int nLayers = static_cast<int>(style.brushes.size());
+  for (int layer = 0; layer < nLayers; ++layer) {
+    const auto t0 = Clock::now();
+    const float R = static_cast<float>(style.brushes[layer]);
+    const std::string stage = "layer " + std::to_string(layer + 1) + "/" +
+                              std::to_string(nLayers) + " (radius " +
+                              std::to_string(static_cast<int>(std::lround(R))) + ")";
+    report(options.progress, 0.0, stage);
+
+    cv::Mat ref;
+    const double sigma = style.blur * R;
+    if (sigma > 0) cv::GaussianBlur(src, ref, cv::Size(0, 0), sigma, sigma, cv::BORDER_REFLECT_101);
+    else ref = src;
+    FieldGrid gradient;
+    if (guide.direction != Direction::Field) gradient = luminanceGradient(ref);
+    const DirectionSampler dir(guide, &gradient);
+
+    LayerContext L;
+    L.W = W;
+    L.H = H;
+    L.R = R;
+    L.g = std::max(1, static_cast<int>(std::lround(style.grid * R)));
+    L.style = &style;
+    L.ref = &ref;
+    L.canvas = canvas.data();
+    L.flags = flags.data();
+    L.dir = &dir;
+    L.seed = options.seed;
+    L.layer = layer;
+    const int ncx = (W + L.g - 1) / L.g, ncy = (H + L.g - 1) / L.g;
+
+    // Strokes against the canvas before this layer (parallel, deterministic).
+    std::vector<CellRowStrokes> rows(ncy);
+    parallelFor(ncy, [&](int cy) { strokesOfCellRow(L, cy, rows[cy]); });
+    std::vector<RasterStroke> strokes;
+    std::vector<Segment> segments;
+    std::vector<int> pointBegin;
+    std::vector<Vec2f> points;
+    for (auto& r : rows) {
+      const int segOff = static_cast<int>(segments.size());
+      const int ptOff = static_cast<int>(points.size());
+      for (RasterStroke s : r.strokes) {
+        s.segBegin += segOff;
+        s.segEnd += segOff;
+        strokes.push_back(s);
+      }
+      for (int b : r.pointBegin) pointBegin.push_back(b + ptOff);
+      segments.insert(segments.end(), r.segments.begin(), r.segments.end());
+      points.insert(points.end(), r.points.begin(), r.points.end());
+      r = CellRowStrokes();
+    }
+    pointBegin.push_back(static_cast<int>(points.size()));
+    const int nStrokes = static_cast<int>(strokes.size());
+    for (auto& s : strokes) detail::strokeRows(s, segments.data(), H, s.rowBegin, s.rowEnd);
+    report(options.progress, 0.2, stage);
+
+    // Random painting order.
+    std::vector<int> order(nStrokes);
+    std::iota(order.begin(), order.end(), 0);
+    Rng orderRng(options.seed, 0x6F72646572ull, static_cast<std::uint64_t>(layer));
+    for (int i = nStrokes - 1; i > 0; --i)
+      std::swap(order[i], order[static_cast<int>(orderRng.below(static_cast<std::uint64_t>(i) + 1))]);
+
+    // Bands of rows, each with the strokes touching it in painting order.
+    const int nBands = (H + kBandRows - 1) / kBandRows;
+    std::vector<std::vector<int>> bins(nBands);
+    for (int k = 0; k < nStrokes; ++k) {
+      const RasterStroke& s = strokes[order[k]];
+      if (s.rowEnd <= s.rowBegin) continue;
+      for (int b = s.rowBegin / kBandRows; b <= (s.rowEnd - 1) / kBandRows; ++b) bins[b].push_back(k);
+    }
+    std::vector<size_t> cursor(nBands, 0);
+    const int nChunks = std::clamp(nStrokes / 2000, 1, 16);
+    const float opacity = static_cast<float>(style.opacity);
+    for (int c = 0; c < nChunks; ++c) {
+      const int end = static_cast<int>(static_cast<long long>(nStrokes) * (c + 1) / nChunks);
+      parallelFor(nBands, [&](int b) {
+        const int y0 = b * kBandRows, y1 = std::min(H, y0 + kBandRows);
+        auto& bin = bins[b];
+        size_t& i = cursor[b];
+        for (; i < bin.size() && bin[i] < end; ++i)
+          detail::paintStroke(strokes[order[bin[i]]], segments.data(), opacity, y0, y1, view);
+      });
+      report(options.progress, 0.2 + 0.8 * (c + 1) / nChunks, stage);
+    }
+
+    // Figures of the layer.
+    std::vector<double> errSum(nBands, 0.0);
+    std::vector<long long> uncovered(nBands, 0);
+    parallelFor(nBands, [&](int b) {
+      const int y0 = b * kBandRows, y1 = std::min(H, y0 + kBandRows);
+      double e = 0;
+      long long u = 0;
+      for (int y = y0; y < y1; ++y) {
+        const float* s = src.ptr<float>(y);
+        const size_t row = static_cast<size_t>(y) * W;
+        for (int x = 0; x < W; ++x) {
+          e += dist3(s + 3 * x, canvas.data() + 3 * (row + x));
+          u += !(flags[row + x] & detail::kCovered);
+        }
+      }
+      errSum[b] = e;
+      uncovered[b] = u;
+    });
+    LayerStats st;
+    st.radius = R;
+    st.gridStep = L.g;
+    st.cells = ncx * ncy;
+    st.strokes = nStrokes;
+    st.cellShare = st.cells > 0 ? static_cast<double>(nStrokes) / st.cells : 0.0;
+    st.meanControlPoints = nStrokes > 0 ? static_cast<double>(points.size()) / nStrokes : 0.0;
+    st.meanError = std::accumulate(errSum.begin(), errSum.end(), 0.0) / static_cast<double>(N);
+    st.uncoveredPixels = std::accumulate(uncovered.begin(), uncovered.end(), 0LL);
+    st.milliseconds = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    result.layers.push_back(st);
+
+    if (options.recordStrokes) {
+      for (int k = 0; k < nStrokes; ++k) {
+        const int s = order[k];
+        Stroke out;
+        out.layer = layer;
+        out.radius = R;
+        out.color = strokes[s].color;
+        out.points.assign(points.begin() + pointBegin[s], points.begin() + pointBegin[s + 1]);
+        result.strokes.push_back(std::move(out));
+      }
+    }
+    report(options.progress, 1.0, stage);
+  }
+
+  const int outC = hasAlpha ? 4 : 3;
+  result.image = Image(W, H, outC, photo.encoding);
+  for (size_t i = 0; i < N; ++i) {
+    float* d = result.image.pixels.data() + i * outC;
+    for (int k = 0; k < 3; ++k) d[k] = std::clamp(canvas[3 * i + k] / 255.0f, 0.0f, 1.0f);
+    if (hasAlpha) d[3] = alpha[i];
+  }
+  return result;
+}
+
+}  // namespace vfd::painterly

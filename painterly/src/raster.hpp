@@ -1,0 +1,53 @@
+#pragma once
+// Internal: the stroke rasteriser. A stroke is a polyline (the sampled
+// B-spline) of segments with one radius; its coverage at a pixel centre p is
+// clamp(R + 0.5 - dist(p, polyline), 0, 1), i.e. the union of round brushes
+// with a one-pixel antialiased rim, so overlapping parts of one stroke are
+// painted once. Rows are filled span by span: pixels well inside a segment's
+// capsule are set without a distance evaluation, only the rim is measured.
+// Painting is done per horizontal band of rows so that bands can run in
+// parallel; a pixel's result never depends on how rows are split into bands.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace vfd::painterly::detail {
+
+struct Segment {
+  float ax, ay, bx, by;
+};
+
+/// A stroke ready to paint: segments [segBegin, segEnd) of a shared array.
+struct RasterStroke {
+  float radius = 1;
+  std::array<float, 3> color{};  // 0-255
+  int segBegin = 0, segEnd = 0;
+  int rowBegin = 0, rowEnd = 0;  // rows it may touch, [rowBegin, rowEnd)
+};
+
+/// Bits of the per-pixel coverage flags.
+enum : std::uint8_t { kTouched = 1, kCovered = 2 };
+
+/// Appends the cubic uniform B-spline through control points P[0..n) (end
+/// points interpolated through mirrored phantom points) as segments.
+void appendSpline(const Eigen::Vector2f* P, int n, std::vector<Segment>& out);
+
+/// Rows [rowBegin, rowEnd) the stroke can touch (clipped to [0, height)).
+void strokeRows(const RasterStroke& s, const Segment* segs, int height, int& rowBegin,
+                int& rowEnd);
+
+/// The canvas being painted: RGB floats on the 0-255 scale and flags.
+struct CanvasView {
+  float* rgb = nullptr;
+  std::uint8_t* flags = nullptr;
+  int width = 0, height = 0;
+};
+
+/// Paints one stroke with opacity alpha, restricted to rows [y0, y1).
+/// Thread-safe for disjoint row ranges.
+void paintStroke(const RasterStroke& s, const Segment* segs, float alpha, int y0, int y1,
+                 const CanvasView& canvas);
+
+}  // namespace vfd::painterly::detail
