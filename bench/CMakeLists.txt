@@ -11,3 +11,8 @@ endfunction()
 # Each module adds its benchmark executable below, e.g.
 #   vfd_benchmark(vfd_bench_core bench_mesh_io.cpp bench_planar.cpp)
 #   target_link_libraries(vfd_bench_core PRIVATE vfd_core)
+
+if(TARGET vfd_painterly)
+  vfd_benchmark(vfd_bench_painterly bench_painterly.cpp)
+  target_link_libraries(vfd_bench_painterly PRIVATE vfd_painterly)
+endif()

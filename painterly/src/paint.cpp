@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <numeric>
 #include <string>
 
@@ -44,7 +45,8 @@ using Vec2f = Eigen::Vector2f;
 /// Sets OpenCV's worker count for the lifetime of the object.
 class ThreadScope {
  public:
-  explicit ThreadScope(int threads) : saved_(cv::getNumThreads()), active_(threads > 0) {
+  explicit ThreadScope(int threads)
+      : saved_(cv::getNumThreads()), active_(threads > 0 && threads != saved_) {
     if (active_) cv::setNumThreads(threads);
   }
   ~ThreadScope() {
@@ -361,7 +363,10 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
 
     cv::Mat ref;
     const double sigma = style.blur * R;
-    if (sigma > 0) cv::GaussianBlur(src, ref, cv::Size(0, 0), sigma, sigma, cv::BORDER_REFLECT_101);
+    if (sigma > 0) {
+      const int k = 2 * static_cast<int>(std::ceil(3 * sigma)) + 1;  // +-3 sigma
+      cv::GaussianBlur(src, ref, cv::Size(k, k), sigma, sigma, cv::BORDER_REFLECT_101);
+    }
     else ref = src;
     FieldGrid gradient;
     if (guide.direction != Direction::Field) gradient = luminanceGradient(ref);
@@ -383,27 +388,29 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
 
     // Strokes against the canvas before this layer (parallel, deterministic).
     std::vector<CellRowStrokes> rows(ncy);
-    parallelFor(ncy, [&](int cy) { strokesOfCellRow(L, cy, rows[cy]); });
-    std::vector<RasterStroke> strokes;
-    std::vector<Segment> segments;
-    std::vector<int> pointBegin;
-    std::vector<Vec2f> points;
-    for (auto& r : rows) {
-      const int segOff = static_cast<int>(segments.size());
-      const int ptOff = static_cast<int>(points.size());
-      for (RasterStroke s : r.strokes) {
-        s.segBegin += segOff;
-        s.segEnd += segOff;
-        strokes.push_back(s);
+    parallelFor(ncy, [&](int cy) {
+      CellRowStrokes& r = rows[cy];
+      strokesOfCellRow(L, cy, r);
+      for (RasterStroke& s : r.strokes) detail::strokeRows(s, r.segments.data(), H, s.rowBegin, s.rowEnd);
+    });
+    // The layer's strokes in cell order, pointing into the rows' storage.
+    struct StrokeRef {
+      const RasterStroke* stroke;
+      const Segment* segments;
+      const Vec2f* points;
+      int pointCount;
+    };
+    std::vector<StrokeRef> strokes;
+    size_t pointTotal = 0;
+    for (const auto& r : rows) {
+      for (size_t i = 0; i < r.strokes.size(); ++i) {
+        const int pb = r.pointBegin[i];
+        const int pe = i + 1 < r.strokes.size() ? r.pointBegin[i + 1] : static_cast<int>(r.points.size());
+        strokes.push_back({&r.strokes[i], r.segments.data(), r.points.data() + pb, pe - pb});
       }
-      for (int b : r.pointBegin) pointBegin.push_back(b + ptOff);
-      segments.insert(segments.end(), r.segments.begin(), r.segments.end());
-      points.insert(points.end(), r.points.begin(), r.points.end());
-      r = CellRowStrokes();
+      pointTotal += r.points.size();
     }
-    pointBegin.push_back(static_cast<int>(points.size()));
     const int nStrokes = static_cast<int>(strokes.size());
-    for (auto& s : strokes) detail::strokeRows(s, segments.data(), H, s.rowBegin, s.rowEnd);
     report(options.progress, 0.2, stage);
 
     // Random painting order.
@@ -417,24 +424,26 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
     const int nBands = (H + kBandRows - 1) / kBandRows;
     std::vector<std::vector<int>> bins(nBands);
     for (int k = 0; k < nStrokes; ++k) {
-      const RasterStroke& s = strokes[order[k]];
+      const RasterStroke& s = *strokes[order[k]].stroke;
       if (s.rowEnd <= s.rowBegin) continue;
       for (int b = s.rowBegin / kBandRows; b <= (s.rowEnd - 1) / kBandRows; ++b) bins[b].push_back(k);
     }
-    std::vector<size_t> cursor(nBands, 0);
-    const int nChunks = std::clamp(nStrokes / 2000, 1, 16);
     const float opacity = static_cast<float>(style.opacity);
-    for (int c = 0; c < nChunks; ++c) {
-      const int end = static_cast<int>(static_cast<long long>(nStrokes) * (c + 1) / nChunks);
-      parallelFor(nBands, [&](int b) {
-        const int y0 = b * kBandRows, y1 = std::min(H, y0 + kBandRows);
-        auto& bin = bins[b];
-        size_t& i = cursor[b];
-        for (; i < bin.size() && bin[i] < end; ++i)
-          detail::paintStroke(strokes[order[bin[i]]], segments.data(), opacity, y0, y1, view);
-      });
-      report(options.progress, 0.2 + 0.8 * (c + 1) / nChunks, stage);
-    }
+    std::mutex progressMutex;
+    int bandsDone = 0;
+    parallelFor(nBands, [&](int b) {
+      const int y0 = b * kBandRows, y1 = std::min(H, y0 + kBandRows);
+      detail::BandCompositor band(view, y0, y1, opacity);
+      const auto& bin = bins[b];
+      for (auto k = bin.rbegin(); k != bin.rend(); ++k) {
+        const StrokeRef& sr = strokes[order[*k]];
+        band.addBelow(*sr.stroke, sr.segments);
+      }
+      band.finish();
+      const std::lock_guard<std::mutex> lock(progressMutex);
+      ++bandsDone;
+      report(options.progress, 0.2 + 0.8 * bandsDone / nBands, stage);
+    });
 
     // Figures of the layer.
     std::vector<double> errSum(nBands, 0.0);
@@ -460,7 +469,7 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
     st.cells = ncx * ncy;
     st.strokes = nStrokes;
     st.cellShare = st.cells > 0 ? static_cast<double>(nStrokes) / st.cells : 0.0;
-    st.meanControlPoints = nStrokes > 0 ? static_cast<double>(points.size()) / nStrokes : 0.0;
+    st.meanControlPoints = nStrokes > 0 ? static_cast<double>(pointTotal) / nStrokes : 0.0;
     st.meanError = std::accumulate(errSum.begin(), errSum.end(), 0.0) / static_cast<double>(N);
     st.uncoveredPixels = std::accumulate(uncovered.begin(), uncovered.end(), 0LL);
     st.milliseconds = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -472,8 +481,8 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
         Stroke out;
         out.layer = layer;
         out.radius = R;
-        out.color = strokes[s].color;
-        out.points.assign(points.begin() + pointBegin[s], points.begin() + pointBegin[s + 1]);
+        out.color = strokes[s].stroke->color;
+        out.points.assign(strokes[s].points, strokes[s].points + strokes[s].pointCount);
         result.strokes.push_back(std::move(out));
       }
     }

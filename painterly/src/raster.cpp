@@ -90,42 +90,72 @@ inline bool capsuleSpan(const Segment& s, float dx, float dy, float len, float r
   return lo <= hi;
 }
 
-struct Scratch {
-  std::vector<float> cover;  // rows x width, kept all zero between strokes
+constexpr int kTile = 16;
+constexpr float kFinalT = 1.0f / 4096;
+
+/// Per-thread buffers of the band being composited (reused across bands).
+struct BandState {
+  std::vector<float> cover;  // rows x width, all zero between strokes
   std::vector<int> rowMin, rowMax;
-  int width = 0;
-  void ensure(int rows, int w) {
-    if (width != w || static_cast<int>(rowMin.size()) < rows) {
-      width = w;
-      cover.assign(static_cast<size_t>(rows) * w, 0.0f);
-      rowMin.assign(rows, w);
-      rowMax.assign(rows, -1);
-    }
-  }
+  std::vector<float> gathered;  // rows x width x 3
+  std::vector<float> trans;     // rows x width
+  std::vector<int> tileFinal;   // final pixels per tile
+  std::vector<int> tileSize;    // pixels per tile
 };
+
+thread_local BandState band;
 
 }  // namespace
 
-void paintStroke(const RasterStroke& s, const Segment* segs, float alpha, int y0, int y1,
-                 const CanvasView& canvas) {
-  y0 = std::max(y0, s.rowBegin);
-  y1 = std::min(y1, s.rowEnd);
+BandCompositor::BandCompositor(const CanvasView& canvas, int y0, int y1, float alpha)
+    : canvas_(canvas), y0_(y0), y1_(y1), W_(canvas.width), alpha_(alpha),
+      tilesX_((canvas.width + kTile - 1) / kTile) {
+  const int rows = y1 - y0;
+  const size_t n = static_cast<size_t>(rows) * W_;
+  if (band.cover.size() < n) band.cover.assign(n, 0.0f);
+  band.rowMin.assign(rows, W_);
+  band.rowMax.assign(rows, -1);
+  band.gathered.assign(3 * n, 0.0f);
+  band.trans.assign(n, 1.0f);
+  const int tilesY = (rows + kTile - 1) / kTile;
+  band.tileFinal.assign(static_cast<size_t>(tilesX_) * tilesY, 0);
+  band.tileSize.assign(band.tileFinal.size(), 0);
+  for (int ty = 0; ty < tilesY; ++ty)
+    for (int tx = 0; tx < tilesX_; ++tx)
+      band.tileSize[static_cast<size_t>(ty) * tilesX_ + tx] =
+          (std::min(W_, (tx + 1) * kTile) - tx * kTile) * (std::min(rows, (ty + 1) * kTile) - ty * kTile);
+}
+
+bool BandCompositor::tilesFinal(int x0, int x1, int ya, int yb) const {
+  for (int ty = (ya - y0_) / kTile; ty <= (yb - y0_) / kTile; ++ty)
+    for (int tx = x0 / kTile; tx <= x1 / kTile; ++tx) {
+      const size_t t = static_cast<size_t>(ty) * tilesX_ + tx;
+      if (band.tileFinal[t] < band.tileSize[t]) return false;
+    }
+  return true;
+}
+
+void BandCompositor::addBelow(const RasterStroke& s, const Segment* segs) {
+  const int y0 = std::max(y0_, s.rowBegin), y1 = std::min(y1_, s.rowEnd);
   if (y1 <= y0) return;
-  const int W = canvas.width;
-  thread_local Scratch scratch;
-  scratch.ensure(y1 - y0, W);
-  float* cover = scratch.cover.data();
-  int* rowMin = scratch.rowMin.data();
-  int* rowMax = scratch.rowMax.data();
+  const int W = W_;
+  float* cover = band.cover.data();
+  int* rowMin = band.rowMin.data();
+  int* rowMax = band.rowMax.data();
+  const float* trans = band.trans.data();
 
   const float r = s.radius, ro = r + 0.5f, ri = r - 0.5f;
   for (int si = s.segBegin; si < s.segEnd; ++si) {
     const Segment& g = segs[si];
+    const int gy0 = std::max(y0, static_cast<int>(std::ceil(std::min(g.ay, g.by) - ro - 0.5f)));
+    const int gy1 = std::min(y1 - 1, static_cast<int>(std::floor(std::max(g.ay, g.by) + ro - 0.5f)));
+    if (gy1 < gy0) continue;
+    const int gx0 = std::max(0, static_cast<int>(std::ceil(std::min(g.ax, g.bx) - ro - 0.5f)));
+    const int gx1 = std::min(W - 1, static_cast<int>(std::floor(std::max(g.ax, g.bx) + ro - 0.5f)));
+    if (gx1 < gx0 || tilesFinal(gx0, gx1, gy0, gy1)) continue;
     const float dx = g.bx - g.ax, dy = g.by - g.ay;
     const float len2 = dx * dx + dy * dy, len = std::sqrt(len2);
     const float inv = len2 > 0 ? 1.0f / len2 : 0.0f;
-    const int gy0 = std::max(y0, static_cast<int>(std::ceil(std::min(g.ay, g.by) - ro - 0.5f)));
-    const int gy1 = std::min(y1 - 1, static_cast<int>(std::floor(std::max(g.ay, g.by) + ro - 0.5f)));
     for (int y = gy0; y <= gy1; ++y) {
       const float yc = y + 0.5f;
       float lo, hi;
@@ -140,11 +170,14 @@ void paintStroke(const RasterStroke& s, const Segment* segs, float alpha, int y0
         xi1 = std::min(x1, static_cast<int>(std::floor(ihi - 0.5f)));
         if (xi1 < xi0) xi0 = x1 + 1, xi1 = x1;
       }
-      float* row = cover + static_cast<size_t>(y - y0) * W;
+      const size_t off = static_cast<size_t>(y - y0_) * W;
+      float* row = cover + off;
+      const float* t = trans + off;
       const auto rim = [&](int x) {
+        if (row[x] >= 1.0f || t[x] <= kFinalT) return;
         const float px = x + 0.5f - g.ax, py = yc - g.ay;
-        const float t = std::clamp((px * dx + py * dy) * inv, 0.0f, 1.0f);
-        const float ex = px - t * dx, ey = py - t * dy;
+        const float u = std::clamp((px * dx + py * dy) * inv, 0.0f, 1.0f);
+        const float ex = px - u * dx, ey = py - u * dy;
         const float c = std::clamp(ro - std::sqrt(ex * ex + ey * ey), 0.0f, 1.0f);
         row[x] = std::max(row[x], c);
       };
@@ -152,33 +185,56 @@ void paintStroke(const RasterStroke& s, const Segment* segs, float alpha, int y0
       for (int x = x0; x < rimEnd; ++x) rim(x);
       for (int x = xi0; x <= xi1; ++x) row[x] = 1.0f;
       for (int x = std::max(xi1 + 1, rimEnd); x <= x1; ++x) rim(x);
-      int& mn = rowMin[y - y0];
-      int& mx = rowMax[y - y0];
+      int& mn = rowMin[y - y0_];
+      int& mx = rowMax[y - y0_];
       mn = std::min(mn, x0);
       mx = std::max(mx, x1);
     }
   }
 
+  const float a0 = alpha_;
   for (int y = y0; y < y1; ++y) {
-    int& mn = rowMin[y - y0];
-    int& mx = rowMax[y - y0];
+    int& mn = rowMin[y - y0_];
+    int& mx = rowMax[y - y0_];
     if (mx < mn) continue;
-    float* row = cover + static_cast<size_t>(y - y0) * W;
-    float* px = canvas.rgb + (static_cast<size_t>(y) * W) * 3;
-    std::uint8_t* fl = canvas.flags + static_cast<size_t>(y) * W;
+    const size_t off = static_cast<size_t>(y - y0_) * W;
+    float* row = cover + off;
+    float* t = band.trans.data() + off;
+    float* acc = band.gathered.data() + 3 * off;
+    std::uint8_t* fl = canvas_.flags + static_cast<size_t>(y) * W;
+    int* tileRow = band.tileFinal.data() + static_cast<size_t>((y - y0_) / kTile) * tilesX_;
     for (int x = mn; x <= mx; ++x) {
       const float c = row[x];
       if (c <= 0) continue;
-      const float a = alpha * c;
-      float* p = px + 3 * x;
-      p[0] += a * (s.color[0] - p[0]);
-      p[1] += a * (s.color[1] - p[1]);
-      p[2] += a * (s.color[2] - p[2]);
-      fl[x] |= c >= 1.0f ? (kTouched | kCovered) : kTouched;
       row[x] = 0.0f;
+      fl[x] |= c >= 1.0f ? (kTouched | kCovered) : kTouched;
+      if (t[x] <= kFinalT) continue;
+      const float a = a0 * c, w = t[x] * a;
+      float* p = acc + 3 * x;
+      p[0] += w * s.color[0];
+      p[1] += w * s.color[1];
+      p[2] += w * s.color[2];
+      t[x] *= 1.0f - a;
+      if (t[x] <= kFinalT) {
+        t[x] = 0.0f;
+        fl[x] |= kCovered;
+        ++tileRow[x / kTile];
+      }
     }
     mn = W;
     mx = -1;
+  }
+}
+
+void BandCompositor::finish() {
+  const int W = W_;
+  for (int y = y0_; y < y1_; ++y) {
+    const size_t off = static_cast<size_t>(y - y0_) * W;
+    const float* t = band.trans.data() + off;
+    const float* acc = band.gathered.data() + 3 * off;
+    float* px = canvas_.rgb + static_cast<size_t>(y) * W * 3;
+    for (int x = 0; x < W; ++x)
+      for (int k = 0; k < 3; ++k) px[3 * x + k] = acc[3 * x + k] + t[x] * px[3 * x + k];
   }
 }
 

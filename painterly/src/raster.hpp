@@ -28,6 +28,8 @@ struct RasterStroke {
 };
 
 /// Bits of the per-pixel coverage flags.
+/// kTouched: some stroke covered the pixel partly or fully; kCovered: a stroke
+/// covered it fully, or strokes left no more than 1/4096 of what was under them.
 enum : std::uint8_t { kTouched = 1, kCovered = 2 };
 
 /// Appends the cubic uniform B-spline through control points P[0..n) (end
@@ -45,9 +47,30 @@ struct CanvasView {
   int width = 0, height = 0;
 };
 
-/// Paints one stroke with opacity alpha, restricted to rows [y0, y1).
-/// Thread-safe for disjoint row ranges.
-void paintStroke(const RasterStroke& s, const Segment* segs, float alpha, int y0, int y1,
-                 const CanvasView& canvas);
+/// Paints the strokes of one layer onto rows [y0, y1) of the canvas. Strokes
+/// are added front to back (the last painted first): per pixel it keeps the
+/// colour gathered so far and the transmittance T of the strokes above, so
+///   result = sum_i T_i a_i c_i + T * canvas,  a_i = alpha * coverage_i,
+/// which is exactly painting them back to front with "over". Where T falls to
+/// 1/4096 or below (at once for alpha = 1) the pixel is final and strokes
+/// underneath are skipped, by 16x16 tiles where a whole tile is final: that is
+/// what keeps Hertzmann's heavy overdraw on the coarse layers cheap. The
+/// result of a pixel does not depend on the band split. Not thread-safe; use
+/// one per band.
+class BandCompositor {
+ public:
+  BandCompositor(const CanvasView& canvas, int y0, int y1, float alpha);
+  /// Adds the stroke below all strokes added so far.
+  void addBelow(const RasterStroke& s, const Segment* segs);
+  /// Composites the gathered strokes over the canvas rows and marks flags.
+  void finish();
+
+ private:
+  bool tilesFinal(int x0, int x1, int ya, int yb) const;
+  CanvasView canvas_;
+  int y0_, y1_, W_;
+  float alpha_;
+  int tilesX_;
+};
 
 }  // namespace vfd::painterly::detail

@@ -66,7 +66,7 @@ struct PaintOptions {
   /// Keep every stroke in Painting::strokes (memory: ~8 bytes per point).
   bool recordStrokes = false;
   /// Called with the fraction done of the current layer and a label
-  /// "layer i/n (radius R)".
+  /// "layer i/n (radius R)"; possibly from worker threads, never concurrently.
   ProgressFn progress;
 };
 

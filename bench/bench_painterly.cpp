@@ -1,0 +1,93 @@
+// Speed of `vfd paint` (issue 6): impressionist at 1280x850 should take under
+// 0.3 s median on 2 cores and 3840x2160 under 2 s. The photo is synthetic
+// (colour blobs with fine texture, so every layer has work); the field is a
+// center with a regular element, as a design would give. Counters report the
+// strokes of each layer.
+//
+//   build/bench/vfd_bench_painterly --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <random>
+
+#include "vfd/painterly/paint.hpp"
+
+namespace {
+
+using namespace vfd;
+using namespace vfd::painterly;
+
+Image benchPhoto(int w, int h) {
+  std::mt19937 gen(17);
+  const auto u = [&] { return static_cast<double>(gen()) / 4294967296.0; };
+  struct Blob { double x, y, s, c[3]; };
+  std::vector<Blob> bs;
+  for (int i = 0; i < 40; ++i)
+    bs.push_back({u() * w, u() * h, (0.03 + 0.08 * u()) * std::max(w, h), {u(), u(), u()}});
+  Image img(w, h, 3);
+  const double f = 2 * 3.14159265 / (0.01 * std::max(w, h));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      double c[3] = {0.5, 0.5, 0.5}, ws = 1;
+      for (const Blob& b : bs) {
+        const double dx = x - b.x, dy = y - b.y, q = dx * dx + dy * dy;
+        if (q > 9 * b.s * b.s) continue;
+        const double g = 4 * std::exp(-q / (2 * b.s * b.s));
+        for (int k = 0; k < 3; ++k) c[k] += g * b.c[k];
+        ws += g;
+      }
+      // Fine stripes in the right third: detail for the small brushes.
+      const double t = x > 2 * w / 3 ? 0.25 * std::sin(f * (x + 0.7 * y)) : 0.0;
+      for (int k = 0; k < 3; ++k) img.at(x, y, k) = static_cast<float>(std::clamp(c[k] / ws + t, 0.0, 1.0));
+    }
+  return img;
+}
+
+FieldGrid benchField(int w, int h) {
+  FieldGrid f(w, h);
+  const double cx = 0.35 * w, cy = 0.45 * h, d = 16.0 / (w * w + h * h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const double dx = x + 0.5 - cx, dy = y + 0.5 - cy, r = std::hypot(dx, dy) + 1e-9;
+      const double wc = std::exp(-d * r * r);
+      f.at(x, y) = Eigen::Vector2f(static_cast<float>(wc * -dy / r + (1 - wc) * 0.8),
+                                   static_cast<float>(wc * dx / r + (1 - wc) * 0.6));
+    }
+  return f;
+}
+
+void BM_PaintImpressionist(benchmark::State& state) {
+  const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
+  const int threads = static_cast<int>(state.range(2));
+  const Image photo = benchPhoto(w, h);
+  StrokeGuide guide;
+  guide.field = benchField(w, h);
+  PaintOptions o;
+  o.style = preset("impressionist");
+  o.threads = threads;
+  Painting last;
+  for (auto _ : state) {
+    last = paint(photo, guide, o);
+    benchmark::DoNotOptimize(last.image.pixels.data());
+  }
+  for (size_t l = 0; l < last.layers.size(); ++l)
+    state.counters["strokes_R" + std::to_string(static_cast<int>(last.layers[l].radius))] =
+        last.layers[l].strokes;
+  for (size_t l = 0; l < last.layers.size(); ++l)
+    state.counters["ms_R" + std::to_string(static_cast<int>(last.layers[l].radius))] =
+        last.layers[l].milliseconds;
+  state.SetLabel(std::to_string(w) + "x" + std::to_string(h) + ", " +
+                 (threads > 0 ? std::to_string(threads) + " thread(s)" : "all cores"));
+}
+
+}  // namespace
+
+BENCHMARK(BM_PaintImpressionist)
+    ->Args({1280, 850, 0})
+    ->Args({1280, 850, 1})
+    ->Args({3840, 2160, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(1.0);
+
+BENCHMARK_MAIN();
