@@ -8,11 +8,6 @@ add_library(vfd_painterly
   src/style.cpp
 )
 target_include_directories(vfd_painterly PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(vfd_painterly PUBLIC vfd_core PRIVATE ${OpenCV_LIBS})
-if(TARGET vfd_images)
-  target_link_libraries(vfd_painterly PUBLIC vfd_images)
-else()
-  target_include_directories(vfd_painterly PUBLIC ${CMAKE_SOURCE_DIR}/images/include)
-endif()
+target_link_libraries(vfd_painterly PUBLIC vfd_core vfd_images PRIVATE ${OpenCV_LIBS})
 target_include_directories(vfd_painterly SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 vfd_warnings(vfd_painterly)
