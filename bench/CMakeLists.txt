@@ -12,13 +12,15 @@ endfunction()
 #   vfd_benchmark(vfd_bench_core bench_mesh_io.cpp bench_planar.cpp)
 #   target_link_libraries(vfd_bench_core PRIVATE vfd_core)
 
-<<<<<<< HEAD
+vfd_benchmark(vfd_bench_core bench_mesh_io.cpp)
+target_link_libraries(vfd_bench_core PRIVATE vfd_core)
+
+# Planar design and analysis (issue 3).
+vfd_benchmark(vfd_bench_planar bench_planar.cpp)
+target_link_libraries(vfd_bench_planar PRIVATE vfd_core)
+
+# Painterly rendering (issue 6).
 if(TARGET vfd_painterly)
   vfd_benchmark(vfd_bench_painterly bench_painterly.cpp)
   target_link_libraries(vfd_bench_painterly PRIVATE vfd_painterly)
 endif()
-=======
-# Planar design and analysis (issue 3).
-vfd_benchmark(vfd_bench_planar bench_planar.cpp)
-target_link_libraries(vfd_bench_planar PRIVATE vfd_core)
->>>>>>> main
