@@ -19,6 +19,10 @@ target_link_libraries(vfd_bench_core PRIVATE vfd_core)
 vfd_benchmark(vfd_bench_planar bench_planar.cpp)
 target_link_libraries(vfd_bench_planar PRIVATE vfd_core)
 
+# Editing (issue 4).
+vfd_benchmark(vfd_bench_editing bench_editing.cpp)
+target_link_libraries(vfd_bench_editing PRIVATE vfd_core)
+
 # Painterly rendering (issue 6).
 if(TARGET vfd_painterly)
   vfd_benchmark(vfd_bench_painterly bench_painterly.cpp)

@@ -2,6 +2,7 @@
 add_library(vfd_core
   src/analysis.cpp
   src/atomic_file.cpp
+  src/conley.cpp
   src/design.cpp
   src/design_field.cpp
   src/design_io.cpp
@@ -9,16 +10,20 @@ add_library(vfd_core
   src/face_quantities.cpp
   src/field_grid.cpp
   src/generators.cpp
+  src/matrix_actions.cpp
   src/mesh.cpp
   src/mesh_io.cpp
   src/mesh_io_obj.cpp
   src/mesh_io_off.cpp
   src/mesh_io_ply.cpp
   src/poincare_index.cpp
+  src/region.cpp
+  src/region_growing.cpp
   src/report_io.cpp
   src/sample_grid.cpp
   src/separatrices.cpp
   src/singularities.cpp
+  src/smoothing.cpp
   src/subdivision.cpp
   src/surface_singularity.cpp
   src/topology.cpp

@@ -21,12 +21,16 @@ vfd_test_executable(vfd_core_tests
   core/test_design_io.cpp
   core/test_elements.cpp
   core/test_generators.cpp
+  core/test_matrix_actions.cpp
   core/test_mesh.cpp
   core/test_mesh_io.cpp
+  core/test_region.cpp
+  core/test_region_growing.cpp
   core/test_report_io.cpp
   core/test_sample_grid.cpp
   core/test_separatrices.cpp
   core/test_singularities.cpp
+  core/test_smoothing.cpp
   core/test_subdivision.cpp
   core/test_vector_field.cpp
 )
