@@ -26,3 +26,9 @@ endif()
 # Editing (issue 4).
 vfd_benchmark(vfd_bench_editing bench_editing.cpp)
 target_link_libraries(vfd_bench_editing PRIVATE vfd_core)
+
+# Painterly rendering (issue 6).
+if(TARGET vfd_painterly)
+  vfd_benchmark(vfd_bench_painterly bench_painterly.cpp)
+  target_link_libraries(vfd_bench_painterly PRIVATE vfd_painterly)
+endif()

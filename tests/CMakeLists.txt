@@ -76,3 +76,11 @@ if(TARGET vfd_render)
   )
   target_link_libraries(vfd_render_tests PRIVATE vfd_render)
 endif()
+
+if(TARGET vfd_painterly)
+  vfd_test_executable(vfd_painterly_tests
+    painterly/test_paint.cpp
+    painterly/test_style.cpp
+  )
+  target_link_libraries(vfd_painterly_tests PRIVATE vfd_painterly)
+endif()
