@@ -18,3 +18,9 @@ target_link_libraries(vfd_bench_core PRIVATE vfd_core)
 # Planar design and analysis (issue 3).
 vfd_benchmark(vfd_bench_planar bench_planar.cpp)
 target_link_libraries(vfd_bench_planar PRIVATE vfd_core)
+
+# Image I/O, sRGB conversion and resizing (issue 2, images).
+if(TARGET vfd_images)
+  vfd_benchmark(vfd_bench_images bench_images.cpp)
+  target_link_libraries(vfd_bench_images PRIVATE vfd_images)
+endif()

@@ -3,6 +3,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -113,7 +114,7 @@ class QuietStderr {
     std::lock_guard<std::mutex> lock(mutex());
     if (depth()++ > 0) return;
     std::fflush(stderr);
-    saved() = ::dup(2);
+    saved() = ::fcntl(2, F_DUPFD_CLOEXEC, 3);
     const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
     if (saved() >= 0 && null >= 0) ::dup2(null, 2);
     if (null >= 0) ::close(null);

@@ -22,7 +22,10 @@
 // Image::encoding and converts only when ReadOptions asks.
 //
 // Errors: every message is one line "<file>: <problem>". OpenImageIO's own
-// error text is folded into that line; the library prints nothing.
+// error text is folded into that line; the library prints nothing. (libpng
+// prints its errors to stderr itself, so while a PNG is decoded or encoded
+// the process's stderr is pointed at /dev/null: output other threads write to
+// stderr in that window is lost. Other formats leave stderr alone.)
 //   IoError            the file is missing, unreadable or a folder; the
 //                      extension is not one of the above; the pixel data is
 //                      truncated or damaged; the output folder is missing or
