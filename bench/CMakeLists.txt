@@ -18,6 +18,20 @@ target_link_libraries(vfd_bench_core PRIVATE vfd_core)
 # Planar design and analysis (issue 3).
 vfd_benchmark(vfd_bench_planar bench_planar.cpp)
 target_link_libraries(vfd_bench_planar PRIVATE vfd_core)
+if(TARGET vfd_render)
+  target_sources(vfd_bench_planar PRIVATE bench_picture.cpp)
+  target_link_libraries(vfd_bench_planar PRIVATE vfd_render)
+endif()
+
+# Editing (issue 4).
+vfd_benchmark(vfd_bench_editing bench_editing.cpp)
+target_link_libraries(vfd_bench_editing PRIVATE vfd_core)
+
+# Painterly rendering (issue 6).
+if(TARGET vfd_painterly)
+  vfd_benchmark(vfd_bench_painterly bench_painterly.cpp)
+  target_link_libraries(vfd_bench_painterly PRIVATE vfd_painterly)
+endif()
 
 # Image I/O, sRGB conversion and resizing (issue 2, images).
 if(TARGET vfd_images)

@@ -1,0 +1,241 @@
+#include "raster.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace vfd::painterly::detail {
+
+void appendSpline(const Eigen::Vector2f* P, int n, std::vector<Segment>& out) {
+  using V = Eigen::Vector2f;
+  if (n <= 0) return;
+  if (n == 1) {
+    out.push_back({P[0].x(), P[0].y(), P[0].x(), P[0].y()});
+    return;
+  }
+  const auto Q = [&](int i) -> V {
+    if (i < 0) return 2 * P[0] - P[1];
+    if (i >= n) return 2 * P[n - 1] - P[n - 2];
+    return P[i];
+  };
+  const auto turn = [](const V& a, const V& b) {
+    const float na = a.norm(), nb = b.norm();
+    if (na <= 0 || nb <= 0) return 0.0f;
+    return std::acos(std::clamp(a.dot(b) / (na * nb), -1.0f, 1.0f));
+  };
+  V prev = P[0];
+  for (int j = 0; j + 1 < n; ++j) {
+    const V q0 = Q(j - 1), q1 = Q(j), q2 = Q(j + 1), q3 = Q(j + 2);
+    // Subdivide a span by how much the control polygon turns at its ends.
+    const float a = std::max(turn(q1 - q0, q2 - q1), turn(q2 - q1, q3 - q2));
+    const int k = std::clamp(static_cast<int>(std::ceil(a / 0.35f)), 1, 8);
+    for (int s = 1; s <= k; ++s) {
+      const float t = static_cast<float>(s) / k, t2 = t * t, t3 = t2 * t, u = 1 - t;
+      const V p = (u * u * u * q0 + (3 * t3 - 6 * t2 + 4) * q1 +
+                   (-3 * t3 + 3 * t2 + 3 * t + 1) * q2 + t3 * q3) /
+                  6.0f;
+      out.push_back({prev.x(), prev.y(), p.x(), p.y()});
+      prev = p;
+    }
+  }
+}
+
+void strokeRows(const RasterStroke& s, const Segment* segs, int height, int& rowBegin,
+                int& rowEnd) {
+  float ymin = std::numeric_limits<float>::max(), ymax = std::numeric_limits<float>::lowest();
+  for (int i = s.segBegin; i < s.segEnd; ++i) {
+    ymin = std::min({ymin, segs[i].ay, segs[i].by});
+    ymax = std::max({ymax, segs[i].ay, segs[i].by});
+  }
+  const float ro = s.radius + 0.5f;
+  // Row y (centre y + 0.5) can be covered when |y + 0.5 - yseg| <= ro.
+  rowBegin = std::max(0, static_cast<int>(std::ceil(ymin - ro - 0.5f)));
+  rowEnd = std::min(height, static_cast<int>(std::floor(ymax + ro - 0.5f)) + 1);
+  if (rowEnd < rowBegin) rowEnd = rowBegin;
+}
+
+namespace {
+
+/// The x interval where the horizontal line y = yc meets the capsule of
+/// radius r around segment s (convex, so an interval). False when empty.
+inline bool capsuleSpan(const Segment& s, float dx, float dy, float len, float r, float yc,
+                        float& lo, float& hi) {
+  lo = std::numeric_limits<float>::max();
+  hi = std::numeric_limits<float>::lowest();
+  const float r2 = r * r;
+  const float da = yc - s.ay, ha = r2 - da * da;
+  if (ha >= 0) {
+    const float h = std::sqrt(ha);
+    lo = std::min(lo, s.ax - h);
+    hi = std::max(hi, s.ax + h);
+  }
+  const float db = yc - s.by, hb = r2 - db * db;
+  if (hb >= 0) {
+    const float h = std::sqrt(hb);
+    lo = std::min(lo, s.bx - h);
+    hi = std::max(hi, s.bx + h);
+  }
+  if (len > 1e-6f && dy != 0) {
+    const float nx = -dy / len * r, ny = dx / len * r;
+    for (float sg : {1.0f, -1.0f}) {
+      const float py = s.ay + sg * ny, qy = s.by + sg * ny;
+      if ((py - yc) * (qy - yc) <= 0) {
+        const float t = (yc - py) / (qy - py);
+        const float x = s.ax + sg * nx + t * dx;
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+      }
+    }
+  }
+  return lo <= hi;
+}
+
+constexpr int kTile = 16;
+constexpr float kFinalT = 1.0f / 4096;
+
+/// Per-thread buffers of the band being composited (reused across bands).
+struct BandState {
+  std::vector<float> cover;  // rows x width, all zero between strokes
+  std::vector<int> rowMin, rowMax;
+  std::vector<float> gathered;  // rows x width x 3
+  std::vector<float> trans;     // rows x width
+  std::vector<int> tileFinal;   // final pixels per tile
+  std::vector<int> tileSize;    // pixels per tile
+};
+
+thread_local BandState band;
+
+}  // namespace
+
+BandCompositor::BandCompositor(const CanvasView& canvas, int y0, int y1, float alpha)
+    : canvas_(canvas), y0_(y0), y1_(y1), W_(canvas.width), alpha_(alpha),
+      tilesX_((canvas.width + kTile - 1) / kTile) {
+  const int rows = y1 - y0;
+  const size_t n = static_cast<size_t>(rows) * W_;
+  if (band.cover.size() < n) band.cover.assign(n, 0.0f);
+  band.rowMin.assign(rows, W_);
+  band.rowMax.assign(rows, -1);
+  band.gathered.assign(3 * n, 0.0f);
+  band.trans.assign(n, 1.0f);
+  const int tilesY = (rows + kTile - 1) / kTile;
+  band.tileFinal.assign(static_cast<size_t>(tilesX_) * tilesY, 0);
+  band.tileSize.assign(band.tileFinal.size(), 0);
+  for (int ty = 0; ty < tilesY; ++ty)
+    for (int tx = 0; tx < tilesX_; ++tx)
+      band.tileSize[static_cast<size_t>(ty) * tilesX_ + tx] =
+          (std::min(W_, (tx + 1) * kTile) - tx * kTile) * (std::min(rows, (ty + 1) * kTile) - ty * kTile);
+}
+
+bool BandCompositor::tilesFinal(int x0, int x1, int ya, int yb) const {
+  for (int ty = (ya - y0_) / kTile; ty <= (yb - y0_) / kTile; ++ty)
+    for (int tx = x0 / kTile; tx <= x1 / kTile; ++tx) {
+      const size_t t = static_cast<size_t>(ty) * tilesX_ + tx;
+      if (band.tileFinal[t] < band.tileSize[t]) return false;
+    }
+  return true;
+}
+
+void BandCompositor::addBelow(const RasterStroke& s, const Segment* segs) {
+  const int y0 = std::max(y0_, s.rowBegin), y1 = std::min(y1_, s.rowEnd);
+  if (y1 <= y0) return;
+  const int W = W_;
+  float* cover = band.cover.data();
+  int* rowMin = band.rowMin.data();
+  int* rowMax = band.rowMax.data();
+  const float* trans = band.trans.data();
+
+  const float r = s.radius, ro = r + 0.5f, ri = r - 0.5f;
+  for (int si = s.segBegin; si < s.segEnd; ++si) {
+    const Segment& g = segs[si];
+    const int gy0 = std::max(y0, static_cast<int>(std::ceil(std::min(g.ay, g.by) - ro - 0.5f)));
+    const int gy1 = std::min(y1 - 1, static_cast<int>(std::floor(std::max(g.ay, g.by) + ro - 0.5f)));
+    if (gy1 < gy0) continue;
+    const int gx0 = std::max(0, static_cast<int>(std::ceil(std::min(g.ax, g.bx) - ro - 0.5f)));
+    const int gx1 = std::min(W - 1, static_cast<int>(std::floor(std::max(g.ax, g.bx) + ro - 0.5f)));
+    if (gx1 < gx0 || tilesFinal(gx0, gx1, gy0, gy1)) continue;
+    const float dx = g.bx - g.ax, dy = g.by - g.ay;
+    const float len2 = dx * dx + dy * dy, len = std::sqrt(len2);
+    const float inv = len2 > 0 ? 1.0f / len2 : 0.0f;
+    for (int y = gy0; y <= gy1; ++y) {
+      const float yc = y + 0.5f;
+      float lo, hi;
+      if (!capsuleSpan(g, dx, dy, len, ro, yc, lo, hi)) continue;
+      const int x0 = std::max(0, static_cast<int>(std::ceil(lo - 0.5f)));
+      const int x1 = std::min(W - 1, static_cast<int>(std::floor(hi - 0.5f)));
+      if (x1 < x0) continue;
+      int xi0 = x1 + 1, xi1 = x1;  // inner (fully covered) pixels: [xi0, xi1]
+      float ilo, ihi;
+      if (ri > 0 && capsuleSpan(g, dx, dy, len, ri, yc, ilo, ihi)) {
+        xi0 = std::max(x0, static_cast<int>(std::ceil(ilo - 0.5f)));
+        xi1 = std::min(x1, static_cast<int>(std::floor(ihi - 0.5f)));
+        if (xi1 < xi0) xi0 = x1 + 1, xi1 = x1;
+      }
+      const size_t off = static_cast<size_t>(y - y0_) * W;
+      float* row = cover + off;
+      const float* t = trans + off;
+      const auto rim = [&](int x) {
+        if (row[x] >= 1.0f || t[x] <= kFinalT) return;
+        const float px = x + 0.5f - g.ax, py = yc - g.ay;
+        const float u = std::clamp((px * dx + py * dy) * inv, 0.0f, 1.0f);
+        const float ex = px - u * dx, ey = py - u * dy;
+        const float c = std::clamp(ro - std::sqrt(ex * ex + ey * ey), 0.0f, 1.0f);
+        row[x] = std::max(row[x], c);
+      };
+      const int rimEnd = std::min(xi0, x1 + 1);
+      for (int x = x0; x < rimEnd; ++x) rim(x);
+      for (int x = xi0; x <= xi1; ++x) row[x] = 1.0f;
+      for (int x = std::max(xi1 + 1, rimEnd); x <= x1; ++x) rim(x);
+      int& mn = rowMin[y - y0_];
+      int& mx = rowMax[y - y0_];
+      mn = std::min(mn, x0);
+      mx = std::max(mx, x1);
+    }
+  }
+
+  const float a0 = alpha_;
+  for (int y = y0; y < y1; ++y) {
+    int& mn = rowMin[y - y0_];
+    int& mx = rowMax[y - y0_];
+    if (mx < mn) continue;
+    const size_t off = static_cast<size_t>(y - y0_) * W;
+    float* row = cover + off;
+    float* t = band.trans.data() + off;
+    float* acc = band.gathered.data() + 3 * off;
+    std::uint8_t* fl = canvas_.flags + static_cast<size_t>(y) * W;
+    int* tileRow = band.tileFinal.data() + static_cast<size_t>((y - y0_) / kTile) * tilesX_;
+    for (int x = mn; x <= mx; ++x) {
+      const float c = row[x];
+      if (c <= 0) continue;
+      row[x] = 0.0f;
+      fl[x] |= c >= 1.0f ? (kTouched | kCovered) : kTouched;
+      if (t[x] <= kFinalT) continue;
+      const float a = a0 * c, w = t[x] * a;
+      float* p = acc + 3 * x;
+      p[0] += w * s.color[0];
+      p[1] += w * s.color[1];
+      p[2] += w * s.color[2];
+      t[x] *= 1.0f - a;
+      if (t[x] <= kFinalT) {
+        t[x] = 0.0f;
+        fl[x] |= kCovered;
+        ++tileRow[x / kTile];
+      }
+    }
+    mn = W;
+    mx = -1;
+  }
+}
+
+void BandCompositor::finish() {
+  const int W = W_;
+  for (int y = y0_; y < y1_; ++y) {
+    const size_t off = static_cast<size_t>(y - y0_) * W;
+    const float* t = band.trans.data() + off;
+    const float* acc = band.gathered.data() + 3 * off;
+    float* px = canvas_.rgb + static_cast<size_t>(y) * W * 3;
+    for (int x = 0; x < W; ++x)
+      for (int k = 0; k < 3; ++k) px[3 * x + k] = acc[3 * x + k] + t[x] * px[3 * x + k];
+  }
+}
+
+}  // namespace vfd::painterly::detail
