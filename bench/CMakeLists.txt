@@ -32,3 +32,9 @@ if(TARGET vfd_painterly)
   vfd_benchmark(vfd_bench_painterly bench_painterly.cpp)
   target_link_libraries(vfd_bench_painterly PRIVATE vfd_painterly)
 endif()
+
+# Image I/O, sRGB conversion and resizing (issue 2, images).
+if(TARGET vfd_images)
+  vfd_benchmark(vfd_bench_images bench_images.cpp)
+  target_link_libraries(vfd_bench_images PRIVATE vfd_images)
+endif()
