@@ -46,6 +46,11 @@ if(TARGET vfd_images)
     images/test_samples.cpp
   )
   target_link_libraries(vfd_images_tests PRIVATE vfd_images opencv_imgproc)
+  # Cross-checks against OpenCV's own codecs (part of libopencv-dev).
+  if(TARGET opencv_imgcodecs)
+    target_sources(vfd_images_tests PRIVATE images/test_interop.cpp)
+    target_link_libraries(vfd_images_tests PRIVATE opencv_imgcodecs)
+  endif()
 endif()
 
 # CLI tests: run the built `vfd` binary (only when it is built).

@@ -12,7 +12,9 @@
 // Samples: integer files are scaled to [0, 1] (v / 255, v / 65535) and written
 // back rounded to nearest, so 8/16-bit values round-trip exactly; float files
 // keep their values. Alpha is straight (not premultiplied) in memory and in
-// every file written here, EXR included.
+// every file written here, EXR included; PNG and TIFF files tag it as
+// unassociated (readers using libtiff's RGBA interface, e.g. OpenCV for 8-bit
+// RGBA TIFF, premultiply it on their side).
 //
 // Encoding: integer files hold sRGB-encoded samples and half/float files
 // linear ones (OpenEXR is linear by definition). Only PNG can record the
