@@ -83,7 +83,7 @@ MeshLoadResult loadMesh(const std::filesystem::path& path, const MeshLoadOptions
 struct SavePlyOptions {
   /// binary_little_endian when true, ascii otherwise.
   bool binary = true;
-  /// Optional per-vertex 3D vectors written as float properties vx vy vz
+  /// Optional per-vertex 3D vectors written as double properties vx vy vz
   /// (empty: none; otherwise one per vertex).
   std::vector<Vec3> vectors;
   /// Optional per-vertex colours written as uchar red green blue (empty: none).

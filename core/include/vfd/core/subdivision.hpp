@@ -20,8 +20,8 @@ struct SubdivisionResult {
 /// smoothed, so the surface and its vertex angles are unchanged). Face 4f+k of
 /// a round comes from face f: k = 0, 1, 2 hold corners 0, 1, 2 of f and k = 3
 /// is the middle triangle; orientation is kept. levels = 0 returns a copy.
-/// Throws InvalidInputError when levels < 0 or the result would exceed 2^31
-/// faces.
+/// Throws InvalidInputError when levels < 0 or the result would have more
+/// than (2^31 - 1) / 3 faces (half-edge ids are ints).
 SubdivisionResult subdivide(const Mesh& mesh, int levels, const MeshBuildOptions& options = {});
 
 }  // namespace vfd
