@@ -4,6 +4,8 @@ add_library(vfd_core
   src/design.cpp
   src/field_grid.cpp
   src/generators.cpp
+  src/geodesic_fmm.cpp
+  src/geodesic_heat.cpp
   src/mesh.cpp
   src/poincare_index.cpp
   src/topology.cpp

@@ -17,6 +17,7 @@ function(vfd_test_executable name)
 endfunction()
 
 vfd_test_executable(vfd_core_tests
+  core/test_geodesics.cpp
   core/test_mesh.cpp
   core/test_vector_field.cpp
 )

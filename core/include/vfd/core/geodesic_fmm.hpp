@@ -1,0 +1,87 @@
+#pragma once
+// Geodesic distance on a triangle mesh by fast marching (Kimmel and Sethian
+// 1998): a Dijkstra-like sweep whose triangle update solves for a planar wave
+// front through two known vertices, with obtuse corners split by a virtual
+// edge to a vertex found by unfolding the neighbouring triangles into the
+// corner's plane (so every update happens in an acute triangle).
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "vfd/core/mesh.hpp"
+
+namespace vfd {
+
+/// Local solver of the triangle update.
+enum class Wavefront {
+  /// Kimmel-Sethian: a planar front through the two known vertices.
+  Planar,
+  /// A circular front from a virtual source unfolded into the triangle's
+  /// plane (exact on the plane and on developable surfaces; more accurate
+  /// near a point source).
+  Circular,
+};
+
+struct FastMarchingOptions {
+  /// Local update; both use the same obtuse-corner unfolding.
+  Wavefront wavefront = Wavefront::Circular;
+  /// Split obtuse corners by unfolding (Kimmel-Sethian §4). Without it an
+  /// obtuse corner falls back to edge (Dijkstra) updates more often.
+  bool unfold_obtuse = true;
+  /// Maximum number of triangles unfolded while searching for the virtual
+  /// vertex of one obtuse corner.
+  int max_unfold_steps = 12;
+  /// Vertices farther than this (mesh units) are left at infinity and the
+  /// sweep stops there. Infinity marches the whole component.
+  double max_distance = std::numeric_limits<double>::infinity();
+};
+
+/// Fast marching solver for one mesh. The constructor precomputes the corner
+/// geometry and the virtual (unfolded) vertices of obtuse corners once; each
+/// distance() call is then a single sweep. Thread-safe for concurrent
+/// distance() calls.
+class FastMarching {
+ public:
+  /// Throws InvalidInputError when mesh is null.
+  explicit FastMarching(std::shared_ptr<const Mesh> mesh, const FastMarchingOptions& options = {});
+
+  const Mesh& mesh() const { return *mesh_; }
+
+  /// Geodesic distance (mesh units) from a surface point to every vertex;
+  /// infinity for vertices in other components or beyond max_distance. The
+  /// three vertices of the source's face start at their exact in-face distance.
+  /// Throws InvalidInputError when the point's face is out of range.
+  std::vector<double> distance(const SurfacePoint& source) const;
+
+  /// Distance from several points at once (the minimum over them).
+  std::vector<double> distance(const std::vector<SurfacePoint>& sources) const;
+
+  /// Number of obtuse corners that found a virtual vertex by unfolding.
+  int splitCorners() const { return split_corners_; }
+
+ private:
+  struct Split {
+    int vertex = -1;    // virtual vertex D
+    double dx = 0, dy = 0;  // D in the corner's 2D frame (x along the first edge)
+  };
+  std::shared_ptr<const Mesh> mesh_;
+  FastMarchingOptions options_;
+  // Per corner h = 3f + c: the other two vertices in a 2D frame with the
+  // corner at the origin and its first edge on +x: A = (a_x, 0), B.
+  std::vector<double> len_a_, len_b_;
+  std::vector<Vec2> corner_b_;
+  // Per corner: index into splits_ or -1.
+  std::vector<int> split_of_;
+  std::vector<Split> splits_;
+  std::vector<int> split_corner_;  // splits_[i] belongs to corner split_corner_[i]
+  // For every vertex D, the corners that use D as their virtual vertex (CSR).
+  std::vector<int> virtual_start_, virtual_corners_;
+  int split_corners_ = 0;
+};
+
+/// One-shot convenience: builds a FastMarching and runs one sweep.
+std::vector<double> fastMarchingDistance(std::shared_ptr<const Mesh> mesh,
+                                         const SurfacePoint& source,
+                                         const FastMarchingOptions& options = {});
+
+}  // namespace vfd
