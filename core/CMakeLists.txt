@@ -8,8 +8,12 @@ add_library(vfd_core
   src/geodesic_heat.cpp
   src/mesh.cpp
   src/poincare_index.cpp
+  src/polar_map.cpp
+  src/surface_basis.cpp
   src/topology.cpp
+  src/transport.cpp
   src/vector_field.cpp
+  src/vector_heat.cpp
 )
 target_include_directories(vfd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vfd_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)

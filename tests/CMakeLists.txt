@@ -19,6 +19,7 @@ endfunction()
 vfd_test_executable(vfd_core_tests
   core/test_geodesics.cpp
   core/test_mesh.cpp
+  core/test_polar_map.cpp
   core/test_vector_field.cpp
 )
 target_link_libraries(vfd_core_tests PRIVATE vfd_core)

@@ -16,11 +16,11 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Updates at a corner C (the origin of a 2D frame) from two known vertices at
 // p1 and p2 (counter-clockwise about C) with distances t1 and t2. Both accept
 // a value only when the characteristic reaching C passes between p1 and p2
-// (upwind) and the value is at least max(t1, t2) (causal, so the sweep stays
-// a Dijkstra-like ordering); otherwise they return infinity.
+// (upwind); otherwise they return infinity.
 //
 // Planar front (Kimmel-Sethian): T(x) = T_C + n.(x - C) with |n| = 1, the
-// larger root of the quadratic |n|^2 = 1.
+// larger root of the quadratic |n|^2 = 1, also required to be causal
+// (T_C >= max(t1, t2), their condition u < t).
 double planarUpdate(const Vec2& p1, double t1, const Vec2& p2, double t2) {
   const double g11 = p1.squaredNorm(), g12 = p1.dot(p2), g22 = p2.squaredNorm();
   const double det = g11 * g22 - g12 * g12;
@@ -56,9 +56,10 @@ double circularUpdate(const Vec2& p1, double t1, const Vec2& p2, double t2) {
   const double c1 = p1.x() * S.y() - p1.y() * S.x();  // S counter-clockwise of p1
   const double c2 = S.x() * p2.y() - S.y() * p2.x();  // S clockwise of p2
   if (c1 < 0.0 || c2 < 0.0) return kInf;
-  const double t = S.norm();
-  if (t < std::max(t1, t2)) return kInf;
-  return t;
+  // No causality test: near a point source the exact value may be below
+  // max(t1, t2) (the ray crosses p1 p2 near the closer end); accepting it
+  // keeps the plane exact and the sweep still accepts each vertex once.
+  return S.norm();
 }
 }  // namespace
 
@@ -155,20 +156,35 @@ std::vector<double> FastMarching::distance(const std::vector<SurfacePoint>& sour
     if (s.face < 0 || s.face >= m.numFaces())
       throw InvalidInputError("fast marching: source face " + std::to_string(s.face) +
                               " is out of range [0, " + std::to_string(m.numFaces()) + ")");
+    // The source face's vertices and their 1-rings start at the straight-line
+    // distance: exact in the face and on a flat neighbourhood, and within
+    // O(h^3 kappa^2) on a smooth surface, where the wave front is too curved
+    // for the marching updates to be accurate.
     const Vec3 x = s.position(m);
-    for (int c = 0; c < 3; ++c) {
-      const int v = m.face(s.face)[c];
+    auto seed = [&](int v) {
       const double d = (m.position(v) - x).norm();
       if (d < dist[v]) {
         dist[v] = d;
         heap.emplace(d, v);
       }
+    };
+    for (int c = 0; c < 3; ++c) {
+      const int v = m.face(s.face)[c];
+      seed(v);
+      if (options_.seed_one_ring)
+        for (int h : m.outgoing(v)) seed(m.head(h));
     }
   }
 
+  // A vertex may improve after it was accepted (the circular front is not
+  // causal near the source: a vertex can be reached exactly through a
+  // triangle whose other vertex is farther). It is then reopened and
+  // propagates again (label correcting); the relative margin keeps rounding
+  // from reopening anything.
   auto relax = [&](int v, double d) {
-    if (d < dist[v]) {
+    if (d < dist[v] * (1.0 - 1e-12)) {
       dist[v] = d;
+      done[v] = 0;
       heap.emplace(d, v);
     }
   };
@@ -182,7 +198,6 @@ std::vector<double> FastMarching::distance(const std::vector<SurfacePoint>& sour
     const int f = Mesh::faceOf(k), c = Mesh::cornerOf(k);
     const auto& t = m.face(f);
     const int p = t[c];
-    if (done[p]) return;
     const int a = t[(c + 1) % 3], b = t[(c + 2) % 3];
     const bool from_a = from == a;
     const Vec2 pa(len_a_[k], 0.0);
@@ -204,7 +219,6 @@ std::vector<double> FastMarching::distance(const std::vector<SurfacePoint>& sour
     const int f = Mesh::faceOf(k), c = Mesh::cornerOf(k);
     const auto& t = m.face(f);
     const int p = t[c];
-    if (done[p]) return;
     const Split& s = splits_[i];
     const int a = t[(c + 1) % 3], b = t[(c + 2) % 3];
     const Vec2 pa(len_a_[k], 0.0), pd(s.dx, s.dy);

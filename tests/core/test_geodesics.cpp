@@ -50,19 +50,22 @@ TEST(FastMarching, UnitSphereConvergesToGreatCircleDistance) {
   }
 }
 
-// A flat grid: distances are Euclidean; right triangles and their hypotenuse
-// diagonals make the planar-wave update exact up to the diagonal direction.
-TEST(FastMarching, FlatGridIsCloseToEuclidean) {
+// A flat grid: the circular front is exact (the virtual source is the
+// source); the planar front converges at first order.
+TEST(FastMarching, FlatGridIsEuclidean) {
   double previous = 1.0;
   for (int n : {16, 32, 64}) {
     auto mesh = std::make_shared<Mesh>(makePlaneGrid(1.0, 1.0, n, n));
-    const SurfacePoint src{n * n + n / 2 * 2, Vec3(1.0 / 3, 1.0 / 3, 1.0 / 3)};
+    const SurfacePoint src{n * n + n / 2 * 2, Vec3(0.2, 0.3, 0.5)};
     const Vec3 x = src.position(*mesh);
-    const auto d = FastMarching(mesh).distance(src);
-    const auto s = compare(*mesh, d, x, [](const Vec3& a, const Vec3& b) { return (a - b).norm(); },
-                           0.05);
-    EXPECT_LT(s.mean_relative, 0.01) << n;
-    EXPECT_LT(s.max_absolute, 0.02) << n;
+    auto euclid = [](const Vec3& a, const Vec3& b) { return (a - b).norm(); };
+    const auto circ = compare(*mesh, FastMarching(mesh).distance(src), x, euclid, 0.05);
+    EXPECT_LT(circ.max_absolute, 1e-12) << n;
+    FastMarchingOptions o;
+    o.wavefront = Wavefront::Planar;
+    const auto d = FastMarching(mesh, o).distance(src);
+    const auto s = compare(*mesh, d, x, euclid, 0.05);
+    EXPECT_LT(s.mean_relative, 0.04) << n;
     EXPECT_LT(s.mean_relative, previous) << n;
     previous = s.mean_relative;
     for (int v = 0; v < mesh->numVertices(); ++v)

@@ -28,6 +28,9 @@ struct FastMarchingOptions {
   /// Split obtuse corners by unfolding (Kimmel-Sethian §4). Without it an
   /// obtuse corner falls back to edge (Dijkstra) updates more often.
   bool unfold_obtuse = true;
+  /// Start the 1-rings of the source face's vertices at their straight-line
+  /// distance (not only the face's own three vertices).
+  bool seed_one_ring = true;
   /// Maximum number of triangles unfolded while searching for the virtual
   /// vertex of one obtuse corner.
   int max_unfold_steps = 12;
@@ -49,7 +52,8 @@ class FastMarching {
 
   /// Geodesic distance (mesh units) from a surface point to every vertex;
   /// infinity for vertices in other components or beyond max_distance. The
-  /// three vertices of the source's face start at their exact in-face distance.
+  /// source face's vertices (and their 1-rings, see seed_one_ring) start at
+  /// their straight-line distance.
   /// Throws InvalidInputError when the point's face is out of range.
   std::vector<double> distance(const SurfacePoint& source) const;
 

@@ -1,0 +1,121 @@
+#include "vfd/core/vector_heat.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "vfd/core/errors.hpp"
+#include "vfd/core/transport.hpp"
+#include "vfd/core/vector_field.hpp"
+
+namespace vfd {
+
+namespace {
+using Complex = std::complex<double>;
+
+// Normalized angle, at the head vertex j of half-edge h (i -> j), of the
+// direction j -> i: the second edge of j's corner in h's face.
+double reverseAngle(const Mesh& m, int h) {
+  const int k = Mesh::next(h);
+  const int j = m.tail(k);
+  return m.halfedgeAngle(k) + m.cornerAngle(Mesh::faceOf(k), Mesh::cornerOf(k)) / m.angleScale(j);
+}
+
+void checkFace(const Mesh& m, const SurfacePoint& p) {
+  if (p.face < 0 || p.face >= m.numFaces())
+    throw InvalidInputError("vector heat: center face " + std::to_string(p.face) +
+                            " is out of range [0, " + std::to_string(m.numFaces()) + ")");
+}
+}  // namespace
+
+Eigen::SparseMatrix<Complex> connectionLaplacian(const Mesh& mesh) {
+  std::vector<Eigen::Triplet<Complex>> trip;
+  trip.reserve(static_cast<size_t>(mesh.numFaces()) * 12);
+  for (int f = 0; f < mesh.numFaces(); ++f) {
+    const auto& t = mesh.face(f);
+    for (int c = 0; c < 3; ++c) {
+      const Vec3 a = mesh.position(t[(c + 1) % 3]) - mesh.position(t[c]);
+      const Vec3 b = mesh.position(t[(c + 2) % 3]) - mesh.position(t[c]);
+      const double w = 0.5 * a.dot(b) / a.cross(b).norm();
+      const int h = 3 * f + (c + 1) % 3;  // i -> j, opposite corner c
+      const int i = mesh.tail(h), j = mesh.head(h);
+      // Rotation carrying T_i to T_j along the edge.
+      const double rho = reverseAngle(mesh, h) + std::numbers::pi - mesh.halfedgeAngle(h);
+      const Complex r_ij = std::polar(1.0, rho);
+      trip.emplace_back(i, i, w);
+      trip.emplace_back(j, j, w);
+      trip.emplace_back(i, j, -w * std::conj(r_ij));
+      trip.emplace_back(j, i, -w * r_ij);
+    }
+  }
+  Eigen::SparseMatrix<Complex> L(mesh.numVertices(), mesh.numVertices());
+  L.setFromTriplets(trip.begin(), trip.end());
+  return L;
+}
+
+VectorHeat::VectorHeat(std::shared_ptr<const Mesh> mesh, const VectorHeatOptions& options)
+    : mesh_(mesh), scalar_(mesh, HeatGeodesicOptions{options.time_factor}) {
+  const Mesh& m = *mesh_;
+  const double t = scalar_.time();
+  Eigen::SparseMatrix<Complex> A = connectionLaplacian(m) * Complex(t, 0.0);
+  for (int v = 0; v < m.numVertices(); ++v) A.coeffRef(v, v) += scalar_.mass()[v];
+  vector_.compute(A);
+  if (vector_.info() != Eigen::Success)
+    throw SolverError("vector heat: factorising M + t L_conn failed (degenerate mesh?)");
+}
+
+Eigen::VectorXcd VectorHeat::diffuseVector(const Eigen::VectorXcd& rhs) const {
+  return vector_.solve(rhs);
+}
+
+std::vector<double> VectorHeat::transport(const SurfacePoint& center) const {
+  const Mesh& m = *mesh_;
+  checkFace(m, center);
+  const int n = m.numVertices();
+  // e1 of the center's face frame, moved into each vertex frame of the face
+  // along the ray from the vertex towards the center.
+  const Vec2 x = center.local(m);
+  Eigen::VectorXcd y0 = Eigen::VectorXcd::Zero(n);
+  for (int c = 0; c < 3; ++c) {
+    const double beta = cornerRayAngle(m, center.face, c, x);
+    const Vec2 w = faceToVertexFrame(m, center.face, c, Vec2(1, 0), beta);
+    y0[m.face(center.face)[c]] += std::max(center.bary[c], 1e-3) * Complex(w.x(), w.y());
+  }
+  const Eigen::VectorXcd y = diffuseVector(y0);
+  std::vector<double> out(n, 0.0);
+  for (int v = 0; v < n; ++v) out[v] = std::arg(y[v]);
+  return out;
+}
+
+LogMapResult VectorHeat::logMap(const SurfacePoint& center) const {
+  const Mesh& m = *mesh_;
+  checkFace(m, center);
+  const int n = m.numVertices();
+  LogMapResult res;
+  res.transport = transport(center);
+  res.radius = scalar_.distance(center);
+  // Radial directions at the vertices around the center: the tangent
+  // projection of the chord from the center, diffused like the frame.
+  const Vec3 xc = center.position(m);
+  Eigen::VectorXcd r0 = Eigen::VectorXcd::Zero(n);
+  std::vector<char> seeded(n, 0);
+  auto seed = [&](int v) {
+    if (seeded[v]) return;
+    seeded[v] = 1;
+    const Vec2 d = m.vertexFrame(v).toLocal(m.position(v) - xc);
+    const double len = d.norm();
+    if (len > 1e-9 * m.meanEdgeLength()) r0[v] = Complex(d.x(), d.y()) / len;
+  };
+  for (int c = 0; c < 3; ++c) {
+    const int v = m.face(center.face)[c];
+    seed(v);
+    for (int h : m.outgoing(v)) seed(m.head(h));
+  }
+  const Eigen::VectorXcd r = diffuseVector(r0);
+  res.angle.resize(n);
+  for (int v = 0; v < n; ++v) res.angle[v] = wrapToPi(std::arg(r[v]) - res.transport[v]);
+  return res;
+}
+
+}  // namespace vfd
