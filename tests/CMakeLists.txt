@@ -27,6 +27,7 @@ vfd_test_executable(vfd_core_tests
   core/test_sample_grid.cpp
   core/test_separatrices.cpp
   core/test_singularities.cpp
+  core/test_surface_field.cpp
   core/test_vector_field.cpp
 )
 target_link_libraries(vfd_core_tests PRIVATE vfd_core)

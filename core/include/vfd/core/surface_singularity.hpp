@@ -1,11 +1,14 @@
 #pragma once
 // Zero of the field inside a face whose interpolation (Eq. 10) is not linear:
-// a face with a non-Euclidean vertex on a curved mesh. The paper (§6.2.2)
-// locates it by a binary search along the edge opposite the non-Euclidean
-// vertex; this first implementation runs a damped Newton iteration on
-// VectorField::evaluateLocal with a finite-difference Jacobian, restarted from
-// several points of the face, and keeps the point of least |V| clamped into
-// the face. The surface module replaces the implementation (same contract).
+// a face with a non-Euclidean vertex on a curved mesh. With exactly one
+// non-Euclidean vertex Q (every face after the paper's 4-fold subdivision) it
+// is the paper's search (§6.2.2, Fig. 17): the field is linear on the opposite
+// edge RS and along every ray from Q, so the zero lies on the ray to the point
+// M of RS where W_QM (Q's value transported along the ray) and V_M are
+// antiparallel, found by bisection along RS, at P = (1 - m) Q + m M with
+// m = |W_QM| / (|W_QM| + |V_M|). Faces with two or three non-Euclidean
+// vertices (unsubdivided meshes) fall back to a damped Newton iteration on
+// VectorField::evaluateLocal restarted from several points.
 #include "vfd/core/vector_field.hpp"
 
 namespace vfd {
