@@ -12,12 +12,17 @@ add_library(vfd_core
   src/geodesic_fmm.cpp
   src/geodesic_heat.cpp
   src/mesh.cpp
+  src/mesh_io.cpp
+  src/mesh_io_obj.cpp
+  src/mesh_io_off.cpp
+  src/mesh_io_ply.cpp
   src/poincare_index.cpp
   src/polar_map.cpp
   src/report_io.cpp
   src/sample_grid.cpp
   src/separatrices.cpp
   src/singularities.cpp
+  src/subdivision.cpp
   src/surface_basis.cpp
   src/surface_singularity.cpp
   src/topology.cpp
