@@ -5,7 +5,10 @@
 
 #include "vfd/core/errors.hpp"
 #include "vfd/core/generators.hpp"
+#include "vfd/core/mesh_io.hpp"
 #include "vfd/core/parallel.hpp"
+#include "vfd/core/subdivision.hpp"
+#include "vfd/core/surface_basis.hpp"
 
 namespace vfd {
 
@@ -122,17 +125,78 @@ DesignedField buildPlanarDesignField(const Design& design, std::shared_ptr<const
   return out;
 }
 
+// ---- mesh domains (surface module): load, subdivide, snap, sum the surface
+// basis fields (paper §6.1).
+
+std::shared_ptr<const Mesh> loadDomainMesh(const Design& design) {
+  if (design.domain.subdivide < 0)
+    throw InvalidInputError("domain.subdivide: " + std::to_string(design.domain.subdivide) +
+                            " must be 0 or more");
+  MeshLoadResult loaded = loadMesh(design.resolvedPath());
+  if (design.domain.subdivide == 0) return std::make_shared<const Mesh>(std::move(loaded.mesh));
+  return std::make_shared<const Mesh>(subdivide(loaded.mesh, design.domain.subdivide).mesh);
+}
+
+DesignedField buildMeshDesignField(const Design& design, std::shared_ptr<const Mesh> mesh,
+                                   const DesignFieldOptions& options) {
+  if (!mesh) throw InvalidInputError("mesh design field: null mesh");
+  const Mesh& m = *mesh;
+  DesignedField out;
+  if (design.decay && (!std::isfinite(*design.decay) || !(*design.decay > 0)))
+    throw InvalidInputError("decay: " + num(*design.decay) + " must be a positive number");
+  out.decay = design.decay ? *design.decay : defaultDecay(m.bboxDiagonal());
+  std::vector<SurfaceElement> elements;
+  for (size_t i = 0; i < design.elements.size(); ++i) {
+    const Element& el = design.elements[i];
+    if (!el.at.allFinite())
+      throw InvalidInputError(elementPath(i, "at") + ": (" + num(el.at.x()) + ", " + num(el.at.y()) + ", " +
+                              num(el.at.z()) + ") is not a finite point");
+    if (!std::isfinite(el.rotation))
+      throw InvalidInputError(elementPath(i, "rotation") + ": " + num(el.rotation) +
+                              " is not a finite number");
+    if (el.decay) requirePositive(*el.decay, i, "decay");
+    SurfaceElement se;
+    se.at = closestSurfacePoint(m, el.at);
+    se.decay = el.decay ? *el.decay : out.decay;
+    Vec2 vec = Vec2::Zero();
+    if (el.type == ElementType::Regular) {
+      if (!el.vector.allFinite() || el.vector.squaredNorm() == 0.0)
+        throw InvalidInputError(elementPath(i, "vector") + ": must be a non-zero finite vector");
+      vec = projectToFace(m, se.at.face, el.vector);
+      if (!(vec.norm() > 1e-9 * el.vector.norm()))
+        throw InvalidInputError(elementPath(i, "vector") + ": (" + num(el.vector.x()) + ", " +
+                                num(el.vector.y()) + ", " + num(el.vector.z()) +
+                                ") is normal to the surface at the element (no tangent part)");
+    } else {
+      requirePositive(el.strength, i, "strength");
+      requirePositive(el.scale.x(), i, "scale[0]");
+      requirePositive(el.scale.y(), i, "scale[1]");
+    }
+    // The element's matrix and (rotated) vector in the tangent frame at its
+    // point, exactly as on the plane.
+    const BasisField b = makeBasisField(el, Vec2::Zero(), vec, se.decay);
+    se.regular = el.type == ElementType::Regular;
+    se.matrix = b.matrix;
+    se.vector = b.vector;
+    elements.push_back(se);
+  }
+  PolarMapper mapper(mesh, options.polar_map);
+  out.mesh = mesh;
+  out.field = surfaceDesignField(mapper, elements);
+  out.frame = Frame{};
+  out.size = Vec2::Zero();
+  return out;
+}
+
 DesignedField buildDesignField(const Design& design, const DesignFieldOptions& options) {
   switch (design.domain.kind) {
     case Domain::Kind::Plane:
     case Domain::Kind::Image:
       return buildPlaneOrImage(design, options);
     case Domain::Kind::Mesh:
-      // The surface module provides buildMeshDesignField(design, options) here.
-      break;
+      return buildMeshDesignField(design, loadDomainMesh(design), options);
   }
-  throw InvalidInputError("domain.kind: mesh domains ('" + design.domain.path +
-                          "') are not supported by this build (no surface module)");
+  throw InvalidInputError("domain.kind: unknown domain kind");
 }
 
 }  // namespace vfd

@@ -9,14 +9,12 @@
 
 namespace vfd {
 
-namespace {
-double halfCot(const Mesh& m, int f, int c) {
+double halfCotangent(const Mesh& m, int f, int c) {
   const auto& t = m.face(f);
   const Vec3 a = m.position(t[(c + 1) % 3]) - m.position(t[c]);
   const Vec3 b = m.position(t[(c + 2) % 3]) - m.position(t[c]);
   return 0.5 * a.dot(b) / a.cross(b).norm();
 }
-}  // namespace
 
 Eigen::SparseMatrix<double> cotanLaplacian(const Mesh& mesh) {
   std::vector<Eigen::Triplet<double>> trip;
@@ -24,7 +22,7 @@ Eigen::SparseMatrix<double> cotanLaplacian(const Mesh& mesh) {
   for (int f = 0; f < mesh.numFaces(); ++f) {
     const auto& t = mesh.face(f);
     for (int c = 0; c < 3; ++c) {
-      const double w = halfCot(mesh, f, c);  // weight of the opposite edge
+      const double w = halfCotangent(mesh, f, c);  // weight of the opposite edge
       const int i = t[(c + 1) % 3], j = t[(c + 2) % 3];
       trip.emplace_back(i, j, -w);
       trip.emplace_back(j, i, -w);
@@ -74,7 +72,7 @@ HeatGeodesics::HeatGeodesics(std::shared_ptr<const Mesh> mesh, const HeatGeodesi
     throw SolverError("heat geodesics: factorising the cotangent Laplacian failed");
   half_cot_.resize(m.numHalfedges());
   for (int f = 0; f < m.numFaces(); ++f)
-    for (int c = 0; c < 3; ++c) half_cot_[3 * f + c] = halfCot(m, f, c);
+    for (int c = 0; c < 3; ++c) half_cot_[3 * f + c] = halfCotangent(m, f, c);
 }
 
 Eigen::VectorXd HeatGeodesics::diffuse(const Eigen::VectorXd& rhs) const { return heat_.solve(rhs); }

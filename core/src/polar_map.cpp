@@ -189,16 +189,8 @@ PolarMap PolarMapper::fromDistance(const SurfacePoint& center, std::vector<doubl
       theta = uniform(rng);
       ++pm.random_angles;
     }
-    // Direction in which the geodesic arrives: grad rho at v, the
-    // corner-angle weighted mean of the fan's face gradients moved into v's
-    // frame along each corner's bisector (second order on a flat fan, unlike
-    // the one-sided gradient of the descent face).
-    Vec2 g = Vec2::Zero();
-    for (int h : m.outgoing(v)) {
-      const int ff = Mesh::faceOf(h), cc = Mesh::cornerOf(h);
-      const double a = m.cornerAngle(ff, cc);
-      g += a * faceToVertexFrame(m, ff, cc, grad[ff], 0.5 * a);
-    }
+    // Direction in which the geodesic arrives: grad rho at v.
+    const Vec2 g = vertexGradient(m, radius, v);
     if (g.squaredNorm() > 0.0) arrive = angleOf(g);
     pm.angle[v] = theta;
     pm.transport[v] = wrapToPi(arrive - theta);

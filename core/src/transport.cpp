@@ -29,4 +29,17 @@ Vec2 faceGradient(const Mesh& mesh, int f, double g0, double g1, double g2) {
   return {(d1 * p2.y() - d2 * p1.y()) / det, (p1.x() * d2 - p2.x() * d1) / det};
 }
 
+Vec2 vertexGradient(const Mesh& mesh, const std::vector<double>& g, int v) {
+  Vec2 sum = Vec2::Zero();
+  for (int h : mesh.outgoing(v)) {
+    const int f = Mesh::faceOf(h), c = Mesh::cornerOf(h);
+    const auto& t = mesh.face(f);
+    const double g0 = g[t[0]], g1 = g[t[1]], g2 = g[t[2]];
+    if (!std::isfinite(g0) || !std::isfinite(g1) || !std::isfinite(g2)) continue;
+    const double a = mesh.cornerAngle(f, c);
+    sum += a * faceToVertexFrame(mesh, f, c, faceGradient(mesh, f, g0, g1, g2), 0.5 * a);
+  }
+  return sum;
+}
+
 }  // namespace vfd

@@ -33,11 +33,8 @@ Eigen::SparseMatrix<Complex> connectionLaplacian(const Mesh& mesh) {
   std::vector<Eigen::Triplet<Complex>> trip;
   trip.reserve(static_cast<size_t>(mesh.numFaces()) * 12);
   for (int f = 0; f < mesh.numFaces(); ++f) {
-    const auto& t = mesh.face(f);
     for (int c = 0; c < 3; ++c) {
-      const Vec3 a = mesh.position(t[(c + 1) % 3]) - mesh.position(t[c]);
-      const Vec3 b = mesh.position(t[(c + 2) % 3]) - mesh.position(t[c]);
-      const double w = 0.5 * a.dot(b) / a.cross(b).norm();
+      const double w = halfCotangent(mesh, f, c);
       const int h = 3 * f + (c + 1) % 3;  // i -> j, opposite corner c
       const int i = mesh.tail(h), j = mesh.head(h);
       // Rotation carrying T_i to T_j along the edge.
@@ -95,26 +92,24 @@ LogMapResult VectorHeat::logMap(const SurfacePoint& center) const {
   LogMapResult res;
   res.transport = transport(center);
   res.radius = scalar_.distance(center);
-  // Radial directions at the vertices around the center: the tangent
-  // projection of the chord from the center, diffused like the frame.
+  // The geodesic from the center arrives at v along grad(radius); the
+  // transport preserves its angle to the center frame, so the polar angle is
+  // arg(grad radius) - arg(transported e1). Around the center, where the
+  // distance is not smooth, the tangent projection of the chord is used.
   const Vec3 xc = center.position(m);
-  Eigen::VectorXcd r0 = Eigen::VectorXcd::Zero(n);
-  std::vector<char> seeded(n, 0);
-  auto seed = [&](int v) {
-    if (seeded[v]) return;
-    seeded[v] = 1;
-    const Vec2 d = m.vertexFrame(v).toLocal(m.position(v) - xc);
-    const double len = d.norm();
-    if (len > 1e-9 * m.meanEdgeLength()) r0[v] = Complex(d.x(), d.y()) / len;
-  };
-  for (int c = 0; c < 3; ++c) {
-    const int v = m.face(center.face)[c];
-    seed(v);
-    for (int h : m.outgoing(v)) seed(m.head(h));
-  }
-  const Eigen::VectorXcd r = diffuseVector(r0);
+  const double near = 2.0 * m.meanEdgeLength();
   res.angle.resize(n);
-  for (int v = 0; v < n; ++v) res.angle[v] = wrapToPi(std::arg(r[v]) - res.transport[v]);
+  for (int v = 0; v < n; ++v) {
+    const Vec3 d = m.position(v) - xc;
+    Vec2 dir;
+    if (d.norm() < near) {
+      dir = m.vertexFrame(v).toLocal(d);
+    } else {
+      dir = vertexGradient(m, res.radius, v);
+    }
+    res.angle[v] = dir.squaredNorm() > 0.0 ? wrapToPi(std::atan2(dir.y(), dir.x()) - res.transport[v])
+                                            : 0.0;
+  }
   return res;
 }
 

@@ -155,7 +155,8 @@ TEST(Elements, InvalidElementsNameTheJsonPath) {
   Design mesh = planeDesign({});
   mesh.domain.kind = Domain::Kind::Mesh;
   mesh.domain.path = "bunny.ply";
-  EXPECT_THROW(buildDesignField(mesh), InvalidInputError);
+  // Mesh domains are built by the surface module: a missing file is an IoError.
+  EXPECT_THROW(buildDesignField(mesh), IoError);
 }
 
 }  // namespace

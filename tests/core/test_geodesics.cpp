@@ -11,6 +11,17 @@
 namespace vfd {
 namespace {
 
+// The surface point at the mesh vertex nearest to x.
+SurfacePoint atNearestVertex(const Mesh& m, const Vec3& x) {
+  int best = 0;
+  for (int v = 1; v < m.numVertices(); ++v)
+    if ((m.position(v) - x).squaredNorm() < (m.position(best) - x).squaredNorm()) best = v;
+  const int h = m.outgoing(best).front();
+  Vec3 b = Vec3::Zero();
+  b[Mesh::cornerOf(h)] = 1.0;
+  return SurfacePoint{Mesh::faceOf(h), b};
+}
+
 struct ErrorStats {
   double mean_relative = 0;
   double max_absolute = 0;
@@ -36,7 +47,7 @@ ErrorStats compare(const Mesh& mesh, const std::vector<double>& d, const Vec3& s
 TEST(FastMarching, UnitSphereConvergesToGreatCircleDistance) {
   double previous = 1.0;
   for (int level : {3, 4, 5}) {
-    auto mesh = std::make_shared<Mesh>(test::makeIcosphere(level));
+    auto mesh = std::make_shared<Mesh>(makeIcosphere(1.0, level));
     FastMarching fmm(mesh);
     const SurfacePoint src{0, Vec3(1, 0, 0)};
     const Vec3 x = src.position(*mesh);
@@ -76,8 +87,8 @@ TEST(FastMarching, FlatGridIsEuclidean) {
 TEST(FastMarching, CylinderMatchesUnrolledDistance) {
   double previous = 1.0;
   for (int n : {32, 64, 128}) {
-    auto mesh = std::make_shared<Mesh>(test::makeCylinder(1.0, 4.0, n, n / 2));
-    const SurfacePoint src{n * (n / 4) * 2, Vec3(1, 0, 0)};
+    auto mesh = std::make_shared<Mesh>(makeOpenCylinder(1.0, 4.0, n, n / 2));
+    const SurfacePoint src = atNearestVertex(*mesh, Vec3(1, 0, 2));
     const Vec3 x = src.position(*mesh);
     const auto d = FastMarching(mesh).distance(src);
     const auto s = compare(*mesh, d, x,
@@ -127,10 +138,10 @@ TEST(FastMarching, ObtuseUnfoldingImprovesPlanarUpdate) {
 }
 
 TEST(FastMarching, MaxDistanceStopsTheSweep) {
-  auto mesh = std::make_shared<Mesh>(test::makeCylinder(1.0, 4.0, 64, 8));
+  auto mesh = std::make_shared<Mesh>(makeOpenCylinder(1.0, 4.0, 64, 8));
   FastMarchingOptions opt;
   opt.max_distance = 1.0;
-  const auto d = FastMarching(mesh, opt).distance(SurfacePoint{0, Vec3(1, 0, 0)});
+  const auto d = FastMarching(mesh, opt).distance(atNearestVertex(*mesh, Vec3(1, 0, 2)));
   int finite = 0;
   for (double x : d) {
     if (std::isfinite(x)) {
@@ -148,7 +159,7 @@ TEST(FastMarching, MaxDistanceStopsTheSweep) {
 TEST(HeatGeodesics, SphereDistanceConvergesAndFactorisationIsReused) {
   double previous = 1.0;
   for (int level : {3, 4, 5}) {
-    auto mesh = std::make_shared<Mesh>(test::makeIcosphere(level));
+    auto mesh = std::make_shared<Mesh>(makeIcosphere(1.0, level));
     HeatGeodesics heat(mesh);
     for (int f : {0, mesh->numFaces() / 3}) {
       const SurfacePoint src{f, Vec3(0.2, 0.5, 0.3)};

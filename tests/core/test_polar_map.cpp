@@ -51,7 +51,7 @@ AngleErrors sphereErrors(const Mesh& m, const PolarMap& pm, double max_radius) {
 }
 
 TEST(PolarMap, TwoRegionOnSphereMatchesExactPolarAngleAndTransport) {
-  auto mesh = std::make_shared<Mesh>(test::makeIcosphere(4));
+  auto mesh = std::make_shared<Mesh>(makeIcosphere(1.0, 4));
   PolarMapper mapper(mesh);
   const SurfacePoint c{17, Vec3(0.3, 0.3, 0.4)};
   const PolarMap pm = mapper.compute(c);
@@ -68,7 +68,7 @@ TEST(PolarMap, TwoRegionOnSphereMatchesExactPolarAngleAndTransport) {
 }
 
 TEST(PolarMap, TracingToTheDiskItselfAgreesWithTheLinearTimeVariant) {
-  auto mesh = std::make_shared<Mesh>(test::makeIcosphere(3));
+  auto mesh = std::make_shared<Mesh>(makeIcosphere(1.0, 3));
   PolarMapOptions o;
   o.trace_to_disk = true;
   const SurfacePoint c{5, Vec3(0.2, 0.2, 0.6)};
@@ -89,22 +89,22 @@ TEST(PolarMap, TracingToTheDiskItselfAgreesWithTheLinearTimeVariant) {
 }
 
 TEST(PolarMap, VectorHeatLogMapOnSphere) {
-  auto mesh = std::make_shared<Mesh>(test::makeIcosphere(4));
+  auto mesh = std::make_shared<Mesh>(makeIcosphere(1.0, 4));
   PolarMapOptions o;
   o.method = PolarMapMethod::VectorHeat;
   PolarMapper mapper(mesh, o);
   const PolarMap pm = mapper.compute(SurfacePoint{17, Vec3(0.3, 0.3, 0.4)});
   EXPECT_EQ(pm.random_angles, 0);
-  const AngleErrors e = sphereErrors(*mesh, pm, 0.75 * std::numbers::pi);
-  EXPECT_LT(e.mean_angle, 0.05);
-  EXPECT_LT(e.mean_transport, 0.05);
+  const AngleErrors e = sphereErrors(*mesh, pm, 0.9 * std::numbers::pi);
+  EXPECT_LT(e.mean_angle, 0.01);
+  EXPECT_LT(e.mean_transport, 0.01);
 }
 
 // The polar angle is consistent around the element: walking once around a
 // geodesic circle, theta increases monotonically (counter-clockwise about the
 // normal) and winds exactly once.
 TEST(PolarMap, PolarAngleWindsOnceAroundTheElement) {
-  auto mesh = std::make_shared<Mesh>(test::makeIcosphere(4));
+  auto mesh = std::make_shared<Mesh>(makeIcosphere(1.0, 4));
   for (PolarMapMethod method : {PolarMapMethod::TwoRegion, PolarMapMethod::VectorHeat}) {
     PolarMapOptions o;
     o.method = method;
@@ -171,7 +171,7 @@ TEST(PolarMap, PlaneGridIsEuclideanPolarCoordinates) {
 }
 
 TEST(PolarMap, RejectsBadOptionsAndFaces) {
-  auto mesh = std::make_shared<Mesh>(test::makeIcosphere(1));
+  auto mesh = std::make_shared<Mesh>(makeIcosphere(1.0, 1));
   PolarMapOptions o;
   o.disk_share = 0.0;
   EXPECT_THROW(PolarMapper(mesh, o), InvalidInputError);

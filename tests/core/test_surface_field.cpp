@@ -1,17 +1,21 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <numbers>
-#include <map>
 #include <random>
 
 #include "surface_test_meshes.hpp"
+#include "vfd/core/design_field.hpp"
 #include "vfd/core/elements.hpp"
+#include "vfd/core/errors.hpp"
+#include "vfd/core/mesh_io.hpp"
 #include "vfd/core/generators.hpp"
 #include "vfd/core/poincare_index.hpp"
 #include "vfd/core/separatrices.hpp"
 #include "vfd/core/singularities.hpp"
+#include "vfd/core/subdivision.hpp"
 #include "vfd/core/surface_basis.hpp"
 #include "vfd/core/transport.hpp"
 
@@ -38,32 +42,11 @@ SurfaceElement regular(const Mesh& m, const Vec3& at, const Vec3& v, double deca
   return e;
 }
 
-// A curved mesh with Euclidean and non-Euclidean vertices (an icosphere whose
-// faces are split 4-fold without moving the midpoints, as in §6.2.1) and
-// random vertex values.
-std::shared_ptr<Mesh> splitFourFold(const Mesh& base) {
-  std::vector<Vec3> p = base.positions();
-  std::vector<Eigen::Vector3i> f;
-  std::map<std::pair<int, int>, int> mid;
-  auto midpoint = [&](int a, int b) {
-    const auto key = std::minmax(a, b);
-    auto it = mid.find(key);
-    if (it != mid.end()) return it->second;
-    p.push_back(0.5 * (p[a] + p[b]));
-    mid.emplace(key, static_cast<int>(p.size()) - 1);
-    return static_cast<int>(p.size()) - 1;
-  };
-  for (const auto& t : base.faces()) {
-    const int a = midpoint(t[0], t[1]), b = midpoint(t[1], t[2]), c = midpoint(t[2], t[0]);
-    f.emplace_back(t[0], a, c);
-    f.emplace_back(t[1], b, a);
-    f.emplace_back(t[2], c, b);
-    f.emplace_back(a, b, c);
-  }
-  return std::make_shared<Mesh>(std::move(p), std::move(f));
+// A curved mesh with Euclidean and non-Euclidean vertices: the paper's 4-fold
+// subdivision of an icosphere (§6.2.1).
+std::shared_ptr<Mesh> subdividedSphere(int levels) {
+  return std::make_shared<Mesh>(subdivide(makeIcosphere(1.0, levels), 1).mesh);
 }
-
-std::shared_ptr<Mesh> subdividedSphere(int levels) { return splitFourFold(test::makeIcosphere(levels)); }
 
 std::vector<SurfaceElement> randomDesign(const Mesh& m, std::mt19937& rng) {
   std::uniform_int_distribution<int> count(1, 4), face(0, m.numFaces() - 1), type(0, 5);
@@ -106,24 +89,24 @@ void expectPoincareHopf(std::shared_ptr<const Mesh> mesh, PolarMapMethod method,
 }
 
 TEST(SurfaceField, PoincareHopfOnIcosphere) {
-  expectPoincareHopf(std::make_shared<Mesh>(test::makeIcosphere(3)), PolarMapMethod::TwoRegion,
+  expectPoincareHopf(std::make_shared<Mesh>(makeIcosphere(1.0, 3)), PolarMapMethod::TwoRegion,
                      200, "icosphere");
 }
 
 TEST(SurfaceField, PoincareHopfOnTorus) {
-  expectPoincareHopf(std::make_shared<Mesh>(test::makeTorus(1.0, 0.35, 40, 20)),
+  expectPoincareHopf(std::make_shared<Mesh>(makeTorus(1.0, 0.35, 40, 20)),
                      PolarMapMethod::TwoRegion, 200, "torus");
 }
 
 TEST(SurfaceField, PoincareHopfWithVectorHeatLogMap) {
-  expectPoincareHopf(std::make_shared<Mesh>(test::makeTorus(1.0, 0.35, 32, 16)),
+  expectPoincareHopf(std::make_shared<Mesh>(makeTorus(1.0, 0.35, 32, 16)),
                      PolarMapMethod::VectorHeat, 50, "torus_vector_heat");
 }
 
 // Fig. 14 left: one source on a sphere gives a dipole: exactly one source and
 // one sink (and nothing else).
 TEST(SurfaceField, SingleSourceOnSphereIsADipole) {
-  auto mesh = std::make_shared<Mesh>(test::makeIcosphere(4));
+  auto mesh = std::make_shared<Mesh>(makeIcosphere(1.0, 4));
   for (PolarMapMethod method : {PolarMapMethod::TwoRegion, PolarMapMethod::VectorHeat}) {
     PolarMapOptions o;
     o.method = method;
@@ -151,7 +134,7 @@ TEST(SurfaceField, SingleSourceOnSphereIsADipole) {
 // Fig. 14 middle: three regular elements along the torus ring give a field
 // without singularities.
 TEST(SurfaceField, ThreeRegularElementsOnTorusAreSingularityFree) {
-  auto mesh = std::make_shared<Mesh>(test::makeTorus(1.0, 0.35, 48, 24));
+  auto mesh = std::make_shared<Mesh>(makeTorus(1.0, 0.35, 48, 24));
   PolarMapper mapper(mesh);
   std::vector<SurfaceElement> els;
   for (int k = 0; k < 3; ++k) {
@@ -169,7 +152,7 @@ TEST(SurfaceField, ThreeRegularElementsOnTorusAreSingularityFree) {
 // subdivided) torus: both appear at their elements with their rotation sense,
 // with two saddles between them; the index sum is 0.
 TEST(SurfaceField, TwoCentersOnTorus) {
-  auto mesh = splitFourFold(test::makeTorus(1.0, 0.35, 48, 24));
+  auto mesh = std::make_shared<Mesh>(subdivide(makeTorus(1.0, 0.35, 48, 24), 1).mesh);
   PolarMapper mapper(mesh);
   const Vec3 a(1.35, 0, 0), b(-1.35, 0, 0);
   const VectorField field = surfaceDesignField(
@@ -205,7 +188,7 @@ Vec2 edgeCoordinates(const Vec2& dir, const Vec2& v) {
 }
 
 TEST(SurfaceField, InterpolationIsContinuousAcrossEveryEdge) {
-  for (auto mesh : {subdividedSphere(1), std::make_shared<Mesh>(test::makeTorus(1, 0.4, 16, 8))}) {
+  for (auto mesh : {subdividedSphere(1), std::make_shared<Mesh>(makeTorus(1, 0.4, 16, 8))}) {
     const VectorField field = randomField(mesh, 5);
     double worst = 0;
     for (int h = 0; h < mesh->numHalfedges(); ++h) {
@@ -340,6 +323,46 @@ TEST(SurfaceField, TrajectoriesInAOneRingNeverCross) {
   size_t points = 0;
   for (const auto& t : trajs) points += t.points.size();
   EXPECT_GT(points, 32u * 20);
+}
+
+// The design document's mesh domain: load, subdivide, snap, project, sum.
+TEST(MeshDesignField, SourceOnASphereFileGivesADipoleAndBadVectorsAreRejected) {
+  const auto dir = std::filesystem::temp_directory_path() / "vfd_mesh_design_field_test";
+  std::filesystem::create_directories(dir);
+  savePly(dir / "ball.ply", makeIcosphere(2.0, 3));
+  Design d;
+  d.domain.kind = Domain::Kind::Mesh;
+  d.domain.path = "ball.ply";
+  d.domain.subdivide = 1;
+  d.base_dir = dir;
+  Element e;
+  e.type = ElementType::Source;
+  e.at = Vec3(0.05, 0.03, 2.5);  // off the surface: snapped next to the north pole
+  d.elements.push_back(e);
+  const DesignedField df = buildDesignField(d);
+  EXPECT_EQ(df.mesh->numFaces(), 1280 * 4);
+  EXPECT_NEAR(df.decay, 16.0 / df.mesh->bboxDiagonal() / df.mesh->bboxDiagonal(), 1e-15);
+  const auto sings = findSingularities(df.field);
+  ASSERT_EQ(sings.size(), 2u);
+  for (const auto& s : sings) {
+    if (s.position.z() > 0) EXPECT_GT(s.position.z(), 1.99) << toString(s.type);
+    else EXPECT_LT(s.position.z(), -1.9) << toString(s.type);
+    EXPECT_TRUE(s.type == SingularityType::Source || s.type == SingularityType::Sink)
+        << toString(s.type) << " at " << s.position.transpose();
+  }
+  // A regular element whose vector is normal to the surface has no tangent part.
+  Element r;
+  r.type = ElementType::Regular;
+  r.at = Vec3(0.3, 0.2, 2);
+  r.vector = df.mesh->faceNormal(closestSurfacePoint(*df.mesh, r.at).face);
+  d.elements = {r};
+  try {
+    buildDesignField(d);
+    ADD_FAILURE() << "expected InvalidInputError";
+  } catch (const InvalidInputError& err) {
+    EXPECT_NE(std::string(err.what()).find("elements[0].vector"), std::string::npos) << err.what();
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -7,10 +7,12 @@
 //          document pixels (x right, y down), frame e1 = +x, e2 = -y;
 //   image  the same with the photo's size (DesignFieldOptions::image_size: the
 //          caller reads it, so the core needs no image I/O);
-//   mesh   provided by the surface module (mesh loading, subdivision, surface
-//          basis fields with geodesic distances); until that is built in,
-//          buildDesignField rejects mesh domains with InvalidInputError. It
-//          slots in as buildMeshDesignField in design_field.cpp's dispatch.
+//   mesh   the domain's mesh file (loadMesh) after `subdivide` levels of the
+//          paper's 4-fold subdivision; each element snapped to the nearest
+//          surface point, a regular element's vector projected onto the
+//          tangent plane there, and the surface basis fields (geodesic polar
+//          map, decay in geodesic distance, transport) summed at the vertices
+//          (surface_basis.hpp).
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -18,6 +20,7 @@
 
 #include "vfd/core/design.hpp"
 #include "vfd/core/elements.hpp"
+#include "vfd/core/polar_map.hpp"
 #include "vfd/core/vector_field.hpp"
 
 namespace vfd {
@@ -28,6 +31,9 @@ struct DesignFieldOptions {
   std::function<Vec2(const std::filesystem::path&)> image_size;
   /// Worker threads for sampling the elements (0 = all hardware threads).
   int threads = 0;
+  /// Mesh domains: how the geodesic polar maps are computed (method, disk
+  /// share, seed of the random angles where tracing fails).
+  PolarMapOptions polar_map;
 };
 
 struct DesignedField {
@@ -54,8 +60,8 @@ double defaultDecay(double diagonal);
 /// element outside the domain, a zero or non-finite regular vector, a
 /// non-positive or non-finite strength, scale or decay, a non-finite rotation,
 /// a non-positive domain size or resolution, an image domain without
-/// options.image_size, and mesh domains (see above). IoError from image_size
-/// passes through.
+/// options.image_size. IoError from image_size and from loading a mesh passes
+/// through.
 DesignedField buildDesignField(const Design& design, const DesignFieldOptions& options = {});
 
 /// Plane/image builder on a given domain mesh (a z = 0 mesh with normal -z,
@@ -64,6 +70,19 @@ DesignedField buildDesignField(const Design& design, const DesignFieldOptions& o
 /// caller reuse one mesh for many designs. Throws as buildDesignField.
 DesignedField buildPlanarDesignField(const Design& design, std::shared_ptr<const Mesh> mesh,
                                      const Vec2& size, const DesignFieldOptions& options = {});
+
+/// Mesh domains: loads design.resolvedPath() and applies domain.subdivide
+/// levels of 4-fold subdivision. Throws IoError / InvalidInputError from
+/// loadMesh, InvalidInputError for a negative subdivide.
+std::shared_ptr<const Mesh> loadDomainMesh(const Design& design);
+
+/// Mesh builder on a given (already subdivided) mesh: snaps the elements to
+/// the surface and sums their surface basis fields. Throws InvalidInputError
+/// (message names the JSON path) for a non-finite position, a regular vector
+/// that is zero or normal to the surface, a non-positive strength, scale or
+/// decay, a non-finite rotation.
+DesignedField buildMeshDesignField(const Design& design, std::shared_ptr<const Mesh> mesh,
+                                   const DesignFieldOptions& options = {});
 
 /// Samples basis fields (frame coordinates of `frame`) at the vertices of
 /// mesh into vertex-frame values.

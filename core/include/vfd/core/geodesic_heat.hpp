@@ -23,6 +23,10 @@ struct HeatGeodesicOptions {
 /// weights' magnitudes) of a mesh, n x n.
 Eigen::SparseMatrix<double> cotanLaplacian(const Mesh& mesh);
 
+/// Half the cotangent of the interior angle at corner c of face f: the
+/// weight this face gives the opposite edge in the cotangent Laplacian.
+double halfCotangent(const Mesh& mesh, int f, int c);
+
 /// Lumped (barycentric) vertex areas, one third of each incident face.
 Eigen::VectorXd vertexAreas(const Mesh& mesh);
 

@@ -3,6 +3,7 @@
 // (its frame, angles normalized as in Eq. 10) and the frame of one of its
 // faces, and for rotating local 2D vectors.
 #include <cmath>
+#include <vector>
 
 #include "vfd/core/mesh.hpp"
 
@@ -20,6 +21,12 @@ Vec2 faceToVertexFrame(const Mesh& mesh, int f, int c, const Vec2& w, double bet
 /// Gradient (face frame, constant in the face) of the linear interpolation of
 /// per-vertex values g on face f.
 Vec2 faceGradient(const Mesh& mesh, int f, double g0, double g1, double g2);
+
+/// Gradient of the linear interpolation of per-vertex values g at vertex v,
+/// in v's frame: the corner-angle weighted mean of the fan's face gradients,
+/// each moved into the vertex frame along its corner's bisector (second order
+/// on a flat fan). Faces with a non-finite value are skipped.
+Vec2 vertexGradient(const Mesh& mesh, const std::vector<double>& g, int v);
 
 /// Angle wrapped to (-pi, pi].
 double wrapToPi(double a);

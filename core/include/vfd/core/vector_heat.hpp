@@ -1,9 +1,15 @@
 #pragma once
-// The vector heat method (Sharp, Soliman, Crane 2019): parallel transport and
-// the logarithmic map from a point by diffusing vectors with the connection
-// Laplacian, whose edge rotations come from the mesh's normalized half-edge
-// angles (the same discrete connection as Eq. 10). The complex system
-// M + t L_conn and the scalar heat systems are factorised once and reused.
+// The vector heat method (Sharp, Soliman, Crane 2019): parallel transport from
+// a point by diffusing a vector with the connection Laplacian, whose edge
+// rotations come from the mesh's normalized half-edge angles (the same
+// discrete connection as Eq. 10), then normalising. The log map's radius is
+// the heat-method distance; its angle is the direction in which the geodesic
+// arrives (grad of the distance) measured against the transported center
+// frame, which parallel transport along that geodesic preserves (Definition
+// 6.1). (Sharp et al. diffuse a radial field instead; seeding it on the
+// uneven 1-ring of a point biased the angle by ~0.08 rad on an icosphere,
+// the gradient by ~0.005.) The complex system M + t L_conn and the scalar
+// heat systems are factorised once and reused.
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <complex>
