@@ -2,6 +2,7 @@
 add_library(vfd_core
   src/analysis.cpp
   src/atomic_file.cpp
+  src/conley.cpp
   src/design.cpp
   src/design_field.cpp
   src/design_io.cpp
@@ -11,6 +12,7 @@ add_library(vfd_core
   src/generators.cpp
   src/geodesic_fmm.cpp
   src/geodesic_heat.cpp
+  src/matrix_actions.cpp
   src/mesh.cpp
   src/mesh_io.cpp
   src/mesh_io_obj.cpp
@@ -18,10 +20,13 @@ add_library(vfd_core
   src/mesh_io_ply.cpp
   src/poincare_index.cpp
   src/polar_map.cpp
+  src/region.cpp
+  src/region_growing.cpp
   src/report_io.cpp
   src/sample_grid.cpp
   src/separatrices.cpp
   src/singularities.cpp
+  src/smoothing.cpp
   src/subdivision.cpp
   src/surface_basis.cpp
   src/surface_singularity.cpp
