@@ -4,6 +4,7 @@
 #include <memory>
 #include <random>
 
+#include "core/linear_field.hpp"
 #include "vfd/core/errors.hpp"
 #include "vfd/core/generators.hpp"
 #include "vfd/core/sample_grid.hpp"
@@ -11,13 +12,7 @@
 namespace vfd {
 namespace {
 
-// V = A p + b in frame coordinates (x, -y).
-VectorField linearField(std::shared_ptr<const Mesh> mesh, const Mat2& a, const Vec2& b) {
-  VectorField f(mesh);
-  for (int v = 0; v < mesh->numVertices(); ++v)
-    f.setValue(v, a * mesh->vertexFrame(v).toLocal(mesh->position(v)) + b);
-  return f;
-}
+using test::linearField;
 
 // Document vector of that field at document point (x, y).
 Vec2 docLinear(const Mat2& a, const Vec2& b, double x, double y) {

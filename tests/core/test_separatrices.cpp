@@ -1,9 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <memory>
 #include <numbers>
 
+#include "core/linear_field.hpp"
 #include "vfd/core/analysis.hpp"
 #include "vfd/core/design_field.hpp"
 #include "vfd/core/generators.hpp"
@@ -12,12 +14,7 @@
 namespace vfd {
 namespace {
 
-VectorField linearField(std::shared_ptr<const Mesh> mesh, const Mat2& a, const Vec2& b) {
-  VectorField f(mesh);
-  for (int v = 0; v < mesh->numVertices(); ++v)
-    f.setValue(v, a * mesh->vertexFrame(v).toLocal(mesh->position(v)) + b);
-  return f;
-}
+using test::linearField;
 
 Element element(ElementType t, double x, double y) {
   Element e;
@@ -143,6 +140,60 @@ TEST(Separatrices, UniformFieldTraceEndsOnTheBoundary) {
   EXPECT_NEAR(t.length, 9.5 * std::sqrt(1 + 0.09), 1e-9);
   // Every recorded point lies on the straight line.
   for (const Vec3& p : t.points) EXPECT_NEAR(p.y() - 5 - 0.3 * (p.x() - 0.5), 0.0, 1e-9);
+}
+
+// A strip folded by 60 degrees along u = 2 (developable: every vertex is
+// Euclidean). The field is the intrinsic constant +u direction, given at each
+// vertex through the normalized angle of one of its half-edges. A trace must cross the
+// fold by unfolding and stay on its line v = const, reaching u = 4 after
+// exactly the unfolded distance.
+TEST(Separatrices, TraceCrossesAFoldByUnfolding) {
+  const int nu = 8, nv = 4;
+  const double fold = std::numbers::pi / 3;
+  std::vector<Vec3> pos;
+  for (int j = 0; j <= nv; ++j)
+    for (int i = 0; i <= nu; ++i) {
+      const double u = 0.5 * i, v = 0.5 * j;
+      pos.push_back(u <= 2 ? Vec3(u, v, 0)
+                           : Vec3(2 + (u - 2) * std::cos(fold), v, (u - 2) * std::sin(fold)));
+    }
+  std::vector<Eigen::Vector3i> tris;
+  auto id = [&](int i, int j) { return j * (nu + 1) + i; };
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      tris.emplace_back(id(i, j), id(i + 1, j), id(i, j + 1));
+      tris.emplace_back(id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+    }
+  auto mesh = std::make_shared<const Mesh>(std::move(pos), std::move(tris));
+  ASSERT_FALSE(mesh->isPlanar());
+  VectorField f(mesh);
+  for (int v = 0; v < mesh->numVertices(); ++v) {
+    // +u in the face of one outgoing half-edge, as an angle from that edge.
+    const int h = mesh->outgoing(v).front();
+    const int face = Mesh::faceOf(h);
+    const Vec3 c = (mesh->position(mesh->face(face)[0]) + mesh->position(mesh->face(face)[1]) +
+                    mesh->position(mesh->face(face)[2])) / 3.0;
+    const Vec3 du = c.x() < 2 ? Vec3(1, 0, 0) : Vec3(std::cos(fold), 0, std::sin(fold));
+    const Vec3 e = (mesh->position(mesh->head(h)) - mesh->position(v)).normalized();
+    const double phi = std::atan2(e.cross(du).dot(mesh->faceNormal(face)), e.dot(du));
+    const double angle = mesh->halfedgeAngle(h) + phi;
+    f.setValue(v, Vec2(std::cos(angle), std::sin(angle)));
+  }
+  const StreamlineTracer tracer(f, {});
+  // Start at (u, v) = (0.3, 0.7) in the first flat half.
+  int face = 0;
+  Vec2 x = Vec2::Zero();
+  const Frame& fr = mesh->faceFrame(0);
+  ASSERT_TRUE(tracer.moveStraight(face, x, fr.toLocal(Vec3(0.3, 0.7, 0) - mesh->position(mesh->face(0)[0]))));
+  const Trajectory t = tracer.trace(face, x, true);
+  EXPECT_EQ(t.end, Separatrix::End::Boundary);
+  EXPECT_NEAR(t.length, 4.0 - 0.3, 1e-9);
+  for (const Vec3& p : t.points) EXPECT_NEAR(p.y(), 0.7, 1e-9);
+  const Vec3 end(2 + 2 * std::cos(fold), 0.7, 2 * std::sin(fold));
+  EXPECT_NEAR((t.points.back() - end).norm(), 0.0, 1e-9);
+  bool crossed = false;
+  for (const Vec3& p : t.points) crossed |= p.z() > 0.5;
+  EXPECT_TRUE(crossed);
 }
 
 TEST(Analysis, EmptyFieldHasNoTopology) {

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <random>
 
+#include "core/linear_field.hpp"
 #include "vfd/core/design_field.hpp"
 #include "vfd/core/face_quantities.hpp"
 #include "vfd/core/generators.hpp"
@@ -18,13 +19,7 @@
 namespace vfd {
 namespace {
 
-// Field V(p) = A p + b in frame coordinates (p = frame position of a vertex).
-VectorField linearField(std::shared_ptr<const Mesh> mesh, const Mat2& a, const Vec2& b) {
-  VectorField f(mesh);
-  for (int v = 0; v < mesh->numVertices(); ++v)
-    f.setValue(v, a * mesh->vertexFrame(v).toLocal(mesh->position(v)) + b);
-  return f;
-}
+using test::linearField;
 
 SingularityType expectedType(ElementType t) {
   switch (t) {
