@@ -149,8 +149,11 @@ Trajectory StreamlineTracer::trace(int f, const Vec2& x0, bool forward, int igno
   double h = std::clamp(opt_.initial_step * edge_, hmin, hmax);
   double cap = std::numeric_limits<double>::infinity();
   int approach = 0, immediate = 0;
+  bool moved = false;  // an accepted step since the last edge crossing
   bool ignoring = ignore >= 0;
-  std::unordered_map<int, double> crossings;
+  // Per directed half-edge: last crossing parameter and the gap to the one
+  // before (-1: none yet).
+  std::unordered_map<int, std::pair<double, double>> crossings;
 
   auto singularityIn = [&](int face, int& first) {
     auto it = std::lower_bound(face_sing_.begin(), face_sing_.end(), std::make_pair(face, -1));
@@ -232,6 +235,7 @@ Trajectory StreamlineTracer::trace(int f, const Vec2& x0, bool forward, int igno
       out.max_error = std::max(out.max_error, err);
       out.length += (y - x).norm();
       x = y;
+      moved = true;
       out.points.push_back(world(f, x));
       out.faces.push_back(f);
       if (hu == h)
@@ -254,11 +258,16 @@ Trajectory StreamlineTracer::trace(int f, const Vec2& x0, bool forward, int igno
     if (to_edge > snap) {
       ++out.accepted_steps;
       out.max_error = std::max(out.max_error, err);
-      immediate = 0;
-    } else if (++immediate > 32) {
+      moved = true;
+    }
+    // Crossings without any progress (hopping around a vertex or along an
+    // edge the flow is tangent to) are limited.
+    immediate = moved ? 0 : immediate + 1;
+    if (immediate > 32) {
       finish(Separatrix::End::Stalled, -1);
       return out;
     }
+    moved = false;
     out.length += (q - x).norm();
     x = q;
     if (to_edge > snap) {
@@ -270,23 +279,31 @@ Trajectory StreamlineTracer::trace(int f, const Vec2& x0, bool forward, int igno
     const int tw = m.twin(ep.halfedge);
     if (tw < 0) {
       if (to_edge <= snap) {
-        out.points.push_back(world(f, x));
-        out.faces.push_back(f);
+        out.points.back() = world(f, x);
+        out.faces.back() = f;
       }
       finish(Separatrix::End::Boundary, -1);
       return out;
     }
     if (immediate == 0) {
-      auto [it, fresh] = crossings.emplace(ep.halfedge, ep.t);
+      auto [it, fresh] = crossings.emplace(ep.halfedge, std::make_pair(ep.t, -1.0));
       if (!fresh) {
         const double len = (m.cornerLocal(f, (Mesh::cornerOf(ep.halfedge) + 1) % 3) -
                             m.cornerLocal(f, Mesh::cornerOf(ep.halfedge)))
                                .norm();
-        if (std::abs(it->second - ep.t) * len <= opt_.loop_tolerance * edge_) {
-          finish(Separatrix::End::Loop, -1);
-          return out;
+        const double gap = std::abs(it->second.first - ep.t) * len;
+        const double prev_gap = it->second.second;
+        if (gap <= opt_.loop_tolerance * edge_) {
+          // Closed, unless the crossings still creep towards a cycle: with
+          // gaps shrinking by rho per turn the cycle is about
+          // gap * rho / (1 - rho) away.
+          const double rho = prev_gap > 0 ? gap / prev_gap : 1.0;
+          if (rho >= 1.0 || gap * rho / (1.0 - rho) <= opt_.loop_closure * edge_) {
+            finish(Separatrix::End::Loop, -1);
+            return out;
+          }
         }
-        it->second = ep.t;
+        it->second = {ep.t, gap};
       }
     }
     const int g = Mesh::faceOf(tw);

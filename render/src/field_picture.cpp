@@ -213,6 +213,8 @@ Rgb separatrixColor(Separatrix::Kind kind) {
   return kind == Separatrix::Kind::Incoming ? Rgb{0.0f, 0.75f, 0.0f} : Rgb{0.90f, 0.0f, 0.0f};
 }
 
+Rgb periodicOrbitColor() { return {0.15f, 0.35f, 1.0f}; }
+
 Image fieldPicture(const VectorField& field, const Topology& topology,
                    const PictureOptions& options) {
   const Mesh& mesh = field.mesh();
@@ -338,6 +340,11 @@ Image fieldPicture(const VectorField& field, const Topology& topology,
       for (size_t i = 1; i < s.points.size(); ++i)
         canvas.segment(toPixel(s.points[i - 1]), toPixel(s.points[i]), options.separatrix_width, c);
     }
+  if (options.draw_periodic_orbits)
+    for (const PeriodicOrbit& o : topology.periodic_orbits)
+      for (size_t i = 1; i < o.points.size(); ++i)
+        canvas.segment(toPixel(o.points[i - 1]), toPixel(o.points[i]), options.separatrix_width,
+                       periodicOrbitColor());
   if (options.draw_singularities) {
     const Rgb black{0, 0, 0}, white{1, 1, 1};
     for (const Singularity& s : topology.singularities) {

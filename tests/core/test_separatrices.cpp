@@ -196,6 +196,82 @@ TEST(Separatrices, TraceCrossesAFoldByUnfolding) {
   EXPECT_TRUE(crossed);
 }
 
+// A limit cycle: V = (1 - |p|^2 / R^2) p + J p around c, sampled on the grid.
+// A trace from outside winds onto the attracting cycle and ends with Loop;
+// periodicOrbitsOf turns its last turn into an attracting orbit of radius ~R.
+TEST(Separatrices, TraceWindsOntoALimitCycle) {
+  auto mesh = std::make_shared<const Mesh>(makePlaneGrid(40, 40, 80, 80));
+  const Vec2 c(20, -20);
+  const double R = 10;
+  VectorField f(mesh);
+  for (int v = 0; v < mesh->numVertices(); ++v) {
+    const Vec2 p = mesh->vertexFrame(v).toLocal(mesh->position(v)) - c;
+    f.setValue(v, (1 - p.squaredNorm() / (R * R)) * p + Vec2(-p.y(), p.x()));
+  }
+  const StreamlineTracer tracer(f, {});
+  int face = 0;
+  Vec2 x = Vec2::Zero();
+  ASSERT_TRUE(tracer.moveStraight(face, x, c + Vec2(14, 0)));
+  const Trajectory t = tracer.trace(face, x, true);
+  ASSERT_EQ(t.end, Separatrix::End::Loop);
+  Separatrix sep;
+  sep.kind = Separatrix::Kind::Outgoing;
+  sep.points = t.points;
+  sep.end = t.end;
+  const double edge = mesh->meanEdgeLength();
+  const auto orbits = periodicOrbitsOf({sep, sep}, 1.01e-3 * edge, 0.5 * edge);
+  ASSERT_EQ(orbits.size(), 1u);
+  EXPECT_TRUE(orbits[0].attracting);
+  ASSERT_GT(orbits[0].points.size(), 20u);
+  for (const Vec3& p : orbits[0].points)
+    EXPECT_NEAR(Vec2(p.x() - 20, -p.y() + 20).norm(), R, 0.05 * R);
+  double turn = 0;
+  for (size_t i = 1; i < orbits[0].points.size(); ++i)
+    turn += (orbits[0].points[i] - orbits[0].points[i - 1]).norm();
+  EXPECT_NEAR(turn, 2 * std::numbers::pi * R, 0.05 * 2 * std::numbers::pi * R);
+}
+
+// Fig. 3 (middle) in small: a repelling focus inside an attracting cycle
+// (a narrow source and a wide sink at one point, plus rotation) and a saddle
+// outside whose outgoing separatrices wind onto the cycle. analyze reports the
+// cycle once, as attracting, at one radius.
+TEST(Analysis, FindsTheLimitCycleSeparatricesWindOnto) {
+  Design d;
+  d.domain.size = Vec2(512, 512);
+  d.domain.resolution = 128;
+  auto el = [](ElementType t, double x, double y, double k, double decay) {
+    Element e = element(t, x, y);
+    e.strength = k;
+    e.decay = decay;
+    return e;
+  };
+  d.elements = {el(ElementType::Source, 256, 256, 1.0, 4e-4),
+                el(ElementType::Sink, 256, 256, 0.25, 2e-5),
+                el(ElementType::CcwCenter, 256, 256, 1.0, 5e-5),
+                el(ElementType::Saddle, 420, 400, 4.0, 5e-4)};
+  const Topology t = analyze(buildDesignField(d).field);
+  int loops = 0;
+  for (const Separatrix& s : t.separatrices)
+    if (s.end == Separatrix::End::Loop) {
+      ++loops;
+      EXPECT_EQ(s.kind, Separatrix::Kind::Outgoing);
+    }
+  EXPECT_EQ(loops, 2);
+  ASSERT_EQ(t.periodic_orbits.size(), 1u);
+  const PeriodicOrbit& o = t.periodic_orbits[0];
+  EXPECT_TRUE(o.attracting);
+  double rmin = 1e9, rmax = 0, arc = 0;
+  for (size_t i = 0; i < o.points.size(); ++i) {
+    const double r = (o.points[i] - Vec3(256, 256, 0)).norm();
+    rmin = std::min(rmin, r);
+    rmax = std::max(rmax, r);
+    if (i > 0) arc += (o.points[i] - o.points[i - 1]).norm();
+  }
+  EXPECT_GT(rmin, 40.0);
+  EXPECT_LT(rmax - rmin, 0.1);
+  EXPECT_NEAR(arc, 2 * std::numbers::pi * 0.5 * (rmin + rmax), 0.5);
+}
+
 TEST(Analysis, EmptyFieldHasNoTopology) {
   Design d;
   const Topology t = analyze(buildDesignField(d).field);

@@ -22,9 +22,19 @@ struct AnalysisOptions {
   ProgressFn progress;
 };
 
-/// Singularities (ids 0..n-1 in face order), index sum, and separatrices.
-/// Periodic orbits are not searched for (a separatrix that closes on itself
-/// ends with End::Loop). Throws nothing for valid fields.
+/// Singularities (ids 0..n-1 in face order), index sum, separatrices, and the
+/// periodic orbits that separatrices wind onto: a separatrix ending with
+/// End::Loop has converged to a limit cycle, which is attracting when it was
+/// traced forward (outgoing) and repelling when traced backward (incoming).
+/// Orbits are not searched for otherwise. Throws nothing for valid fields.
 Topology analyze(const VectorField& field, const AnalysisOptions& options = {});
+
+/// The closed orbits that Loop-ending separatrices reached: the last turn of
+/// each, from its earlier pass within `closed` mesh units of the end point
+/// (the tracer's loop tolerance) to the end; one per orbit: a turn starting
+/// within `same` of an earlier orbit's points (of the same stability) is that
+/// orbit.
+std::vector<PeriodicOrbit> periodicOrbitsOf(const std::vector<Separatrix>& separatrices,
+                                            double closed, double same);
 
 }  // namespace vfd

@@ -22,7 +22,9 @@
 //   Boundary     it leaves the mesh through a boundary edge (last point on
 //                the edge);
 //   Loop         it crosses the same edge in the same direction within
-//                loop_tolerance of an earlier crossing (a closed orbit);
+//                loop_tolerance of its previous crossing there and, when it
+//                is still spiralling in, the extrapolated distance to the
+//                cycle is below loop_closure (a closed orbit);
 //   MaxLength    its arc length exceeds max_length (or max_steps steps);
 //   Stalled      |V| drops below stall_speed, the step size falls below
 //                min_step, or it cannot leave a point.
@@ -48,8 +50,11 @@ struct TraceOptions {
   int max_steps = 200000;
   /// |V| below stall_speed * (largest vertex |V|) stalls the trace.
   double stall_speed = 1e-12;
-  /// Edge re-crossings closer than this (mean edge lengths) close a loop.
+  /// Edge re-crossings closer than this (mean edge lengths) close a loop...
   double loop_tolerance = 1e-3;
+  /// ... once the spiral's remaining distance to its cycle, extrapolated from
+  /// the shrinking re-crossing gaps, is below this (mean edge lengths).
+  double loop_closure = 1e-2;
   /// Distance (mean edge lengths) at which a trace is captured by a
   /// singularity it does not end at by entering its face (saddles).
   double capture_radius = 0.05;

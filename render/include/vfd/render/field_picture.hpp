@@ -5,7 +5,7 @@
 // yellow, ccw center cyan, cw center magenta, repelling focus green and
 // attracting focus red with a white core, degenerate grey), each saddle's
 // eigen-directions as a black cross, incoming separatrices green and outgoing
-// ones red. Document orientation: x right, y down, top row first.
+// ones red, periodic orbits blue. Document orientation: x right, y down, top row first.
 // Deterministic: the same inputs and seed give the same pixels.
 #include <cstdint>
 
@@ -39,6 +39,7 @@ struct PictureOptions {
   /// What to draw on top of the texture.
   bool draw_singularities = true;
   bool draw_separatrices = true;
+  bool draw_periodic_orbits = true;
   /// Worker threads (0 = all hardware threads).
   int threads = 0;
 };
@@ -56,5 +57,6 @@ struct Rgb {
 };
 Rgb singularityColor(SingularityType type);
 Rgb separatrixColor(Separatrix::Kind kind);
+Rgb periodicOrbitColor();
 
 }  // namespace vfd
