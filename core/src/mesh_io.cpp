@@ -394,17 +394,32 @@ std::vector<EdgeUse> collectEdges(const Soup& s) {
   return edges;
 }
 
-void checkManifoldEdges(const Soup& s, const std::vector<EdgeUse>& edges) {
-  int bad = 0;
-  const EdgeUse* first = nullptr;  // edges are ordered by (a, b)
+// Edges used by more than two triangles, in (a, b) order.
+std::vector<EdgeUse> nonManifoldEdges(const std::vector<EdgeUse>& edges) {
+  std::vector<EdgeUse> bad;
   for (const EdgeUse& e : edges)
-    if (e.count > 2) {
-      if (!first) first = &e;
-      ++bad;
+    if (e.count > 2) bad.push_back(e);
+  return bad;
+}
+
+[[noreturn]] void throwNonManifold(const Soup& s, const std::vector<EdgeUse>& bad) {
+  const EdgeUse& first = bad.front();
+  throw InvalidInputError(std::to_string(bad.size()) + " non-manifold edges (first: edge between " + s.v(first.a) +
+                          " and " + s.v(first.b) + " is used by " + std::to_string(first.count) + " faces)");
+}
+
+// Undoes the welds at the ends of non-manifold edges (surface sheets that only
+// touch along a line of coincident vertices). False when none were welded.
+bool unweldEdges(const std::vector<EdgeUse>& bad, std::vector<int>& rep) {
+  std::vector<char> end(rep.size(), 0);
+  for (const EdgeUse& e : bad) end[e.a] = end[e.b] = 1;
+  bool changed = false;
+  for (std::size_t i = 0; i < rep.size(); ++i)
+    if (rep[i] != static_cast<int>(i) && end[rep[i]]) {
+      rep[i] = static_cast<int>(i);
+      changed = true;
     }
-  if (bad > 0)
-    throw InvalidInputError(std::to_string(bad) + " non-manifold edges (first: edge between " + s.v(first->a) +
-                            " and " + s.v(first->b) + " is used by " + std::to_string(first->count) + " faces)");
+  return changed;
 }
 
 // Orients each edge-connected component consistently by BFS (flipping the
@@ -603,14 +618,24 @@ MeshLoadResult loadMesh(const fs::path& path, const MeshLoadOptions& options) {
     checkCoordinates(raw);
     checkIndices(raw);
     auto& warnings = result.warnings;
-    const std::vector<int> rep = weld(raw, options.weld);
-    Soup soup = triangulate(raw, rep, options, warnings);
-    dropDuplicates(soup, warnings);
-    if (soup.tris.empty())
-      throw InvalidInputError("no usable faces left (all " + std::to_string(raw.numPolygons()) +
-                              " are degenerate)");
-    const auto edges = collectEdges(soup);
-    checkManifoldEdges(soup, edges);
+    std::vector<int> rep = weld(raw, options.weld);
+    Soup soup;
+    std::vector<EdgeUse> edges;
+    for (int attempt = 0;; ++attempt) {
+      std::vector<MeshWarning> found;
+      soup = triangulate(raw, rep, options, found);
+      dropDuplicates(soup, found);
+      if (soup.tris.empty())
+        throw InvalidInputError("no usable faces left (all " + std::to_string(raw.numPolygons()) +
+                                " are degenerate)");
+      edges = collectEdges(soup);
+      const std::vector<EdgeUse> bad = nonManifoldEdges(edges);
+      if (bad.empty()) {
+        warnings.insert(warnings.end(), found.begin(), found.end());
+        break;
+      }
+      if (attempt >= 4 || !unweldEdges(bad, rep)) throwNonManifold(soup, bad);
+    }
     const int components = orient(soup, edges, options, warnings);
     std::vector<char> unwelded(raw.positions.size(), 0);
     std::vector<int> origin = splitNonManifoldVertices(soup, unwelded, warnings);

@@ -167,6 +167,33 @@ end_header
   expectTetra(loadMesh(p).mesh);
 }
 
+TEST_F(MeshIo, PlyFacesBeforeVerticesVertexIndexAndFloatColours) {
+  const auto p = write("t.ply", R"(ply
+format ascii 1.0
+element face 1
+property list uchar int vertex_index
+element vertex 3
+property float x
+property float y
+property float z
+property float red
+property float green
+property float blue
+end_header
+3 0 1 2
+0 0 0 1 0 0
+1 0 0 0 0.5 0
+0 1 0 0 0 1
+)");
+  const MeshLoadResult r = loadMesh(p);
+  ASSERT_EQ(r.mesh.numFaces(), 1);
+  ASSERT_EQ(r.colors.size(), 3u);
+  EXPECT_EQ(r.colors[0], (Rgb8{255, 0, 0}));
+  EXPECT_EQ(r.colors[1], (Rgb8{0, 128, 0}));
+  EXPECT_EQ(r.colors[2], (Rgb8{0, 0, 255}));
+  EXPECT_TRUE(r.vectors.empty());
+}
+
 // Binary PLY with the given coordinate type, count type and index type.
 template <class Coord, class Count, class Index>
 std::string binaryTetra(bool big, const char* coord, const char* count, const char* index) {
@@ -363,6 +390,9 @@ TEST(MeshBadCorpus, RepairsGiveTheExpectedMeshes) {
   const Mesh tie = loadMesh(dir / "nonmanifold_vertex.obj").mesh;
   EXPECT_EQ(tie.numVertices(), 6);  // the shared vertex is split in two
   EXPECT_EQ(tie.numComponents(), 2);
+  const Mesh sheets = loadMesh(dir / "touching_sheets.obj").mesh;
+  EXPECT_EQ(sheets.numVertices(), 8);  // the coincident edge stays unwelded
+  EXPECT_EQ(sheets.boundaryLoops().size(), 2u);
   const Mesh strip = loadMesh(dir / "inconsistent_orientation.obj").mesh;
   for (int f = 0; f < strip.numFaces(); ++f) EXPECT_EQ(strip.faceNormal(f), Vec3(0, 0, 1));
   const Mesh tetra = loadMesh(dir / "inside_out.off").mesh;
