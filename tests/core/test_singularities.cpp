@@ -48,9 +48,8 @@ TEST(Singularities, EachElementAloneGivesOneSingularityOfItsTypeAtItsPosition) {
       e.at = Vec3(u(rng), u(rng), 0);
       e.strength = k(rng);
       e.rotation = ang(rng);
-      // Centers stay centers only under isotropic scale.
-      const bool center = t == ElementType::CwCenter || t == ElementType::CcwCenter;
-      e.scale = center ? Vec2(1, 1) : Vec2(sc(rng), sc(rng));
+      // Anisotropic centers stay centers: trace(R M S R^T) = trace(M S) = 0.
+      e.scale = Vec2(sc(rng), sc(rng));
       d.elements.push_back(e);
       const DesignedField df = buildDesignField(d);
       const auto s = findSingularities(df.field);
@@ -213,6 +212,44 @@ TEST(Singularities, IndexSumEqualsBoundaryWindingFor500RandomDesigns) {
       ASSERT_GE(x.point.bary.minCoeff(), 0.0);
       ASSERT_NEAR(x.point.bary.sum(), 1.0, 1e-12);
     }
+  }
+}
+
+// The multithreaded index pass gives the same singularities for any thread
+// count, and the same per-face indices as poincareIndices.
+TEST(Singularities, ThreadCountDoesNotChangeTheResult) {
+  Design d;
+  d.domain.size = Vec2(512, 512);
+  d.domain.resolution = 96;
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> pos(20, 492), ang(-3, 3);
+  for (int i = 0; i < 10; ++i) {
+    Element e;
+    e.type = static_cast<ElementType>(i % 5);
+    e.at = Vec3(pos(rng), pos(rng), 0);
+    e.rotation = ang(rng);
+    d.elements.push_back(e);
+  }
+  d.decay = 2e-4;
+  const DesignedField df = buildDesignField(d);
+  const PoincareIndexResult ref = poincareIndices(df.field);
+  const PoincareIndexResult fast1 = fastPoincareIndices(df.field, 1);
+  const PoincareIndexResult fast2 = fastPoincareIndices(df.field, 2);
+  EXPECT_EQ(fast1.face_index, ref.face_index);
+  EXPECT_EQ(fast2.face_index, ref.face_index);
+  EXPECT_EQ(fast2.singular_faces, ref.singular_faces);
+  SingularityOptions one;
+  one.threads = 1;
+  SingularityOptions two;
+  two.threads = 2;
+  const auto a = findSingularities(df.field, one), b = findSingularities(df.field, two);
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_GE(a.size(), 5u);
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].id, static_cast<int>(i));
+    EXPECT_EQ(a[i].point.face, b[i].point.face);
+    EXPECT_EQ(a[i].position, b[i].position);
+    EXPECT_EQ(a[i].type, b[i].type);
   }
 }
 
