@@ -10,6 +10,8 @@ add_library(vfd_core
   src/face_quantities.cpp
   src/field_grid.cpp
   src/generators.cpp
+  src/geodesic_fmm.cpp
+  src/geodesic_heat.cpp
   src/matrix_actions.cpp
   src/mesh.cpp
   src/mesh_io.cpp
@@ -17,6 +19,7 @@ add_library(vfd_core
   src/mesh_io_off.cpp
   src/mesh_io_ply.cpp
   src/poincare_index.cpp
+  src/polar_map.cpp
   src/region.cpp
   src/region_growing.cpp
   src/report_io.cpp
@@ -25,9 +28,12 @@ add_library(vfd_core
   src/singularities.cpp
   src/smoothing.cpp
   src/subdivision.cpp
+  src/surface_basis.cpp
   src/surface_singularity.cpp
   src/topology.cpp
+  src/transport.cpp
   src/vector_field.cpp
+  src/vector_heat.cpp
 )
 target_include_directories(vfd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vfd_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
