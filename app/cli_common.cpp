@@ -107,7 +107,12 @@ void checkOutputs(const std::vector<fs::path>& outputs, const std::vector<fs::pa
 // ---------------------------------------------------------------- progress
 
 ProgressBar::ProgressBar(bool quiet)
-    : enabled_(!quiet && ::isatty(STDERR_FILENO) == 1),
+    : ProgressBar(stderr, !quiet && ::isatty(STDERR_FILENO) == 1, std::chrono::seconds(1)) {}
+
+ProgressBar::ProgressBar(std::FILE* out, bool enabled, std::chrono::milliseconds delay)
+    : out_(out),
+      enabled_(enabled),
+      delay_(delay),
       start_(std::chrono::steady_clock::now()),
       last_draw_(start_) {}
 
@@ -122,7 +127,7 @@ void ProgressBar::update(double fraction, const std::string& stage) {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto now = std::chrono::steady_clock::now();
   // Only for work longer than a second, redrawn at most 10 times a second.
-  if (now - start_ < std::chrono::seconds(1)) return;
+  if (now - start_ < delay_) return;
   if (drawn_ && now - last_draw_ < std::chrono::milliseconds(100) && fraction < 1.0) return;
   last_draw_ = now;
   const double f = std::clamp(fraction, 0.0, 1.0);
@@ -133,16 +138,16 @@ void ProgressBar::update(double fraction, const std::string& stage) {
   std::snprintf(pct, sizeof pct, "%3d%%", static_cast<int>(f * 100 + 0.5));
   bar += pct;
   bar += " " + stage.substr(0, 40) + "\x1b[K";
-  std::fputs(bar.c_str(), stderr);
-  std::fflush(stderr);
+  std::fputs(bar.c_str(), out_);
+  std::fflush(out_);
   drawn_ = true;
 }
 
 void ProgressBar::finish() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (drawn_) {
-    std::fputs("\r\x1b[K", stderr);
-    std::fflush(stderr);
+    std::fputs("\r\x1b[K", out_);
+    std::fflush(out_);
     drawn_ = false;
   }
 }

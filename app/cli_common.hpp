@@ -13,6 +13,7 @@
 // The action runs after parsing; it reports failures by throwing (see exit codes).
 #include <chrono>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <mutex>
@@ -113,6 +114,8 @@ void checkOutputs(const std::vector<fs::path>& outputs, const std::vector<fs::pa
 class ProgressBar {
  public:
   explicit ProgressBar(bool quiet);
+  /// Draws on `out` when `enabled`, once the work has run for `delay`.
+  ProgressBar(std::FILE* out, bool enabled, std::chrono::milliseconds delay);
   ~ProgressBar();
   ProgressBar(const ProgressBar&) = delete;
   ProgressBar& operator=(const ProgressBar&) = delete;
@@ -125,8 +128,10 @@ class ProgressBar {
  private:
   void update(double fraction, const std::string& stage);
 
+  std::FILE* out_ = stderr;
   bool enabled_ = false;
   bool drawn_ = false;
+  std::chrono::milliseconds delay_{1000};
   std::chrono::steady_clock::time_point start_, last_draw_;
   std::mutex mutex_;
 };

@@ -100,7 +100,7 @@ Action setupDemo(CLI::App& sub, const CommonOptions& common) {
       const Design design = loadDesignInput(doc);
       const DesignOutputs outputs{report, {}};
       checkOutputs({outputs.report, outputs.picture}, {doc});
-      const DesignRun run = runDesign(design, doc, bar.callback());
+      const DesignRun run = runDesign(design, doc, {common.threads, bar.callback()});
       writeDesignOutputs(run, outputs);
       gallery.push_back({"Field design on the plane",
                          "A source, a sink, a saddle, a counter-clockwise center and a regular "

@@ -24,7 +24,7 @@ Action setupDesign(CLI::App& sub, const CommonOptions& common) {
     checkOutputs({args->outputs.report, args->outputs.picture},
                  {args->design, design.resolvedPath()});
     ProgressBar bar(common.quiet);
-    const DesignRun run = runDesign(design, args->design, bar.callback());
+    const DesignRun run = runDesign(design, args->design, {common.threads, bar.callback()});
     writeDesignOutputs(run, args->outputs);
     bar.finish();
     if (!common.quiet) std::cout << args->design.string() << ": " << summaryLine(run) << "\n";

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "vfd/core/design.hpp"
+#include "vfd/core/design_field.hpp"
 #include "vfd/core/mesh.hpp"
 #include "vfd/core/progress.hpp"
 #include "vfd/core/report.hpp"
@@ -18,12 +19,19 @@ struct DesignOutputs {
   std::filesystem::path picture;  ///< --picture P.png
 };
 
+struct DesignRunOptions {
+  /// Worker threads for field building and analysis (0 = all cores).
+  int threads = 0;
+  /// Progress over the whole run.
+  ProgressFn progress;
+};
+
 struct DesignRun {
   Design design;
   /// The design document's file (the name errors are reported against).
   std::filesystem::path file;
-  /// The domain mesh the field lives on.
-  Mesh mesh;
+  /// The domain mesh and the designed field on it (after the edits).
+  DesignedField designed;
   Report report;
 };
 
@@ -31,14 +39,18 @@ struct DesignRun {
 /// (photo or mesh) exists. Throws InvalidInputError/IoError naming the file.
 Design loadDesignInput(const std::filesystem::path& file);
 
-/// Builds the domain and the analysis report. Errors are prefixed with the
-/// document's file name. Throws InvalidInputError (domain-dependent checks),
-/// IoError, or the run-time errors of the modules.
+/// Builds the domain and the field, applies the edits and analyses the
+/// result. Errors are prefixed with the document's file name. Throws
+/// InvalidInputError (domain-dependent checks: an element outside the domain,
+/// a zero regular vector, ...), IoError, or the run-time errors of the modules.
 DesignRun runDesign(const Design& design, const std::filesystem::path& file,
-                    const ProgressFn& progress = {});
+                    const DesignRunOptions& options = {});
 
 /// Writes the outputs atomically (the caller has run checkOutputs).
 void writeDesignOutputs(const DesignRun& run, const DesignOutputs& outputs);
+
+/// "3 singularities (1 saddle, 1 sink, 1 source), index sum 1".
+std::string singularityCounts(const Topology& topology);
 
 /// One-line human summary of a run ("plane 512 x 512: 16641 vertices, ...").
 std::string summaryLine(const DesignRun& run);

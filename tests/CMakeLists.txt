@@ -34,9 +34,10 @@ if(TARGET vfd)
   vfd_test_executable(vfd_cli_tests
     app/cli_runner.cpp
     app/test_cli.cpp
+    app/test_cli_common.cpp
   )
   target_compile_definitions(vfd_cli_tests PRIVATE VFD_CLI_PATH="$<TARGET_FILE:vfd>")
-  target_link_libraries(vfd_cli_tests PRIVATE nlohmann_json::nlohmann_json)
+  target_link_libraries(vfd_cli_tests PRIVATE vfd_cli nlohmann_json::nlohmann_json)
   add_dependencies(vfd_cli_tests vfd)
 
   # Every report the CLI writes, and every design document in the repository,

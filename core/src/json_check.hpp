@@ -132,7 +132,7 @@ namespace detail {
 /// Rank of a key in written objects: the document's natural reading order,
 /// then alphabetical.
 inline int keyRank(const std::string& key) {
-  static const char* order[] = {"version", "coordinates", "kind", "op", "type", "id", "domain",
+  static const char* order[] = {"version", "coordinates", "kind", "op", "id", "type", "domain",
                                 "size", "path", "resolution", "subdivide", "decay", "at",
                                 "strength", "rotation", "scale", "vector", "angle", "axis",
                                 "singularity", "singularities", "to", "region", "center",

@@ -142,6 +142,37 @@ TEST(Cli, DesignWritesItsReport) {
   EXPECT_EQ(report["domain"]["euler_characteristic"], 1);
   EXPECT_EQ(report["domain"]["boundary_loops"], 1);
   EXPECT_EQ(report["coordinates"], "document");
+  // The field's singularities, in document coordinates (y down), each near
+  // the element that makes it; the saddle's separatrices are traced.
+  const json design = json::parse(readFile(goodDesigns() / "plane_elements.json"));
+  ASSERT_EQ(report["singularities"].size(), 3u);
+  EXPECT_EQ(report["index_sum"], 1);
+  for (int i = 0; i < 3; ++i) {
+    const json& element = design["elements"][i];
+    bool found = false;
+    for (const json& s : report["singularities"]) {
+      if (s["type"] != element["type"]) continue;
+      found = true;
+      EXPECT_NEAR(s["position"][0].get<double>(), element["at"][0].get<double>(), 25.0) << s;
+      EXPECT_NEAR(s["position"][1].get<double>(), element["at"][1].get<double>(), 25.0) << s;
+      EXPECT_EQ(s["position"][2], 0.0);
+    }
+    EXPECT_TRUE(found) << "no " << element["type"] << " in the report";
+  }
+  EXPECT_EQ(report["separatrices"].size(), 4u);
+}
+
+TEST(Cli, DomainChecksOfTheFieldBuilderAreBadInput) {
+  // Checks only the built domain can make: the field builder names the JSON path.
+  const TempDir dir("domain");
+  writeFile(dir / "outside.json",
+            R"({"version": 1, "domain": {"kind": "plane", "size": [512, 512], "resolution": 16},
+                "elements": [{"type": "sink", "at": [1, 1]}, {"type": "sink", "at": [2, 2]},
+                             {"type": "source", "at": [900, 10]}]})");
+  const CliResult r = runVfd({"design", "outside.json", "--report", "r.json"}, dir.path());
+  EXPECT_EQ(r.exit_code, 2);
+  expectOneErrorLine(r, "outside.json", "elements[2].at: ");
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"outside.json"});
 }
 
 TEST(Cli, QuietPrintsNothing) {
@@ -205,6 +236,9 @@ TEST(Cli, DemoWritesAGallery) {
   EXPECT_GE(links, 2);
   const json report = json::parse(readFile(dir / "out/plane_report.json"));
   EXPECT_EQ(report["domain"]["euler_characteristic"], 1);
+  int saddles = 0;
+  for (const json& s : report["singularities"]) saddles += s["type"] == "saddle";
+  EXPECT_GE(saddles, 1);
   // The demo's design document is itself valid input.
   const CliResult again = runVfd({"design", (dir / "out/plane_design.json").string(), "--quiet"});
   EXPECT_EQ(again.exit_code, 0) << again.err;
