@@ -98,7 +98,8 @@ Action setupDemo(CLI::App& sub, const CommonOptions& common) {
       const fs::path report = *dir / "plane_report.json";
       saveDesign(demoPlaneDesign(), doc);
       const Design design = loadDesignInput(doc);
-      const DesignOutputs outputs{report, {}};
+      DesignOutputs outputs;
+      outputs.report = report;
       checkOutputs({outputs.report, outputs.picture}, {doc});
       const DesignRun run = runDesign(design, doc, {common.threads, bar.callback()});
       writeDesignOutputs(run, outputs);

@@ -1,4 +1,4 @@
-// vfd design DESIGN.json [--report R.json] [--picture P.png]
+// vfd design DESIGN.json [--report R.json] [--field F.exr|F.ply] [--picture P.png]
 #include <iostream>
 
 #include "cli_common.hpp"
@@ -16,17 +16,24 @@ Action setupDesign(CLI::App& sub, const CommonOptions& common) {
   auto args = std::make_shared<DesignArgs>();
   sub.add_option("DESIGN", args->design, "Design document (JSON, see README.md)")->required();
   sub.add_option("--report", args->outputs.report, "Write the analysis report (JSON)");
+  sub.add_option("--field", args->outputs.field,
+                 "Write the field: F.exr samples it at every pixel of a plane/image domain "
+                 "(2 float channels vx, vy; y down), F.ply is the domain mesh with per-vertex "
+                 "vectors vx vy vz");
   sub.footer(
       "Validates the design document, builds its domain and field, applies its edits and\n"
       "analyses the result. Without outputs it prints a one-line summary.");
   return [args, &common] {
     const Design design = loadDesignInput(args->design);
-    checkOutputs({args->outputs.report, args->outputs.picture},
+    checkOutputKinds(design, args->outputs);
+    checkOutputs({args->outputs.report, args->outputs.field, args->outputs.picture},
                  {args->design, design.resolvedPath()});
     ProgressBar bar(common.quiet);
     const DesignRun run = runDesign(design, args->design, {common.threads, bar.callback()});
     writeDesignOutputs(run, args->outputs);
     bar.finish();
+    if (!common.quiet)
+      for (const auto& w : run.warnings) std::cerr << "warning: " << w << "\n";
     if (!common.quiet) std::cout << args->design.string() << ": " << summaryLine(run) << "\n";
   };
 }

@@ -1,10 +1,17 @@
 #include "design_run.hpp"
 
+#include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <map>
 #include <sstream>
 
 #include "cli_common.hpp"
 #include "vfd/core/analysis.hpp"
+#include "vfd/core/mesh_io.hpp"
+#include "vfd/core/sample_grid.hpp"
+#include "vfd/core/subdivision.hpp"
+#include "vfd/images/image_io.hpp"
 #include "vfd/core/design_io.hpp"
 #include "vfd/core/errors.hpp"
 #include "vfd/core/report_io.hpp"
@@ -36,11 +43,26 @@ ProgressFn stage(const ProgressFn& progress, double from, double to) {
   };
 }
 
+/// A mesh domain without elements: the mesh as the document asks for it
+/// (loaded, repaired, subdivided) carrying the zero field.
+DesignedField meshDomainOnly(const Design& design, std::vector<std::string>& warnings) {
+  MeshLoadResult loaded = loadMesh(design.resolvedPath());
+  for (const MeshWarning& w : loaded.warnings) warnings.push_back(w.message);
+  SubdivisionResult sub = subdivide(loaded.mesh, design.domain.subdivide);
+  DesignedField d;
+  d.mesh = std::make_shared<const Mesh>(std::move(sub.mesh));
+  d.field = VectorField(d.mesh);
+  d.decay = design.decay.value_or(defaultDecay(d.mesh->bboxDiagonal()));
+  return d;
+}
+
 DesignedField buildField(const Design& design, const DesignRunOptions& options) {
-  if (design.domain.kind == Domain::Kind::Image)
-    throw Error("domain: image domains need the images module, which this build lacks");
   DesignFieldOptions field_options;
   field_options.threads = options.threads;
+  field_options.image_size = [](const fs::path& photo) {
+    const ImageFileSpec spec = readImageSpec(photo);
+    return Vec2(spec.width, spec.height);
+  };
   return buildDesignField(design, field_options);
 }
 
@@ -66,20 +88,85 @@ DesignRun runDesign(const Design& design, const fs::path& file, const DesignRunO
   const std::vector<fs::path> named = {design.resolvedPath()};
   withFile(file, named, [&] {
     report(options.progress, 0.0, "building the field");
-    run.designed = buildField(design, options);
+    run.threads = options.threads;
+    const bool domain_only = design.domain.kind == Domain::Kind::Mesh && design.elements.empty();
+    run.designed = domain_only ? meshDomainOnly(design, run.warnings) : buildField(design, options);
     run.report.edits = unappliedEdits(design, "not applied: this build has no editing module");
     run.report.domain = summarize(*run.designed.mesh);
     run.report.planar_document = design.domain.kind != Domain::Kind::Mesh;
-    AnalysisOptions analysis;
-    analysis.threads = options.threads;
-    analysis.progress = stage(options.progress, 0.3, 1.0);
-    run.report.topology = analyze(run.designed.field, analysis);
+    if (!domain_only) {  // the zero field has nothing to analyse
+      AnalysisOptions analysis;
+      analysis.threads = options.threads;
+      analysis.progress = stage(options.progress, 0.3, 1.0);
+      run.report.topology = analyze(run.designed.field, analysis);
+    }
     report(options.progress, 1.0, "done");
   });
   return run;
 }
 
+namespace {
+
+bool hasExtension(const fs::path& p, const char* ext) {
+  std::string e = p.extension().string();
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e == ext;
+}
+
+/// The field sampled at every pixel of the plane/image domain as a float
+/// EXR: channel 0 = vx, channel 1 = vy (document pixels per unit time, y down;
+/// zero outside the domain).
+void writeFieldExr(const DesignRun& run, const fs::path& path) {
+  const Vec2 size = run.designed.size;
+  const int w = std::max(1, static_cast<int>(std::lround(size.x())));
+  const int h = std::max(1, static_cast<int>(std::lround(size.y())));
+  SampleGridOptions options;
+  options.threads = run.threads;
+  const FieldGrid grid = sampleFieldGrid(run.designed.field, w, h, options);
+  Image image(w, h, 2, Encoding::Linear);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      image.at(x, y, 0) = grid.at(x, y).x();
+      image.at(x, y, 1) = grid.at(x, y).y();
+    }
+  WriteOptions write;
+  write.depth = BitDepth::Float;
+  writeImage(path, image, write);
+}
+
+/// The domain mesh with the field's per-vertex vectors (3D, world
+/// coordinates: document coordinates with z = 0 on plane/image domains).
+void writeFieldPly(const DesignRun& run, const fs::path& path) {
+  SavePlyOptions options;
+  const VectorField& field = run.designed.field;
+  options.vectors.reserve(field.size());
+  for (int v = 0; v < field.size(); ++v) options.vectors.push_back(field.valueWorld(v));
+  savePly(path, *run.designed.mesh, options);
+}
+
+}  // namespace
+
+void checkOutputKinds(const Design& design, const DesignOutputs& outputs) {
+  if (!outputs.field.empty()) {
+    if (hasExtension(outputs.field, ".exr")) {
+      if (design.domain.kind == Domain::Kind::Mesh)
+        throw InvalidInputError(outputs.field.string() +
+                                ": an EXR field needs a plane or image domain (use .ply on meshes)");
+    } else if (!hasExtension(outputs.field, ".ply")) {
+      throw InvalidInputError(outputs.field.string() + ": --field writes .exr or .ply files");
+    }
+  }
+  if (!outputs.report.empty() && !hasExtension(outputs.report, ".json"))
+    throw InvalidInputError(outputs.report.string() + ": --report writes a .json file");
+}
+
 void writeDesignOutputs(const DesignRun& run, const DesignOutputs& outputs) {
+  if (!outputs.field.empty()) {
+    if (hasExtension(outputs.field, ".exr"))
+      writeFieldExr(run, outputs.field);
+    else
+      writeFieldPly(run, outputs.field);
+  }
   if (!outputs.report.empty()) saveReport(run.report, outputs.report);
 }
 

@@ -4,6 +4,7 @@
 // field, its edits and its analysis), then write the requested outputs.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "vfd/core/design.hpp"
 #include "vfd/core/design_field.hpp"
@@ -16,8 +17,13 @@ namespace vfd::cli {
 /// Output files of a design run; empty paths are not written.
 struct DesignOutputs {
   std::filesystem::path report;   ///< --report R.json
+  std::filesystem::path field;    ///< --field F.exr (plane/image) or F.ply (any domain)
   std::filesystem::path picture;  ///< --picture P.png
 };
+
+/// Checks what the outputs' names allow before any work: --field must end in
+/// .exr (plane/image domains) or .ply. Throws InvalidInputError naming the file.
+void checkOutputKinds(const Design& design, const DesignOutputs& outputs);
 
 struct DesignRunOptions {
   /// Worker threads for field building and analysis (0 = all cores).
@@ -33,6 +39,10 @@ struct DesignRun {
   /// The domain mesh and the designed field on it (after the edits).
   DesignedField designed;
   Report report;
+  /// Repairs made while loading the domain (one line each, naming the file).
+  std::vector<std::string> warnings;
+  /// Worker threads (for sampling the outputs).
+  int threads = 0;
 };
 
 /// Loads and validates a design document and checks that the domain's file

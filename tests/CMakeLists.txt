@@ -48,11 +48,20 @@ if(TARGET vfd)
   vfd_test_executable(vfd_cli_tests
     app/cli_runner.cpp
     app/test_cli.cpp
-    app/test_cli_common.cpp
   )
+  # Links no image libraries: each test process starts fast.
   target_compile_definitions(vfd_cli_tests PRIVATE VFD_CLI_PATH="$<TARGET_FILE:vfd>")
-  target_link_libraries(vfd_cli_tests PRIVATE vfd_cli nlohmann_json::nlohmann_json)
+  target_link_libraries(vfd_cli_tests PRIVATE nlohmann_json::nlohmann_json)
   add_dependencies(vfd_cli_tests vfd)
+
+  # The CLI's shared code (vfd_cli), in process.
+  vfd_test_executable(vfd_cli_unit_tests
+    app/cli_runner.cpp
+    app/test_cli_common.cpp
+    app/test_design_run.cpp
+  )
+  target_compile_definitions(vfd_cli_unit_tests PRIVATE VFD_CLI_PATH="$<TARGET_FILE:vfd>")
+  target_link_libraries(vfd_cli_unit_tests PRIVATE vfd_cli vfd_images)
 
   # Every report the CLI writes, and every design document in the repository,
   # checked against the JSON Schemas in docs/schema (python3-jsonschema).

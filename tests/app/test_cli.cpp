@@ -3,7 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <map>
+#include <cctype>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -97,35 +98,59 @@ TEST(Cli, MissingDesignFile) {
   EXPECT_TRUE(dir.entries().empty());
 }
 
-TEST(Cli, EveryBadDesignInTheCorpusIsRejected) {
+struct BadDesign {
+  std::string file;
+  std::string expected;  // what the error line contains after "error: <file>: "
+};
+
+/// tests/data/bad/designs/expected.tsv: file<TAB>expected[<TAB>run].
+std::vector<BadDesign> badDesignManifest() {
+  std::vector<BadDesign> cases;
   std::ifstream manifest(badDesigns() / "expected.tsv");
-  ASSERT_TRUE(manifest) << badDesigns();
-  std::map<std::string, std::string> expected;
   for (std::string line; std::getline(manifest, line);) {
     if (line.empty() || line[0] == '#') continue;
     const auto tab = line.find('\t');
-    ASSERT_NE(tab, std::string::npos) << line;
+    if (tab == std::string::npos) continue;
     const auto tab2 = line.find('\t', tab + 1);
-    expected[line.substr(0, tab)] = line.substr(tab + 1, tab2 == std::string::npos ? std::string::npos : tab2 - tab - 1);
+    cases.push_back({line.substr(0, tab),
+                     line.substr(tab + 1, tab2 == std::string::npos ? std::string::npos : tab2 - tab - 1)});
   }
-  int checked = 0;
-  for (const auto& entry : fs::directory_iterator(badDesigns())) {
-    if (entry.path().extension() != ".json") continue;
-    const std::string name = entry.path().filename().string();
-    SCOPED_TRACE(name);
-    ASSERT_TRUE(expected.count(name)) << name << " is not listed in expected.tsv";
-    const TempDir out("bad");
-    const fs::path doc = out / name;
-    fs::copy_file(entry.path(), doc);
-    const CliResult r = runVfd({"design", name, "--report", "report.json"}, out.path());
-    EXPECT_EQ(r.exit_code, 2) << r.err;
-    expectOneErrorLine(r, name, expected[name]);
-    EXPECT_TRUE(r.out.empty()) << r.out;
-    EXPECT_EQ(out.entries(), std::vector<std::string>{name}) << "an output was written";
-    ++checked;
-  }
-  EXPECT_EQ(checked, static_cast<int>(expected.size())) << "expected.tsv lists files that are missing";
+  return cases;
 }
+
+TEST(Cli, TheBadDesignManifestListsEveryFile) {
+  const auto cases = badDesignManifest();
+  std::set<std::string> listed;
+  for (const auto& c : cases) listed.insert(c.file);
+  EXPECT_EQ(listed.size(), cases.size()) << "a file is listed twice";
+  std::set<std::string> present;
+  for (const auto& entry : fs::directory_iterator(badDesigns()))
+    if (entry.path().extension() == ".json") present.insert(entry.path().filename().string());
+  EXPECT_EQ(listed, present);
+  EXPECT_GE(present.size(), 25u);
+}
+
+class BadDesignCorpus : public testing::TestWithParam<BadDesign> {};
+
+TEST_P(BadDesignCorpus, ExitsTwoWithOneErrorLineAndWritesNothing) {
+  const BadDesign& c = GetParam();
+  const TempDir out("bad");
+  fs::copy_file(badDesigns() / c.file, out / c.file);
+  const CliResult r = runVfd({"design", c.file, "--report", "report.json", "--field", "field.exr"},
+                             out.path());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  expectOneErrorLine(r, c.file, c.expected);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_EQ(out.entries(), std::vector<std::string>{c.file}) << "an output was written";
+}
+
+INSTANTIATE_TEST_SUITE_P(Files, BadDesignCorpus, testing::ValuesIn(badDesignManifest()),
+                         [](const testing::TestParamInfo<BadDesign>& param) {
+                           std::string name = param.param.file.substr(0, param.param.file.size() - 5);
+                           for (char& ch : name)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return name;
+                         });
 
 TEST(Cli, DesignWritesItsReport) {
   const TempDir dir("design");
@@ -160,6 +185,54 @@ TEST(Cli, DesignWritesItsReport) {
     EXPECT_TRUE(found) << "no " << element["type"] << " in the report";
   }
   EXPECT_EQ(report["separatrices"].size(), 4u);
+}
+
+TEST(Cli, FieldExrIsWritten) {
+  const TempDir dir("exr");
+  const CliResult r = runVfd({"design", (goodDesigns() / "plane_elements.json").string(), "--quiet",
+                              "--field", (dir / "f.exr").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"f.exr"});
+  EXPECT_EQ(readFile(dir / "f.exr").substr(0, 4), std::string("\x76\x2f\x31\x01"));  // EXR magic
+}
+
+TEST(Cli, MeshDomainWithoutElementsDescribesTheMesh) {
+  // A closed tetrahedron (chi = 2) written as OFF next to the document.
+  const TempDir dir("mesh");
+  writeFile(dir / "tet.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+                             "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  writeFile(dir / "d.json", R"({"version": 1, "domain": {"kind": "mesh", "path": "tet.off", "subdivide": 1}})");
+  const CliResult r = runVfd({"design", "d.json", "--report", "r.json", "--field", "f.ply"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json report = json::parse(readFile(dir / "r.json"));
+  EXPECT_EQ(report["coordinates"], "world");
+  EXPECT_EQ(report["domain"]["faces"], 16);  // one level of 4-fold subdivision
+  EXPECT_EQ(report["domain"]["vertices"], 10);
+  EXPECT_EQ(report["domain"]["euler_characteristic"], 2);
+  EXPECT_EQ(report["domain"]["boundary_loops"], 0);
+  EXPECT_TRUE(report["singularities"].empty());
+  const std::string ply = readFile(dir / "f.ply");
+  EXPECT_EQ(ply.rfind("ply\n", 0), 0u);
+  EXPECT_NE(ply.find("property double vx"), std::string::npos);
+  // The written mesh is itself a valid domain.
+  writeFile(dir / "d2.json", R"({"version": 1, "domain": {"kind": "mesh", "path": "f.ply", "subdivide": 0}})");
+  const CliResult again = runVfd({"design", "d2.json"}, dir.path());
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.out.find("16 faces"), std::string::npos) << again.out;
+}
+
+TEST(Cli, FieldFileKindsAreCheckedBeforeWork) {
+  const TempDir dir("kinds");
+  const std::string plane = (goodDesigns() / "plane_empty.json").string();
+  const CliResult txt = runVfd({"design", plane, "--field", (dir / "f.txt").string()});
+  EXPECT_EQ(txt.exit_code, 2);
+  expectOneErrorLine(txt, (dir / "f.txt").string(), "--field writes .exr or .ply");
+  const CliResult rep = runVfd({"design", plane, "--report", (dir / "r.txt").string()});
+  EXPECT_EQ(rep.exit_code, 2);
+  const CliResult same = runVfd({"design", plane, "--report", (dir / "a.json").string(), "--field",
+                                 (dir / "a.json").string()});
+  EXPECT_EQ(same.exit_code, 2);
+  EXPECT_TRUE(dir.entries().empty());
 }
 
 TEST(Cli, DomainChecksOfTheFieldBuilderAreBadInput) {
