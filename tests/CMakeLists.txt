@@ -21,12 +21,16 @@ vfd_test_executable(vfd_core_tests
   core/test_design_io.cpp
   core/test_elements.cpp
   core/test_generators.cpp
+  core/test_matrix_actions.cpp
   core/test_mesh.cpp
   core/test_mesh_io.cpp
+  core/test_region.cpp
+  core/test_region_growing.cpp
   core/test_report_io.cpp
   core/test_sample_grid.cpp
   core/test_separatrices.cpp
   core/test_singularities.cpp
+  core/test_smoothing.cpp
   core/test_subdivision.cpp
   core/test_vector_field.cpp
 )
@@ -39,6 +43,7 @@ if(TARGET vfd_images)
     images/test_cv_bridge.cpp
     images/test_image_io.cpp
     images/test_resize.cpp
+    images/test_samples.cpp
   )
   target_link_libraries(vfd_images_tests PRIVATE vfd_images opencv_imgproc)
 endif()
@@ -73,4 +78,19 @@ if(TARGET vfd)
                      --work ${CMAKE_CURRENT_BINARY_DIR}/schema_validation)
     set_tests_properties(vfd_schema_validation PROPERTIES TIMEOUT 300)
   endif()
+endif()
+
+if(TARGET vfd_render)
+  vfd_test_executable(vfd_render_tests
+    render/test_field_picture.cpp
+  )
+  target_link_libraries(vfd_render_tests PRIVATE vfd_render)
+endif()
+
+if(TARGET vfd_painterly)
+  vfd_test_executable(vfd_painterly_tests
+    painterly/test_paint.cpp
+    painterly/test_style.cpp
+  )
+  target_link_libraries(vfd_painterly_tests PRIVATE vfd_painterly)
 endif()
