@@ -6,7 +6,7 @@ add_library(vfd_cli STATIC
   design_run.cpp
 )
 target_include_directories(vfd_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vfd_cli PUBLIC vfd_core vfd_images CLI11::CLI11)
+target_link_libraries(vfd_cli PUBLIC vfd_core vfd_images vfd_render CLI11::CLI11)
 target_compile_definitions(vfd_cli PRIVATE VFD_VERSION="${PROJECT_VERSION}")
 vfd_warnings(vfd_cli)
 
@@ -16,4 +16,6 @@ add_executable(vfd
   cmd_design.cpp
 )
 target_link_libraries(vfd PRIVATE vfd_cli)
+# Default root of the bundled samples for `vfd demo` (override with --samples).
+target_compile_definitions(vfd PRIVATE VFD_SAMPLES_ROOT="${CMAKE_SOURCE_DIR}")
 vfd_warnings(vfd)

@@ -1,5 +1,7 @@
 // vfd design DESIGN.json [--report R.json] [--field F.exr|F.ply] [--picture P.png]
+#include <cstdint>
 #include <iostream>
+#include <map>
 
 #include "cli_common.hpp"
 #include "design_run.hpp"
@@ -20,6 +22,17 @@ Action setupDesign(CLI::App& sub, const CommonOptions& common) {
                  "Write the field: F.exr samples it at every pixel of a plane/image domain "
                  "(2 float channels vx, vy; y down), F.ply is the domain mesh with per-vertex "
                  "vectors vx vy vz");
+  sub.add_option("--picture", args->outputs.picture,
+                 "Draw the field (flow texture, singularities, separatrices) on a plane/image "
+                 "domain: .png, .jpg, .tif or .exr");
+  const std::map<std::string, PictureOptions::Coloring> colorings = {
+      {"grey", PictureOptions::Coloring::Grey},
+      {"magnitude", PictureOptions::Coloring::Magnitude},
+      {"curl", PictureOptions::Coloring::Curl}};
+  sub.add_option("--coloring", args->outputs.picture_options.coloring,
+                 "Picture colouring: grey, magnitude or curl")
+      ->transform(CLI::CheckedTransformer(colorings, CLI::ignore_case))
+      ->default_str("grey");
   sub.footer(
       "Validates the design document, builds its domain and field, applies its edits and\n"
       "analyses the result. Without outputs it prints a one-line summary.");
@@ -28,6 +41,7 @@ Action setupDesign(CLI::App& sub, const CommonOptions& common) {
     checkOutputKinds(design, args->outputs);
     checkOutputs({args->outputs.report, args->outputs.field, args->outputs.picture},
                  {args->design, design.resolvedPath()});
+    args->outputs.picture_options.seed = static_cast<std::uint32_t>(common.seed);
     ProgressBar bar(common.quiet);
     const DesignRun run = runDesign(design, args->design, {common.threads, bar.callback()});
     writeDesignOutputs(run, args->outputs);

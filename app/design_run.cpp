@@ -156,6 +156,15 @@ void checkOutputKinds(const Design& design, const DesignOutputs& outputs) {
       throw InvalidInputError(outputs.field.string() + ": --field writes .exr or .ply files");
     }
   }
+  if (!outputs.picture.empty()) {
+    const fs::path& p = outputs.picture;
+    if (!hasExtension(p, ".png") && !hasExtension(p, ".jpg") && !hasExtension(p, ".jpeg") &&
+        !hasExtension(p, ".tif") && !hasExtension(p, ".tiff") && !hasExtension(p, ".exr"))
+      throw InvalidInputError(p.string() + ": --picture writes .png, .jpg, .tif or .exr files");
+    if (design.domain.kind == Domain::Kind::Mesh)
+      throw InvalidInputError(p.string() +
+                              ": field pictures are drawn for plane and image domains only");
+  }
   if (!outputs.report.empty() && !hasExtension(outputs.report, ".json"))
     throw InvalidInputError(outputs.report.string() + ": --report writes a .json file");
 }
@@ -166,6 +175,11 @@ void writeDesignOutputs(const DesignRun& run, const DesignOutputs& outputs) {
       writeFieldExr(run, outputs.field);
     else
       writeFieldPly(run, outputs.field);
+  }
+  if (!outputs.picture.empty()) {
+    PictureOptions options = outputs.picture_options;
+    options.threads = run.threads;
+    writeImage(outputs.picture, fieldPicture(run.designed.field, run.report.topology, options));
   }
   if (!outputs.report.empty()) saveReport(run.report, outputs.report);
 }

@@ -11,6 +11,7 @@
 #include "vfd/core/mesh.hpp"
 #include "vfd/core/progress.hpp"
 #include "vfd/core/report.hpp"
+#include "vfd/render/field_picture.hpp"
 
 namespace vfd::cli {
 
@@ -19,10 +20,13 @@ struct DesignOutputs {
   std::filesystem::path report;   ///< --report R.json
   std::filesystem::path field;    ///< --field F.exr (plane/image) or F.ply (any domain)
   std::filesystem::path picture;  ///< --picture P.png
+  /// Picture drawing options (seed and threads come from the common options).
+  PictureOptions picture_options;
 };
 
 /// Checks what the outputs' names allow before any work: --field must end in
-/// .exr (plane/image domains) or .ply. Throws InvalidInputError naming the file.
+/// .exr (plane/image domains) or .ply, --picture in .png/.jpg/.tif/.exr on a
+/// plane/image domain, --report in .json. Throws InvalidInputError naming the file.
 void checkOutputKinds(const Design& design, const DesignOutputs& outputs);
 
 struct DesignRunOptions {

@@ -196,6 +196,28 @@ TEST(Cli, FieldExrIsWritten) {
   EXPECT_EQ(readFile(dir / "f.exr").substr(0, 4), std::string("\x76\x2f\x31\x01"));  // EXR magic
 }
 
+TEST(Cli, PictureIsDrawnAtTheDomainSize) {
+  const TempDir dir("picture");
+  const CliResult r = runVfd({"design", (goodDesigns() / "plane_elements.json").string(), "--quiet",
+                              "--picture", (dir / "p.png").string(), "--coloring", "curl"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string png = readFile(dir / "p.png");
+  ASSERT_GT(png.size(), 24u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  // IHDR width and height (big endian) at bytes 16..23: the 400 x 300 plane.
+  auto be32 = [&](size_t at) {
+    return (static_cast<unsigned char>(png[at]) << 24) | (static_cast<unsigned char>(png[at + 1]) << 16) |
+           (static_cast<unsigned char>(png[at + 2]) << 8) | static_cast<unsigned char>(png[at + 3]);
+  };
+  EXPECT_EQ(be32(16), 400);
+  EXPECT_EQ(be32(20), 300);
+  const CliResult bad = runVfd({"design", (goodDesigns() / "plane_elements.json").string(),
+                                "--picture", (dir / "q.png").string(), "--coloring", "rainbow"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.errLines().size(), 1u) << bad.err;
+  EXPECT_FALSE(fs::exists(dir / "q.png"));
+}
+
 TEST(Cli, MeshDomainWithoutElementsDescribesTheMesh) {
   // A closed tetrahedron (chi = 2) written as OFF next to the document.
   const TempDir dir("mesh");
@@ -306,7 +328,9 @@ TEST(Cli, DemoWritesAGallery) {
     EXPECT_NE(index.find("href=\"" + name + "\""), std::string::npos) << name << " not in the gallery";
     ++links;
   }
-  EXPECT_GE(links, 2);
+  EXPECT_GE(links, 5);
+  EXPECT_NE(index.find("<img src=\"plane_field.png\""), std::string::npos);
+  EXPECT_EQ(readFile(dir / "out/plane_field.png").substr(1, 3), "PNG");
   const json report = json::parse(readFile(dir / "out/plane_report.json"));
   EXPECT_EQ(report["domain"]["euler_characteristic"], 1);
   int saddles = 0;
