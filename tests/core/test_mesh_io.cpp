@@ -6,7 +6,7 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
-#include <optional>
+#include <random>
 #include <unistd.h>
 
 #include "mesh_checks.hpp"
@@ -92,6 +92,39 @@ f 4 1 5 8
   EXPECT_TRUE(r.mesh.boundaryLoops().empty());
   EXPECT_NEAR(test::signedVolume(r.mesh), 8.0, 1e-12);
   expectConsistentAdjacency(r.mesh);
+}
+
+TEST_F(MeshIo, NonConvexPolygonsAreEarClipped) {
+  // An L-shaped hexagon (area 3) and a U-shaped octagon (area 5), not in the xy plane.
+  const auto p = write("l.obj", R"(v 0 0 0
+v 2 0 0
+v 2 1 0
+v 1 1 0
+v 1 2 0
+v 0 2 0
+v 0 0 5
+v 3 0 5
+v 3 2 5
+v 2 2 5
+v 2 1 5
+v 1 1 5
+v 1 2 5
+v 0 2 5
+f 3 4 5 6 1 2
+f 13 14 7 8 9 10 11 12
+)");
+  const MeshLoadResult r = loadMesh(p);
+  EXPECT_TRUE(r.has(MeshWarningKind::MultipleComponents));
+  const Mesh& m = r.mesh;
+  ASSERT_EQ(m.numFaces(), 4 + 6);
+  double area_l = 0, area_u = 0;
+  for (int f = 0; f < m.numFaces(); ++f) {
+    EXPECT_NEAR(m.faceNormal(f).z(), 1.0, 1e-12) << "face " << f << " folds over";
+    (m.position(m.face(f)[0]).z() == 0 ? area_l : area_u) += m.faceArea(f);
+  }
+  EXPECT_NEAR(area_l, 3.0, 1e-12);
+  EXPECT_NEAR(area_u, 5.0, 1e-12);
+  for (const auto& loop : m.boundaryLoops()) EXPECT_TRUE(loop.size() == 6 || loop.size() == 8);
 }
 
 TEST_F(MeshIo, ObjCrlfAndPlusSigns) {
@@ -263,88 +296,66 @@ TEST_F(MeshIo, MissingOrUnreadableFilesAreIoErrors) {
 
 // ---- the bad-input corpus (tests/data/bad/meshes): exact categories
 
-enum class Category { InvalidInput, Io };
-
 struct BadCase {
-  const char* file;
-  // Either an error...
-  std::optional<Category> error;
-  // ...or a load with exactly these warnings.
-  std::vector<MeshWarningKind> warnings;
+  std::string file;
+  // "InvalidInputError", "IoError", or the warning kinds in order.
+  std::string outcome;
   // Text the error or first warning message must contain.
-  const char* mentions;
+  std::string mentions;
 };
 
-const std::vector<BadCase>& badCases() {
-  using K = MeshWarningKind;
-  static const std::vector<BadCase> cases = {
-      {"empty.obj", Category::InvalidInput, {}, "empty file"},
-      {"comments_only.obj", Category::InvalidInput, {}, "no vertices and no faces"},
-      {"no_faces.ply", Category::InvalidInput, {}, "no faces (3 vertices)"},
-      {"truncated_binary.ply", Category::InvalidInput, {}, "truncated binary PLY: 2 of 4 faces read"},
-      {"huge_list_count_be.ply", Category::InvalidInput, {}, "truncated binary PLY: 3 of 4 faces read"},
-      {"truncated_ascii.ply", Category::InvalidInput, {}, "truncated ASCII PLY: 1 of 2 faces read"},
-      {"truncated_counts.off", Category::InvalidInput, {}, "truncated OFF: 2 of 4 faces read"},
-      {"no_end_header.ply", Category::InvalidInput, {}, "end_header"},
-      {"index_out_of_range.obj", Category::InvalidInput, {}, "first: face 2 uses 7; the file has 4 vertices"},
-      {"zero_index.obj", Category::InvalidInput, {}, "line 5: face 1: bad vertex reference \"0\""},
-      {"negative_index_before_start.obj", Category::InvalidInput, {}, "reaches before the first vertex"},
-      {"two_vertex_face.off", Category::InvalidInput, {}, "fewer than 3 vertices (first: face 1 with 2)"},
-      {"nan_coordinate.obj", Category::InvalidInput, {}, "1 of 3 vertices have NaN/inf coordinates (first: vertex 3"},
-      {"inf_coordinate.ply", Category::InvalidInput, {}, "NaN/inf coordinates (first: vertex 1"},
-      {"bad_coordinate.obj", Category::InvalidInput, {}, "line 2: vertex 2: bad coordinate \"zero\""},
-      {"nonmanifold_edge.obj", Category::InvalidInput, {},
-       "1 non-manifold edges (first: edge between vertex 1 and vertex 2 is used by 3 faces)"},
-      {"moebius.obj", Category::InvalidInput, {}, "non-orientable surface"},
-      {"unknown_format.stl", Category::Io, {}, "unknown mesh format"},
-      {"repeated_vertex_face.obj", std::nullopt, {K::RepeatedVertexFace}, "first: face 3"},
-      {"zero_area_face.obj", std::nullopt, {K::ZeroAreaFace, K::UnreferencedVertices}, "from face 3"},
-      {"duplicate_face.obj", std::nullopt, {K::DuplicateFace}, "face 3 repeats face 1"},
-      {"inconsistent_orientation.obj", std::nullopt, {K::Reoriented}, "flipped 1 of 4 faces"},
-      {"inside_out.off", std::nullopt, {K::InsideOut}, "turned 1 closed"},
-      {"two_components.obj", std::nullopt, {K::MultipleComponents}, "2 connected components"},
-      {"nonmanifold_vertex.obj", std::nullopt, {K::NonManifoldVertex, K::MultipleComponents}, "first: vertex 1 with 2 fans"},
-      {"unreferenced_vertex.obj", std::nullopt, {K::UnreferencedVertices}, "first: vertex 4"},
-      {"seam_duplicates.obj", std::nullopt, {K::WeldedVertices}, "vertex 4 onto vertex 1"},
-  };
+// tests/data/bad/meshes/expected.tsv
+std::vector<BadCase> badCases() {
+  std::ifstream in(test::testData() / "bad/meshes/expected.tsv");
+  std::vector<BadCase> cases;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    const std::size_t t1 = line.find('\t'), t2 = line.find('\t', t1 + 1);
+    if (t1 == std::string::npos || t2 == std::string::npos) {
+      ADD_FAILURE() << "bad row in expected.tsv: " << line;
+      continue;
+    }
+    cases.push_back({line.substr(0, t1), line.substr(t1 + 1, t2 - t1 - 1), line.substr(t2 + 1)});
+  }
   return cases;
 }
 
 TEST(MeshBadCorpus, EveryFileHasItsExactCategory) {
   const fs::path dir = test::testData() / "bad/meshes";
-  std::set<std::string> covered;
-  for (const BadCase& c : badCases()) {
+  std::set<std::string> covered{"expected.tsv"};
+  const std::vector<BadCase> cases = badCases();
+  EXPECT_GE(cases.size(), 25u);
+  for (const BadCase& c : cases) {
     SCOPED_TRACE(c.file);
     const fs::path p = dir / c.file;
     covered.insert(c.file);
     ASSERT_TRUE(fs::exists(p));
-    if (c.error) {
-      std::string message;
-      std::optional<Category> got;
+    if (c.outcome == "InvalidInputError" || c.outcome == "IoError") {
+      std::string message, got = "no error";
       try {
         loadMesh(p);
       } catch (const InvalidInputError& e) {
-        got = Category::InvalidInput, message = e.what();
+        got = "InvalidInputError", message = e.what();
       } catch (const IoError& e) {
-        got = Category::Io, message = e.what();
+        got = "IoError", message = e.what();
       }
-      ASSERT_TRUE(got.has_value()) << "loaded without an error";
-      EXPECT_EQ(*got, *c.error) << message;
+      EXPECT_EQ(got, c.outcome) << message;
       EXPECT_EQ(message.rfind(p.string() + ": ", 0), 0u) << message;
-      EXPECT_NE(message.find(c.mentions), std::string::npos) << message;
+      // (after the path, which may itself contain the words)
+      EXPECT_NE(message.find(c.mentions, p.string().size()), std::string::npos) << message;
       EXPECT_EQ(message.find('\n'), std::string::npos) << message;
       continue;
     }
     const MeshLoadResult r = loadMesh(p);
-    std::vector<MeshWarningKind> kinds;
-    for (const auto& w : r.warnings) kinds.push_back(w.kind);
-    EXPECT_EQ(kinds, c.warnings) << (r.warnings.empty() ? "" : r.warnings[0].message);
+    std::string kinds;
+    for (const auto& w : r.warnings) kinds += std::string(kinds.empty() ? "" : ",") + toString(w.kind);
+    EXPECT_EQ(kinds, c.outcome) << (r.warnings.empty() ? "" : r.warnings[0].message);
     ASSERT_FALSE(r.warnings.empty());
     EXPECT_NE(r.warnings[0].message.find(c.mentions), std::string::npos) << r.warnings[0].message;
     expectConsistentAdjacency(r.mesh);
   }
   for (const auto& entry : fs::directory_iterator(dir))
-    EXPECT_TRUE(covered.count(entry.path().filename().string())) << entry.path() << " has no expectation";
+    EXPECT_TRUE(covered.count(entry.path().filename().string())) << entry.path() << " has no row in expected.tsv";
 }
 
 TEST(MeshBadCorpus, RepairsGiveTheExpectedMeshes) {
@@ -374,6 +385,64 @@ TEST_F(MeshIo, EveryTruncationOfABinaryPlyIsAnError) {
     EXPECT_THROW(loadMesh(p), InvalidInputError) << n << " bytes";
   }
   expectTetra(loadMesh(write("cut.ply", bytes)).mesh);
+}
+
+// Random corruptions of valid files in every format either load or fail with
+// InvalidInputError/IoError: never a crash or another exception (run under
+// AddressSanitizer too).
+TEST_F(MeshIo, CorruptedFilesLoadOrFailCleanly) {
+  const Mesh m = makeIcosphere(1.0, 0);
+  SavePlyOptions ascii;
+  ascii.binary = false;
+  savePly(dir_ / "src_bin.ply", m);
+  savePly(dir_ / "src_ascii.ply", m, ascii);
+  auto slurp = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  std::string obj, off = "OFF\n12 20 0\n";
+  for (const Vec3& p : m.positions()) {
+    obj += "v " + std::to_string(p.x()) + " " + std::to_string(p.y()) + " " + std::to_string(p.z()) + "\n";
+    off += std::to_string(p.x()) + " " + std::to_string(p.y()) + " " + std::to_string(p.z()) + "\n";
+  }
+  for (const auto& f : m.faces()) {
+    obj += "f " + std::to_string(f[0] + 1) + "/1 " + std::to_string(f[1] + 1) + "//2 " + std::to_string(-12 + f[2]) + "\n";
+    off += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + "\n";
+  }
+  const std::vector<std::pair<std::string, std::string>> sources = {
+      {"bin.ply", slurp(dir_ / "src_bin.ply")}, {"ascii.ply", slurp(dir_ / "src_ascii.ply")},
+      {"t.obj", obj}, {"t.off", off}};
+  for (const auto& [name, good] : sources) ASSERT_EQ(loadMesh(write(name, good)).mesh.numFaces(), 20) << name;
+  std::mt19937 rng(20061);
+  const std::string alphabet = "0123456789 -+.e\n/#nanif\xff";
+  int loaded = 0, rejected = 0;
+  for (const auto& [name, good] : sources) {
+    for (int trial = 0; trial < 100; ++trial) {
+      std::string bytes = good;
+      const int edits = 1 + static_cast<int>(rng() % 4);
+      for (int e = 0; e < edits && !bytes.empty(); ++e) {
+        const std::size_t at = rng() % bytes.size();
+        switch (rng() % 4) {
+          case 0: bytes[at] = static_cast<char>(rng() % 256); break;
+          case 1: bytes[at] = alphabet[rng() % alphabet.size()]; break;
+          case 2: bytes.erase(at, 1 + rng() % 16); break;
+          default: bytes.insert(at, bytes.substr(rng() % bytes.size(), 1 + rng() % 16)); break;
+        }
+      }
+      const fs::path p = write(name, bytes);
+      try {
+        const MeshLoadResult r = loadMesh(p);
+        expectConsistentAdjacency(r.mesh);
+        ++loaded;
+      } catch (const InvalidInputError&) {
+        ++rejected;
+      } catch (const IoError&) {
+        ++rejected;
+      }
+    }
+  }
+  EXPECT_GT(loaded, 0);
+  EXPECT_GT(rejected, 0);
 }
 
 // ---- real meshes: bundled samples (always) and the shared set (when present)
