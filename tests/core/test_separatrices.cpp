@@ -1,9 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <memory>
 #include <numbers>
 
+#include "core/linear_field.hpp"
 #include "vfd/core/analysis.hpp"
 #include "vfd/core/design_field.hpp"
 #include "vfd/core/generators.hpp"
@@ -12,12 +14,7 @@
 namespace vfd {
 namespace {
 
-VectorField linearField(std::shared_ptr<const Mesh> mesh, const Mat2& a, const Vec2& b) {
-  VectorField f(mesh);
-  for (int v = 0; v < mesh->numVertices(); ++v)
-    f.setValue(v, a * mesh->vertexFrame(v).toLocal(mesh->position(v)) + b);
-  return f;
-}
+using test::linearField;
 
 Element element(ElementType t, double x, double y) {
   Element e;
@@ -143,6 +140,136 @@ TEST(Separatrices, UniformFieldTraceEndsOnTheBoundary) {
   EXPECT_NEAR(t.length, 9.5 * std::sqrt(1 + 0.09), 1e-9);
   // Every recorded point lies on the straight line.
   for (const Vec3& p : t.points) EXPECT_NEAR(p.y() - 5 - 0.3 * (p.x() - 0.5), 0.0, 1e-9);
+}
+
+// A strip folded by 60 degrees along u = 2 (developable: every vertex is
+// Euclidean). The field is the intrinsic constant +u direction, given at each
+// vertex through the normalized angle of one of its half-edges. A trace must cross the
+// fold by unfolding and stay on its line v = const, reaching u = 4 after
+// exactly the unfolded distance.
+TEST(Separatrices, TraceCrossesAFoldByUnfolding) {
+  const int nu = 8, nv = 4;
+  const double fold = std::numbers::pi / 3;
+  std::vector<Vec3> pos;
+  for (int j = 0; j <= nv; ++j)
+    for (int i = 0; i <= nu; ++i) {
+      const double u = 0.5 * i, v = 0.5 * j;
+      pos.push_back(u <= 2 ? Vec3(u, v, 0)
+                           : Vec3(2 + (u - 2) * std::cos(fold), v, (u - 2) * std::sin(fold)));
+    }
+  std::vector<Eigen::Vector3i> tris;
+  auto id = [&](int i, int j) { return j * (nu + 1) + i; };
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      tris.emplace_back(id(i, j), id(i + 1, j), id(i, j + 1));
+      tris.emplace_back(id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+    }
+  auto mesh = std::make_shared<const Mesh>(std::move(pos), std::move(tris));
+  ASSERT_FALSE(mesh->isPlanar());
+  VectorField f(mesh);
+  for (int v = 0; v < mesh->numVertices(); ++v) {
+    // +u in the face of one outgoing half-edge, as an angle from that edge.
+    const int h = mesh->outgoing(v).front();
+    const int face = Mesh::faceOf(h);
+    const Vec3 c = (mesh->position(mesh->face(face)[0]) + mesh->position(mesh->face(face)[1]) +
+                    mesh->position(mesh->face(face)[2])) / 3.0;
+    const Vec3 du = c.x() < 2 ? Vec3(1, 0, 0) : Vec3(std::cos(fold), 0, std::sin(fold));
+    const Vec3 e = (mesh->position(mesh->head(h)) - mesh->position(v)).normalized();
+    const double phi = std::atan2(e.cross(du).dot(mesh->faceNormal(face)), e.dot(du));
+    const double angle = mesh->halfedgeAngle(h) + phi;
+    f.setValue(v, Vec2(std::cos(angle), std::sin(angle)));
+  }
+  const StreamlineTracer tracer(f, {});
+  // Start at (u, v) = (0.3, 0.7) in the first flat half.
+  int face = 0;
+  Vec2 x = Vec2::Zero();
+  const Frame& fr = mesh->faceFrame(0);
+  ASSERT_TRUE(tracer.moveStraight(face, x, fr.toLocal(Vec3(0.3, 0.7, 0) - mesh->position(mesh->face(0)[0]))));
+  const Trajectory t = tracer.trace(face, x, true);
+  EXPECT_EQ(t.end, Separatrix::End::Boundary);
+  EXPECT_NEAR(t.length, 4.0 - 0.3, 1e-9);
+  for (const Vec3& p : t.points) EXPECT_NEAR(p.y(), 0.7, 1e-9);
+  const Vec3 end(2 + 2 * std::cos(fold), 0.7, 2 * std::sin(fold));
+  EXPECT_NEAR((t.points.back() - end).norm(), 0.0, 1e-9);
+  bool crossed = false;
+  for (const Vec3& p : t.points) crossed |= p.z() > 0.5;
+  EXPECT_TRUE(crossed);
+}
+
+// A limit cycle: V = (1 - |p|^2 / R^2) p + J p around c, sampled on the grid.
+// A trace from outside winds onto the attracting cycle and ends with Loop;
+// periodicOrbitsOf turns its last turn into an attracting orbit of radius ~R.
+TEST(Separatrices, TraceWindsOntoALimitCycle) {
+  auto mesh = std::make_shared<const Mesh>(makePlaneGrid(40, 40, 80, 80));
+  const Vec2 c(20, -20);
+  const double R = 10;
+  VectorField f(mesh);
+  for (int v = 0; v < mesh->numVertices(); ++v) {
+    const Vec2 p = mesh->vertexFrame(v).toLocal(mesh->position(v)) - c;
+    f.setValue(v, (1 - p.squaredNorm() / (R * R)) * p + Vec2(-p.y(), p.x()));
+  }
+  const StreamlineTracer tracer(f, {});
+  int face = 0;
+  Vec2 x = Vec2::Zero();
+  ASSERT_TRUE(tracer.moveStraight(face, x, c + Vec2(14, 0)));
+  const Trajectory t = tracer.trace(face, x, true);
+  ASSERT_EQ(t.end, Separatrix::End::Loop);
+  Separatrix sep;
+  sep.kind = Separatrix::Kind::Outgoing;
+  sep.points = t.points;
+  sep.end = t.end;
+  const double edge = mesh->meanEdgeLength();
+  const auto orbits = periodicOrbitsOf({sep, sep}, 1.01e-3 * edge, 0.5 * edge);
+  ASSERT_EQ(orbits.size(), 1u);
+  EXPECT_TRUE(orbits[0].attracting);
+  ASSERT_GT(orbits[0].points.size(), 20u);
+  for (const Vec3& p : orbits[0].points)
+    EXPECT_NEAR(Vec2(p.x() - 20, -p.y() + 20).norm(), R, 0.05 * R);
+  double turn = 0;
+  for (size_t i = 1; i < orbits[0].points.size(); ++i)
+    turn += (orbits[0].points[i] - orbits[0].points[i - 1]).norm();
+  EXPECT_NEAR(turn, 2 * std::numbers::pi * R, 0.05 * 2 * std::numbers::pi * R);
+}
+
+// Fig. 3 (middle) in small: a repelling focus inside an attracting cycle
+// (a narrow source and a wide sink at one point, plus rotation) and a saddle
+// outside whose outgoing separatrices wind onto the cycle. analyze reports the
+// cycle once, as attracting, at one radius.
+TEST(Analysis, FindsTheLimitCycleSeparatricesWindOnto) {
+  Design d;
+  d.domain.size = Vec2(512, 512);
+  d.domain.resolution = 128;
+  auto el = [](ElementType t, double x, double y, double k, double decay) {
+    Element e = element(t, x, y);
+    e.strength = k;
+    e.decay = decay;
+    return e;
+  };
+  d.elements = {el(ElementType::Source, 256, 256, 1.0, 4e-4),
+                el(ElementType::Sink, 256, 256, 0.25, 2e-5),
+                el(ElementType::CcwCenter, 256, 256, 1.0, 5e-5),
+                el(ElementType::Saddle, 420, 400, 4.0, 5e-4)};
+  const Topology t = analyze(buildDesignField(d).field);
+  int loops = 0;
+  for (const Separatrix& s : t.separatrices)
+    if (s.end == Separatrix::End::Loop) {
+      ++loops;
+      EXPECT_EQ(s.kind, Separatrix::Kind::Outgoing);
+    }
+  EXPECT_EQ(loops, 2);
+  ASSERT_EQ(t.periodic_orbits.size(), 1u);
+  const PeriodicOrbit& o = t.periodic_orbits[0];
+  EXPECT_TRUE(o.attracting);
+  double rmin = 1e9, rmax = 0, arc = 0;
+  for (size_t i = 0; i < o.points.size(); ++i) {
+    const double r = (o.points[i] - Vec3(256, 256, 0)).norm();
+    rmin = std::min(rmin, r);
+    rmax = std::max(rmax, r);
+    if (i > 0) arc += (o.points[i] - o.points[i - 1]).norm();
+  }
+  EXPECT_GT(rmin, 40.0);
+  EXPECT_LT(rmax - rmin, 0.1);
+  EXPECT_NEAR(arc, 2 * std::numbers::pi * 0.5 * (rmin + rmax), 0.5);
 }
 
 TEST(Analysis, EmptyFieldHasNoTopology) {
