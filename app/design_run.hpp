@@ -4,41 +4,67 @@
 // field, its edits and its analysis), then write the requested outputs.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "vfd/core/design.hpp"
+#include "vfd/core/design_field.hpp"
 #include "vfd/core/mesh.hpp"
 #include "vfd/core/progress.hpp"
 #include "vfd/core/report.hpp"
+#include "vfd/render/field_picture.hpp"
 
 namespace vfd::cli {
 
 /// Output files of a design run; empty paths are not written.
 struct DesignOutputs {
   std::filesystem::path report;   ///< --report R.json
+  std::filesystem::path field;    ///< --field F.exr (plane/image) or F.ply (any domain)
   std::filesystem::path picture;  ///< --picture P.png
+  /// Picture drawing options (seed and threads come from the common options).
+  PictureOptions picture_options;
+};
+
+/// Checks what the outputs' names allow before any work: --field must end in
+/// .exr (plane/image domains) or .ply, --picture in .png/.jpg/.tif/.exr on a
+/// plane/image domain, --report in .json. Throws InvalidInputError naming the file.
+void checkOutputKinds(const Design& design, const DesignOutputs& outputs);
+
+struct DesignRunOptions {
+  /// Worker threads for field building and analysis (0 = all cores).
+  int threads = 0;
+  /// Progress over the whole run.
+  ProgressFn progress;
 };
 
 struct DesignRun {
   Design design;
   /// The design document's file (the name errors are reported against).
   std::filesystem::path file;
-  /// The domain mesh the field lives on.
-  Mesh mesh;
+  /// The domain mesh and the designed field on it (after the edits).
+  DesignedField designed;
   Report report;
+  /// Repairs made while loading the domain (one line each, naming the file).
+  std::vector<std::string> warnings;
+  /// Worker threads (for sampling the outputs).
+  int threads = 0;
 };
 
 /// Loads and validates a design document and checks that the domain's file
 /// (photo or mesh) exists. Throws InvalidInputError/IoError naming the file.
 Design loadDesignInput(const std::filesystem::path& file);
 
-/// Builds the domain and the analysis report. Errors are prefixed with the
-/// document's file name. Throws InvalidInputError (domain-dependent checks),
-/// IoError, or the run-time errors of the modules.
+/// Builds the domain and the field, applies the edits and analyses the
+/// result. Errors are prefixed with the document's file name. Throws
+/// InvalidInputError (domain-dependent checks: an element outside the domain,
+/// a zero regular vector, ...), IoError, or the run-time errors of the modules.
 DesignRun runDesign(const Design& design, const std::filesystem::path& file,
-                    const ProgressFn& progress = {});
+                    const DesignRunOptions& options = {});
 
 /// Writes the outputs atomically (the caller has run checkOutputs).
 void writeDesignOutputs(const DesignRun& run, const DesignOutputs& outputs);
+
+/// "3 singularities (1 saddle, 1 sink, 1 source), index sum 1".
+std::string singularityCounts(const Topology& topology);
 
 /// One-line human summary of a run ("plane 512 x 512: 16641 vertices, ...").
 std::string summaryLine(const DesignRun& run);
