@@ -38,3 +38,7 @@ if(TARGET vfd_images)
   vfd_benchmark(vfd_bench_images bench_images.cpp)
   target_link_libraries(vfd_bench_images PRIVATE vfd_images)
 endif()
+
+# Surface fields: geodesics, polar maps, basis fields, analysis (issue 5).
+vfd_benchmark(vfd_bench_surface bench_surface.cpp)
+target_link_libraries(vfd_bench_surface PRIVATE vfd_core)

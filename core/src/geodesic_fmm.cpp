@@ -68,19 +68,20 @@ FastMarching::FastMarching(std::shared_ptr<const Mesh> mesh, const FastMarchingO
   if (!mesh_) throw InvalidInputError("FastMarching: null mesh");
   const Mesh& m = *mesh_;
   const int nh = m.numHalfedges();
-  len_a_.resize(nh);
-  len_b_.resize(nh);
-  corner_b_.resize(nh);
-  split_of_.assign(nh, -1);
+  corners_.resize(nh);
   for (int h = 0; h < nh; ++h) {
     const int f = Mesh::faceOf(h), c = Mesh::cornerOf(h);
     const auto& t = m.face(f);
-    const Vec3 a = m.position(t[(c + 1) % 3]) - m.position(t[c]);
-    const Vec3 b = m.position(t[(c + 2) % 3]) - m.position(t[c]);
-    len_a_[h] = a.norm();
-    len_b_[h] = b.norm();
-    const double bx = a.dot(b) / len_a_[h];
-    corner_b_[h] = Vec2(bx, std::sqrt(std::max(0.0, b.squaredNorm() - bx * bx)));
+    Corner& k = corners_[h];
+    k.p = t[c];
+    k.a = t[(c + 1) % 3];
+    k.b = t[(c + 2) % 3];
+    const Vec3 a = m.position(k.a) - m.position(k.p);
+    const Vec3 b = m.position(k.b) - m.position(k.p);
+    k.la = a.norm();
+    k.lb = b.norm();
+    k.bx = a.dot(b) / k.la;
+    k.by = std::sqrt(std::max(0.0, b.squaredNorm() - k.bx * k.bx));
   }
   if (options_.unfold_obtuse) {
     const double half_pi = 0.5 * std::numbers::pi;
@@ -89,7 +90,7 @@ FastMarching::FastMarching(std::shared_ptr<const Mesh> mesh, const FastMarchingO
       const double gamma = m.cornerAngle(f, c);
       if (gamma <= half_pi) continue;
       // Corner frame: C at the origin, A on +x, B at angle gamma.
-      Vec2 P(len_a_[h], 0.0), Q = corner_b_[h];
+      Vec2 P(corners_[h].la, 0.0), Q(corners_[h].bx, corners_[h].by);
       int pv = m.face(f)[(c + 1) % 3], qv = m.face(f)[(c + 2) % 3];
       const Vec2 lo(std::cos(gamma - half_pi), std::sin(gamma - half_pi));  // cone boundary near A
       const Vec2 hi(0.0, 1.0);                                              // cone boundary near B
@@ -111,7 +112,7 @@ FastMarching::FastMarching(std::shared_ptr<const Mesh> mesh, const FastMarchingO
         const double cross_lo = lo.x() * X.y() - lo.y() * X.x();
         const double cross_hi = X.x() * hi.y() - X.y() * hi.x();
         if (cross_lo > 0.0 && cross_hi > 0.0) {
-          split_of_[h] = static_cast<int>(splits_.size());
+          corners_[h].split = static_cast<int>(splits_.size());
           splits_.push_back({xv, X.x(), X.y()});
           split_corner_.push_back(h);
           break;
@@ -129,9 +130,51 @@ FastMarching::FastMarching(std::shared_ptr<const Mesh> mesh, const FastMarchingO
     }
   }
   split_corners_ = static_cast<int>(splits_.size());
-  virtual_start_.assign(m.numVertices() + 1, 0);
-  for (const Split& s : splits_) ++virtual_start_[s.vertex + 1];
-  for (int v = 0; v < m.numVertices(); ++v) virtual_start_[v + 1] += virtual_start_[v];
+
+  // Breadth-first renumbering (per component) for memory locality.
+  const int n = m.numVertices();
+  to_internal_.assign(n, -1);
+  to_original_.clear();
+  to_original_.reserve(n);
+  for (int s0 = 0; s0 < n; ++s0) {
+    if (to_internal_[s0] >= 0) continue;
+    size_t head = to_original_.size();
+    to_internal_[s0] = static_cast<int>(to_original_.size());
+    to_original_.push_back(s0);
+    while (head < to_original_.size()) {
+      const int v = to_original_[head++];
+      for (int h : m.outgoing(v)) {
+        for (int u : {m.head(h), m.tail(Mesh::prev(h))}) {
+          if (to_internal_[u] >= 0) continue;
+          to_internal_[u] = static_cast<int>(to_original_.size());
+          to_original_.push_back(u);
+        }
+      }
+    }
+  }
+  for (Corner& k : corners_) {
+    k.p = to_internal_[k.p];
+    k.a = to_internal_[k.a];
+    k.b = to_internal_[k.b];
+  }
+  for (Split& sp : splits_) sp.vertex = to_internal_[sp.vertex];
+  ring_start_.assign(n + 1, 0);
+  for (int i = 0; i < n; ++i)
+    ring_start_[i + 1] = ring_start_[i] + 2 * static_cast<int>(m.outgoing(to_original_[i]).size());
+  ring_.resize(ring_start_.back());
+  for (int i = 0; i < n; ++i) {
+    int j = ring_start_[i];
+    for (int h : m.outgoing(to_original_[i])) {  // h = v -> p: the corners of p and q
+      for (int k : {Mesh::next(h), Mesh::prev(h)}) {
+        ring_[j].corner = corners_[k];
+        ring_[j].from_a = corners_[k].a == i;
+        ++j;
+      }
+    }
+  }
+  virtual_start_.assign(n + 1, 0);
+  for (const Split& sp : splits_) ++virtual_start_[sp.vertex + 1];
+  for (int v = 0; v < n; ++v) virtual_start_[v + 1] += virtual_start_[v];
   virtual_corners_.assign(splits_.size(), -1);
   std::vector<int> fill(virtual_start_.begin(), virtual_start_.end() - 1);
   for (size_t i = 0; i < splits_.size(); ++i)
@@ -161,8 +204,9 @@ std::vector<double> FastMarching::distance(const std::vector<SurfacePoint>& sour
     // O(h^3 kappa^2) on a smooth surface, where the wave front is too curved
     // for the marching updates to be accurate.
     const Vec3 x = s.position(m);
-    auto seed = [&](int v) {
-      const double d = (m.position(v) - x).norm();
+    auto seed = [&](int original) {
+      const int v = to_internal_[original];
+      const double d = (m.position(original) - x).norm();
       if (d < dist[v]) {
         dist[v] = d;
         heap.emplace(d, v);
@@ -192,40 +236,29 @@ std::vector<double> FastMarching::distance(const std::vector<SurfacePoint>& sour
   auto tri = [circular](const Vec2& p1, double t1, const Vec2& p2, double t2) {
     return circular ? circularUpdate(p1, t1, p2, t2) : planarUpdate(p1, t1, p2, t2);
   };
-  // Corner k (vertex P) after vertex `from` (one of its two neighbours in the
-  // face) has been accepted.
-  auto updateCorner = [&](int k, int from) {
-    const int f = Mesh::faceOf(k), c = Mesh::cornerOf(k);
-    const auto& t = m.face(f);
-    const int p = t[c];
-    const int a = t[(c + 1) % 3], b = t[(c + 2) % 3];
-    const bool from_a = from == a;
-    const Vec2 pa(len_a_[k], 0.0);
-    const Vec2& pb = corner_b_[k];
-    double best = dist[from] + (from_a ? len_a_[k] : len_b_[k]);
-    if (done[from_a ? b : a]) best = std::min(best, tri(pa, dist[a], pb, dist[b]));
-    const int si = split_of_[k];
-    if (si >= 0 && done[splits_[si].vertex]) {
-      const Split& s = splits_[si];
+  // Corner q (vertex P) after vertex `from` (one of its two neighbours in
+  // the face) has been accepted.
+  auto updateCorner = [&](const Corner& q, bool from_a, int from) {
+    const Vec2 pa(q.la, 0.0), pb(q.bx, q.by);
+    double best = dist[from] + (from_a ? q.la : q.lb);
+    if (done[from_a ? q.b : q.a]) best = std::min(best, tri(pa, dist[q.a], pb, dist[q.b]));
+    if (q.split >= 0 && done[splits_[q.split].vertex]) {
+      const Split& s = splits_[q.split];
       const Vec2 pd(s.dx, s.dy);
-      best = std::min(best, from_a ? tri(pa, dist[a], pd, dist[s.vertex])
-                                   : tri(pd, dist[s.vertex], pb, dist[b]));
+      best = std::min(best, from_a ? tri(pa, dist[q.a], pd, dist[s.vertex])
+                                   : tri(pd, dist[s.vertex], pb, dist[q.b]));
     }
-    relax(p, best);
+    relax(q.p, best);
   };
   // Corner of split i after its virtual vertex has been accepted.
   auto updateVirtual = [&](int i) {
-    const int k = split_corner_[i];
-    const int f = Mesh::faceOf(k), c = Mesh::cornerOf(k);
-    const auto& t = m.face(f);
-    const int p = t[c];
+    const Corner& q = corners_[split_corner_[i]];
     const Split& s = splits_[i];
-    const int a = t[(c + 1) % 3], b = t[(c + 2) % 3];
-    const Vec2 pa(len_a_[k], 0.0), pd(s.dx, s.dy);
+    const Vec2 pa(q.la, 0.0), pd(s.dx, s.dy);
     double best = dist[s.vertex] + pd.norm();
-    if (done[a]) best = std::min(best, tri(pa, dist[a], pd, dist[s.vertex]));
-    if (done[b]) best = std::min(best, tri(pd, dist[s.vertex], corner_b_[k], dist[b]));
-    relax(p, best);
+    if (done[q.a]) best = std::min(best, tri(pa, dist[q.a], pd, dist[s.vertex]));
+    if (done[q.b]) best = std::min(best, tri(pd, dist[s.vertex], Vec2(q.bx, q.by), dist[q.b]));
+    relax(q.p, best);
   };
 
   while (!heap.empty()) {
@@ -237,17 +270,14 @@ std::vector<double> FastMarching::distance(const std::vector<SurfacePoint>& sour
       break;
     }
     done[v] = 1;
-    for (int h : m.outgoing(v)) {
-      // h = v -> p; corners of p and q in the same face.
-      updateCorner(Mesh::next(h), v);
-      updateCorner(Mesh::prev(h), v);
-    }
+    for (int j = ring_start_[v]; j < ring_start_[v + 1]; ++j)
+      updateCorner(ring_[j].corner, ring_[j].from_a, v);
     for (int j = virtual_start_[v]; j < virtual_start_[v + 1]; ++j) updateVirtual(virtual_corners_[j]);
   }
-  if (options_.max_distance < kInf)
-    for (int v = 0; v < n; ++v)
-      if (!done[v]) dist[v] = kInf;
-  return dist;
+  std::vector<double> out(n);
+  for (int i = 0; i < n; ++i)
+    out[to_original_[i]] = (options_.max_distance < kInf && !done[i]) ? kInf : dist[i];
+  return out;
 }
 
 std::vector<double> fastMarchingDistance(std::shared_ptr<const Mesh> mesh,

@@ -70,12 +70,28 @@ class FastMarching {
   };
   std::shared_ptr<const Mesh> mesh_;
   FastMarchingOptions options_;
-  // Per corner h = 3f + c: the other two vertices in a 2D frame with the
-  // corner at the origin and its first edge on +x: A = (a_x, 0), B.
-  std::vector<double> len_a_, len_b_;
-  std::vector<Vec2> corner_b_;
-  // Per corner: index into splits_ or -1.
-  std::vector<int> split_of_;
+  // Per corner h = 3f + c (vertex P): its two neighbours A (along the
+  // corner's first edge) and B in a 2D frame with P at the origin and A on
+  // +x. Vertex ids here and below are internal: vertices are renumbered in
+  // breadth-first order so that a sweep touches nearby memory.
+  struct Corner {
+    int p = -1, a = -1, b = -1;
+    int split = -1;   // index into splits_ or -1
+    double la = 0;    // A = (la, 0)
+    double bx = 0, by = 0;  // B
+    double lb = 0;    // |B|
+  };
+  std::vector<Corner> corners_;
+  // For every internal vertex v, copies of the corners of its fan's other two
+  // vertices (both neighbours of v), stored contiguously (CSR); `from_a`
+  // says whether v is the corner's A.
+  struct RingEntry {
+    Corner corner;
+    bool from_a = false;
+  };
+  std::vector<int> ring_start_;
+  std::vector<RingEntry> ring_;
+  std::vector<int> to_internal_, to_original_;
   std::vector<Split> splits_;
   std::vector<int> split_corner_;  // splits_[i] belongs to corner split_corner_[i]
   // For every vertex D, the corners that use D as their virtual vertex (CSR).
