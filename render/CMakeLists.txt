@@ -1,6 +1,8 @@
 # vfd_render: CPU pictures of fields and meshes (depends on core and images).
 add_library(vfd_render
   src/field_picture.cpp
+  src/mesh_picture.cpp
+  src/rasterizer.cpp
 )
 target_include_directories(vfd_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vfd_render PUBLIC vfd_core)

@@ -91,6 +91,7 @@ endif()
 if(TARGET vfd_render)
   vfd_test_executable(vfd_render_tests
     render/test_field_picture.cpp
+    render/test_rasterizer.cpp
   )
   target_link_libraries(vfd_render_tests PRIVATE vfd_render)
 endif()

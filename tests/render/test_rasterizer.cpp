@@ -1,0 +1,125 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+
+#include "vfd/core/analysis.hpp"
+#include "vfd/core/elements.hpp"
+#include "vfd/core/errors.hpp"
+#include "vfd/core/generators.hpp"
+#include "vfd/core/subdivision.hpp"
+#include "vfd/core/surface_basis.hpp"
+#include "vfd/render/field_picture.hpp"
+#include "vfd/render/mesh_picture.hpp"
+#include "vfd/render/rasterizer.hpp"
+
+namespace vfd {
+namespace {
+
+// A unit sphere seen by the auto camera covers a disk whose radius follows
+// from the projection of its silhouette; every covered pixel's barycentrics
+// reconstruct a point on the sphere in front, at the G-buffer's depth.
+TEST(Rasterizer, SphereCoverageDepthAndBarycentrics) {
+  const Mesh mesh = makeIcosphere(1.0, 4);
+  const Camera cam = makeCamera(mesh, 200, 160);
+  const GBuffer g = rasterize(mesh, cam);
+  const double dist = (cam.eye - Vec3::Zero()).norm();
+  // Silhouette: tangent cone half-angle asin(1/dist).
+  const double r_px = cam.focal * std::tan(std::asin(1.0 / dist));
+  int covered = 0;
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 0; x < g.width; ++x) {
+      const size_t k = static_cast<size_t>(y) * g.width + x;
+      if (g.face[k] < 0) continue;
+      ++covered;
+      const SurfacePoint sp{g.face[k], g.bary[k]};
+      ASSERT_NEAR(g.bary[k].sum(), 1.0, 1e-12);
+      ASSERT_GE(g.bary[k].minCoeff(), -1e-12);
+      const Vec3 p = sp.position(mesh);
+      EXPECT_NEAR(cam.depth(p), g.depth[k], 1e-5);
+      // The visible point faces the camera.
+      EXPECT_LT(mesh.faceNormal(g.face[k]).dot(cam.forward), 1e-9);
+      const Vec2 s = cam.project(p);
+      EXPECT_NEAR(s.x(), x + 0.5, 1e-6);
+      EXPECT_NEAR(s.y(), y + 0.5, 1e-6);
+    }
+  const double expected = std::numbers::pi * r_px * r_px;
+  EXPECT_NEAR(covered, expected, 0.03 * expected);
+}
+
+// The nearer of two overlapping triangles wins, whatever the drawing order.
+TEST(Rasterizer, NearerFaceWinsAndViewDirectionsFollowAzimuth) {
+  std::vector<Vec3> p = {{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}, {-1, -1, 0.5}, {1, -1, 0.5}, {0, 1, 0.5}};
+  const Mesh mesh(p, {{0, 1, 2}, {3, 4, 5}});
+  CameraOptions o;
+  o.azimuth = 0;
+  o.elevation = 0;
+  const Camera front = makeCamera(mesh, 64, 64, o);  // eye on +z
+  EXPECT_NEAR(front.forward.z(), -1.0, 1e-12);
+  const GBuffer g = rasterize(mesh, front);
+  EXPECT_EQ(g.face[32 * 64 + 32], 1);  // z = 0.5 is nearer to the eye on +z
+  o.azimuth = std::numbers::pi;       // eye on -z
+  const GBuffer back = rasterize(mesh, makeCamera(mesh, 64, 64, o));
+  EXPECT_EQ(back.face[32 * 64 + 32], 0);
+  o.azimuth = 0.5 * std::numbers::pi;  // eye on +x: both triangles edge-on
+  const Camera side = makeCamera(mesh, 64, 64, o);
+  EXPECT_NEAR(side.forward.x(), -1.0, 1e-12);
+  EXPECT_THROW(makeCamera(mesh, 0, 64), InvalidInputError);
+  o.elevation = 2.0;
+  EXPECT_THROW(makeCamera(mesh, 64, 64, o), InvalidInputError);
+}
+
+// A dipole on a sphere: the picture is deterministic, the surface is
+// textured (streaks: neighbours along the flow agree more than across it),
+// and the source is drawn in the source colour where it is visible.
+TEST(MeshPicture, DipoleOnSphere) {
+  auto mesh = std::make_shared<Mesh>(subdivide(makeIcosphere(1.0, 3), 1).mesh);
+  PolarMapper mapper(mesh);
+  SurfaceElement e;
+  MeshPictureOptions o;
+  o.width = 240;
+  o.height = 200;
+  const Camera cam = makeCamera(*mesh, o.width, o.height, o.camera);
+  e.at = closestSurfacePoint(*mesh, -cam.forward);  // facing the camera
+  e.matrix = elementMatrix(ElementType::Source, 1.0);
+  e.decay = 0.5;
+  const VectorField field = surfaceDesignField(mapper, {e});
+  AnalysisOptions ao;
+  ao.threads = 1;
+  const Topology topo = analyze(field, ao);
+  ASSERT_EQ(topo.singularities.size(), 2u);
+  const Image a = meshFieldPicture(field, topo, o);
+  const Image b = meshFieldPicture(field, topo, o);
+  ASSERT_EQ(a.width, 240);
+  ASSERT_EQ(a.height, 200);
+  EXPECT_EQ(a.pixels, b.pixels);
+  const Singularity& src =
+      topo.singularities[topo.singularities[0].type == SingularityType::Source ? 0 : 1];
+  const Vec2 s = cam.project(src.position);
+  const Rgb want = singularityColor(src.type);
+  const int sx = static_cast<int>(s.x()), sy = static_cast<int>(s.y());
+  EXPECT_NEAR(a.at(sx, sy, 0), want.r, 1e-6);
+  EXPECT_NEAR(a.at(sx, sy, 1), want.g, 1e-6);
+  EXPECT_NEAR(a.at(sx, sy, 2), want.b, 1e-6);
+  // Streaks: the source's flow is radial on screen around it. Compare the
+  // texture's variation along the radial direction with the variation across.
+  double along = 0, across = 0;
+  int cnt = 0;
+  for (int r = 10; r < 50; r += 2)
+    for (int k = 0; k < 16; ++k) {
+      const double ang = 2 * std::numbers::pi * k / 16;
+      const Vec2 u(std::cos(ang), std::sin(ang)), w(-u.y(), u.x());
+      const Vec2 q = s + r * u;
+      auto at = [&](const Vec2& z) { return a.at(static_cast<int>(z.x()), static_cast<int>(z.y()), 1); };
+      along += std::abs(at(q + 2 * u) - at(q));
+      across += std::abs(at(q + 2 * w) - at(q));
+      ++cnt;
+    }
+  EXPECT_LT(along, 0.6 * across);
+  o.camera.azimuth = 2.0;  // another view renders too, and differs
+  EXPECT_NE(meshFieldPicture(field, topo, o).pixels, a.pixels);
+}
+
+}  // namespace
+}  // namespace vfd
