@@ -2,10 +2,12 @@
 add_library(vfd_core
   src/analysis.cpp
   src/atomic_file.cpp
+  src/cancellation.cpp
   src/conley.cpp
   src/design.cpp
   src/design_field.cpp
   src/design_io.cpp
+  src/editing_internal.cpp
   src/elements.cpp
   src/face_quantities.cpp
   src/field_grid.cpp

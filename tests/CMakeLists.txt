@@ -17,6 +17,7 @@ function(vfd_test_executable name)
 endfunction()
 
 vfd_test_executable(vfd_core_tests
+  core/test_cancellation.cpp
   core/test_design_field.cpp
   core/test_design_io.cpp
   core/test_elements.cpp

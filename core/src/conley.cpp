@@ -15,7 +15,46 @@ std::string ConleyIndex::describe() const {
          std::to_string(betti[2]) + ")";
 }
 
-ConleyIndex conleyIndex(const VectorField& field, const FaceRegion& region) {
+namespace {
+
+// Cyclic runs of equal values: (start, length).
+std::vector<std::pair<size_t, size_t>> runsOf(const std::vector<char>& s) {
+  std::vector<std::pair<size_t, size_t>> runs;
+  const size_t n = s.size();
+  size_t start = 0;
+  while (start < n && s[start] == s[(start + n - 1) % n]) ++start;
+  if (start == n) return {{0, n}};  // constant
+  for (size_t i = 0; i < n;) {
+    const size_t b = (start + i) % n;
+    size_t len = 1;
+    while (i + len < n && s[(b + len) % n] == s[b]) ++len;
+    runs.emplace_back(b, len);
+    i += len;
+  }
+  return runs;
+}
+
+// Merges runs shorter than min_len samples into their neighbours, shortest
+// first, while more than one exit arc and one entrance arc remain.
+void filterFlicker(std::vector<char>& s, size_t min_len) {
+  const size_t n = s.size();
+  while (true) {
+    const auto runs = runsOf(s);
+    if (runs.size() <= 2) return;
+    size_t best = 0;
+    for (size_t r = 1; r < runs.size(); ++r)
+      if (runs[r].second < runs[best].second) best = r;
+    if (runs[best].second >= min_len) return;
+    for (size_t i = 0; i < runs[best].second; ++i) {
+      char& c = s[(runs[best].first + i) % n];
+      c = !c;
+    }
+  }
+}
+
+}  // namespace
+
+ConleyIndex conleyIndex(const VectorField& field, const FaceRegion& region, int min_arc_edges) {
   ConleyIndex ci;
   const Mesh& m = field.mesh();
   if (region.empty()) return ci;
@@ -37,6 +76,7 @@ ConleyIndex conleyIndex(const VectorField& field, const FaceRegion& region) {
       s.push_back(fl.y() > 0.0);
     }
     const size_t n = s.size();
+    filterFlicker(s, 2 * static_cast<size_t>(std::max(min_arc_edges, 0)));
     const size_t exits = static_cast<size_t>(std::count(s.begin(), s.end(), 1));
     if (exits == n) {
       ++full[k];
@@ -71,7 +111,7 @@ ConleyIndex conleyIndex(const VectorField& field, const FaceRegion& region) {
 
 ConleyCheck checkConleyConditions(const VectorField& field, const PoincareIndexResult& indices,
                                   const FaceRegion& region, const std::vector<int>& required,
-                                  BlockKind kind) {
+                                  BlockKind kind, int min_arc_edges) {
   ConleyCheck out;
   const Mesh& m = field.mesh();
   for (int f : required)
@@ -88,7 +128,7 @@ ConleyCheck checkConleyConditions(const VectorField& field, const PoincareIndexR
       out.reason = "the region contains another singularity (face " + std::to_string(f) + ")";
       return out;
     }
-  out.index = conleyIndex(field, region);
+  out.index = conleyIndex(field, region, min_arc_edges);
   const bool good = kind == BlockKind::Trivial ? out.index.trivial() : out.index.isSource();
   if (!good) {
     out.reason = std::string("the region's Conley index is ") + out.index.describe() + ", not " +

@@ -260,7 +260,8 @@ FaceRegion connectedComponent(const Mesh& mesh, const FaceRegion& region, int se
   return FaceRegion::fromMask(std::move(m));
 }
 
-FaceRegion fillHoles(const Mesh& mesh, const FaceRegion& region) {
+FaceRegion fillHoles(const Mesh& mesh, const FaceRegion& region,
+                     const std::vector<int>& keep_out) {
   const int nf = mesh.numFaces();
   std::vector<int> comp(nf, -1);
   std::vector<int> comp_size;
@@ -294,6 +295,8 @@ FaceRegion fillHoles(const Mesh& mesh, const FaceRegion& region) {
     if (comp_touches_boundary[i]) outside[i] = any_touch = true;
   if (!any_touch && ncomp > 0)
     outside[std::max_element(comp_size.begin(), comp_size.end()) - comp_size.begin()] = 1;
+  for (int f : keep_out)
+    if (f >= 0 && f < nf && comp[f] >= 0) outside[comp[f]] = 1;
   std::vector<char> m = region.mask();
   for (int f = 0; f < nf; ++f)
     if (comp[f] >= 0 && !outside[comp[f]]) m[f] = 1;

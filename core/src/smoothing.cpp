@@ -1,6 +1,7 @@
 #include "vfd/core/smoothing.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -75,7 +76,7 @@ void buildSystem(const Mesh& mesh, const std::vector<int>& free, const std::vect
 }  // namespace
 
 RegionSmoother::RegionSmoother(std::shared_ptr<const Mesh> mesh, const FaceRegion& region)
-    : mesh_(std::move(mesh)) {
+    : mesh_(std::move(mesh)), region_(region) {
   const Mesh& m = *mesh_;
   if (region.numMeshFaces() != m.numFaces())
     throw InvalidInputError("smoothing: region of " + std::to_string(region.numMeshFaces()) +
@@ -132,6 +133,47 @@ VectorField RegionSmoother::smooth(const VectorField& field) const {
     for (size_t i = 0; i < free_.size(); ++i)
       out.setValue(free_[i], Vec2(x[i].real(), x[i].imag()));
   }
+  return out;
+}
+
+std::optional<VectorField> RegionSmoother::smoothPolar(const VectorField& field) const {
+  if (!planar_ || free_.empty() || field.size() != mesh_->numVertices()) return std::nullopt;
+  const Mesh& m = *mesh_;
+  const auto loops = regionBoundaryLoops(m, region_);
+  if (loops.size() != 1) return std::nullopt;
+  const int nv = m.numVertices();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Eigen::MatrixX2d polar = Eigen::MatrixX2d::Constant(nv, 2, nan);  // angle, length
+  double angle = 0, prev = 0;
+  bool first = true;
+  for (int h : loops.front()) {
+    const Vec2& w = field.value(m.tail(h));
+    if (w.x() == 0.0 && w.y() == 0.0) return std::nullopt;
+    const double a = std::atan2(w.y(), w.x());
+    if (first) {
+      angle = a;
+      first = false;
+    } else {
+      angle += std::remainder(a - prev, 2.0 * std::numbers::pi);
+    }
+    prev = a;
+    if (!std::isnan(polar(m.tail(h), 0))) return std::nullopt;  // the loop visits a vertex twice
+    polar(m.tail(h), 0) = angle;
+    polar(m.tail(h), 1) = w.norm();
+  }
+  // Closing step back to the first vertex: the winding must be 0.
+  const int v0 = m.tail(loops.front().front());
+  const double closing = angle + std::remainder(std::atan2(field.value(v0).y(),
+                                                           field.value(v0).x()) - prev,
+                                                2.0 * std::numbers::pi);
+  if (std::abs(closing - polar(v0, 0)) > 1.0) return std::nullopt;
+  const Eigen::MatrixX2d rhs = fixed_real_ * polar;
+  if (!rhs.allFinite()) return std::nullopt;
+  const Eigen::MatrixX2d x = lu_real_.solve(rhs);
+  if (lu_real_.info() != Eigen::Success) return std::nullopt;
+  VectorField out = field;
+  for (size_t i = 0; i < free_.size(); ++i)
+    out.setValue(free_[i], x(i, 1) * Vec2(std::cos(x(i, 0)), std::sin(x(i, 0))));
   return out;
 }
 

@@ -102,9 +102,15 @@ TEST(Conley, IndexOfTheBasicBlocks) {
   EXPECT_EQ(sr.exit_arcs, 4);
   EXPECT_FALSE(sr.trivial());
   // Staircase boundaries of a round disk cut across a saddle's tangent flow:
-  // the discrete exit set is then not the idealised one, and the check says so.
-  EXPECT_FALSE(conleyIndex(single(mesh, test::saddleJ()),
-                           regionFromSpec(*mesh, disk(16, 16, 6))).isSaddle());
+  // counted edge by edge the exit set flickers (many arcs); merging runs
+  // shorter than 3 edges recovers the saddle's two arcs.
+  const FaceRegion round = regionFromSpec(*mesh, disk(16, 16, 6));
+  const ConleyIndex raw = conleyIndex(single(mesh, test::saddleJ()), round, 0);
+  EXPECT_GT(raw.exit_arcs, 2);
+  EXPECT_FALSE(raw.isSaddle());
+  const ConleyIndex filtered = conleyIndex(single(mesh, test::saddleJ()), round);
+  EXPECT_TRUE(filtered.isSaddle()) << filtered.describe();
+  EXPECT_EQ(filtered.exit_arcs, 2);
 }
 
 TEST(Conley, ConditionsOfAPairCancellationBlock) {

@@ -37,8 +37,14 @@ struct ConleyIndex {
 /// Conley index of the region for the field. A boundary point counts as an
 /// exit where the outward normal flux N·V is strictly positive (the field is
 /// linear along each boundary edge; the sign is followed at both ends of every
-/// edge). Empty region: all ranks 0.
-ConleyIndex conleyIndex(const VectorField& field, const FaceRegion& region);
+/// edge). Where the flow runs along a jagged (staircase) boundary it enters
+/// and leaves on alternate edges; those touches are internal tangencies that
+/// an isolating block cannot have, so exit or entrance runs shorter than
+/// min_arc_edges boundary edges are merged into their neighbours (shortest
+/// first, while more than one exit and one entrance run remain); 0 counts
+/// every run. Empty region: all ranks 0.
+ConleyIndex conleyIndex(const VectorField& field, const FaceRegion& region,
+                        int min_arc_edges = 3);
 
 /// What an editing region must be, for checkConleyConditions.
 enum class BlockKind { Trivial, Source };
@@ -55,6 +61,6 @@ struct ConleyCheck {
 };
 ConleyCheck checkConleyConditions(const VectorField& field, const PoincareIndexResult& indices,
                                   const FaceRegion& region, const std::vector<int>& required,
-                                  BlockKind kind);
+                                  BlockKind kind, int min_arc_edges = 3);
 
 }  // namespace vfd

@@ -96,8 +96,10 @@ FaceRegion connectedComponent(const Mesh& mesh, const FaceRegion& region, int se
 
 /// The region with its holes filled: every edge-connected component of the
 /// complement that does not touch the mesh boundary is added, except (on a
-/// mesh without boundary) the largest one, which is the outside.
-FaceRegion fillHoles(const Mesh& mesh, const FaceRegion& region);
+/// mesh without boundary) the largest one, which is the outside. Holes that
+/// contain a face of keep_out stay open.
+FaceRegion fillHoles(const Mesh& mesh, const FaceRegion& region,
+                     const std::vector<int>& keep_out = {});
 
 /// The region grown by `rings` rings of faces sharing a vertex with it.
 FaceRegion dilate(const Mesh& mesh, const FaceRegion& region, int rings = 1);

@@ -9,6 +9,7 @@
 // factorised once per region with a sparse LU and reused for every solve.
 #include <complex>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <Eigen/SparseCore>
@@ -45,7 +46,20 @@ class RegionSmoother {
   /// mesh, SolverError when the solve fails.
   VectorField smooth(const VectorField& field) const;
 
+  /// Polar variant used when the vector Laplacian leaves a zero: with the
+  /// same factorisation, the direction angle (unwrapped along the region's
+  /// boundary loop) and the length of the boundary values are extended
+  /// harmonically and recombined, V = |V| (cos a, sin a). The result never
+  /// vanishes at a vertex and turns slowly, so it is free of singularities
+  /// unless the boundary itself turns abruptly. Returns nullopt when it does
+  /// not apply: a non-planar mesh, a region that is not a disk with one
+  /// boundary loop, a zero boundary value, or a boundary winding number that
+  /// is not 0 (then no singularity-free field with these boundary values
+  /// exists).
+  std::optional<VectorField> smoothPolar(const VectorField& field) const;
+
  private:
+  FaceRegion region_;
   std::shared_ptr<const Mesh> mesh_;
   std::vector<int> free_;
   std::vector<int> slot_;  // vertex -> row, -1 when fixed

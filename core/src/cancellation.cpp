@@ -1,0 +1,261 @@
+#include "vfd/core/cancellation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <string>
+
+#include "editing_internal.hpp"
+#include "vfd/core/errors.hpp"
+#include "vfd/core/matrix_actions.hpp"
+#include "vfd/core/region_growing.hpp"
+
+namespace vfd {
+
+namespace {
+
+std::string where(const Singularity& s) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%s at (%.4g, %.4g, %.4g)", toString(s.type), s.position.x(),
+                s.position.y(), s.position.z());
+  return buf;
+}
+
+void checkIndex(const std::vector<Singularity>& s, int i, const char* what) {
+  if (i < 0 || i >= static_cast<int>(s.size()))
+    throw InvalidInputError(std::string("cancel: ") + what + " singularity " + std::to_string(i) +
+                            " is not in [0, " + std::to_string(s.size()) + ")");
+}
+
+double traceLength(const Mesh& m, const CancelOptions& o) {
+  return o.max_separatrix_length > 0 ? o.max_separatrix_length : 0.25 * m.bboxDiagonal();
+}
+
+// Singular faces of the list, as poincareIndices would report them.
+PoincareIndexResult indicesOf(const Mesh& m, const std::vector<Singularity>& sings) {
+  PoincareIndexResult r;
+  r.face_index.assign(m.numFaces(), 0);
+  for (const auto& s : sings) {
+    r.face_index[s.point.face] = s.index;
+    r.singular_faces.push_back(s.point.face);
+    r.index_sum += s.index;
+  }
+  std::sort(r.singular_faces.begin(), r.singular_faces.end());
+  return r;
+}
+
+struct Attempt {
+  EditOutcome outcome;
+  bool orbit = false;  // a connecting orbit was found in the rotated field
+  std::string reason;
+};
+
+// PairCancellation in the field rotated by theta.
+Attempt cancelRotated(const VectorField& V, const std::vector<Singularity>& sings, int plus,
+                      int saddle, double theta, const CancelOptions& o) {
+  Attempt out;
+  const Mesh& m = V.mesh();
+  const Mat2 A = rotationMatrix(theta);
+  const VectorField W = applyMatrix(V, A);
+  const std::vector<Singularity> ws = detail::singularitiesAt(W, sings, o.singularities);
+  const Singularity& sp = ws[plus];
+  const Singularity& sm = ws[saddle];
+  if (sm.type != SingularityType::Saddle) {
+    out.reason = "the index -1 singularity is degenerate (no separatrix directions)";
+    return out;
+  }
+  TraceOptions topt = o.trace;
+  topt.max_length = traceLength(m, o);
+  const StreamlineTracer tracer(W, ws, topt);
+  // Connecting orbit: an incoming separatrix of the saddle comes from s+.
+  for (double sign : {1.0, -1.0}) {
+    const Trajectory t = detail::traceFromSaddle(tracer, W, sm, saddle, sm.incoming, sign, false);
+    if (t.end == Separatrix::End::Singularity && t.end_singularity == sp.id) out.orbit = true;
+  }
+  const int fp = sp.point.face, fm = sm.point.face;
+  const FlowRegionGrower grower(W);
+  const FaceRegion omega = grower.grow({fp}, FlowDirection::Forward);
+  if (!omega.contains(fm)) {
+    out.reason = "the saddle is not in the forward image of the source (no connecting orbit)";
+    return out;
+  }
+  const Trajectory s1 = detail::traceFromSaddle(tracer, W, sm, saddle, sm.outgoing, 1.0, true);
+  const Trajectory s2 = detail::traceFromSaddle(tracer, W, sm, saddle, sm.outgoing, -1.0, true);
+  const PoincareIndexResult idx = indicesOf(m, ws);
+  // The pair must lie well inside R, not on its boundary (in the exact
+  // intersection the source and the saddle sit on it): R also takes a
+  // capsule of faces around the pair, disks of radius c * |s+ - s-| about
+  // s+, the midpoint and s-. Larger capsules give rounder regions, whose
+  // smoothing removes the pair more reliably; smaller ones avoid other
+  // singularities. Each c runs its own gamma search, largest first.
+  const double dist = std::max((sp.position - sm.position).norm(), m.meanEdgeLength());
+  auto capsule = [&](double c) {
+    std::vector<char> mask(m.numFaces(), 0);
+    mask[fp] = mask[fm] = 1;
+    if (c <= 0) return FaceRegion::fromMask(std::move(mask));
+    for (const Vec3& p : {sp.position, Vec3(0.5 * (sp.position + sm.position)), sm.position}) {
+      Region disk;
+      disk.kind = Region::Kind::Disk;
+      disk.center = p;
+      disk.radius = std::max(c * dist, m.meanEdgeLength());
+      const FaceRegion d = regionFromSpec(m, disk);
+      for (int f : d.faces()) mask[f] = 1;
+    }
+    mask[fp] = mask[fm] = 1;
+    return FaceRegion::fromMask(std::move(mask));
+  };
+  FaceRegion around;
+  auto region_for = [&](double gamma) {
+    std::vector<int> n = detail::facesAlong(s1.points, s1.faces, gamma * s1.length);
+    const std::vector<int> n2 = detail::facesAlong(s2.points, s2.faces, gamma * s2.length);
+    n.insert(n.end(), n2.begin(), n2.end());
+    n.push_back(fm);
+    const FaceRegion back = grower.grow(n, FlowDirection::Backward);
+    std::vector<char> mask = omega.intersection(back).mask();
+    for (int f : around.faces()) mask[f] = 1;
+    FaceRegion r = connectedComponent(m, FaceRegion::fromMask(std::move(mask)), fp);
+    return o.fill_holes ? fillHoles(m, r, idx.singular_faces) : r;
+  };
+  auto check = [&](const FaceRegion& r) {
+    return checkConleyConditions(W, idx, r, {fp, fm}, BlockKind::Trivial);
+  };
+  auto attempt = [&](const FaceRegion& r) -> std::optional<VectorField> {
+    const RegionSmoother smoother(V.meshPtr(), r);
+    VectorField s = smoother.smooth(W);
+    if (detail::regionIndicesAre(s, r, {})) return s;
+    // The vector Laplacian left a zero: the polar extension of the same
+    // boundary values (same factorisation) has none when the boundary turns
+    // smoothly.
+    std::optional<VectorField> p = smoother.smoothPolar(W);
+    if (p && detail::regionIndicesAre(*p, r, {})) return p;
+    return std::nullopt;
+  };
+  detail::GammaResult g;
+  for (double c : o.capsule_radii) {
+    around = capsule(c);
+    g = detail::gammaSearch(o.delta, region_for, check, attempt);
+    if (g.ok) break;
+    if (out.reason.empty()) out.reason = g.last_reason;
+  }
+  if (!g.ok) return out;
+  const std::vector<int> free = interiorVertices(m, g.region);
+  VectorField result = detail::writeBack(V, g.field, free, A.transpose());
+  if (!detail::regionIndicesAre(result, g.region, {})) {
+    out.reason = "the compensating rotation left a singularity in the region";
+    return out;
+  }
+  EditOutcome& e = out.outcome;
+  e.ok = true;
+  e.field = std::move(result);
+  e.region = std::move(g.region);
+  e.changed_vertices = free;
+  e.rotation = theta;
+  e.gamma = g.gamma;
+  return out;
+}
+
+}  // namespace
+
+int nearestSingularity(const std::vector<Singularity>& singularities, const Vec3& position) {
+  int best = -1;
+  double bd = 0;
+  for (int i = 0; i < static_cast<int>(singularities.size()); ++i) {
+    const double d = (singularities[i].position - position).squaredNorm();
+    if (best < 0 || d < bd) {
+      best = i;
+      bd = d;
+    }
+  }
+  return best;
+}
+
+EditOutcome cancelPair(const VectorField& field, const std::vector<Singularity>& singularities,
+                       int a, int b, const CancelOptions& options) {
+  checkIndex(singularities, a, "first");
+  checkIndex(singularities, b, "second");
+  const Singularity& sa = singularities[a];
+  const Singularity& sb = singularities[b];
+  if (a == b) return detail::failure(field, "cancel: both positions name the " + where(sa));
+  if (sa.index + sb.index != 0 || std::abs(sa.index) != 1)
+    return detail::failure(field, "cancel: the " + where(sa) + " and the " + where(sb) +
+                                      " do not have Poincaré indices +1 and -1");
+  const int plus = sa.index > 0 ? a : b;
+  const int saddle = plus == a ? b : a;
+  const double theta0 = sourceRotationAngle(singularities[plus].jacobian);
+  std::vector<double> angles{theta0};
+  for (int k = 1; k <= options.extra_rotations; ++k) {
+    angles.push_back(theta0 + k * std::numbers::pi / 8);
+    angles.push_back(theta0 - k * std::numbers::pi / 8);
+  }
+  bool orbit = false;
+  std::string first_reason;
+  for (double theta : angles) {
+    Attempt t = cancelRotated(field, singularities, plus, saddle, theta, options);
+    if (t.outcome.ok) return std::move(t.outcome);
+    orbit = orbit || t.orbit;
+    if (first_reason.empty()) first_reason = t.reason;
+  }
+  const std::string pair = "the " + where(singularities[saddle]) + " and the " +
+                           where(singularities[plus]);
+  if (!orbit)
+    return detail::failure(field, "cancel: no connecting orbit between " + pair + " (" +
+                                      first_reason + ")");
+  return detail::failure(field, "cancel: no valid region for " + pair + ": " + first_reason);
+}
+
+EditOutcome cancelWithPartner(const VectorField& field,
+                              const std::vector<Singularity>& singularities, int a,
+                              const CancelOptions& options) {
+  checkIndex(singularities, a, "named");
+  const Singularity& s = singularities[a];
+  if (std::abs(s.index) != 1)
+    return detail::failure(field, "cancel: the " + where(s) + " has Poincaré index " +
+                                      std::to_string(s.index) + ", not +1 or -1");
+  std::vector<std::pair<double, int>> cand;
+  for (int i = 0; i < static_cast<int>(singularities.size()); ++i)
+    if (singularities[i].index == -s.index)
+      cand.emplace_back((singularities[i].position - s.position).squaredNorm(), i);
+  std::sort(cand.begin(), cand.end());
+  if (cand.size() > static_cast<size_t>(std::max(options.max_partners, 1)))
+    cand.resize(std::max(options.max_partners, 1));
+  if (cand.empty())
+    return detail::failure(field, "cancel: no singularity of index " + std::to_string(-s.index) +
+                                      " to cancel the " + where(s) + " with");
+  EditOutcome best;
+  std::string reason;
+  for (const auto& [d, i] : cand) {
+    EditOutcome e = cancelPair(field, singularities, a, i, options);
+    if (e.ok && (!best.ok || e.region.size() < best.region.size())) {
+      best = std::move(e);
+      best.partner = i;
+    } else if (!e.ok && reason.empty()) {
+      reason = e.message;
+    }
+  }
+  if (best.ok) return best;
+  return detail::failure(field, "cancel: no partner of the " + where(s) + " among the " +
+                                    std::to_string(cand.size()) + " nearest works; nearest: " +
+                                    reason);
+}
+
+bool hasConnectingOrbit(const VectorField& field, const std::vector<Singularity>& singularities,
+                        int plus, int saddle, const CancelOptions& options) {
+  checkIndex(singularities, plus, "+1");
+  checkIndex(singularities, saddle, "saddle");
+  const double theta = sourceRotationAngle(singularities[plus].jacobian);
+  const VectorField W = applyMatrix(field, rotationMatrix(theta));
+  const std::vector<Singularity> ws = detail::singularitiesAt(W, singularities, options.singularities);
+  if (ws[saddle].type != SingularityType::Saddle) return false;
+  TraceOptions topt = options.trace;
+  topt.max_length = traceLength(field.mesh(), options);
+  const StreamlineTracer tracer(W, ws, topt);
+  for (double sign : {1.0, -1.0}) {
+    const Trajectory t =
+        detail::traceFromSaddle(tracer, W, ws[saddle], saddle, ws[saddle].incoming, sign, false);
+    if (t.end == Separatrix::End::Singularity && t.end_singularity == ws[plus].id) return true;
+  }
+  return false;
+}
+
+}  // namespace vfd

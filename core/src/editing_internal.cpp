@@ -1,0 +1,125 @@
+#include "editing_internal.hpp"
+
+#include <algorithm>
+
+namespace vfd::detail {
+
+std::vector<Singularity> singularitiesAt(const VectorField& field,
+                                         const std::vector<Singularity>& at,
+                                         const SingularityOptions& options) {
+  std::vector<Singularity> out;
+  out.reserve(at.size());
+  const Mesh& m = field.mesh();
+  for (const Singularity& s : at) {
+    Singularity t = makeSingularity(field, s.point.face, s.point.local(m), s.index, options);
+    t.id = s.id;
+    t.point = s.point;
+    t.position = s.position;
+    out.push_back(t);
+  }
+  return out;
+}
+
+std::vector<int> facesAlong(const std::vector<Vec3>& points, const std::vector<int>& faces,
+                            double length) {
+  std::vector<int> out;
+  double s = 0;
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (i > 0) s += (points[i] - points[i - 1]).norm();
+    if (s > length && i > 0) break;
+    out.push_back(faces[i]);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+Trajectory traceFromSaddle(const StreamlineTracer& tracer, const VectorField& field,
+                           const Singularity& saddle, int saddle_index, const Vec3& dir,
+                           double sign, bool forward) {
+  const Mesh& m = field.mesh();
+  const double offset = 1e-2 * m.meanEdgeLength();
+  Trajectory out;
+  out.points.push_back(saddle.position);
+  out.faces.push_back(saddle.point.face);
+  int f = saddle.point.face;
+  Vec2 x = saddle.point.local(m);
+  if (!tracer.moveStraight(f, x, sign * offset * m.faceFrame(f).toLocal(dir))) {
+    out.end = Separatrix::End::Boundary;
+    return out;
+  }
+  Trajectory t = tracer.trace(f, x, forward, saddle_index);
+  out.points.insert(out.points.end(), t.points.begin(), t.points.end());
+  out.faces.insert(out.faces.end(), t.faces.begin(), t.faces.end());
+  out.end = t.end;
+  out.end_singularity = t.end_singularity;
+  out.length = t.length + offset;
+  return out;
+}
+
+GammaResult gammaSearch(double delta, const std::function<FaceRegion(double)>& region_for,
+                        const std::function<ConleyCheck(const FaceRegion&)>& check,
+                        const std::function<std::optional<VectorField>(const FaceRegion&)>& attempt) {
+  GammaResult best;
+  double gamma = 1.0, dgamma = 0.5;
+  FaceRegion last_region;
+  bool last_ok = false, have_last = false;
+  while (gamma > 0.0 && dgamma > delta) {
+    const FaceRegion region = region_for(gamma);
+    bool ok;
+    if (have_last && region == last_region) {
+      ok = last_ok;  // same faces as the previous gamma: same decision
+    } else {
+      const ConleyCheck c = check(region);
+      ok = c.ok;
+      if (!ok) {
+        best.last_reason = c.reason;
+      } else if (std::optional<VectorField> smoothed = attempt(region)) {
+        if (!best.ok || region.size() > best.region.size()) {
+          best.ok = true;
+          best.gamma = gamma;
+          best.region = region;
+          best.field = std::move(*smoothed);
+        }
+      } else {
+        ok = false;
+        best.last_reason = "smoothing the region left a singularity in it";
+      }
+      last_region = region;
+      last_ok = ok;
+      have_last = true;
+    }
+    if (ok && gamma >= 1.0) break;  // the whole length works: nothing larger to try
+    dgamma /= 2;
+    gamma += ok ? dgamma : -dgamma;
+  }
+  return best;
+}
+
+bool regionIndicesAre(const VectorField& field, const FaceRegion& region,
+                      const std::vector<std::pair<int, int>>& expected) {
+  for (int f : region.faces()) {
+    int want = 0;
+    for (const auto& [g, idx] : expected)
+      if (g == f) want = idx;
+    if (faceIndex(field, f) != want) return false;
+  }
+  return true;
+}
+
+VectorField writeBack(const VectorField& original, const VectorField& working,
+                      const std::vector<int>& vertices, const Mat2& Ainv) {
+  VectorField out = original;
+  for (int v : vertices) out.setValue(v, Ainv * working.value(v));
+  return out;
+}
+
+EditOutcome failure(const VectorField& field, std::string message) {
+  EditOutcome o;
+  o.ok = false;
+  o.message = std::move(message);
+  o.field = field;
+  return o;
+}
+
+}  // namespace vfd::detail

@@ -1,0 +1,68 @@
+#pragma once
+// Pieces shared by pair cancellation and singularity movement (not installed).
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vfd/core/conley.hpp"
+#include "vfd/core/edit_outcome.hpp"
+#include "vfd/core/poincare_index.hpp"
+#include "vfd/core/region.hpp"
+#include "vfd/core/separatrices.hpp"
+#include "vfd/core/singularities.hpp"
+#include "vfd/core/smoothing.hpp"
+
+namespace vfd::detail {
+
+/// The singularities of `field` re-evaluated at the same points (faces and
+/// barycentric coordinates) as `at`: positions are kept, types, Jacobians and
+/// saddle directions are those of `field` (a rotated or mirrored copy).
+std::vector<Singularity> singularitiesAt(const VectorField& field,
+                                         const std::vector<Singularity>& at,
+                                         const SingularityOptions& options);
+
+/// Faces of a polyline (points and their faces) up to arc length `length`
+/// from its start.
+std::vector<int> facesAlong(const std::vector<Vec3>& points, const std::vector<int>& faces,
+                            double length);
+
+/// A trajectory that starts at a saddle and leaves it along +/- dir (a 3D
+/// tangent vector), traced forward or backward, stopping at the other
+/// singularities of the tracer. The saddle's position is the first point.
+Trajectory traceFromSaddle(const StreamlineTracer& tracer, const VectorField& field,
+                           const Singularity& saddle, int saddle_index, const Vec3& dir,
+                           double sign, bool forward);
+
+/// Smallest valid region of a one-parameter family (the gamma search of the
+/// paper's PairCancellation): region_for(gamma) builds the candidate for
+/// gamma in (0, 1]; check decides the Conley conditions; attempt smooths a
+/// candidate and returns the smoothed field when its result is acceptable
+/// (an undo is simply not keeping it). gamma starts at 1, dgamma at 0.5; on a
+/// failed check or attempt gamma -= dgamma/2, on success gamma += dgamma/2,
+/// until dgamma <= delta. Consecutive gammas that give the same face set are
+/// decided once.
+struct GammaResult {
+  bool ok = false;
+  double gamma = 0.0;
+  FaceRegion region;
+  VectorField field;
+  std::string last_reason;
+};
+GammaResult gammaSearch(double delta, const std::function<FaceRegion(double)>& region_for,
+                        const std::function<ConleyCheck(const FaceRegion&)>& check,
+                        const std::function<std::optional<VectorField>(const FaceRegion&)>& attempt);
+
+/// Indices of the faces of region for field (faceIndex per face).
+bool regionIndicesAre(const VectorField& field, const FaceRegion& region,
+                      const std::vector<std::pair<int, int>>& expected);
+
+/// Copies the working values of `vertices` back into the original frame:
+/// out = original with out[v] = Ainv * working[v] for listed v.
+VectorField writeBack(const VectorField& original, const VectorField& working,
+                      const std::vector<int>& vertices, const Mat2& Ainv);
+
+/// The failed outcome: the field unchanged and the message.
+EditOutcome failure(const VectorField& field, std::string message);
+
+}  // namespace vfd::detail
