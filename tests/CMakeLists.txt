@@ -47,6 +47,11 @@ if(TARGET vfd_images)
     images/test_samples.cpp
   )
   target_link_libraries(vfd_images_tests PRIVATE vfd_images opencv_imgproc)
+  # Cross-checks against OpenCV's own codecs (part of libopencv-dev).
+  if(TARGET opencv_imgcodecs)
+    target_sources(vfd_images_tests PRIVATE images/test_interop.cpp)
+    target_link_libraries(vfd_images_tests PRIVATE opencv_imgcodecs)
+  endif()
 endif()
 
 # CLI tests: run the built `vfd` binary (only when it is built).
@@ -69,4 +74,19 @@ if(TARGET vfd)
                      --work ${CMAKE_CURRENT_BINARY_DIR}/schema_validation)
     set_tests_properties(vfd_schema_validation PROPERTIES TIMEOUT 300)
   endif()
+endif()
+
+if(TARGET vfd_render)
+  vfd_test_executable(vfd_render_tests
+    render/test_field_picture.cpp
+  )
+  target_link_libraries(vfd_render_tests PRIVATE vfd_render)
+endif()
+
+if(TARGET vfd_painterly)
+  vfd_test_executable(vfd_painterly_tests
+    painterly/test_paint.cpp
+    painterly/test_style.cpp
+  )
+  target_link_libraries(vfd_painterly_tests PRIVATE vfd_painterly)
 endif()

@@ -12,7 +12,9 @@
 // Samples: integer files are scaled to [0, 1] (v / 255, v / 65535) and written
 // back rounded to nearest, so 8/16-bit values round-trip exactly; float files
 // keep their values. Alpha is straight (not premultiplied) in memory and in
-// every file written here, EXR included.
+// every file written here, EXR included; PNG and TIFF files tag it as
+// unassociated (readers using libtiff's RGBA interface, e.g. OpenCV for 8-bit
+// RGBA TIFF, premultiply it on their side).
 //
 // Encoding: integer files hold sRGB-encoded samples and half/float files
 // linear ones (OpenEXR is linear by definition). Only PNG can record the
@@ -22,7 +24,10 @@
 // Image::encoding and converts only when ReadOptions asks.
 //
 // Errors: every message is one line "<file>: <problem>". OpenImageIO's own
-// error text is folded into that line; the library prints nothing.
+// error text is folded into that line; the library prints nothing. (libpng
+// prints its errors to stderr itself, so while a PNG is decoded or encoded
+// the process's stderr is pointed at /dev/null: output other threads write to
+// stderr in that window is lost. Other formats leave stderr alone.)
 //   IoError            the file is missing, unreadable or a folder; the
 //                      extension is not one of the above; the pixel data is
 //                      truncated or damaged; the output folder is missing or
