@@ -8,12 +8,14 @@ add_library(vfd_core
   src/design_field.cpp
   src/design_io.cpp
   src/editing_internal.cpp
+  src/edits.cpp
   src/elements.cpp
   src/face_quantities.cpp
   src/field_grid.cpp
   src/generators.cpp
   src/matrix_actions.cpp
   src/mesh.cpp
+  src/movement.cpp
   src/mesh_io.cpp
   src/mesh_io_obj.cpp
   src/mesh_io_off.cpp

@@ -20,10 +20,12 @@ vfd_test_executable(vfd_core_tests
   core/test_cancellation.cpp
   core/test_design_field.cpp
   core/test_design_io.cpp
+  core/test_edits.cpp
   core/test_elements.cpp
   core/test_generators.cpp
   core/test_matrix_actions.cpp
   core/test_mesh.cpp
+  core/test_movement.cpp
   core/test_mesh_io.cpp
   core/test_region.cpp
   core/test_region_growing.cpp

@@ -91,31 +91,16 @@ Attempt cancelRotated(const VectorField& V, const std::vector<Singularity>& sing
   // singularities. Each c runs its own gamma search, largest first.
   const double dist = std::max((sp.position - sm.position).norm(), m.meanEdgeLength());
   auto capsule = [&](double c) {
-    std::vector<char> mask(m.numFaces(), 0);
-    mask[fp] = mask[fm] = 1;
-    if (c <= 0) return FaceRegion::fromMask(std::move(mask));
-    for (const Vec3& p : {sp.position, Vec3(0.5 * (sp.position + sm.position)), sm.position}) {
-      Region disk;
-      disk.kind = Region::Kind::Disk;
-      disk.center = p;
-      disk.radius = std::max(c * dist, m.meanEdgeLength());
-      const FaceRegion d = regionFromSpec(m, disk);
-      for (int f : d.faces()) mask[f] = 1;
-    }
-    mask[fp] = mask[fm] = 1;
-    return FaceRegion::fromMask(std::move(mask));
+    FaceRegion r = detail::capsuleFaces(m, sp.position, sm.position,
+                                        c > 0 ? std::max(c * dist, m.meanEdgeLength()) : 0.0);
+    r.insert(fp);
+    r.insert(fm);
+    return r;
   };
   FaceRegion around;
   auto region_for = [&](double gamma) {
-    std::vector<int> n = detail::facesAlong(s1.points, s1.faces, gamma * s1.length);
-    const std::vector<int> n2 = detail::facesAlong(s2.points, s2.faces, gamma * s2.length);
-    n.insert(n.end(), n2.begin(), n2.end());
-    n.push_back(fm);
-    const FaceRegion back = grower.grow(n, FlowDirection::Backward);
-    std::vector<char> mask = omega.intersection(back).mask();
-    for (int f : around.faces()) mask[f] = 1;
-    FaceRegion r = connectedComponent(m, FaceRegion::fromMask(std::move(mask)), fp);
-    return o.fill_holes ? fillHoles(m, r, idx.singular_faces) : r;
+    return detail::blockRegion(m, grower, omega, s1, s2, fm, gamma, around, fp,
+                               idx.singular_faces, o.fill_holes);
   };
   auto check = [&](const FaceRegion& r) {
     return checkConleyConditions(W, idx, r, {fp, fm}, BlockKind::Trivial);

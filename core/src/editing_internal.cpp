@@ -114,6 +114,36 @@ VectorField writeBack(const VectorField& original, const VectorField& working,
   return out;
 }
 
+FaceRegion blockRegion(const Mesh& mesh, const FlowRegionGrower& grower, const FaceRegion& omega,
+                       const Trajectory& a, const Trajectory& b, int n_face, double gamma,
+                       const FaceRegion& extra, int seed, const std::vector<int>& keep_out,
+                       bool fill) {
+  std::vector<int> n = facesAlong(a.points, a.faces, gamma * a.length);
+  const std::vector<int> n2 = facesAlong(b.points, b.faces, gamma * b.length);
+  n.insert(n.end(), n2.begin(), n2.end());
+  n.push_back(n_face);
+  const FaceRegion back = grower.grow(n, FlowDirection::Backward);
+  std::vector<char> mask = omega.intersection(back).mask();
+  for (int f : extra.faces()) mask[f] = 1;
+  FaceRegion r = connectedComponent(mesh, FaceRegion::fromMask(std::move(mask)), seed);
+  return fill ? fillHoles(mesh, r, keep_out) : r;
+}
+
+FaceRegion capsuleFaces(const Mesh& mesh, const Vec3& p, const Vec3& q, double radius) {
+  std::vector<char> mask(mesh.numFaces(), 0);
+  if (radius > 0) {
+    for (const Vec3& c : {p, Vec3(0.5 * (p + q)), q}) {
+      Region disk;
+      disk.kind = Region::Kind::Disk;
+      disk.center = c;
+      disk.radius = radius;
+      const FaceRegion d = regionFromSpec(mesh, disk);
+      for (int f : d.faces()) mask[f] = 1;
+    }
+  }
+  return FaceRegion::fromMask(std::move(mask));
+}
+
 EditOutcome failure(const VectorField& field, std::string message) {
   EditOutcome o;
   o.ok = false;

@@ -9,6 +9,7 @@
 #include "vfd/core/edit_outcome.hpp"
 #include "vfd/core/poincare_index.hpp"
 #include "vfd/core/region.hpp"
+#include "vfd/core/region_growing.hpp"
 #include "vfd/core/separatrices.hpp"
 #include "vfd/core/singularities.hpp"
 #include "vfd/core/smoothing.hpp"
@@ -61,6 +62,19 @@ bool regionIndicesAre(const VectorField& field, const FaceRegion& region,
 /// out = original with out[v] = Ainv * working[v] for listed v.
 VectorField writeBack(const VectorField& original, const VectorField& working,
                       const std::vector<int>& vertices, const Mat2& Ainv);
+
+/// The candidate block for one gamma: N = the faces covering the first gamma
+/// of each of the two trajectories plus n_face; R = the component holding
+/// `seed` of Omega(M) ∩ Omega^-1(N) together with the `extra` faces, holes
+/// without a keep_out face filled when fill is set.
+FaceRegion blockRegion(const Mesh& mesh, const FlowRegionGrower& grower, const FaceRegion& omega,
+                       const Trajectory& a, const Trajectory& b, int n_face, double gamma,
+                       const FaceRegion& extra, int seed, const std::vector<int>& keep_out,
+                       bool fill);
+
+/// Faces whose centroids lie within `radius` of p, of the midpoint of p and
+/// q, or of q (a capsule about the segment pq); empty for radius <= 0.
+FaceRegion capsuleFaces(const Mesh& mesh, const Vec3& p, const Vec3& q, double radius);
 
 /// The failed outcome: the field unchanged and the message.
 EditOutcome failure(const VectorField& field, std::string message);

@@ -136,44 +136,58 @@ VectorField RegionSmoother::smooth(const VectorField& field) const {
   return out;
 }
 
-std::optional<VectorField> RegionSmoother::smoothPolar(const VectorField& field) const {
+std::optional<VectorField> RegionSmoother::smoothPolar(const VectorField& field,
+                                                       std::optional<Vec3> pole) const {
   if (!planar_ || free_.empty() || field.size() != mesh_->numVertices()) return std::nullopt;
   const Mesh& m = *mesh_;
   const auto loops = regionBoundaryLoops(m, region_);
-  if (loops.size() != 1) return std::nullopt;
+  if (loops.empty() || loops.size() > (pole ? 2u : 1u)) return std::nullopt;
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  // Angle about the pole at vertex v (0 without a pole).
+  auto poleAngle = [&](int v) {
+    if (!pole) return 0.0;
+    const Vec2 d = m.vertexFrame(v).toLocal(m.position(v) - *pole);
+    return std::atan2(d.y(), d.x());
+  };
   const int nv = m.numVertices();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   Eigen::MatrixX2d polar = Eigen::MatrixX2d::Constant(nv, 2, nan);  // angle, length
-  double angle = 0, prev = 0;
-  bool first = true;
-  for (int h : loops.front()) {
-    const Vec2& w = field.value(m.tail(h));
-    if (w.x() == 0.0 && w.y() == 0.0) return std::nullopt;
-    const double a = std::atan2(w.y(), w.x());
-    if (first) {
-      angle = a;
-      first = false;
-    } else {
-      angle += std::remainder(a - prev, 2.0 * std::numbers::pi);
+  std::vector<double> loop_mean;
+  for (const auto& loop : loops) {
+    double angle = 0, prev = 0, sum = 0;
+    for (size_t k = 0; k <= loop.size(); ++k) {
+      const int v = m.tail(loop[k % loop.size()]);
+      const Vec2& w = field.value(v);
+      if (w.x() == 0.0 && w.y() == 0.0) return std::nullopt;
+      const double a = std::atan2(w.y(), w.x()) - poleAngle(v);
+      angle = k == 0 ? a : angle + std::remainder(a - prev, kTwoPi);
+      prev = a;
+      if (k == loop.size()) {
+        if (std::abs(angle - polar(v, 0)) > 1.0) return std::nullopt;  // winding is not 0
+        break;
+      }
+      if (!std::isnan(polar(v, 0))) return std::nullopt;  // the loop visits a vertex twice
+      polar(v, 0) = angle;
+      polar(v, 1) = w.norm();
+      sum += angle;
     }
-    prev = a;
-    if (!std::isnan(polar(m.tail(h), 0))) return std::nullopt;  // the loop visits a vertex twice
-    polar(m.tail(h), 0) = angle;
-    polar(m.tail(h), 1) = w.norm();
+    loop_mean.push_back(sum / static_cast<double>(loop.size()));
   }
-  // Closing step back to the first vertex: the winding must be 0.
-  const int v0 = m.tail(loops.front().front());
-  const double closing = angle + std::remainder(std::atan2(field.value(v0).y(),
-                                                           field.value(v0).x()) - prev,
-                                                2.0 * std::numbers::pi);
-  if (std::abs(closing - polar(v0, 0)) > 1.0) return std::nullopt;
+  if (loops.size() == 2) {
+    // The second loop's branch: the one whose mean angle is nearest the
+    // first's (the least twist across the ring).
+    const double shift = kTwoPi * std::round((loop_mean[0] - loop_mean[1]) / kTwoPi);
+    for (int h : loops[1]) polar(m.tail(h), 0) += shift;
+  }
   const Eigen::MatrixX2d rhs = fixed_real_ * polar;
   if (!rhs.allFinite()) return std::nullopt;
   const Eigen::MatrixX2d x = lu_real_.solve(rhs);
   if (lu_real_.info() != Eigen::Success) return std::nullopt;
   VectorField out = field;
-  for (size_t i = 0; i < free_.size(); ++i)
-    out.setValue(free_[i], x(i, 1) * Vec2(std::cos(x(i, 0)), std::sin(x(i, 0))));
+  for (size_t i = 0; i < free_.size(); ++i) {
+    const double a = x(i, 0) + poleAngle(free_[i]);
+    out.setValue(free_[i], x(i, 1) * Vec2(std::cos(a), std::sin(a)));
+  }
   return out;
 }
 

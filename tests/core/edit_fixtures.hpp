@@ -64,6 +64,17 @@ inline Vec3 faceZero(const VectorField& field, int f) {
   return m.position(m.face(f)[0]) + fr.toWorld(x);
 }
 
+/// The singularity of the given Poincaré index nearest to p (-1 if none).
+template <class Singularities>
+int nearestOfIndex(const Singularities& s, int index, const Vec3& p) {
+  int best = -1;
+  for (int i = 0; i < static_cast<int>(s.size()); ++i)
+    if (s[i].index == index &&
+        (best < 0 || (s[i].position - p).norm() < (s[best].position - p).norm()))
+      best = i;
+  return best;
+}
+
 /// Disk region in document coordinates.
 inline Region disk(double x, double y, double r) {
   Region g;

@@ -51,15 +51,7 @@ struct Scene {
       if (sings[i].type == t) return i;
     return -1;
   }
-  // The singularity of the given index nearest to p.
-  int nearest(int index, const Vec3& p) const {
-    int best = -1;
-    for (int i = 0; i < static_cast<int>(sings.size()); ++i)
-      if (sings[i].index == index &&
-          (best < 0 || (sings[i].position - p).norm() < (sings[best].position - p).norm()))
-        best = i;
-    return best;
-  }
+  int nearest(int index, const Vec3& p) const { return test::nearestOfIndex(sings, index, p); }
 };
 
 Scene scene(int cells, std::vector<test::LinearElement> elems, double decay) {
@@ -141,6 +133,48 @@ TEST(Cancellation, FailuresLeaveTheFieldAndSayWhy) {
   const EditOutcome n = cancelWithPartner(s.field, s.sings, 0);
   EXPECT_FALSE(n.ok);
   EXPECT_NE(n.message.find("no singularity of index -1"), std::string::npos) << n.message;
+}
+
+// Over 300 random designs, every saddle is cancelled with its nearest index +1
+// singularity wherever a connecting orbit exists (after the source-making
+// rotation). Every success must keep the guarantees; the success rate is
+// reported and must be high.
+TEST(Cancellation, RandomDesignsSuccessRate) {
+  auto mesh = test::grid(64, 32);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> pos(8, 56), ang(0, 2 * kPi), k(0.5, 2);
+  int with_orbit = 0, ok = 0, pairs = 0;
+  for (int d = 0; d < 300; ++d) {
+    std::vector<test::LinearElement> el;
+    const int ne = 2 + static_cast<int>(rng() % 4);
+    for (int i = 0; i < ne; ++i) {
+      const Mat2 kinds[5] = {test::sourceJ(), test::sinkJ(), test::saddleJ(), test::ccwCenterJ(),
+                             Mat2(-test::ccwCenterJ())};
+      const int t = static_cast<int>(rng() % 5);
+      const Mat2 R = rotationMatrix(ang(rng));
+      el.push_back({{pos(rng), pos(rng)}, k(rng) * R * kinds[t] * R.transpose()});
+    }
+    const VectorField f = test::elementField(mesh, el, 0.004);
+    const std::vector<Singularity> s = findSingularities(f);
+    for (int i = 0; i < static_cast<int>(s.size()); ++i) {
+      if (s[i].index != -1) continue;
+      const int best = test::nearestOfIndex(s, 1, s[i].position);
+      if (best < 0) continue;
+      ++pairs;
+      if (!hasConnectingOrbit(f, s, best, i)) continue;
+      ++with_orbit;
+      const EditOutcome e = cancelPair(f, s, best, i);
+      if (!e.ok) continue;
+      ++ok;
+      expectCancelled(f, s, best, i, e);
+    }
+  }
+  const double rate = static_cast<double>(ok) / with_orbit;
+  std::printf("random designs: %d saddle/+1 pairs, %d with a connecting orbit, %d cancelled "
+              "(%.1f%%)\n", pairs, with_orbit, ok, 100 * rate);
+  RecordProperty("success_rate_percent", std::to_string(100 * rate));
+  EXPECT_GT(with_orbit, 100);
+  EXPECT_GE(rate, 0.85);
 }
 
 }  // namespace

@@ -47,16 +47,20 @@ class RegionSmoother {
   VectorField smooth(const VectorField& field) const;
 
   /// Polar variant used when the vector Laplacian leaves a zero: with the
-  /// same factorisation, the direction angle (unwrapped along the region's
-  /// boundary loop) and the length of the boundary values are extended
-  /// harmonically and recombined, V = |V| (cos a, sin a). The result never
-  /// vanishes at a vertex and turns slowly, so it is free of singularities
-  /// unless the boundary itself turns abruptly. Returns nullopt when it does
-  /// not apply: a non-planar mesh, a region that is not a disk with one
-  /// boundary loop, a zero boundary value, or a boundary winding number that
-  /// is not 0 (then no singularity-free field with these boundary values
-  /// exists).
-  std::optional<VectorField> smoothPolar(const VectorField& field) const;
+  /// same factorisation, the direction angle (unwrapped along each boundary
+  /// loop) and the length of the boundary values are extended harmonically
+  /// and recombined, V = |V| (cos a, sin a). The result never vanishes at a
+  /// vertex and turns slowly, so it is free of singularities unless the
+  /// boundary itself turns abruptly. With a `pole` (a point inside a hole of
+  /// an annular region, frame coordinates of the plane relative to the mesh
+  /// origin, e.g. a forced source), the angle about the pole is taken out
+  /// before the extension and put back after it, so a ring whose two loops
+  /// both wind once around the pole is handled too. Returns nullopt when it
+  /// does not apply: a non-planar mesh, more than one loop without a pole or
+  /// more than two with one, a zero boundary value, or a loop whose winding
+  /// (less the pole's) is not 0.
+  std::optional<VectorField> smoothPolar(const VectorField& field,
+                                         std::optional<Vec3> pole = std::nullopt) const;
 
  private:
   FaceRegion region_;

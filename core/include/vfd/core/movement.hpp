@@ -1,0 +1,68 @@
+#pragma once
+// Singularity movement (paper §5.3.2) of any linear singularity to a target
+// point of a planar domain.
+//
+// The field is first transformed so that the singularity becomes a source:
+// a saddle is mirrored across e1 (index -1 -> +1, Fig. 12), then the
+// rotation that makes the Jacobian curl-free and diverging is applied (a
+// center turns by a quarter turn, a sink by a half turn); neighbouring angles
+// are tried when that one fails. In the transformed field W:
+//   M  = the singularity's triangle, Omega(M) its forward image, which must
+//        contain the target's triangle T (a connecting orbit exists);
+//   s' = the point a few edges down the trajectory of W from the target;
+//   J  = the trajectory of s' under R_{pi/2} W (across the flow), both ways;
+//   N  = the faces covering J up to gamma of its length;
+//   R  = the component of Omega(M) ∩ Omega^-1(N) holding M, with T's ring and
+//        a capsule about the singularity and the target added (so both lie
+//        well inside R) and holes filled.
+// R must be simply connected, hold no other singularity and have the Conley
+// index of a source (Fig. 4b). T's vertices then get a linear field whose
+// zero is the target (the singularity's own Jacobian, transformed, when it
+// leaves T on every edge, else an isotropic source), and L = R \ T, entered on
+// its inner and left on its outer boundary (Fig. 4e), is smoothed. The result
+// is kept when R's only singularity is the new one in T; gamma follows the
+// same binary search as pair cancellation. The kept values are transformed
+// back into the changed vertices only, so every other singularity keeps its
+// face, position and type, and the moved one keeps its type.
+#include <vector>
+
+#include "vfd/core/edit_outcome.hpp"
+#include "vfd/core/separatrices.hpp"
+#include "vfd/core/singularities.hpp"
+
+namespace vfd {
+
+struct MoveOptions {
+  /// The gamma search stops when its step is at most this.
+  double delta = 1.0 / 32.0;
+  /// Fill holes of R that hold no singularity.
+  bool fill_holes = true;
+  /// Distance of s' down the flow from the target, in mean edge lengths.
+  double lead_distance = 3.0;
+  /// Each half of J is traced at most this long (mesh units); 0 = a quarter
+  /// of the bounding-box diagonal.
+  double max_transverse_length = 0.0;
+  /// Radii, relative to the distance from the singularity to the target, of
+  /// the capsule of faces (disks about the singularity, the midpoint and the
+  /// target) added to R, tried in order.
+  std::vector<double> capsule_radii{0.8, 0.5, 0.25, 0.0};
+  /// Rotations tried besides the source-making one: this many on each side,
+  /// pi/8 apart.
+  int extra_rotations = 2;
+  /// Classification of singularities.
+  SingularityOptions singularities;
+  /// Trajectory tracing.
+  TraceOptions trace;
+};
+
+/// Moves singularity `which` (an index into `singularities`, which must be
+/// findSingularities(field) or a list with the same faces) to `target`
+/// (document coordinates of a plane/image domain). A failed movement returns
+/// ok = false, the field unchanged and the reason (target outside the domain
+/// or on its boundary, not an index +-1 singularity, no connecting orbit,
+/// no isolating block with the index of a source, smoothing left another
+/// singularity). Throws InvalidInputError when `which` is out of range.
+EditOutcome moveSingularity(const VectorField& field, const std::vector<Singularity>& singularities,
+                            int which, const Vec3& target, const MoveOptions& options = {});
+
+}  // namespace vfd
