@@ -1,6 +1,6 @@
-// Editing speed on a 256 x 256-cell plane (66,049 vertices): smoothing a
-// 10K-vertex region (factorise + solve, and solve with a reused
-// factorisation). Run:
+// Editing speed on a 256 x 256-cell plane (66,049 vertices): a pair
+// cancellation, a singularity movement, and smoothing a 10K-vertex region
+// (factorise + solve, and solve with a reused factorisation). Run:
 //   build/bench/vfd_bench_editing --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -8,7 +8,11 @@
 #include <memory>
 #include <random>
 
+#include "vfd/core/cancellation.hpp"
+#include "vfd/core/design_field.hpp"
 #include "vfd/core/generators.hpp"
+#include "vfd/core/movement.hpp"
+#include "vfd/core/singularities.hpp"
 #include "vfd/core/region.hpp"
 #include "vfd/core/smoothing.hpp"
 
@@ -59,6 +63,59 @@ void BM_SmoothRegion10K_SolveOnly(benchmark::State& state) {
   state.counters["free_vertices"] = smoother.numFree();
 }
 BENCHMARK(BM_SmoothRegion10K_SolveOnly)->Unit(benchmark::kMillisecond);
+
+// A 512 x 512 document on 256 x 256 cells: a source feeding a saddle 112 px
+// away (its incoming axis turned to the source) and a sink elsewhere.
+const DesignedField& editScene() {
+  static const DesignedField df = [] {
+    Design d;
+    d.domain.kind = Domain::Kind::Plane;
+    d.domain.size = Vec2(512, 512);
+    d.domain.resolution = 256;
+    d.decay = 1e-4;
+    auto element = [](ElementType t, double x, double y, double rot) {
+      Element e;
+      e.type = t;
+      e.at = Vec3(x, y, 0);
+      e.rotation = rot;
+      return e;
+    };
+    d.elements = {element(ElementType::Source, 160, 240, 0),
+                  element(ElementType::Saddle, 272, 240, 1.5707963267948966),
+                  element(ElementType::Sink, 420, 440, 0)};
+    return buildDesignField(d);
+  }();
+  return df;
+}
+
+void BM_CancelPair256(benchmark::State& state) {
+  const DesignedField& df = editScene();
+  const auto sings = findSingularities(df.field);
+  const int src = nearestSingularity(sings, Vec3(160, 240, 0));
+  const int sad = nearestSingularity(sings, Vec3(272, 240, 0));
+  int faces = 0;
+  for (auto _ : state) {
+    const EditOutcome e = cancelPair(df.field, sings, src, sad);
+    if (!e.ok) state.SkipWithError(e.message.c_str());
+    faces = e.region.size();
+  }
+  state.counters["region_faces"] = faces;
+}
+BENCHMARK(BM_CancelPair256)->Unit(benchmark::kMillisecond);
+
+void BM_MoveSource256(benchmark::State& state) {
+  const DesignedField& df = editScene();
+  const auto sings = findSingularities(df.field);
+  const int src = nearestSingularity(sings, Vec3(160, 240, 0));
+  int faces = 0;
+  for (auto _ : state) {
+    const EditOutcome e = moveSingularity(df.field, sings, src, Vec3(140.5, 205.3, 0));
+    if (!e.ok) state.SkipWithError(e.message.c_str());
+    faces = e.region.size();
+  }
+  state.counters["region_faces"] = faces;
+}
+BENCHMARK(BM_MoveSource256)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace vfd

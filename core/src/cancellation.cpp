@@ -28,8 +28,9 @@ void checkIndex(const std::vector<Singularity>& s, int i, const char* what) {
                             " is not in [0, " + std::to_string(s.size()) + ")");
 }
 
-double traceLength(const Mesh& m, const CancelOptions& o) {
-  return o.max_separatrix_length > 0 ? o.max_separatrix_length : 0.25 * m.bboxDiagonal();
+double traceLength(const Mesh& m, const CancelOptions& o, double pair_distance) {
+  if (o.max_separatrix_length > 0) return o.max_separatrix_length;
+  return std::min(0.25 * m.bboxDiagonal(), 4.0 * pair_distance);
 }
 
 // Singular faces of the list, as poincareIndices would report them.
@@ -66,7 +67,7 @@ Attempt cancelRotated(const VectorField& V, const std::vector<Singularity>& sing
     return out;
   }
   TraceOptions topt = o.trace;
-  topt.max_length = traceLength(m, o);
+  topt.max_length = traceLength(m, o, (sp.position - sm.position).norm());
   const StreamlineTracer tracer(W, ws, topt);
   // Connecting orbit: an incoming separatrix of the saddle comes from s+.
   for (double sign : {1.0, -1.0}) {
@@ -75,7 +76,11 @@ Attempt cancelRotated(const VectorField& V, const std::vector<Singularity>& sing
   }
   const int fp = sp.point.face, fm = sm.point.face;
   const FlowRegionGrower grower(W);
-  const FaceRegion omega = grower.grow({fp}, FlowDirection::Forward);
+  const double pair = std::max((sp.position - sm.position).norm(), m.meanEdgeLength());
+  const FaceRegion allowed = detail::growthFaces(
+      m, ws, {fp, fm}, sp.position, sm.position,
+      o.max_region_radius > 0 ? std::max(o.max_region_radius * pair, 8 * m.meanEdgeLength()) : 0);
+  const FaceRegion omega = grower.grow({fp}, FlowDirection::Forward, allowed);
   if (!omega.contains(fm)) {
     out.reason = "the saddle is not in the forward image of the source (no connecting orbit)";
     return out;
@@ -99,7 +104,7 @@ Attempt cancelRotated(const VectorField& V, const std::vector<Singularity>& sing
   };
   FaceRegion around;
   auto region_for = [&](double gamma) {
-    return detail::blockRegion(m, grower, omega, s1, s2, fm, gamma, around, fp,
+    return detail::blockRegion(m, grower, omega, allowed, s1, s2, fm, gamma, around, fp,
                                idx.singular_faces, o.fill_holes);
   };
   auto check = [&](const FaceRegion& r) {
@@ -233,7 +238,8 @@ bool hasConnectingOrbit(const VectorField& field, const std::vector<Singularity>
   const std::vector<Singularity> ws = detail::singularitiesAt(W, singularities, options.singularities);
   if (ws[saddle].type != SingularityType::Saddle) return false;
   TraceOptions topt = options.trace;
-  topt.max_length = traceLength(field.mesh(), options);
+  topt.max_length = traceLength(
+      field.mesh(), options, (ws[plus].position - ws[saddle].position).norm());
   const StreamlineTracer tracer(W, ws, topt);
   for (double sign : {1.0, -1.0}) {
     const Trajectory t =

@@ -90,8 +90,8 @@ GammaResult gammaSearch(double delta, const std::function<FaceRegion(double)>& r
       have_last = true;
     }
     if (ok && gamma >= 1.0) break;  // the whole length works: nothing larger to try
-    dgamma /= 2;
     gamma += ok ? dgamma : -dgamma;
+    dgamma /= 2;
   }
   return best;
 }
@@ -114,15 +114,34 @@ VectorField writeBack(const VectorField& original, const VectorField& working,
   return out;
 }
 
+FaceRegion growthFaces(const Mesh& mesh, const std::vector<Singularity>& sings,
+                       const std::vector<int>& keep, const Vec3& p, const Vec3& q,
+                       double radius) {
+  std::vector<char> mask(mesh.numFaces(), 1);
+  if (radius > 0) {
+    Region disk;
+    disk.kind = Region::Kind::Disk;
+    disk.center = 0.5 * (p + q);
+    disk.radius = radius;
+    mask = regionFromSpec(mesh, disk).mask();
+  }
+  for (const auto& s : sings) mask[s.point.face] = 0;
+  for (int f : keep) mask[f] = 1;
+  return FaceRegion::fromMask(std::move(mask));
+}
+
 FaceRegion blockRegion(const Mesh& mesh, const FlowRegionGrower& grower, const FaceRegion& omega,
-                       const Trajectory& a, const Trajectory& b, int n_face, double gamma,
-                       const FaceRegion& extra, int seed, const std::vector<int>& keep_out,
-                       bool fill) {
+                       const FaceRegion& allowed, const Trajectory& a, const Trajectory& b,
+                       int n_face, double gamma, const FaceRegion& extra, int seed,
+                       const std::vector<int>& keep_out, bool fill) {
   std::vector<int> n = facesAlong(a.points, a.faces, gamma * a.length);
   const std::vector<int> n2 = facesAlong(b.points, b.faces, gamma * b.length);
   n.insert(n.end(), n2.begin(), n2.end());
   n.push_back(n_face);
-  const FaceRegion back = grower.grow(n, FlowDirection::Backward);
+  std::vector<int> seeds;
+  for (int f : n)
+    if (allowed.contains(f)) seeds.push_back(f);
+  const FaceRegion back = grower.grow(seeds, FlowDirection::Backward, allowed);
   std::vector<char> mask = omega.intersection(back).mask();
   for (int f : extra.faces()) mask[f] = 1;
   FaceRegion r = connectedComponent(mesh, FaceRegion::fromMask(std::move(mask)), seed);

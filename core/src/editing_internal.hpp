@@ -40,8 +40,9 @@ Trajectory traceFromSaddle(const StreamlineTracer& tracer, const VectorField& fi
 /// gamma in (0, 1]; check decides the Conley conditions; attempt smooths a
 /// candidate and returns the smoothed field when its result is acceptable
 /// (an undo is simply not keeping it). gamma starts at 1, dgamma at 0.5; on a
-/// failed check or attempt gamma -= dgamma/2, on success gamma += dgamma/2,
-/// until dgamma <= delta. Consecutive gammas that give the same face set are
+/// failed check or attempt gamma -= dgamma, on success gamma += dgamma, then
+/// dgamma halves, until dgamma <= delta (the paper's pseudo-code halves
+/// first, which never tries gamma < 1/2). Consecutive gammas that give the same face set are
 /// decided once.
 struct GammaResult {
   bool ok = false;
@@ -63,14 +64,26 @@ bool regionIndicesAre(const VectorField& field, const FaceRegion& region,
 VectorField writeBack(const VectorField& original, const VectorField& working,
                       const std::vector<int>& vertices, const Mat2& Ainv);
 
+/// Every face except the faces of the singularities in `sings` other than
+/// those listed in `keep`: the faces region growing may enter (growth that
+/// leaks across a separatrix into another singularity's face would otherwise
+/// swallow everything around it).
+/// When radius > 0, only faces within radius of the midpoint of p and q are
+/// allowed (the growths may leak across separatrices, where the flow is
+/// tangent to the edges, and would otherwise cover much of the domain).
+FaceRegion growthFaces(const Mesh& mesh, const std::vector<Singularity>& sings,
+                       const std::vector<int>& keep, const Vec3& p, const Vec3& q,
+                       double radius);
+
 /// The candidate block for one gamma: N = the faces covering the first gamma
-/// of each of the two trajectories plus n_face; R = the component holding
+/// of each of the two trajectories plus n_face, grown backward within
+/// `allowed`; R = the component holding
 /// `seed` of Omega(M) ∩ Omega^-1(N) together with the `extra` faces, holes
 /// without a keep_out face filled when fill is set.
 FaceRegion blockRegion(const Mesh& mesh, const FlowRegionGrower& grower, const FaceRegion& omega,
-                       const Trajectory& a, const Trajectory& b, int n_face, double gamma,
-                       const FaceRegion& extra, int seed, const std::vector<int>& keep_out,
-                       bool fill);
+                       const FaceRegion& allowed, const Trajectory& a, const Trajectory& b,
+                       int n_face, double gamma, const FaceRegion& extra, int seed,
+                       const std::vector<int>& keep_out, bool fill);
 
 /// Faces whose centroids lie within `radius` of p, of the midpoint of p and
 /// q, or of q (a capsule about the segment pq); empty for radius <= 0.

@@ -42,7 +42,11 @@ Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& si
   const Singularity& s = ws[which];
   const int f_old = s.point.face;
   const FlowRegionGrower grower(W);
-  const FaceRegion omega = grower.grow({f_old}, FlowDirection::Forward);
+  const double span = std::max((s.position - target).norm(), m.meanEdgeLength());
+  const FaceRegion allowed = detail::growthFaces(
+      m, ws, {f_old}, s.position, target,
+      o.max_region_radius > 0 ? std::max(o.max_region_radius * span, 8 * m.meanEdgeLength()) : 0);
+  const FaceRegion omega = grower.grow({f_old}, FlowDirection::Forward, allowed);
   if (!omega.contains(T)) {
     out.reason = "the target is not downstream of the singularity (no connecting orbit)";
     return out;
@@ -63,7 +67,10 @@ Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& si
   const std::vector<Singularity> wts = detail::singularitiesAt(Wt, sings, o.singularities);
   TraceOptions across = o.trace;
   across.max_length =
-      o.max_transverse_length > 0 ? o.max_transverse_length : 0.25 * m.bboxDiagonal();
+      o.max_transverse_length > 0
+          ? o.max_transverse_length
+          : std::min(0.25 * m.bboxDiagonal(),
+                     2.0 * std::max((s.position - target).norm(), m.meanEdgeLength()));
   const StreamlineTracer tracer_t(Wt, wts, across);
   const Trajectory j1 = tracer_t.trace(fsp, faceLocal(m, fsp, sp), true);
   const Trajectory j2 = tracer_t.trace(fsp, faceLocal(m, fsp, sp), false);
@@ -77,7 +84,7 @@ Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& si
   const double dist = std::max((s.position - target).norm(), m.meanEdgeLength());
   FaceRegion around;
   auto region_for = [&](double gamma) {
-    return detail::blockRegion(m, grower, omega, j1, j2, fsp, gamma, around, f_old,
+    return detail::blockRegion(m, grower, omega, allowed, j1, j2, fsp, gamma, around, f_old,
                                idx.singular_faces, o.fill_holes);
   };
   const auto& tv = m.face(T);
@@ -105,8 +112,19 @@ Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& si
     }
     return true;
   };
-  std::array<Vec2, 3> force = forced(s.jacobian);
-  if (!leavesT(force)) force = forced(Mat2::Identity());
+  // The singularity's own Jacobian (transformed), blended towards an
+  // isotropic source until the flow leaves T on every edge and the Jacobian,
+  // transformed back, keeps the singularity's type.
+  const Mat2 Ainv = A.inverse();
+  const Mat2 Jw = s.jacobian / std::max(s.jacobian.norm(), 1e-300);
+  std::array<Vec2, 3> force = forced(Mat2::Identity());
+  for (double t : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+    const Mat2 J = (1 - t) * Jw + t * Mat2::Identity() / std::sqrt(2.0);
+    const std::array<Vec2, 3> w = forced(J);
+    if (!leavesT(w)) continue;
+    force = w;
+    if (classifyJacobian(Ainv * J, o.singularities) == sings[which].type) break;
+  }
   double have = 0, want = 0;
   for (int c = 0; c < 3; ++c) {
     have += force[c].norm();
@@ -144,7 +162,7 @@ Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& si
   for (int c = 0; c < 3; ++c) changed.push_back(tv[c]);
   std::sort(changed.begin(), changed.end());
   changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
-  VectorField result = detail::writeBack(V, g.field, changed, A.inverse());
+  VectorField result = detail::writeBack(V, g.field, changed, Ainv);
   if (!detail::regionIndicesAre(result, g.region, {{T, sings[which].index}})) {
     out.reason = "transforming back left a singularity in the region";
     return out;

@@ -41,8 +41,15 @@ struct CancelOptions {
   /// tried in order, each with its own gamma search.
   std::vector<double> capsule_radii{0.8, 0.5, 0.0};
   /// Separatrices are traced at most this long (mesh units); 0 = a quarter
-  /// of the bounding-box diagonal.
+  /// of the bounding-box diagonal or 4 times the distance between the pair,
+  /// whichever is shorter (longer ones only make R larger and slower).
   double max_separatrix_length = 0.0;
+  /// Region growing stays within this distance of the pair's midpoint,
+  /// relative to the distance between the pair (at least 8 edges); 0 = no
+  /// limit. Growth across exit edges leaks over separatrices, where the flow
+  /// runs along the edges, and would otherwise flood much of the domain; the
+  /// Conley check still decides whether the bounded region is a block.
+  double max_region_radius = 1.5;
   /// Rotations tried besides the source-making one: this many on each side,
   /// pi/8 apart (each keeps the +1 singularity repelling).
   int extra_rotations = 2;

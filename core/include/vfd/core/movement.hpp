@@ -40,12 +40,17 @@ struct MoveOptions {
   /// Distance of s' down the flow from the target, in mean edge lengths.
   double lead_distance = 3.0;
   /// Each half of J is traced at most this long (mesh units); 0 = a quarter
-  /// of the bounding-box diagonal.
+  /// of the bounding-box diagonal or twice the distance from the singularity
+  /// to the target, whichever is shorter.
   double max_transverse_length = 0.0;
   /// Radii, relative to the distance from the singularity to the target, of
   /// the capsule of faces (disks about the singularity, the midpoint and the
   /// target) added to R, tried in order.
   std::vector<double> capsule_radii{0.8, 0.5, 0.25, 0.0};
+  /// Region growing stays within this distance of the midpoint of the
+  /// singularity and the target, relative to their distance (at least 8
+  /// edges); 0 = no limit (see CancelOptions::max_region_radius).
+  double max_region_radius = 1.5;
   /// Rotations tried besides the source-making one: this many on each side,
   /// pi/8 apart.
   int extra_rotations = 2;
