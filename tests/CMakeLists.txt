@@ -23,10 +23,12 @@ vfd_test_executable(vfd_core_tests
   core/test_edits.cpp
   core/test_elements.cpp
   core/test_generators.cpp
+  core/test_geodesics.cpp
   core/test_matrix_actions.cpp
   core/test_mesh.cpp
   core/test_movement.cpp
   core/test_mesh_io.cpp
+  core/test_polar_map.cpp
   core/test_region.cpp
   core/test_region_growing.cpp
   core/test_report_io.cpp
@@ -35,6 +37,7 @@ vfd_test_executable(vfd_core_tests
   core/test_singularities.cpp
   core/test_smoothing.cpp
   core/test_subdivision.cpp
+  core/test_surface_field.cpp
   core/test_vector_field.cpp
 )
 target_link_libraries(vfd_core_tests PRIVATE vfd_core)
@@ -62,9 +65,19 @@ if(TARGET vfd)
     app/cli_runner.cpp
     app/test_cli.cpp
   )
+  # Links no image libraries: each test process starts fast.
   target_compile_definitions(vfd_cli_tests PRIVATE VFD_CLI_PATH="$<TARGET_FILE:vfd>")
   target_link_libraries(vfd_cli_tests PRIVATE nlohmann_json::nlohmann_json)
   add_dependencies(vfd_cli_tests vfd)
+
+  # The CLI's shared code (vfd_cli), in process.
+  vfd_test_executable(vfd_cli_unit_tests
+    app/cli_runner.cpp
+    app/test_cli_common.cpp
+    app/test_design_run.cpp
+  )
+  target_compile_definitions(vfd_cli_unit_tests PRIVATE VFD_CLI_PATH="$<TARGET_FILE:vfd>")
+  target_link_libraries(vfd_cli_unit_tests PRIVATE vfd_cli vfd_images)
 
   # Every report the CLI writes, and every design document in the repository,
   # checked against the JSON Schemas in docs/schema (python3-jsonschema).

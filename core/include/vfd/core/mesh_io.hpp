@@ -72,7 +72,8 @@ struct MeshLoadResult {
 /// PLY (ascii, binary_little_endian, binary_big_endian; x y z of any scalar
 /// type, vertex_indices/vertex_index list of any types; other elements and
 /// properties skipped) or OFF file, chosen by extension or, failing that, by
-/// content. Polygons are fan-triangulated; see MeshLoadOptions for repairs.
+/// content. Polygons are triangulated (a fan when convex, else ear clipping in
+/// their plane); see MeshLoadOptions for repairs.
 /// Throws IoError when the file is missing or unreadable or of an unknown
 /// format, InvalidInputError for malformed or unusable content (empty, truncated,
 /// index out of range, NaN/inf coordinate, non-manifold edge, non-orientable).
@@ -82,7 +83,7 @@ MeshLoadResult loadMesh(const std::filesystem::path& path, const MeshLoadOptions
 struct SavePlyOptions {
   /// binary_little_endian when true, ascii otherwise.
   bool binary = true;
-  /// Optional per-vertex 3D vectors written as float properties vx vy vz
+  /// Optional per-vertex 3D vectors written as double properties vx vy vz
   /// (empty: none; otherwise one per vertex).
   std::vector<Vec3> vectors;
   /// Optional per-vertex colours written as uchar red green blue (empty: none).
