@@ -34,6 +34,7 @@ vfd_test_executable(vfd_core_tests
   core/test_singularities.cpp
   core/test_smoothing.cpp
   core/test_subdivision.cpp
+  core/test_surface_analysis.cpp
   core/test_surface_field.cpp
   core/test_vector_field.cpp
 )

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "surface_test_meshes.hpp"
+#include "test_support.hpp"
 #include "vfd/core/design_field.hpp"
 #include "vfd/core/elements.hpp"
 #include "vfd/core/errors.hpp"
@@ -96,6 +97,31 @@ TEST(SurfaceField, PoincareHopfOnIcosphere) {
 TEST(SurfaceField, PoincareHopfOnTorus) {
   expectPoincareHopf(std::make_shared<Mesh>(makeTorus(1.0, 0.35, 40, 20)),
                      PolarMapMethod::TwoRegion, 200, "torus");
+}
+
+TEST(SurfaceField, PoincareHopfOnGenus2) {
+  expectPoincareHopf(std::make_shared<Mesh>(makeGenus2(2)), PolarMapMethod::TwoRegion, 200,
+                     "genus2");
+}
+
+TEST(SurfaceField, PoincareHopfOnSubdividedIcosphere) {
+  expectPoincareHopf(subdividedSphere(2), PolarMapMethod::TwoRegion, 200, "icosphere_subdivided");
+}
+
+// The team's real closed meshes: 200 designs on those under 2.5K vertices,
+// fewer on the larger ones to keep the suite fast.
+TEST(SurfaceField, PoincareHopfOnRealClosedMeshes) {
+  VFD_REQUIRE_SHARED_DATA();
+  const auto dir = test::sharedData() / "meshes";
+  for (const char* name : {"bunny_small.obj", "cow.obj", "eight_genus2.obj", "torus.obj",
+                           "trefoil_knot.obj", "fandisk.obj", "bunny_closed.obj"}) {
+    if (!std::filesystem::exists(dir / name)) continue;
+    auto mesh = std::make_shared<Mesh>(loadMesh(dir / name).mesh);
+    ASSERT_TRUE(mesh->boundaryLoops().empty()) << name;
+    const int v = mesh->numVertices();
+    const int designs = v < 2500 ? 200 : v < 4000 ? 60 : v < 10000 ? 30 : 8;
+    expectPoincareHopf(mesh, PolarMapMethod::TwoRegion, designs, name);
+  }
 }
 
 TEST(SurfaceField, PoincareHopfWithVectorHeatLogMap) {
