@@ -2,10 +2,13 @@
 add_library(vfd_core
   src/analysis.cpp
   src/atomic_file.cpp
+  src/cancellation.cpp
   src/conley.cpp
   src/design.cpp
   src/design_field.cpp
   src/design_io.cpp
+  src/editing_internal.cpp
+  src/edits.cpp
   src/elements.cpp
   src/face_quantities.cpp
   src/field_grid.cpp
@@ -14,6 +17,7 @@ add_library(vfd_core
   src/geodesic_heat.cpp
   src/matrix_actions.cpp
   src/mesh.cpp
+  src/movement.cpp
   src/mesh_io.cpp
   src/mesh_io_obj.cpp
   src/mesh_io_off.cpp
