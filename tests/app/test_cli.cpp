@@ -134,14 +134,20 @@ class BadDesignCorpus : public testing::TestWithParam<BadDesign> {};
 
 TEST_P(BadDesignCorpus, ExitsTwoWithOneErrorLineAndWritesNothing) {
   const BadDesign& c = GetParam();
+  // Run in the corpus folder (documents may point to broken meshes next to it),
+  // outputs into an empty folder.
   const TempDir out("bad");
-  fs::copy_file(badDesigns() / c.file, out / c.file);
-  const CliResult r = runVfd({"design", c.file, "--report", "report.json", "--field", "field.exr"},
-                             out.path());
+  const CliResult r = runVfd({"design", c.file, "--report", (out / "report.json").string(), "--field",
+                              (out / "field.ply").string()},
+                             badDesigns());
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  expectOneErrorLine(r, c.file, c.expected);
+  const auto lines = r.errLines();
+  ASSERT_EQ(lines.size(), 1u) << r.err;
+  const std::string expected = c.expected.rfind("../", 0) == 0 ? c.expected : c.file + ": " + c.expected;
+  EXPECT_EQ(lines[0].rfind("error: " + expected, 0), 0u)
+      << "line: " << lines[0] << "\nexpected start: error: " << expected;
   EXPECT_TRUE(r.out.empty()) << r.out;
-  EXPECT_EQ(out.entries(), std::vector<std::string>{c.file}) << "an output was written";
+  EXPECT_TRUE(out.entries().empty()) << "an output was written";
 }
 
 INSTANTIATE_TEST_SUITE_P(Files, BadDesignCorpus, testing::ValuesIn(badDesignManifest()),
