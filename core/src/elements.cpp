@@ -1,6 +1,8 @@
 #include "vfd/core/elements.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace vfd {
 
@@ -53,9 +55,15 @@ Vec2 BasisField::operator()(const Vec2& p) const {
 }
 
 Vec2 evaluateBasisFields(const std::vector<BasisField>& fields, const Vec2& p) {
+  if (fields.empty()) return Vec2::Zero();
+  double m = std::numeric_limits<double>::infinity();
+  for (const auto& b : fields) m = std::min(m, b.decay * (p - b.center).squaredNorm());
   Vec2 v = Vec2::Zero();
-  for (const auto& b : fields) v += b(p);
-  return v;
+  for (const auto& b : fields) {
+    const Vec2 d = p - b.center;
+    v += std::exp(m - b.decay * d.squaredNorm()) * (b.matrix * d + b.vector);
+  }
+  return std::exp(-std::min(m, kMaxDecayExponent)) * v;
 }
 
 }  // namespace vfd

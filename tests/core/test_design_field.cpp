@@ -5,6 +5,7 @@
 #include "vfd/core/design_field.hpp"
 #include "vfd/core/errors.hpp"
 #include "vfd/core/generators.hpp"
+#include "vfd/core/singularities.hpp"
 
 namespace vfd {
 namespace {
@@ -90,6 +91,39 @@ TEST(DesignField, ImageDomainTakesThePhotoSizeFromTheCallback) {
   } catch (const InvalidInputError& err) {
     EXPECT_STREQ(err.what(), "elements[0].at: (310, 90) is outside the 300 x 200 image");
   }
+}
+
+// Far from every element the weights underflow; the field keeps its true
+// directions (no exact zeros, so no spurious singularities at the edge of a
+// zero region).
+TEST(DesignField, FarFieldKeepsItsDirectionsWhenWeightsUnderflow) {
+  Design d;
+  d.domain.size = Vec2(512, 512);
+  d.domain.resolution = 128;
+  d.decay = 3e-2;  // exp(-d r^2) underflows beyond r ~ 160
+  Element src;
+  src.type = ElementType::Source;
+  src.at = Vec3(200.3, 211.7, 0);
+  Element sad;
+  sad.type = ElementType::Saddle;
+  sad.at = Vec3(300.3, 311.7, 0);
+  d.elements = {src, sad};
+  const DesignedField df = buildDesignField(d);
+  int zeros = 0;
+  for (const auto& v : df.field.values()) zeros += v.squaredNorm() == 0.0;
+  EXPECT_EQ(zeros, 0);
+  // The far corner points away from the (nearer) source's centre, as the
+  // dominant basis field does.
+  const Vec2 far = df.field.value(0);  // vertex (0, 0)
+  const Vec2 away = df.frame.toLocal(Vec3(0, 0, 0) - src.at);
+  EXPECT_GT(far.normalized().dot(away.normalized()), 0.99);
+  const auto s = findSingularities(df.field);
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s[0].type == SingularityType::Source ? s[1].type : s[0].type, SingularityType::Saddle);
+  // Where nothing underflows the relative sum equals the direct one.
+  const Vec2 p(250, -260);
+  const Vec2 direct = df.basis[0](p) + df.basis[1](p);
+  EXPECT_NEAR((evaluateBasisFields(df.basis, p) - direct).norm(), 0.0, 1e-12 * direct.norm());
 }
 
 TEST(DesignField, EmptyDesignIsTheZeroField) {

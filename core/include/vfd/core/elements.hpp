@@ -57,7 +57,16 @@ Mat2 transformedElementMatrix(ElementType type, double strength, double rotation
 BasisField makeBasisField(const Element& element, const Vec2& center, const Vec2& vector,
                           double decay);
 
-/// Sum of basis fields at frame position p.
+/// Sum of basis fields at frame position p. The sum is formed relative to the
+/// largest weight, exp(-m) with m the smallest decay exponent, so its
+/// direction is exact even where every weight underflows; its magnitude is
+/// exact for m <= kMaxDecayExponent and is held at exp(-kMaxDecayExponent)
+/// times the relative sum beyond (below ~1e-130: far from every element the
+/// field keeps its true directions instead of collapsing to exact zeros,
+/// which would otherwise show up as spurious degenerate singularities).
 Vec2 evaluateBasisFields(const std::vector<BasisField>& fields, const Vec2& p);
+
+/// Decay exponent beyond which evaluateBasisFields holds the magnitude scale.
+inline constexpr double kMaxDecayExponent = 300.0;
 
 }  // namespace vfd

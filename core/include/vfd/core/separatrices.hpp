@@ -48,8 +48,10 @@ struct TraceOptions {
   double max_length = 0.0;
   /// Step limit (accepted and rejected).
   int max_steps = 200000;
-  /// |V| below stall_speed * (largest vertex |V|) stalls the trace.
-  double stall_speed = 1e-12;
+  /// |V| at or below stall_speed * (largest vertex |V|) stalls the trace. The
+  /// default 0 stalls only on an exact zero: the unit direction field is
+  /// traced however weak the field (far from all elements it is ~e^-300).
+  double stall_speed = 0.0;
   /// Edge re-crossings closer than this (mean edge lengths) close a loop...
   double loop_tolerance = 1e-3;
   /// ... once the spiral's remaining distance to its cycle, extrapolated from
