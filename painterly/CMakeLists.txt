@@ -4,6 +4,7 @@ add_library(vfd_painterly
   src/blend_weight.cpp
   src/paint.cpp
   src/painting_json.cpp
+  src/photo_design.cpp
   src/raster.cpp
   src/style.cpp
 )

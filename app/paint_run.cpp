@@ -1,0 +1,121 @@
+#include "paint_run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_common.hpp"
+#include "design_run.hpp"
+#include "vfd/core/atomic_file.hpp"
+#include "vfd/images/image_io.hpp"
+#include "vfd/painterly/blend_weight.hpp"
+#include "vfd/painterly/painting_json.hpp"
+#include "vfd/painterly/photo_design.hpp"
+
+namespace vfd::cli {
+
+using namespace vfd::painterly;
+
+namespace {
+
+std::string lowerExtension(const fs::path& p) {
+  std::string e = p.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return e;
+}
+
+}  // namespace
+
+PaintSummary runPaint(const PaintRequest& req) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  requireInputFile(req.photo);
+  const bool needDesign = req.direction != Direction::Gradient;
+  if (needDesign && req.design.empty())
+    throw InvalidInputError(std::string("--design is required with --direction ") + toString(req.direction));
+
+  // Inputs first: the photo, the design, their match; then the outputs.
+  Design design;
+  if (!req.design.empty()) design = loadDesignInput(req.design);
+  std::vector<fs::path> inputs = req.otherInputs;
+  inputs.push_back(req.photo);
+  if (!req.design.empty()) {
+    inputs.push_back(req.design);
+    if (design.domain.kind != Domain::Kind::Plane) inputs.push_back(design.resolvedPath());
+  }
+  checkOutputs({req.output, req.strokes, req.report}, inputs);
+
+  const ImageFileSpec spec = withFile(req.photo, {}, [&] { return readImageSpec(req.photo); });
+  ReadOptions ro;
+  ro.encoding = Encoding::SRGB;  // Hertzmann's thresholds are on the sRGB 0-255 scale
+  const Image photo = withFile(req.photo, {}, [&] { return readImage(req.photo, ro); });
+  const int W = photo.width, H = photo.height;
+  const std::string ext = lowerExtension(req.output);
+  const bool alpha = photo.channels == 2 || photo.channels == 4;
+  if (alpha && (ext == ".jpg" || ext == ".jpeg"))
+    throw InvalidInputError(req.output.string() + ": JPEG cannot keep the photo's alpha; write .png, .tif or .exr");
+
+  StrokeGuide guide;
+  guide.direction = req.direction;
+  if (!req.design.empty()) {
+    const std::vector<fs::path> named = {design.resolvedPath(), req.photo};
+    const Design fitted = withFile(req.design, named, [&] { return fitDesignToPhoto(design, W, H, req.photo); });
+    if (needDesign) {
+      guide.field = withFile(req.design, named, [&] { return photoField(fitted, W, H, req.threads); });
+      if (req.direction == Direction::Blend) guide.weight = elementWeight(fitted, W, H);
+    }
+  }
+
+  PaintOptions options;
+  options.style = req.style;
+  options.seed = req.seed;
+  options.threads = req.threads;
+  options.recordStrokes = !req.strokes.empty();
+  ProgressBar bar(req.quiet);
+  options.progress = bar.callback();
+  const Painting painting = paint(photo, guide, options);
+  bar.finish();
+
+  WriteOptions wo;
+  if (spec.depth == BitDepth::U16 && (ext == ".png" || ext == ".tif" || ext == ".tiff")) wo.depth = BitDepth::U16;
+  writeImage(req.output, painting.image, wo);
+  if (!req.strokes.empty()) writeTextAtomically(req.strokes, strokesJson(painting.strokes));
+
+  PaintSummary out;
+  out.width = W;
+  out.height = H;
+  out.layers = painting.layers;
+  out.milliseconds = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  long long total = 0;
+  for (const auto& l : painting.layers) total += l.strokes;
+  {
+    std::ostringstream s;
+    s << req.photo.filename().string() << " " << W << "x" << H << ", " << req.styleName << ", "
+      << toString(req.direction) << ": " << total << " strokes in " << painting.layers.size()
+      << " layers, mean error " << (painting.layers.empty() ? 0.0 : painting.layers.back().meanError);
+    out.line = s.str();
+  }
+  if (!req.report.empty()) {
+    nlohmann::json r = {{"photo", req.photo.string()},
+                        {"size", {W, H}},
+                        {"design", req.design.string()},
+                        {"direction", toString(req.direction)},
+                        {"style_name", req.styleName},
+                        {"style", toJson(req.style)},
+                        {"seed", req.seed},
+                        {"layers", layersJson(painting.layers)},
+                        {"strokes", total},
+                        {"milliseconds", out.milliseconds}};
+    writeTextAtomically(req.report, r.dump(2) + "\n");
+  }
+  if (!req.quiet)
+    for (size_t i = 0; i < painting.layers.size(); ++i)
+      std::cerr << layerLine(static_cast<int>(i), painting.layers[i]) << "\n";
+  return out;
+}
+
+}  // namespace vfd::cli
