@@ -10,3 +10,9 @@ add_executable(vfd
 target_link_libraries(vfd PRIVATE vfd_core CLI11::CLI11)
 target_compile_definitions(vfd PRIVATE VFD_VERSION="${PROJECT_VERSION}")
 vfd_warnings(vfd)
+
+# vfd paint (painterly rendering, issue 6).
+if(TARGET vfd_painterly)
+  target_sources(vfd PRIVATE cmd_paint.cpp paint_run.cpp)
+  target_link_libraries(vfd PRIVATE vfd_painterly)
+endif()

@@ -76,4 +76,11 @@ if(TARGET vfd_painterly)
     painterly/test_style.cpp
   )
   target_link_libraries(vfd_painterly_tests PRIVATE vfd_painterly)
+  # `vfd paint` end to end, when the CLI is built.
+  if(TARGET vfd)
+    target_sources(vfd_painterly_tests PRIVATE painterly/test_cmd_paint.cpp app/cli_runner.cpp)
+    target_compile_definitions(vfd_painterly_tests PRIVATE VFD_CLI_PATH="$<TARGET_FILE:vfd>")
+    target_link_libraries(vfd_painterly_tests PRIVATE nlohmann_json::nlohmann_json)
+    add_dependencies(vfd_painterly_tests vfd)
+  endif()
 endif()
