@@ -70,6 +70,13 @@ if(TARGET vfd)
   endif()
 endif()
 
+if(TARGET vfd_render)
+  vfd_test_executable(vfd_render_tests
+    render/test_field_picture.cpp
+  )
+  target_link_libraries(vfd_render_tests PRIVATE vfd_render)
+endif()
+
 if(TARGET vfd_painterly)
   vfd_test_executable(vfd_painterly_tests
     painterly/test_paint.cpp
