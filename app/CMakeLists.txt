@@ -22,6 +22,6 @@ vfd_warnings(vfd)
 
 # vfd paint (painterly rendering, issue 6).
 if(TARGET vfd_painterly)
-  target_sources(vfd PRIVATE cmd_paint.cpp paint_run.cpp)
+  target_sources(vfd PRIVATE cmd_paint.cpp paint_demo.cpp paint_run.cpp)
   target_link_libraries(vfd PRIVATE vfd_painterly)
 endif()

@@ -11,6 +11,7 @@
 #include "cli_common.hpp"
 #include "design_run.hpp"
 #include "vfd/core/atomic_file.hpp"
+#include "vfd/core/sample_grid.hpp"
 #include "vfd/images/image_io.hpp"
 #include "vfd/painterly/blend_weight.hpp"
 #include "vfd/painterly/painting_json.hpp"
@@ -65,7 +66,15 @@ PaintSummary runPaint(const PaintRequest& req) {
     const std::vector<fs::path> named = {design.resolvedPath(), req.photo};
     const Design fitted = withFile(req.design, named, [&] { return fitDesignToPhoto(design, W, H, req.photo); });
     if (needDesign) {
-      guide.field = withFile(req.design, named, [&] { return photoField(fitted, W, H, req.threads); });
+      if (fitted.edits.empty()) {
+        guide.field = withFile(req.design, named, [&] { return photoField(fitted, W, H, req.threads); });
+      } else {
+        // The design pipeline applies the edits (and analyses the result).
+        const DesignRun run = runDesign(fitted, req.design, {req.threads, {}});
+        SampleGridOptions so;
+        so.threads = req.threads;
+        guide.field = sampleFieldGrid(run.designed.field, W, H, so);
+      }
       if (req.direction == Direction::Blend) guide.weight = elementWeight(fitted, W, H);
     }
   }

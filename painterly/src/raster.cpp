@@ -101,6 +101,8 @@ struct BandState {
   std::vector<float> trans;     // rows x width
   std::vector<int> tileFinal;   // final pixels per tile
   std::vector<int> tileSize;    // pixels per tile
+  std::vector<std::uint64_t> finalBits;  // rows x words: 1 = final pixel
+  int words = 0;                         // 64-bit words a row
 };
 
 thread_local BandState band;
@@ -120,6 +122,8 @@ BandCompositor::BandCompositor(const CanvasView& canvas, int y0, int y1, float a
   const int tilesY = (rows + kTile - 1) / kTile;
   band.tileFinal.assign(static_cast<size_t>(tilesX_) * tilesY, 0);
   band.tileSize.assign(band.tileFinal.size(), 0);
+  band.words = (W_ + 63) / 64;
+  band.finalBits.assign(static_cast<size_t>(rows) * band.words, 0);
   for (int ty = 0; ty < tilesY; ++ty)
     for (int tx = 0; tx < tilesX_; ++tx)
       band.tileSize[static_cast<size_t>(ty) * tilesX_ + tx] =
@@ -163,6 +167,17 @@ void BandCompositor::addBelow(const RasterStroke& s, const Segment* segs) {
       const int x0 = std::max(0, static_cast<int>(std::ceil(lo - 0.5f)));
       const int x1 = std::min(W - 1, static_cast<int>(std::floor(hi - 0.5f)));
       if (x1 < x0) continue;
+      {  // Skip the row when every pixel of the span is final.
+        const std::uint64_t* bits = band.finalBits.data() + static_cast<size_t>(y - y0_) * band.words;
+        bool all = true;
+        for (int w = x0 >> 6; w <= (x1 >> 6) && all; ++w) {
+          std::uint64_t m = ~0ull;
+          if (w == (x0 >> 6)) m &= ~0ull << (x0 & 63);
+          if (w == (x1 >> 6)) m &= ~0ull >> (63 - (x1 & 63));
+          all = (bits[w] & m) == m;
+        }
+        if (all) continue;
+      }
       int xi0 = x1 + 1, xi1 = x1;  // inner (fully covered) pixels: [xi0, xi1]
       float ilo, ihi;
       if (ri > 0 && capsuleSpan(g, dx, dy, len, ri, yc, ilo, ihi)) {
@@ -219,6 +234,7 @@ void BandCompositor::addBelow(const RasterStroke& s, const Segment* segs) {
         t[x] = 0.0f;
         fl[x] |= kCovered;
         ++tileRow[x / kTile];
+        band.finalBits[static_cast<size_t>(y - y0_) * band.words + (x >> 6)] |= 1ull << (x & 63);
       }
     }
     mn = W;

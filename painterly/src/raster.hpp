@@ -53,8 +53,10 @@ struct CanvasView {
 ///   result = sum_i T_i a_i c_i + T * canvas,  a_i = alpha * coverage_i,
 /// which is exactly painting them back to front with "over". Where T falls to
 /// 1/4096 or below (at once for alpha = 1) the pixel is final and strokes
-/// underneath are skipped, by 16x16 tiles where a whole tile is final: that is
-/// what keeps Hertzmann's heavy overdraw on the coarse layers cheap. The
+/// underneath are skipped: whole segments where the 16x16 tiles they touch are
+/// final, whole rows of a segment where its span is final (a bit per pixel),
+/// single pixels otherwise. That keeps Hertzmann's heavy overdraw on the
+/// coarse layers (every pixel ~30 times) cheap. The
 /// result of a pixel does not depend on the band split. Not thread-safe; use
 /// one per band.
 class BandCompositor {

@@ -29,7 +29,8 @@ Design fitDesignToPhoto(const Design& design, int width, int height,
                         const std::filesystem::path& photo);
 
 /// The designed field of a fitted design sampled at the photo's pixel centres
-/// (buildDesignField + sampleFieldGrid; the design's elements, not its edits).
+/// (buildDesignField + sampleFieldGrid: the design's elements; its edits are
+/// applied by the CLI's design pipeline, which `vfd paint` uses when there are any).
 /// Throws what buildDesignField throws.
 FieldGrid photoField(const Design& fitted, int width, int height, int threads = 0);
 

@@ -1,0 +1,86 @@
+// The painterly step of `vfd demo`: the bundled cat photo painted with a
+// designed field (centers of opposite orientation in the eyes, a saddle under
+// the nose, regular elements along the ears, cheeks and chin, as in the
+// paper's Fig. 20) and with Hertzmann's gradient directions, side by side.
+#include <algorithm>
+#include <sstream>
+
+#include "demo.hpp"
+#include "paint_run.hpp"
+#include "vfd/core/design_io.hpp"
+#include "vfd/images/image_io.hpp"
+
+namespace vfd::cli {
+
+namespace {
+
+/// The two paintings next to each other with a white gutter.
+Image sideBySide(const Image& a, const Image& b, int gutter) {
+  const int c = std::min(a.channels, b.channels);
+  Image out(a.width + gutter + b.width, std::max(a.height, b.height), c, a.encoding);
+  std::fill(out.pixels.begin(), out.pixels.end(), 1.0f);
+  const auto blit = [&](const Image& s, int x0) {
+    for (int y = 0; y < s.height; ++y)
+      for (int x = 0; x < s.width; ++x)
+        for (int k = 0; k < c; ++k) out.at(x0 + x, y, k) = s.at(x, y, k);
+  };
+  blit(a, 0);
+  blit(b, a.width + gutter);
+  return out;
+}
+
+long long strokeCount(const PaintSummary& s) {
+  long long n = 0;
+  for (const auto& l : s.layers) n += l.strokes;
+  return n;
+}
+
+std::vector<GalleryItem> paintStep(const DemoContext& ctx) {
+  const fs::path samples = ctx.samples_root / "images" / "samples";
+  const fs::path photo = samples / "cat_chelsea.png";
+  const fs::path designFile = samples / "designs" / "cat_chelsea.json";
+  requireInputFile(photo);
+  requireInputFile(designFile);
+  // A copy of the design next to the results (saveDesign rewrites its path).
+  const fs::path design = ctx.out_dir / "cat_design.json";
+  saveDesign(loadDesign(designFile), design);
+
+  PaintRequest field;
+  field.photo = photo;
+  field.design = design;
+  field.output = ctx.out_dir / "cat_field.png";
+  field.report = ctx.out_dir / "cat_field_report.json";
+  field.style = painterly::preset("impressionist");
+  field.seed = ctx.common->seed;
+  field.threads = ctx.common->threads;
+  field.quiet = true;
+  const PaintSummary fieldRun = runPaint(field);
+  report(ctx.progress, 0.5, "painting");
+
+  PaintRequest gradient = field;
+  gradient.design.clear();
+  gradient.direction = painterly::Direction::Gradient;
+  gradient.output = ctx.out_dir / "cat_gradient.png";
+  gradient.report.clear();
+  const PaintSummary gradientRun = runPaint(gradient);
+
+  const fs::path both = ctx.out_dir / "cat_field_vs_gradient.png";
+  writeImage(both, sideBySide(readImage(field.output), readImage(gradient.output), 8));
+  report(ctx.progress, 1.0, "painting");
+
+  std::ostringstream d;
+  d << "Hertzmann's impressionist style on the bundled cat photo (" << fieldRun.width << " x "
+    << fieldRun.height << "). Left: strokes along a designed field (two centers of opposite "
+    << "orientation in the eyes, a saddle under the nose, six regular elements along the ears, "
+    << "cheeks and chin, as in the paper's Fig. 20), " << strokeCount(fieldRun)
+    << " strokes. Right: Hertzmann's own directions, across the photo's luminance gradient, "
+    << strokeCount(gradientRun) << " strokes.";
+  return {{"Painterly rendering with a designed field", d.str(),
+           {both.filename().string(), design.filename().string(), field.output.filename().string(),
+            gradient.output.filename().string(), field.report.filename().string()}}};
+}
+
+[[maybe_unused]] const bool demo_registered = registerDemoStep({"paint", 20, paintStep});
+
+}  // namespace
+}  // namespace vfd::cli
