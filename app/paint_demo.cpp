@@ -36,9 +36,8 @@ long long strokeCount(const PaintSummary& s) {
 }
 
 std::vector<GalleryItem> paintStep(const DemoContext& ctx) {
-  const fs::path samples = ctx.samples_root / "images" / "samples";
-  const fs::path photo = samples / "cat_chelsea.png";
-  const fs::path designFile = samples / "designs" / "cat_chelsea.json";
+  const fs::path photo = ctx.samples_root / "images" / "samples" / "cat_chelsea.png";
+  const fs::path designFile = ctx.samples_root / "painterly" / "designs" / "cat_chelsea.json";
   requireInputFile(photo);
   requireInputFile(designFile);
   // A copy of the design next to the results (saveDesign rewrites its path).
@@ -49,7 +48,7 @@ std::vector<GalleryItem> paintStep(const DemoContext& ctx) {
   field.photo = photo;
   field.design = design;
   field.output = ctx.out_dir / "cat_field.png";
-  field.report = ctx.out_dir / "cat_field_report.json";
+  field.report = ctx.out_dir / "cat_field_paint.json";  // a paint run's figures, not a design report
   field.style = painterly::preset("impressionist");
   field.seed = ctx.common->seed;
   field.threads = ctx.common->threads;
