@@ -1,6 +1,7 @@
 #include "vfd/core/smoothing.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -75,7 +76,7 @@ void buildSystem(const Mesh& mesh, const std::vector<int>& free, const std::vect
 }  // namespace
 
 RegionSmoother::RegionSmoother(std::shared_ptr<const Mesh> mesh, const FaceRegion& region)
-    : mesh_(std::move(mesh)) {
+    : mesh_(std::move(mesh)), region_(region) {
   const Mesh& m = *mesh_;
   if (region.numMeshFaces() != m.numFaces())
     throw InvalidInputError("smoothing: region of " + std::to_string(region.numMeshFaces()) +
@@ -131,6 +132,61 @@ VectorField RegionSmoother::smooth(const VectorField& field) const {
       throw SolverError("smoothing: sparse LU solve failed");
     for (size_t i = 0; i < free_.size(); ++i)
       out.setValue(free_[i], Vec2(x[i].real(), x[i].imag()));
+  }
+  return out;
+}
+
+std::optional<VectorField> RegionSmoother::smoothPolar(const VectorField& field,
+                                                       std::optional<Vec3> pole) const {
+  if (!planar_ || free_.empty() || field.size() != mesh_->numVertices()) return std::nullopt;
+  const Mesh& m = *mesh_;
+  const auto loops = regionBoundaryLoops(m, region_);
+  if (loops.empty() || loops.size() > (pole ? 2u : 1u)) return std::nullopt;
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  // Angle about the pole at vertex v (0 without a pole).
+  auto poleAngle = [&](int v) {
+    if (!pole) return 0.0;
+    const Vec2 d = m.vertexFrame(v).toLocal(m.position(v) - *pole);
+    return std::atan2(d.y(), d.x());
+  };
+  const int nv = m.numVertices();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Eigen::MatrixX2d polar = Eigen::MatrixX2d::Constant(nv, 2, nan);  // angle, length
+  std::vector<double> loop_mean;
+  for (const auto& loop : loops) {
+    double angle = 0, prev = 0, sum = 0;
+    for (size_t k = 0; k <= loop.size(); ++k) {
+      const int v = m.tail(loop[k % loop.size()]);
+      const Vec2& w = field.value(v);
+      if (w.x() == 0.0 && w.y() == 0.0) return std::nullopt;
+      const double a = std::atan2(w.y(), w.x()) - poleAngle(v);
+      angle = k == 0 ? a : angle + std::remainder(a - prev, kTwoPi);
+      prev = a;
+      if (k == loop.size()) {
+        if (std::abs(angle - polar(v, 0)) > 1.0) return std::nullopt;  // winding is not 0
+        break;
+      }
+      if (!std::isnan(polar(v, 0))) return std::nullopt;  // the loop visits a vertex twice
+      polar(v, 0) = angle;
+      polar(v, 1) = w.norm();
+      sum += angle;
+    }
+    loop_mean.push_back(sum / static_cast<double>(loop.size()));
+  }
+  if (loops.size() == 2) {
+    // The second loop's branch: the one whose mean angle is nearest the
+    // first's (the least twist across the ring).
+    const double shift = kTwoPi * std::round((loop_mean[0] - loop_mean[1]) / kTwoPi);
+    for (int h : loops[1]) polar(m.tail(h), 0) += shift;
+  }
+  const Eigen::MatrixX2d rhs = fixed_real_ * polar;
+  if (!rhs.allFinite()) return std::nullopt;
+  const Eigen::MatrixX2d x = lu_real_.solve(rhs);
+  if (lu_real_.info() != Eigen::Success) return std::nullopt;
+  VectorField out = field;
+  for (size_t i = 0; i < free_.size(); ++i) {
+    const double a = x(i, 0) + poleAngle(free_[i]);
+    out.setValue(free_[i], x(i, 1) * Vec2(std::cos(a), std::sin(a)));
   }
   return out;
 }
