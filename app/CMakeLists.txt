@@ -19,3 +19,9 @@ target_link_libraries(vfd PRIVATE vfd_cli)
 # Default root of the bundled samples for `vfd demo` (override with --samples).
 target_compile_definitions(vfd PRIVATE VFD_SAMPLES_ROOT="${CMAKE_SOURCE_DIR}")
 vfd_warnings(vfd)
+
+# vfd paint (painterly rendering, issue 6).
+if(TARGET vfd_painterly)
+  target_sources(vfd PRIVATE cmd_paint.cpp paint_demo.cpp paint_run.cpp)
+  target_link_libraries(vfd PRIVATE vfd_painterly)
+endif()
