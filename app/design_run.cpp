@@ -8,6 +8,8 @@
 
 #include "cli_common.hpp"
 #include "vfd/core/analysis.hpp"
+#include "vfd/core/edits.hpp"
+#include "vfd/render/mesh_picture.hpp"
 #include "vfd/core/mesh_io.hpp"
 #include "vfd/core/sample_grid.hpp"
 #include "vfd/core/subdivision.hpp"
@@ -91,7 +93,18 @@ DesignRun runDesign(const Design& design, const fs::path& file, const DesignRunO
     run.threads = options.threads;
     const bool domain_only = design.domain.kind == Domain::Kind::Mesh && design.elements.empty();
     run.designed = domain_only ? meshDomainOnly(design, run.warnings) : buildField(design, options);
-    run.report.edits = unappliedEdits(design, "not applied: this build has no editing module");
+    if (!design.edits.empty()) {
+      if (domain_only) {
+        run.report.edits = unappliedEdits(design, "not applied: a design with no elements has a zero field");
+      } else {
+        ApplyEditsOptions edit_options;
+        edit_options.singularities.threads = options.threads;
+        edit_options.progress = stage(options.progress, 0.2, 0.3);
+        EditsOutcome edited = applyEdits(run.designed.field, design, edit_options);
+        run.designed.field = std::move(edited.field);
+        run.report.edits = std::move(edited.results);
+      }
+    }
     run.report.domain = summarize(*run.designed.mesh);
     run.report.planar_document = design.domain.kind != Domain::Kind::Mesh;
     if (!domain_only) {  // the zero field has nothing to analyse
@@ -161,9 +174,6 @@ void checkOutputKinds(const Design& design, const DesignOutputs& outputs) {
     if (!hasExtension(p, ".png") && !hasExtension(p, ".jpg") && !hasExtension(p, ".jpeg") &&
         !hasExtension(p, ".tif") && !hasExtension(p, ".tiff") && !hasExtension(p, ".exr"))
       throw InvalidInputError(p.string() + ": --picture writes .png, .jpg, .tif or .exr files");
-    if (design.domain.kind == Domain::Kind::Mesh)
-      throw InvalidInputError(p.string() +
-                              ": field pictures are drawn for plane and image domains only");
   }
   if (!outputs.report.empty() && !hasExtension(outputs.report, ".json"))
     throw InvalidInputError(outputs.report.string() + ": --report writes a .json file");
@@ -179,7 +189,10 @@ void writeDesignOutputs(const DesignRun& run, const DesignOutputs& outputs) {
   if (!outputs.picture.empty()) {
     PictureOptions options = outputs.picture_options;
     options.threads = run.threads;
-    writeImage(outputs.picture, fieldPicture(run.designed.field, run.report.topology, options));
+    if (run.design.domain.kind == Domain::Kind::Mesh)
+      writeImage(outputs.picture, meshFieldPicture(run.designed.field, run.report.topology));
+    else
+      writeImage(outputs.picture, fieldPicture(run.designed.field, run.report.topology, options));
   }
   if (!outputs.report.empty()) saveReport(run.report, outputs.report);
 }

@@ -63,8 +63,8 @@ class RegionSmoother {
                                          std::optional<Vec3> pole = std::nullopt) const;
 
  private:
-  FaceRegion region_;
   std::shared_ptr<const Mesh> mesh_;
+  FaceRegion region_;
   std::vector<int> free_;
   std::vector<int> slot_;  // vertex -> row, -1 when fixed
   bool planar_ = true;
