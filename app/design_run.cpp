@@ -190,7 +190,8 @@ void writeDesignOutputs(const DesignRun& run, const DesignOutputs& outputs) {
     PictureOptions options = outputs.picture_options;
     options.threads = run.threads;
     if (run.design.domain.kind == Domain::Kind::Mesh)
-      writeImage(outputs.picture, meshFieldPicture(run.designed.field, run.report.topology));
+      writeImage(outputs.picture,
+                 meshFieldPicture(run.designed.field, run.report.topology, outputs.mesh_picture));
     else
       writeImage(outputs.picture, fieldPicture(run.designed.field, run.report.topology, options));
   }

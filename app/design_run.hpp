@@ -12,6 +12,7 @@
 #include "vfd/core/progress.hpp"
 #include "vfd/core/report.hpp"
 #include "vfd/render/field_picture.hpp"
+#include "vfd/render/mesh_picture.hpp"
 
 namespace vfd::cli {
 
@@ -22,6 +23,8 @@ struct DesignOutputs {
   std::filesystem::path picture;  ///< --picture P.png
   /// Picture drawing options (seed and threads come from the common options).
   PictureOptions picture_options;
+  /// Mesh-domain picture options (view from --view).
+  MeshPictureOptions mesh_picture;
 };
 
 /// Checks what the outputs' names allow before any work: --field must end in

@@ -249,6 +249,34 @@ TEST(Cli, MeshDomainWithoutElementsDescribesTheMesh) {
   EXPECT_NE(again.out.find("16 faces"), std::string::npos) << again.out;
 }
 
+TEST(Cli, MeshPictureFollowsTheView) {
+  // An octahedron with a source on one vertex: pictures from two views differ,
+  // a bad view is bad input and writes nothing.
+  const TempDir dir("meshview");
+  writeFile(dir / "oct.off", "OFF\n6 8 0\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n"
+                             "3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n"
+                             "3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n");
+  writeFile(dir / "d.json", R"({"version": 1, "domain": {"kind": "mesh", "path": "oct.off", "subdivide": 1},
+    "elements": [{"type": "source", "at": [0.5, 0.5, 0.0]}]})");
+  const CliResult a = runVfd({"design", "d.json", "--quiet", "--picture", "a.png"}, dir.path());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const CliResult b =
+      runVfd({"design", "d.json", "--quiet", "--picture", "b.png", "--view", "120,-30"}, dir.path());
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const std::string pa = readFile(dir / "a.png"), pb = readFile(dir / "b.png");
+  EXPECT_EQ(pa.substr(1, 3), "PNG");
+  EXPECT_EQ(pb.substr(1, 3), "PNG");
+  EXPECT_NE(pa, pb);
+  for (const char* view : {"120", "10,95", "a,b", "10,10,-1"}) {
+    const CliResult bad =
+        runVfd({"design", "d.json", "--picture", "c.png", "--view", view}, dir.path());
+    EXPECT_EQ(bad.exit_code, 2) << view;
+    ASSERT_EQ(bad.errLines().size(), 1u) << bad.err;
+    EXPECT_NE(bad.errLines()[0].find("--view"), std::string::npos) << bad.err;
+    EXPECT_FALSE(fs::exists(dir / "c.png"));
+  }
+}
+
 TEST(Cli, FieldFileKindsAreCheckedBeforeWork) {
   const TempDir dir("kinds");
   const std::string plane = (goodDesigns() / "plane_empty.json").string();
