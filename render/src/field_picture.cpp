@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "vfd/core/errors.hpp"
+#include "noise_hash.hpp"
 #include "vfd/core/parallel.hpp"
 #include "vfd/core/sample_grid.hpp"
 
@@ -13,15 +14,7 @@ namespace vfd {
 
 namespace {
 
-// Deterministic 32-bit hash (lowbias32) for the noise texture.
-std::uint32_t hash32(std::uint32_t x) {
-  x ^= x >> 16;
-  x *= 0x7feb352dU;
-  x ^= x >> 15;
-  x *= 0x846ca68bU;
-  x ^= x >> 16;
-  return x;
-}
+using render_detail::noiseHash;
 
 struct DirGrid {
   int w = 0, h = 0;
@@ -269,11 +262,11 @@ Image fieldPicture(const VectorField& field, const Topology& topology,
 
   // Noise: one value per noise cell, hashed from the seed and cell index.
   const double cell = std::max(options.noise_size, 1e-3);
-  const std::uint32_t seed_hash = hash32(options.seed);
+  const std::uint32_t seed_hash = noiseHash(options.seed);
   auto noiseAt = [&](float x, float y) {
     const auto cx = static_cast<std::uint32_t>(static_cast<std::int64_t>(std::floor(x / cell)) & 0xffff);
     const auto cy = static_cast<std::uint32_t>(static_cast<std::int64_t>(std::floor(y / cell)) & 0xffff);
-    const std::uint32_t h = hash32((cx | (cy << 16)) ^ seed_hash);
+    const std::uint32_t h = noiseHash((cx | (cy << 16)) ^ seed_hash);
     return static_cast<float>(h >> 8) * (1.0f / 16777216.0f);
   };
 

@@ -5,19 +5,13 @@
 #include <string>
 
 #include "vfd/core/errors.hpp"
+#include "noise_hash.hpp"
 #include "vfd/render/field_picture.hpp"
 
 namespace vfd {
 
 namespace {
-std::uint32_t mix(std::uint32_t x) {
-  x ^= x >> 16;
-  x *= 0x7feb352dU;
-  x ^= x >> 15;
-  x *= 0x846ca68bU;
-  x ^= x >> 16;
-  return x;
-}
+using render_detail::noiseHash;
 
 struct Canvas {
   Image& img;
@@ -82,7 +76,7 @@ Image meshFieldPicture(const VectorField& field, const Topology& topology,
     const Vec2 v = cam.projectVector(p, field.evaluateWorld(sp));
     const double len = v.norm();
     if (len > 0) dir[k] = v / len;
-    noise[k] = static_cast<float>(mix(static_cast<std::uint32_t>(k) * 2654435761U ^ o.seed) >> 8) /
+    noise[k] = static_cast<float>(noiseHash(static_cast<std::uint32_t>(k) * 2654435761U ^ o.seed) >> 8) /
                16777216.0f;
   }
   // Line integral convolution along the projected field (box kernel, forward
