@@ -16,6 +16,7 @@ add_library(vfd_core
   src/geodesic_fmm.cpp
   src/geodesic_heat.cpp
   src/matrix_actions.cpp
+  src/large_array.cpp
   src/mesh.cpp
   src/movement.cpp
   src/mesh_io.cpp

@@ -17,12 +17,12 @@ Mesh makePlaneGrid(double width, double height, int nx, int ny) {
                             std::to_string(height) + " with " + std::to_string(nx) + " x " +
                             std::to_string(ny) + " cells is not positive");
   std::vector<Vec3> pos;
-  pos.reserve(static_cast<size_t>(nx + 1) * (ny + 1));
+  reserveHuge(pos, static_cast<size_t>(nx + 1) * (ny + 1));
   for (int j = 0; j <= ny; ++j)
     for (int i = 0; i <= nx; ++i)
       pos.emplace_back(width * i / nx, height * j / ny, 0.0);
   std::vector<Eigen::Vector3i> tris;
-  tris.reserve(static_cast<size_t>(2) * nx * ny);
+  reserveHuge(tris, static_cast<size_t>(2) * nx * ny);
   auto id = [nx](int i, int j) { return j * (nx + 1) + i; };
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
@@ -30,7 +30,7 @@ Mesh makePlaneGrid(double width, double height, int nx, int ny) {
       tris.emplace_back(v00, v01, v10);
       tris.emplace_back(v10, v01, v11);
     }
-  return Mesh(std::move(pos), std::move(tris));
+  return Mesh(Mesh::GridTag{}, std::move(pos), std::move(tris), nx, ny, MeshBuildOptions{});
 }
 
 Eigen::Vector2i planeCells(double width, double height, int resolution) {

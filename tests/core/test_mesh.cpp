@@ -1,10 +1,14 @@
 #include <gtest/gtest.h>
 
 #include <numbers>
+#include <string>
+#include <tuple>
+#include <vector>
 
 #include "vfd/core/errors.hpp"
 #include "vfd/core/generators.hpp"
 #include "vfd/core/mesh.hpp"
+#include "mesh_checks.hpp"
 
 namespace vfd {
 namespace {
@@ -51,6 +55,34 @@ TEST(Mesh, RejectsBadFaces) {
   EXPECT_THROW(Mesh(p, {Eigen::Vector3i(0, 1, 2), Eigen::Vector3i(0, 1, 2)}), InvalidInputError);
   std::vector<Vec3> line{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
   EXPECT_THROW(Mesh(line, {Eigen::Vector3i(0, 1, 2)}), InvalidInputError);
+}
+
+// makePlaneGrid builds its adjacency in closed form; the generic
+// construction on the same arrays must give the identical mesh, including
+// sizes whose coordinates are not exact binary fractions.
+TEST(PlaneGrid, ClosedFormAdjacencyEqualsGenericConstruction) {
+  for (const auto& [w, h, nx, ny] : std::vector<std::tuple<double, double, int, int>>{
+           {1, 1, 1, 1}, {3, 1, 5, 1}, {1, 7, 1, 6}, {512, 512, 16, 16}, {3.7, 1.3, 13, 9}, {640, 480, 101, 77}}) {
+    SCOPED_TRACE(std::to_string(nx) + " x " + std::to_string(ny));
+    const Mesh grid = makePlaneGrid(w, h, nx, ny);
+    test::expectConsistentAdjacency(grid);
+    test::expectIdenticalMeshes(grid, Mesh(grid.positions(), grid.faces()));
+  }
+}
+
+// The parallel construction does not depend on the thread count (big enough
+// for several chunks in every pass), on a plane and on a curved surface.
+TEST(Mesh, ConstructionIndependentOfThreads) {
+  MeshBuildOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const Mesh plane = makePlaneGrid(2.5, 1.5, 120, 90);
+  const Mesh torus = makeTorus(1.0, 0.3, 120, 70);
+  for (const Mesh* m : {&plane, &torus}) {
+    const Mesh a(m->positions(), m->faces(), one), b(m->positions(), m->faces(), two);
+    test::expectIdenticalMeshes(a, b);
+    test::expectIdenticalMeshes(a, *m);
+  }
 }
 
 }  // namespace

@@ -6,8 +6,11 @@
 // right-handed about the normal for planes and surfaces alike.
 #include <Eigen/Core>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
+
+#include "vfd/core/large_array.hpp"
 
 namespace vfd {
 
@@ -41,6 +44,9 @@ struct MeshBuildOptions {
   /// angles come from atan2 in the vertex frame instead of cumulative angles,
   /// so that a planar mesh reproduces the piecewise-linear field bit-for-bit.
   double flat_tolerance = 1e-12;
+  /// Worker threads for building adjacency and geometry (0 = all hardware
+  /// threads). The result does not depend on it.
+  int threads = 0;
 };
 
 /// Triangle mesh (manifold, consistently oriented) with half-edge adjacency.
@@ -87,7 +93,9 @@ class Mesh {
   /// Outgoing half-edges of v in counter-clockwise order (about the normal).
   /// For a boundary vertex the fan starts at the boundary half-edge whose
   /// face is first in ccw order; the last entry's prev() ends on the boundary.
-  const std::vector<int>& outgoing(int v) const { return outgoing_[v]; }
+  std::span<const int> outgoing(int v) const {
+    return {fan_.data() + fan_start_[v], static_cast<std::size_t>(fan_start_[v + 1] - fan_start_[v])};
+  }
 
   // ---- topology
   int eulerCharacteristic() const { return numVertices() - numEdges() + numFaces(); }
@@ -100,10 +108,10 @@ class Mesh {
   bool isPlanar() const { return planar_; }
 
   // ---- geometry
-  const Vec3& faceNormal(int f) const { return face_normals_[f]; }
+  const Vec3& faceNormal(int f) const { return face_frames_[f].n; }
   double faceArea(int f) const { return face_areas_[f]; }
   const Frame& faceFrame(int f) const { return face_frames_[f]; }
-  const Vec3& vertexNormal(int v) const { return vertex_normals_[v]; }
+  const Vec3& vertexNormal(int v) const { return vertex_frames_[v].n; }
   const Frame& vertexFrame(int v) const { return vertex_frames_[v]; }
   /// Interior angle of face f at corner c (radians).
   double cornerAngle(int f, int c) const { return corner_angles_[3 * f + c]; }
@@ -138,27 +146,40 @@ class Mesh {
   double bboxDiagonal() const { return (bbox_max_ - bbox_min_).norm(); }
 
  private:
-  void buildAdjacency();
+  friend Mesh makePlaneGrid(double width, double height, int nx, int ny);
+  struct GridTag {};
+  /// The triangles of makePlaneGrid (nx x ny cells, two faces per cell in
+  /// row-major cell order): adjacency in closed form, identical to the generic
+  /// construction (tested), geometry as usual.
+  Mesh(GridTag, std::vector<Vec3> positions, std::vector<Eigen::Vector3i> triangles, int nx, int ny,
+       const MeshBuildOptions& options);
+
+  void validate(int threads) const;
+  void buildAdjacency(int threads);
+  void buildGridAdjacency(int nx, int ny, int threads);
+  void numberEdges(int threads);
+  void buildBoundaryLoops(int threads);
   void buildGeometry(const MeshBuildOptions& options);
 
   std::vector<Vec3> positions_;
   std::vector<Eigen::Vector3i> faces_;
-  std::vector<int> twin_, edge_of_, edge_halfedge_;
+  LargeArray<int> twin_, edge_of_, edge_halfedge_;
   int num_edges_ = 0;
-  std::vector<std::vector<int>> outgoing_;
-  std::vector<char> is_boundary_vertex_;
+  // Vertex fans in CSR form: fan_[fan_start_[v] .. fan_start_[v + 1]).
+  LargeArray<int> fan_start_, fan_;
+  LargeArray<char> is_boundary_vertex_;
   std::vector<std::vector<int>> boundary_loops_;
   int num_components_ = 0;
   std::vector<int> face_component_;
   bool planar_ = false;
 
-  std::vector<Vec3> face_normals_, vertex_normals_;
-  std::vector<double> face_areas_;
-  std::vector<Frame> face_frames_, vertex_frames_;
-  std::vector<double> corner_angles_, total_angles_, angle_scale_, halfedge_angles_;
-  std::vector<Vec2> corner_local_;
-  std::vector<double> corner_transport_;
-  std::vector<Vec2> corner_transport_cs_;
+  // Normals are the frames' n.
+  LargeArray<double> face_areas_;
+  LargeArray<Frame> face_frames_, vertex_frames_;
+  LargeArray<double> corner_angles_, total_angles_, angle_scale_, halfedge_angles_;
+  LargeArray<Vec2> corner_local_;
+  LargeArray<double> corner_transport_;
+  LargeArray<Vec2> corner_transport_cs_;
   double mean_edge_length_ = 0;
   Vec3 bbox_min_{0, 0, 0}, bbox_max_{0, 0, 0};
 };
