@@ -64,38 +64,41 @@ class FastMarching {
   int splitCorners() const { return split_corners_; }
 
  private:
-  struct Split {
-    int vertex = -1;    // virtual vertex D
-    double dx = 0, dy = 0;  // D in the corner's 2D frame (x along the first edge)
+  // A triangle update at vertex P from two known vertices X, Y (X then Y
+  // counter-clockwise about P), in the frame of the edge X -> Y: X at the
+  // origin, Y at (l, 0), P at (px, py) with py > 0 (P is left of X -> Y).
+  struct Tri {
+    double l = 0, inv2l = 0;  // |Y - X| and 1 / (2 |Y - X|)
+    double px = 0, py = 0;
   };
+  // Internal face (faces renumbered in the order the renumbered vertices
+  // first touch them). Corner c is vertex v[c] = P, A = v[c+1], B = v[c+2].
+  struct Face {
+    int v[3] = {-1, -1, -1};
+    int split[3] = {-1, -1, -1};  // per corner: index into splits_ or -1
+    double len[3] = {0, 0, 0};    // len[c] = |v[c+1] - v[c]|
+    Tri tri[3];                   // corner c's update from (A, B)
+  };
+  // An obtuse corner P split by the virtual vertex D unfolded into its cone:
+  // the virtual triangles (A, D) and (D, B).
+  struct Split {
+    int p = -1, a = -1, b = -1, d = -1;
+    double ld = 0;  // |D - P| in the unfolding
+    Tri ad, db;
+  };
+  double triUpdate(const Tri& t, double t1, double t2) const;
+
   std::shared_ptr<const Mesh> mesh_;
   FastMarchingOptions options_;
-  // Per corner h = 3f + c (vertex P): its two neighbours A (along the
-  // corner's first edge) and B in a 2D frame with P at the origin and A on
-  // +x. Vertex ids here and below are internal: vertices are renumbered in
-  // breadth-first order so that a sweep touches nearby memory.
-  struct Corner {
-    int p = -1, a = -1, b = -1;
-    int split = -1;   // index into splits_ or -1
-    double la = 0;    // A = (la, 0)
-    double bx = 0, by = 0;  // B
-    double lb = 0;    // |B|
-  };
-  std::vector<Corner> corners_;
-  // For every internal vertex v, copies of the corners of its fan's other two
-  // vertices (both neighbours of v), stored contiguously (CSR); `from_a`
-  // says whether v is the corner's A.
-  struct RingEntry {
-    Corner corner;
-    bool from_a = false;
-  };
-  std::vector<int> ring_start_;
-  std::vector<RingEntry> ring_;
+  // Vertex ids below are internal: vertices are renumbered along a Morton
+  // curve of their positions so that a sweep touches nearby memory.
   std::vector<int> to_internal_, to_original_;
+  std::vector<Face> faces_;
+  // For every internal vertex, its fan as 4 * internal face + its corner (CSR).
+  std::vector<int> fan_start_, fan_;
   std::vector<Split> splits_;
-  std::vector<int> split_corner_;  // splits_[i] belongs to corner split_corner_[i]
-  // For every vertex D, the corners that use D as their virtual vertex (CSR).
-  std::vector<int> virtual_start_, virtual_corners_;
+  // For every internal vertex D, the splits that use D as virtual vertex (CSR).
+  std::vector<int> virtual_start_, virtual_splits_;
   int split_corners_ = 0;
 };
 
