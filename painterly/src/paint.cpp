@@ -11,6 +11,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "large_buffer.hpp"
 #include "raster.hpp"
 #include "random.hpp"
 #include "vfd/core/errors.hpp"
@@ -208,6 +209,12 @@ struct CellRowStrokes {
   std::vector<int> pointBegin;  // per stroke, into points (end = next begin)
   std::vector<Vec2f> points;
   std::vector<Segment> segments;
+  void clear() {
+    strokes.clear();
+    pointBegin.clear();
+    points.clear();
+    segments.clear();
+  }
 };
 
 struct LayerContext {
@@ -302,6 +309,8 @@ void strokesOfCellRow(const LayerContext& L, int cy, CellRowStrokes& out) {
 }
 
 constexpr int kBandRows = 32;
+/// Chunks of cell rows a layer's stroke making is split into.
+constexpr int kChunks = 64;
 
 }  // namespace
 
@@ -331,27 +340,39 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
                             " photo");
   ThreadScope threadScope(options.threads);
 
-  // The photo as RGB on the 0-255 scale, and its alpha.
+  // The output image, its first 3N samples holding the photo as RGB on the
+  // 0-255 scale while painting (the output has 3 or 4 channels).
   const int C = photo.channels;
   const bool hasAlpha = C == 2 || C == 4;
-  cv::Mat src(H, W, CV_32FC3);
-  std::vector<float> alpha(hasAlpha ? N : 0);
-  for (int y = 0; y < H; ++y) {
-    float* d = src.ptr<float>(y);
-    for (int x = 0; x < W; ++x) {
-      const float* s = photo.pixels.data() + (static_cast<size_t>(y) * W + x) * C;
-      for (int k = 0; k < 3; ++k) d[3 * x + k] = 255.0f * (C >= 3 ? s[k] : s[0]);
-      if (hasAlpha) alpha[static_cast<size_t>(y) * W + x] = s[C - 1];
-    }
-  }
-
-  std::vector<float> canvas(3 * N);
-  for (size_t i = 0; i < N; ++i)
-    for (int k = 0; k < 3; ++k) canvas[3 * i + k] = 255.0f * options.canvas[k];
-  std::vector<std::uint8_t> flags(N, 0);
-  const CanvasView view{canvas.data(), flags.data(), W, H};
-
+  const int outC = hasAlpha ? 4 : 3;
   Painting result;
+  result.image.width = W;
+  result.image.height = H;
+  result.image.channels = outC;
+  result.image.encoding = photo.encoding;
+  result.image.pixels = detail::largeZeroVector(N * outC);
+  float* const srcData = result.image.pixels.data();
+  detail::LargeBuffer<float> canvas(3 * N);
+  detail::LargeBuffer<std::uint8_t> flags(N);
+  detail::LargeBuffer<float> refData(3 * N);
+  parallelFor(H, [&](int y) {
+    const size_t row = static_cast<size_t>(y) * W;
+    for (int x = 0; x < W; ++x) {
+      const float* s = photo.pixels.data() + (row + x) * C;
+      float* d = srcData + 3 * (row + x);
+      float* c = canvas.data() + 3 * (row + x);
+      for (int k = 0; k < 3; ++k) {
+        d[k] = 255.0f * (C >= 3 ? s[k] : s[0]);
+        c[k] = 255.0f * options.canvas[k];
+      }
+      flags[row + x] = 0;
+    }
+  });
+  const cv::Mat src(H, W, CV_32FC3, srcData);
+  const CanvasView view{canvas.data(), flags.data(), W, H};
+  // Stroke storage, per chunk of cell rows, reused from layer to layer.
+  std::vector<CellRowStrokes> chunks(kChunks);
+
   const int nLayers = static_cast<int>(style.brushes.size());
   for (int layer = 0; layer < nLayers; ++layer) {
     const auto t0 = Clock::now();
@@ -361,7 +382,7 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
                               std::to_string(static_cast<int>(std::lround(R))) + ")";
     report(options.progress, 0.0, stage);
 
-    cv::Mat ref;
+    cv::Mat ref(H, W, CV_32FC3, refData.data());
     const double sigma = style.blur * R;
     if (sigma > 0) {
       const int k = 2 * static_cast<int>(std::ceil(3 * sigma)) + 1;  // +-3 sigma
@@ -386,14 +407,17 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
     L.layer = layer;
     const int ncx = (W + L.g - 1) / L.g, ncy = (H + L.g - 1) / L.g;
 
-    // Strokes against the canvas before this layer (parallel, deterministic).
-    std::vector<CellRowStrokes> rows(ncy);
-    parallelFor(ncy, [&](int cy) {
-      CellRowStrokes& r = rows[cy];
-      strokesOfCellRow(L, cy, r);
+    // Strokes against the canvas before this layer (parallel, deterministic:
+    // chunk c makes the strokes of cell rows [c*ncy/kChunks, (c+1)*ncy/kChunks)).
+    parallelFor(kChunks, [&](int c) {
+      CellRowStrokes& r = chunks[c];
+      r.clear();
+      const int cy0 = static_cast<int>(static_cast<long long>(c) * ncy / kChunks);
+      const int cy1 = static_cast<int>(static_cast<long long>(c + 1) * ncy / kChunks);
+      for (int cy = cy0; cy < cy1; ++cy) strokesOfCellRow(L, cy, r);
       for (RasterStroke& s : r.strokes) detail::strokeRows(s, r.segments.data(), H, s.rowBegin, s.rowEnd);
     });
-    // The layer's strokes in cell order, pointing into the rows' storage.
+    // The layer's strokes in cell order, pointing into the chunks' storage.
     struct StrokeRef {
       const RasterStroke* stroke;
       const Segment* segments;
@@ -402,7 +426,7 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
     };
     std::vector<StrokeRef> strokes;
     size_t pointTotal = 0;
-    for (const auto& r : rows) {
+    for (const auto& r : chunks) {
       for (size_t i = 0; i < r.strokes.size(); ++i) {
         const int pb = r.pointBegin[i];
         const int pe = i + 1 < r.strokes.size() ? r.pointBegin[i + 1] : static_cast<int>(r.points.size());
@@ -489,13 +513,16 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
     report(options.progress, 1.0, stage);
   }
 
-  const int outC = hasAlpha ? 4 : 3;
-  result.image = Image(W, H, outC, photo.encoding);
-  for (size_t i = 0; i < N; ++i) {
-    float* d = result.image.pixels.data() + i * outC;
-    for (int k = 0; k < 3; ++k) d[k] = std::clamp(canvas[3 * i + k] / 255.0f, 0.0f, 1.0f);
-    if (hasAlpha) d[3] = alpha[i];
-  }
+  // The canvas into the output (the photo it held is no longer needed).
+  parallelFor(H, [&](int y) {
+    const size_t row = static_cast<size_t>(y) * W;
+    for (int x = 0; x < W; ++x) {
+      const size_t i = row + x;
+      float* d = srcData + i * outC;
+      for (int k = 0; k < 3; ++k) d[k] = std::clamp(canvas[3 * i + k] / 255.0f, 0.0f, 1.0f);
+      if (hasAlpha) d[3] = photo.pixels[i * C + C - 1];
+    }
+  });
   return result;
 }
 
