@@ -1,4 +1,4 @@
-// vfd design DESIGN.json [--report R.json] [--field F.exr|F.ply] [--picture P.png]
+// vfd design DESIGN.json [--report R.json] [--field F.exr|F.ply] [--picture P.png [--show-regions]]
 #include <cstdint>
 #include <iostream>
 #include <map>
@@ -64,6 +64,9 @@ Action setupDesign(CLI::App& sub, const CommonOptions& common) {
                  "Picture colouring: grey, magnitude or curl")
       ->transform(CLI::CheckedTransformer(colorings, CLI::ignore_case))
       ->default_str("grey");
+  sub.add_flag("--show-regions", args->outputs.show_regions,
+               "Outline on the picture the region each applied edit changed (one colour per "
+               "edit: orange, pink, violet, lime, white, brown, then again)");
   sub.add_option("--view", args->view,
                  "Mesh domains: the picture's view as azimuth,elevation[,distance] (degrees about "
                  "+y from +z, above the xz-plane; distance in mesh units, default: fit)");

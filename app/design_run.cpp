@@ -10,6 +10,7 @@
 #include "vfd/core/analysis.hpp"
 #include "vfd/core/edits.hpp"
 #include "vfd/render/mesh_picture.hpp"
+#include "vfd/render/region_outline.hpp"
 #include "vfd/core/mesh_io.hpp"
 #include "vfd/core/sample_grid.hpp"
 #include "vfd/core/subdivision.hpp"
@@ -96,6 +97,7 @@ DesignRun runDesign(const Design& design, const fs::path& file, const DesignRunO
     if (!design.edits.empty()) {
       if (domain_only) {
         run.report.edits = unappliedEdits(design, "not applied: a design with no elements has a zero field");
+        run.edit_regions.assign(design.edits.size(), FaceRegion(run.designed.mesh->numFaces()));
       } else {
         ApplyEditsOptions edit_options;
         edit_options.singularities.threads = options.threads;
@@ -103,6 +105,7 @@ DesignRun runDesign(const Design& design, const fs::path& file, const DesignRunO
         EditsOutcome edited = applyEdits(run.designed.field, design, edit_options);
         run.designed.field = std::move(edited.field);
         run.report.edits = std::move(edited.results);
+        run.edit_regions = std::move(edited.regions);
       }
     }
     run.report.domain = summarize(*run.designed.mesh);
@@ -175,6 +178,8 @@ void checkOutputKinds(const Design& design, const DesignOutputs& outputs) {
         !hasExtension(p, ".tif") && !hasExtension(p, ".tiff") && !hasExtension(p, ".exr"))
       throw InvalidInputError(p.string() + ": --picture writes .png, .jpg, .tif or .exr files");
   }
+  if (outputs.show_regions && outputs.picture.empty())
+    throw InvalidInputError("--show-regions: outlines regions on a picture; give --picture P.png");
   if (!outputs.report.empty() && !hasExtension(outputs.report, ".json"))
     throw InvalidInputError(outputs.report.string() + ": --report writes a .json file");
 }
@@ -189,9 +194,20 @@ void writeDesignOutputs(const DesignRun& run, const DesignOutputs& outputs) {
   if (!outputs.picture.empty()) {
     PictureOptions options = outputs.picture_options;
     options.threads = run.threads;
+    MeshPictureOptions mesh_options = outputs.mesh_picture;
+    if (outputs.show_regions) {
+      const Mesh& mesh = *run.designed.mesh;
+      for (size_t i = 0; i < run.edit_regions.size(); ++i) {
+        if (run.edit_regions[i].empty()) continue;
+        RegionOutline outline =
+            regionOutline(mesh, run.edit_regions[i], regionOutlineColor(static_cast<int>(i)));
+        options.regions.push_back(outline);
+        mesh_options.regions.push_back(std::move(outline));
+      }
+    }
     if (run.design.domain.kind == Domain::Kind::Mesh)
       writeImage(outputs.picture,
-                 meshFieldPicture(run.designed.field, run.report.topology, outputs.mesh_picture));
+                 meshFieldPicture(run.designed.field, run.report.topology, mesh_options));
     else
       writeImage(outputs.picture, fieldPicture(run.designed.field, run.report.topology, options));
   }

@@ -10,6 +10,7 @@
 #include "vfd/core/design_field.hpp"
 #include "vfd/core/mesh.hpp"
 #include "vfd/core/progress.hpp"
+#include "vfd/core/region.hpp"
 #include "vfd/core/report.hpp"
 #include "vfd/render/field_picture.hpp"
 #include "vfd/render/mesh_picture.hpp"
@@ -25,11 +26,15 @@ struct DesignOutputs {
   PictureOptions picture_options;
   /// Mesh-domain picture options (view from --view).
   MeshPictureOptions mesh_picture;
+  /// --show-regions: outline on the picture the region each successful edit
+  /// changed, edit i in regionOutlineColor(i).
+  bool show_regions = false;
 };
 
 /// Checks what the outputs' names allow before any work: --field must end in
 /// .exr (plane/image domains) or .ply, --picture in .png/.jpg/.tif/.exr on a
-/// plane/image domain, --report in .json. Throws InvalidInputError naming the file.
+/// plane/image domain, --report in .json; --show-regions needs --picture.
+/// Throws InvalidInputError naming the file.
 void checkOutputKinds(const Design& design, const DesignOutputs& outputs);
 
 struct DesignRunOptions {
@@ -46,6 +51,9 @@ struct DesignRun {
   /// The domain mesh and the designed field on it (after the edits).
   DesignedField designed;
   Report report;
+  /// Per edit (document order): the faces of the region it changed, empty
+  /// when it failed or was not applied.
+  std::vector<FaceRegion> edit_regions;
   /// Repairs made while loading the domain (one line each, naming the file).
   std::vector<std::string> warnings;
   /// Worker threads (for sampling the outputs).

@@ -3,6 +3,7 @@ add_library(vfd_render
   src/field_picture.cpp
   src/mesh_picture.cpp
   src/rasterizer.cpp
+  src/region_outline.cpp
 )
 target_include_directories(vfd_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vfd_render PUBLIC vfd_core)

@@ -327,6 +327,11 @@ Image fieldPicture(const VectorField& field, const Topology& topology,
   Canvas canvas{img};
   const double sx = dw > 0 ? W / dw : 1.0, sy = dh > 0 ? H / dh : 1.0;
   auto toPixel = [&](const Vec3& p) { return Vec2((p.x() - lo.x()) * sx, (p.y() - lo.y()) * sy); };
+  for (const RegionOutline& outline : options.regions)
+    for (const std::vector<Vec3>& loop : outline.loops)
+      for (size_t i = 0; i < loop.size(); ++i)
+        canvas.segment(toPixel(loop[i]), toPixel(loop[(i + 1) % loop.size()]),
+                       options.region_width, outline.color);
   if (options.draw_separatrices)
     for (const Separatrix& s : topology.separatrices) {
       const Rgb c = separatrixColor(s.kind);

@@ -144,6 +144,10 @@ Image meshFieldPicture(const VectorField& field, const Topology& topology,
     px[2] = static_cast<float>(0.9 * v);
   }
   Canvas canvas{img, g, cam};
+  for (const RegionOutline& outline : o.regions)
+    for (const std::vector<Vec3>& loop : outline.loops)
+      for (size_t i = 0; i < loop.size(); ++i)
+        canvas.segment(loop[i], loop[(i + 1) % loop.size()], o.line_width, outline.color);
   if (o.draw_periodic_orbits)
     for (const auto& orbit : topology.periodic_orbits)
       for (size_t i = 1; i < orbit.points.size(); ++i)

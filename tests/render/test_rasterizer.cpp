@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -8,11 +9,13 @@
 #include "vfd/core/elements.hpp"
 #include "vfd/core/errors.hpp"
 #include "vfd/core/generators.hpp"
+#include "vfd/core/region.hpp"
 #include "vfd/core/subdivision.hpp"
 #include "vfd/core/surface_basis.hpp"
 #include "vfd/render/field_picture.hpp"
 #include "vfd/render/mesh_picture.hpp"
 #include "vfd/render/rasterizer.hpp"
+#include "vfd/render/region_outline.hpp"
 
 namespace vfd {
 namespace {
@@ -119,6 +122,54 @@ TEST(MeshPicture, DipoleOnSphere) {
   EXPECT_LT(along, 0.6 * across);
   o.camera.azimuth = 2.0;  // another view renders too, and differs
   EXPECT_NE(meshFieldPicture(field, topo, o).pixels, a.pixels);
+}
+
+// A region outline on a mesh picture: only pixels near the projected
+// boundary edges change, and the outline shows in its colour.
+TEST(MeshPicture, RegionOutlineFollowsTheRegionBoundary) {
+  auto mesh = std::make_shared<Mesh>(makeIcosphere(1.0, 3));
+  const VectorField field(mesh);
+  MeshPictureOptions o;
+  o.width = 200;
+  o.height = 200;
+  const Camera cam = makeCamera(*mesh, o.width, o.height, o.camera);
+  Region disk;
+  disk.kind = Region::Kind::Disk;
+  disk.center = -cam.forward;  // the point of the sphere facing the camera
+  disk.radius = 0.5;
+  const FaceRegion region = regionFromSpec(*mesh, disk);
+  ASSERT_GT(region.size(), 20);
+  const Image plain = meshFieldPicture(field, Topology{}, o);
+  const Rgb color = regionOutlineColor(0);
+  const RegionOutline outline = regionOutline(*mesh, region, color);
+  ASSERT_EQ(outline.loops.size(), 1u);
+  o.regions = {outline};
+  const Image shown = meshFieldPicture(field, Topology{}, o);
+  std::vector<std::pair<Vec2, Vec2>> segs;
+  const auto& loop = outline.loops[0];
+  for (size_t i = 0; i < loop.size(); ++i)
+    segs.emplace_back(cam.project(loop[i]), cam.project(loop[(i + 1) % loop.size()]));
+  int changed = 0, exact = 0;
+  for (int y = 0; y < o.height; ++y)
+    for (int x = 0; x < o.width; ++x) {
+      bool differs = false;
+      for (int c = 0; c < 3; ++c) differs = differs || plain.at(x, y, c) != shown.at(x, y, c);
+      if (!differs) continue;
+      ++changed;
+      const Vec2 p(x + 0.5, y + 0.5);
+      double best = 1e300;
+      for (const auto& [a, b] : segs) {
+        const Vec2 d = b - a;
+        const double t = std::clamp((p - a).dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
+        best = std::min(best, (p - (a + t * d)).norm());
+      }
+      ASSERT_LT(best, 0.5 * o.line_width + 0.5) << x << "," << y;
+      exact += std::abs(shown.at(x, y, 0) - color.r) < 1e-6 &&
+               std::abs(shown.at(x, y, 1) - color.g) < 1e-6 &&
+               std::abs(shown.at(x, y, 2) - color.b) < 1e-6;
+    }
+  EXPECT_GT(changed, 100);
+  EXPECT_GT(exact, 50);
 }
 
 }  // namespace

@@ -5,13 +5,17 @@
 // yellow, ccw center cyan, cw center magenta, repelling focus green and
 // attracting focus red with a white core, degenerate grey), each saddle's
 // eigen-directions as a black cross, incoming separatrices green and outgoing
-// ones red, periodic orbits blue. Document orientation: x right, y down, top row first.
+// ones red, periodic orbits blue; optionally the outlines of edit regions
+// under the topology (region_outline.hpp). Document orientation: x right, y down, top row first.
 // Deterministic: the same inputs and seed give the same pixels.
 #include <cstdint>
+#include <vector>
 
 #include "vfd/core/topology.hpp"
 #include "vfd/core/vector_field.hpp"
 #include "vfd/images/image.hpp"
+#include "vfd/render/region_outline.hpp"
+#include "vfd/render/rgb.hpp"
 
 namespace vfd {
 
@@ -40,6 +44,11 @@ struct PictureOptions {
   bool draw_singularities = true;
   bool draw_separatrices = true;
   bool draw_periodic_orbits = true;
+  /// Region outlines drawn over the texture and under the topology, each in
+  /// its own colour (document coordinates, as the mesh).
+  std::vector<RegionOutline> regions;
+  /// Width of the region outlines in pixels.
+  double region_width = 2.0;
   /// Worker threads (0 = all hardware threads).
   int threads = 0;
 };
@@ -52,9 +61,6 @@ Image fieldPicture(const VectorField& field, const Topology& topology,
                    const PictureOptions& options = {});
 
 /// RGB colours used for each singularity type (for legends and tests).
-struct Rgb {
-  float r, g, b;
-};
 Rgb singularityColor(SingularityType type);
 Rgb separatrixColor(Separatrix::Kind kind);
 Rgb periodicOrbitColor();

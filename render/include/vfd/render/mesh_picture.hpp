@@ -4,14 +4,17 @@
 // convolution of white noise along the field projected into the image),
 // diffuse shading, and the topology drawn on top in the colours of the planar
 // pictures (field_picture.hpp): singularity dots, separatrices (incoming
-// green, outgoing red) and periodic orbits, each only where visible.
+// green, outgoing red) and periodic orbits, each only where visible; optionally
+// the outlines of edit regions under the topology (region_outline.hpp).
 // Deterministic: the same inputs and seed give the same pixels.
 #include <cstdint>
+#include <vector>
 
 #include "vfd/core/topology.hpp"
 #include "vfd/core/vector_field.hpp"
 #include "vfd/images/image.hpp"
 #include "vfd/render/rasterizer.hpp"
+#include "vfd/render/region_outline.hpp"
 
 namespace vfd {
 
@@ -35,6 +38,8 @@ struct MeshPictureOptions {
   bool draw_singularities = true;
   bool draw_separatrices = true;
   bool draw_periodic_orbits = true;
+  /// Region outlines drawn on the surface under the topology, where visible.
+  std::vector<RegionOutline> regions;
 };
 
 /// RGB picture (sRGB, [0, 1]) of a field on its mesh and its topology.
