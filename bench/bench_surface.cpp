@@ -2,6 +2,7 @@
 //   build/bench/vfd_bench_surface --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // The bunny benchmarks need ../shared/data/meshes/bunny_closed.obj (skipped
 // when absent); it is 4-fold subdivided once (150.8K vertices, 301K faces).
+// The timed ones report wall time and the process's CPU time (all threads).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
@@ -73,7 +74,7 @@ void BM_BunnyFastMarching(benchmark::State& state) {
   }
   state.SetLabel(state.range(0) == 0 ? "planar (Kimmel-Sethian)" : "circular");
 }
-BENCHMARK(BM_BunnyFastMarching)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BunnyFastMarching)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 // Polar map (fast marching + angles + transport) and the transported basis
 // field of one element (goal < 150 ms).
@@ -93,7 +94,7 @@ void BM_BunnyPolarMapAndBasisField(benchmark::State& state) {
   }
   state.SetLabel(state.range(0) == 0 ? "two-region" : "vector heat (after factorisation)");
 }
-BENCHMARK(BM_BunnyPolarMapAndBasisField)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BunnyPolarMapAndBasisField)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 void BM_BunnyHeatFactorisation(benchmark::State& state) {
   VFD_NEED_BUNNY(state, m);
@@ -115,7 +116,7 @@ void BM_BunnyHeatDistance(benchmark::State& state) {
     benchmark::DoNotOptimize(d.data());
   }
 }
-BENCHMARK(BM_BunnyHeatDistance)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BunnyHeatDistance)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 // Locating and classifying all singularities of a 10-element design
 // (goal < 100 ms).

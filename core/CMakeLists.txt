@@ -31,6 +31,7 @@ add_library(vfd_core
   src/separatrices.cpp
   src/singularities.cpp
   src/smoothing.cpp
+  src/sparse_cholesky.cpp
   src/subdivision.cpp
   src/surface_basis.cpp
   src/surface_singularity.cpp
@@ -42,3 +43,17 @@ add_library(vfd_core
 target_include_directories(vfd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vfd_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
 vfd_warnings(vfd_core)
+
+# CHOLMOD (SuiteSparse) factors and solves the heat-method systems several
+# times faster than Eigen's SimplicialLDLT; without it vfd_core falls back to
+# Eigen so that it still builds with Eigen alone.
+find_path(VFD_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+find_library(VFD_CHOLMOD_LIBRARY cholmod)
+if(VFD_CHOLMOD_INCLUDE_DIR AND VFD_CHOLMOD_LIBRARY)
+  message(STATUS "CHOLMOD: ${VFD_CHOLMOD_LIBRARY}")
+  target_include_directories(vfd_core PRIVATE ${VFD_CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(vfd_core PRIVATE ${VFD_CHOLMOD_LIBRARY})
+  target_compile_definitions(vfd_core PRIVATE VFD_HAVE_CHOLMOD)
+else()
+  message(STATUS "CHOLMOD not found: heat-method solves use Eigen (apt-get install libsuitesparse-dev)")
+endif()

@@ -5,7 +5,9 @@
 #include <limits>
 #include <string>
 
+#include "sparse_cholesky.hpp"
 #include "vfd/core/errors.hpp"
+#include "vfd/core/parallel.hpp"
 
 namespace vfd {
 
@@ -43,7 +45,7 @@ Eigen::VectorXd vertexAreas(const Mesh& mesh) {
 }
 
 HeatGeodesics::HeatGeodesics(std::shared_ptr<const Mesh> mesh, const HeatGeodesicOptions& options)
-    : mesh_(std::move(mesh)) {
+    : mesh_(std::move(mesh)), threads_(options.threads) {
   if (!mesh_ || mesh_->numFaces() == 0) throw InvalidInputError("heat geodesics: empty mesh");
   if (!(options.time_factor > 0))
     throw InvalidInputError("heat geodesics: time_factor " + std::to_string(options.time_factor) +
@@ -63,19 +65,36 @@ HeatGeodesics::HeatGeodesics(std::shared_ptr<const Mesh> mesh, const HeatGeodesi
     A.coeffRef(v, v) += mass_[v];
     B.coeffRef(v, v) += shift * mass_[v] / (h * h);
   }
-  heat_.compute(A);
-  if (heat_.info() != Eigen::Success)
-    throw SolverError("heat geodesics: factorising M + tL failed (degenerate mesh?)");
-  poisson_.analyzePattern(B);  // same pattern as A: reuse would need a copy of the ordering
-  poisson_.factorize(B);
-  if (poisson_.info() != Eigen::Success)
-    throw SolverError("heat geodesics: factorising the cotangent Laplacian failed");
-  half_cot_.resize(m.numHalfedges());
+  heat_ = std::make_shared<const SparseCholesky<double>>(A);
+  if (!heat_->ok()) throw SolverError("heat geodesics: factorising M + tL failed (degenerate mesh?)");
+  poisson_ = std::make_shared<const SparseCholesky<double>>(B);
+  if (!poisson_->ok()) throw SolverError("heat geodesics: factorising the cotangent Laplacian failed");
+
+  grad_ops_.resize(m.numFaces());
+  div_ops_.resize(m.numHalfedges());
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const auto& t = m.face(f);
+    const Vec3 p[3] = {m.position(t[0]), m.position(t[1]), m.position(t[2])};
+    const Vec3& N = m.faceNormal(f);
+    double half_cot[3];
+    for (int c = 0; c < 3; ++c) half_cot[c] = halfCotangent(m, f, c);
+    for (int c = 0; c < 3; ++c) {
+      const int c1 = (c + 1) % 3, c2 = (c + 2) % 3;
+      grad_ops_[f][c] = N.cross(p[c2] - p[c1]);
+      // cot of the angle opposite each edge leaving corner c
+      div_ops_[3 * f + c] = half_cot[c2] * (p[c1] - p[c]) + half_cot[c1] * (p[c2] - p[c]);
+    }
+  }
+  const std::vector<int>& comp = m.faceComponent();
+  vertex_component_.assign(m.numVertices(), -1);
   for (int f = 0; f < m.numFaces(); ++f)
-    for (int c = 0; c < 3; ++c) half_cot_[3 * f + c] = halfCotangent(m, f, c);
+    for (int c = 0; c < 3; ++c) vertex_component_[m.face(f)[c]] = comp[f];
+  component_area_.assign(m.numComponents(), 0.0);
+  for (int v = 0; v < m.numVertices(); ++v)
+    if (vertex_component_[v] >= 0) component_area_[vertex_component_[v]] += mass_[v];
 }
 
-Eigen::VectorXd HeatGeodesics::diffuse(const Eigen::VectorXd& rhs) const { return heat_.solve(rhs); }
+Eigen::VectorXd HeatGeodesics::diffuse(const Eigen::VectorXd& rhs) const { return heat_->solve(rhs); }
 
 std::vector<double> HeatGeodesics::distance(const SurfacePoint& source) const {
   const Mesh& m = *mesh_;
@@ -83,44 +102,41 @@ std::vector<double> HeatGeodesics::distance(const SurfacePoint& source) const {
     throw InvalidInputError("heat geodesics: source face " + std::to_string(source.face) +
                             " is out of range [0, " + std::to_string(m.numFaces()) + ")");
   const int n = m.numVertices();
+  const int nf = m.numFaces();
   Eigen::VectorXd delta = Eigen::VectorXd::Zero(n);
   for (int c = 0; c < 3; ++c) delta[m.face(source.face)[c]] += source.bary[c];
-  const Eigen::VectorXd u = heat_.solve(delta);
+  const Eigen::VectorXd u = heat_->solve(delta);
 
-  // Integrated divergence of X = -grad u / |grad u| at the vertices.
-  Eigen::VectorXd div = Eigen::VectorXd::Zero(n);
-  for (int f = 0; f < m.numFaces(); ++f) {
-    const auto& t = m.face(f);
-    const Vec3 p[3] = {m.position(t[0]), m.position(t[1]), m.position(t[2])};
-    const Vec3& N = m.faceNormal(f);
-    Vec3 g = Vec3::Zero();
-    for (int c = 0; c < 3; ++c) g += u[t[c]] * N.cross(p[(c + 2) % 3] - p[(c + 1) % 3]);
-    const double len = g.norm();
-    if (!(len > 0.0)) continue;
-    const Vec3 X = -g / len;
-    for (int c = 0; c < 3; ++c) {
-      const int c1 = (c + 1) % 3, c2 = (c + 2) % 3;
-      // cot of the angle opposite each edge leaving corner c
-      div[t[c]] += half_cot_[3 * f + c2] * (p[c1] - p[c]).dot(X) +
-                   half_cot_[3 * f + c1] * (p[c2] - p[c]).dot(X);
+  // X = -grad u / |grad u| per face (zero where the gradient vanishes).
+  std::vector<Vec3> X(nf);
+  parallelChunks(nf, threads_, [&](long long lo, long long hi, int) {
+    for (long long f = lo; f < hi; ++f) {
+      const auto& t = m.face(static_cast<int>(f));
+      const Vec3 g = u[t[0]] * grad_ops_[f][0] + u[t[1]] * grad_ops_[f][1] + u[t[2]] * grad_ops_[f][2];
+      const double len = g.norm();
+      X[f] = len > 0.0 ? Vec3(-g / len) : Vec3::Zero();
     }
-  }
+  });
+  // Integrated divergence of X at the vertices, gathered over each fan.
+  Eigen::VectorXd div(n);
+  parallelChunks(n, threads_, [&](long long lo, long long hi, int) {
+    for (int v = static_cast<int>(lo); v < hi; ++v) {
+      double sum = 0.0;
+      for (int h : m.outgoing(v)) sum += div_ops_[h].dot(X[Mesh::faceOf(h)]);
+      div[v] = sum;
+    }
+  });
   // L phi = -div (L positive semi-definite); project out the constant part
   // per component so the shifted system stays accurate.
-  const std::vector<int>& comp = m.faceComponent();
-  std::vector<int> vcomp(n, -1);
-  for (int f = 0; f < m.numFaces(); ++f)
-    for (int c = 0; c < 3; ++c) vcomp[m.face(f)[c]] = comp[f];
-  std::vector<double> sum(m.numComponents(), 0.0), area(m.numComponents(), 0.0);
+  std::vector<double> sum(m.numComponents(), 0.0);
   for (int v = 0; v < n; ++v)
-    if (vcomp[v] >= 0) {
-      sum[vcomp[v]] += div[v];
-      area[vcomp[v]] += mass_[v];
-    }
+    if (vertex_component_[v] >= 0) sum[vertex_component_[v]] += div[v];
   Eigen::VectorXd rhs(n);
-  for (int v = 0; v < n; ++v)
-    rhs[v] = vcomp[v] >= 0 ? -(div[v] - mass_[v] * sum[vcomp[v]] / area[vcomp[v]]) : 0.0;
-  const Eigen::VectorXd phi = poisson_.solve(rhs);
+  for (int v = 0; v < n; ++v) {
+    const int k = vertex_component_[v];
+    rhs[v] = k >= 0 ? -(div[v] - mass_[v] * sum[k] / component_area_[k]) : 0.0;
+  }
+  const Eigen::VectorXd phi = poisson_->solve(rhs);
 
   const Vec3 x = source.position(m);
   double offset = 0;
@@ -129,11 +145,11 @@ std::vector<double> HeatGeodesics::distance(const SurfacePoint& source) const {
     offset += phi[v] - (m.position(v) - x).norm();
   }
   offset /= 3.0;
-  const int src_comp = comp[source.face];
+  const int src_comp = m.faceComponent()[source.face];
   std::vector<double> d(n);
   for (int v = 0; v < n; ++v)
-    d[v] = vcomp[v] == src_comp ? std::max(0.0, phi[v] - offset)
-                                : std::numeric_limits<double>::infinity();
+    d[v] = vertex_component_[v] == src_comp ? std::max(0.0, phi[v] - offset)
+                                            : std::numeric_limits<double>::infinity();
   return d;
 }
 

@@ -6,27 +6,31 @@
 #include <string>
 
 #include "vfd/core/errors.hpp"
+#include "vfd/core/parallel.hpp"
 #include "vfd/core/transport.hpp"
 
 namespace vfd {
 
-std::vector<Vec2> surfaceBasisField(const PolarMap& map, const SurfaceElement& element) {
+std::vector<Vec2> surfaceBasisField(const PolarMap& map, const SurfaceElement& element,
+                                    int threads) {
   if (!(element.decay >= 0.0))
     throw InvalidInputError("surface basis field: decay " + std::to_string(element.decay) +
                             " must be non-negative");
   const int n = static_cast<int>(map.radius.size());
   std::vector<Vec2> out(n, Vec2::Zero());
-  for (int v = 0; v < n; ++v) {
-    const double rho = map.radius[v];
-    if (!std::isfinite(rho)) continue;
-    const double w = std::exp(-element.decay * rho * rho);
-    if (w == 0.0) continue;
-    const double th = map.angle[v];
-    const Vec2 local = element.regular
-                           ? Vec2(element.vector)
-                           : Vec2(element.matrix * Vec2(rho * std::cos(th), rho * std::sin(th)));
-    out[v] = w * rotated(local, map.transport[v]);
-  }
+  parallelChunks(n, threads, [&](long long lo, long long hi, int) {
+    for (long long v = lo; v < hi; ++v) {
+      const double rho = map.radius[v];
+      if (!std::isfinite(rho)) continue;
+      const double w = std::exp(-element.decay * rho * rho);
+      if (w == 0.0) continue;
+      const double th = map.angle[v];
+      const Vec2 local = element.regular
+                             ? Vec2(element.vector)
+                             : Vec2(element.matrix * Vec2(rho * std::cos(th), rho * std::sin(th)));
+      out[v] = w * rotated(local, map.transport[v]);
+    }
+  });
   return out;
 }
 
@@ -40,7 +44,7 @@ VectorField surfaceDesignField(const PolarMapper& mapper, const std::vector<Surf
       throw InvalidInputError("surface design: element " + std::to_string(i) + " has face " +
                               std::to_string(e.at.face) + " outside [0, " +
                               std::to_string(m.numFaces()) + ")");
-    const std::vector<Vec2> w = surfaceBasisField(mapper.compute(e.at), e);
+    const std::vector<Vec2> w = surfaceBasisField(mapper.compute(e.at), e, mapper.options().threads);
     for (int v = 0; v < m.numVertices(); ++v) sum[v] += w[v];
     report(progress, static_cast<double>(i + 1) / elements.size(), "basis fields");
   }

@@ -2,10 +2,14 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <exception>
 #include <numbers>
 #include <string>
+#include <thread>
 
+#include "sparse_cholesky.hpp"
 #include "vfd/core/errors.hpp"
+#include "vfd/core/parallel.hpp"
 #include "vfd/core/transport.hpp"
 #include "vfd/core/vector_field.hpp"
 
@@ -52,18 +56,21 @@ Eigen::SparseMatrix<Complex> connectionLaplacian(const Mesh& mesh) {
 }
 
 VectorHeat::VectorHeat(std::shared_ptr<const Mesh> mesh, const VectorHeatOptions& options)
-    : mesh_(mesh), scalar_(mesh, HeatGeodesicOptions{options.time_factor}) {
+    : mesh_(mesh),
+      threads_(options.threads),
+      scalar_(mesh, HeatGeodesicOptions{options.time_factor, options.threads}),
+      gradients_(*mesh_) {
   const Mesh& m = *mesh_;
   const double t = scalar_.time();
   Eigen::SparseMatrix<Complex> A = connectionLaplacian(m) * Complex(t, 0.0);
   for (int v = 0; v < m.numVertices(); ++v) A.coeffRef(v, v) += scalar_.mass()[v];
-  vector_.compute(A);
-  if (vector_.info() != Eigen::Success)
+  vector_ = std::make_shared<const SparseCholesky<Complex>>(A);
+  if (!vector_->ok())
     throw SolverError("vector heat: factorising M + t L_conn failed (degenerate mesh?)");
 }
 
 Eigen::VectorXcd VectorHeat::diffuseVector(const Eigen::VectorXcd& rhs) const {
-  return vector_.solve(rhs);
+  return vector_->solve(rhs);
 }
 
 std::vector<double> VectorHeat::transport(const SurfacePoint& center) const {
@@ -81,7 +88,9 @@ std::vector<double> VectorHeat::transport(const SurfacePoint& center) const {
   }
   const Eigen::VectorXcd y = diffuseVector(y0);
   std::vector<double> out(n, 0.0);
-  for (int v = 0; v < n; ++v) out[v] = std::arg(y[v]);
+  parallelChunks(n, threads_, [&](long long lo, long long hi, int) {
+    for (long long v = lo; v < hi; ++v) out[v] = std::arg(y[v]);
+  });
   return out;
 }
 
@@ -90,26 +99,45 @@ LogMapResult VectorHeat::logMap(const SurfacePoint& center) const {
   checkFace(m, center);
   const int n = m.numVertices();
   LogMapResult res;
-  res.transport = transport(center);
-  res.radius = scalar_.distance(center);
+  // The vector and scalar solves are independent: run them side by side.
+  if (resolveThreads(threads_) > 1) {
+    std::exception_ptr error;
+    std::thread vector([&] {
+      try {
+        res.transport = transport(center);
+      } catch (...) {
+        error = std::current_exception();
+      }
+    });
+    try {
+      res.radius = scalar_.distance(center);
+    } catch (...) {
+      vector.join();
+      throw;
+    }
+    vector.join();
+    if (error) std::rethrow_exception(error);
+  } else {
+    res.transport = transport(center);
+    res.radius = scalar_.distance(center);
+  }
   // The geodesic from the center arrives at v along grad(radius); the
   // transport preserves its angle to the center frame, so the polar angle is
   // arg(grad radius) - arg(transported e1). Around the center, where the
   // distance is not smooth, the tangent projection of the chord is used.
   const Vec3 xc = center.position(m);
   const double near = 2.0 * m.meanEdgeLength();
+  const std::vector<Vec2> grad = gradients_.faceGradients(res.radius, threads_);
   res.angle.resize(n);
-  for (int v = 0; v < n; ++v) {
-    const Vec3 d = m.position(v) - xc;
-    Vec2 dir;
-    if (d.norm() < near) {
-      dir = m.vertexFrame(v).toLocal(d);
-    } else {
-      dir = vertexGradient(m, res.radius, v);
+  parallelChunks(n, threads_, [&](long long lo, long long hi, int) {
+    for (int v = static_cast<int>(lo); v < hi; ++v) {
+      const Vec3 d = m.position(v) - xc;
+      const Vec2 dir = d.norm() < near ? m.vertexFrame(v).toLocal(d) : gradients_.at(grad, v);
+      res.angle[v] = dir.squaredNorm() > 0.0
+                         ? wrapToPi(std::atan2(dir.y(), dir.x()) - res.transport[v])
+                         : 0.0;
     }
-    res.angle[v] = dir.squaredNorm() > 0.0 ? wrapToPi(std::atan2(dir.y(), dir.x()) - res.transport[v])
-                                            : 0.0;
-  }
+  });
   return res;
 }
 

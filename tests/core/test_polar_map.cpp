@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <numbers>
 
@@ -98,6 +99,49 @@ TEST(PolarMap, VectorHeatLogMapOnSphere) {
   const AngleErrors e = sphereErrors(*mesh, pm, 0.9 * std::numbers::pi);
   EXPECT_LT(e.mean_angle, 0.01);
   EXPECT_LT(e.mean_transport, 0.01);
+}
+
+// The per-vertex work is split over threads; the maps must not depend on it
+// (the two-region angles are given in distance order after the parallel
+// traces, and the vector heat solves run side by side).
+TEST(PolarMap, ResultDoesNotDependOnThreads) {
+  auto mesh = std::make_shared<Mesh>(makeIcosphere(1.0, 5));  // 10242 vertices: two workers
+  const SurfacePoint c{301, Vec3(0.5, 0.2, 0.3)};
+  for (PolarMapMethod method : {PolarMapMethod::TwoRegion, PolarMapMethod::VectorHeat})
+    for (bool to_disk : {false, true}) {
+      if (method == PolarMapMethod::VectorHeat && to_disk) continue;
+      PolarMapOptions o;
+      o.method = method;
+      o.trace_to_disk = to_disk;
+      o.threads = 1;
+      const PolarMap one = PolarMapper(mesh, o).compute(c);
+      o.threads = 2;
+      const PolarMap two = PolarMapper(mesh, o).compute(c);
+      EXPECT_EQ(one.radius, two.radius);
+      EXPECT_EQ(one.angle, two.angle);
+      EXPECT_EQ(one.transport, two.transport);
+      EXPECT_EQ(one.random_angles, two.random_angles);
+    }
+}
+
+// VertexGradients (rotations cached per corner, face gradients computed
+// once) gives exactly vertexGradient, also where some values are infinite.
+TEST(Transport, CachedVertexGradientsEqualVertexGradient) {
+  const Mesh mesh = makeTorus(2.0, 0.7, 40, 24);
+  std::vector<double> g(mesh.numVertices());
+  for (int v = 0; v < mesh.numVertices(); ++v) {
+    const Vec3& p = mesh.position(v);
+    g[v] = p.x() < -1.5 ? std::numeric_limits<double>::infinity() : std::sin(p.x()) + p.y() * p.z();
+  }
+  const VertexGradients cached(mesh);
+  const std::vector<Vec2> face_grad = cached.faceGradients(g, 2);
+  int nonzero = 0;
+  for (int v = 0; v < mesh.numVertices(); ++v) {
+    const Vec2 expected = vertexGradient(mesh, g, v);
+    EXPECT_EQ(cached.at(face_grad, v), expected) << v;
+    nonzero += expected.squaredNorm() > 0.0;
+  }
+  EXPECT_GT(nonzero, mesh.numVertices() / 2);
 }
 
 // The polar angle is consistent around the element: walking once around a

@@ -3,9 +3,10 @@
 // diffuse heat from the source for a short time t, normalise its gradient,
 // and recover the distance whose gradient best matches it by a Poisson solve.
 // Both sparse systems (M + tL and L) are factorised once in the constructor
-// (Eigen SimplicialLDLT) and reused for every source.
-#include <Eigen/SparseCholesky>
+// (CHOLMOD's supernodal Cholesky when built with it, else Eigen's
+// SimplicialLDLT) and reused for every source.
 #include <Eigen/SparseCore>
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -13,10 +14,16 @@
 
 namespace vfd {
 
+template <class Scalar>
+class SparseCholesky;
+
 struct HeatGeodesicOptions {
   /// Diffusion time t = time_factor * h^2, h the mean edge length (the paper's
   /// recommendation is 1).
   double time_factor = 1.0;
+  /// Worker threads for the per-face work of a distance (0 = all hardware
+  /// threads); the result does not depend on it.
+  int threads = 0;
 };
 
 /// Cotangent Laplacian (positive semi-definite: L_ii = sum of the off-diagonal
@@ -46,7 +53,8 @@ class HeatGeodesics {
   /// infinity. Throws InvalidInputError when the point's face is out of range.
   std::vector<double> distance(const SurfacePoint& source) const;
 
-  /// Solves (M + tL) u = rhs with the stored factorisation.
+  /// Solves (M + tL) u = rhs with the stored factorisation. Safe to call
+  /// from several threads (as distance()).
   Eigen::VectorXd diffuse(const Eigen::VectorXd& rhs) const;
 
   /// Mass (lumped areas).
@@ -54,11 +62,21 @@ class HeatGeodesics {
 
  private:
   std::shared_ptr<const Mesh> mesh_;
+  int threads_ = 0;
   double t_ = 0;
   Eigen::VectorXd mass_;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> heat_, poisson_;
-  // Per corner h = 3f + c: 0.5 * cot of the interior angle (for divergence).
-  std::vector<double> half_cot_;
+  // Factorisations of M + tL and of the (shifted) L; shared by copies.
+  std::shared_ptr<const SparseCholesky<double>> heat_, poisson_;
+  // Per face: N x (edge opposite corner c), c = 0..2 (grad u of the linear
+  // interpolation is their sum weighted by u, up to 1 / 2A).
+  std::vector<std::array<Vec3, 3>> grad_ops_;
+  // Per corner h = 3f + c: the vector whose dot product with a face vector X
+  // is the corner vertex's share of the integrated divergence of X (its two
+  // edges weighted by the cotangents opposite them).
+  std::vector<Vec3> div_ops_;
+  // Component per vertex (-1: isolated) and the area of each component.
+  std::vector<int> vertex_component_;
+  std::vector<double> component_area_;
 };
 
 }  // namespace vfd

@@ -21,6 +21,7 @@
 
 #include "vfd/core/geodesic_fmm.hpp"
 #include "vfd/core/mesh.hpp"
+#include "vfd/core/transport.hpp"
 #include "vfd/core/vector_heat.hpp"
 
 namespace vfd {
@@ -46,6 +47,9 @@ struct PolarMapOptions {
   FastMarchingOptions fast_marching;
   /// VectorHeat: diffusion time factor.
   double heat_time_factor = 1.0;
+  /// Worker threads for the per-vertex work (0 = all hardware threads); the
+  /// result does not depend on it.
+  int threads = 0;
 };
 
 struct PolarMap {
@@ -90,6 +94,7 @@ class PolarMapper {
   PolarMapOptions options_;
   std::optional<FastMarching> fmm_;
   std::optional<VectorHeat> heat_;
+  std::optional<VertexGradients> gradients_;  // TwoRegion
 };
 
 }  // namespace vfd

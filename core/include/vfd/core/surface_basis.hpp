@@ -28,8 +28,10 @@ struct SurfaceElement {
 /// Basis field of one element at every vertex, in the vertex frames: singular
 /// exp(-d rho^2) M (rho cos theta, rho sin theta), regular exp(-d rho^2) V0,
 /// then rotated by the polar map's transport. Zero where rho is infinite.
+/// Vertices are split over `threads` workers (0: all hardware threads).
 /// Throws InvalidInputError for a negative decay.
-std::vector<Vec2> surfaceBasisField(const PolarMap& map, const SurfaceElement& element);
+std::vector<Vec2> surfaceBasisField(const PolarMap& map, const SurfaceElement& element,
+                                    int threads = 0);
 
 /// Sum of the elements' basis fields (one polar map each). An empty list
 /// gives the zero field. progress (optional) is called after each element.

@@ -28,6 +28,26 @@ Vec2 faceGradient(const Mesh& mesh, int f, double g0, double g1, double g2);
 /// on a flat fan). Faces with a non-finite value are skipped.
 Vec2 vertexGradient(const Mesh& mesh, const std::vector<double>& g, int v);
 
+/// vertexGradient for many fields on one mesh: the rotations that carry each
+/// corner's face gradient into its vertex frame along the corner's bisector
+/// are computed once (they do not depend on the field).
+class VertexGradients {
+ public:
+  explicit VertexGradients(const Mesh& mesh);
+
+  /// Per face, the gradient of g (faceGradient), zero where one of the face's
+  /// values is not finite; faces split over `threads` workers (0: all).
+  std::vector<Vec2> faceGradients(const std::vector<double>& g, int threads = 0) const;
+
+  /// vertexGradient(mesh, g, v) from faceGradients(g): the same value.
+  Vec2 at(const std::vector<Vec2>& face_gradients, int v) const;
+
+ private:
+  const Mesh* mesh_;
+  // Per corner h = 3f + c: cos and sin of the rotation into the vertex frame.
+  std::vector<Vec2> rotation_;
+};
+
 /// Angle wrapped to (-pi, pi].
 double wrapToPi(double a);
 

@@ -9,8 +9,8 @@
 // 6.1). (Sharp et al. diffuse a radial field instead; seeding it on the
 // uneven 1-ring of a point biased the angle by ~0.08 rad on an icosphere,
 // the gradient by ~0.005.) The complex system M + t L_conn and the scalar
-// heat systems are factorised once and reused.
-#include <Eigen/SparseCholesky>
+// heat systems are factorised once and reused; a log map solves the vector
+// system and the scalar ones concurrently.
 #include <Eigen/SparseCore>
 #include <complex>
 #include <memory>
@@ -18,12 +18,16 @@
 
 #include "vfd/core/geodesic_heat.hpp"
 #include "vfd/core/mesh.hpp"
+#include "vfd/core/transport.hpp"
 
 namespace vfd {
 
 struct VectorHeatOptions {
   /// Diffusion time t = time_factor * h^2 (h the mean edge length).
   double time_factor = 1.0;
+  /// Worker threads for the per-vertex work (0 = all hardware threads); the
+  /// result does not depend on it.
+  int threads = 0;
 };
 
 /// Log map and transport of one center point, per vertex.
@@ -61,13 +65,17 @@ class VectorHeat {
   LogMapResult logMap(const SurfacePoint& center) const;
 
   const HeatGeodesics& scalar() const { return scalar_; }
+  /// Vertex gradients on this mesh (shared with callers that need them).
+  const VertexGradients& gradients() const { return gradients_; }
 
  private:
   Eigen::VectorXcd diffuseVector(const Eigen::VectorXcd& rhs) const;
 
   std::shared_ptr<const Mesh> mesh_;
+  int threads_ = 0;
   HeatGeodesics scalar_;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<std::complex<double>>> vector_;
+  VertexGradients gradients_;
+  std::shared_ptr<const SparseCholesky<std::complex<double>>> vector_;
 };
 
 }  // namespace vfd
