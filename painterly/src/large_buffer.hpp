@@ -66,11 +66,29 @@ class LargeBuffer {
 };
 
 /// A vector of n zeros whose storage got the huge-page hint before it was
-/// written (for arrays handed out in std::vector, like Image::pixels).
-inline std::vector<float> largeZeroVector(std::size_t n) {
+/// written (for arrays handed out in std::vector, like Image::pixels). Its
+/// whole huge pages are faulted in by `parallelFor(count, body(i))` (one call
+/// per 2 MiB page) before the serial zero fill, so that the costly part runs
+/// on every core.
+template <class ParallelFor>
+std::vector<float> largeZeroVector(std::size_t n, ParallelFor&& parallelFor) {
   std::vector<float> v;
   v.reserve(n);
-  adviseHugePages(v.data(), n * sizeof(float));
+  const std::size_t bytes = n * sizeof(float);
+  adviseHugePages(v.data(), bytes);
+#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
+  const auto a = reinterpret_cast<std::uintptr_t>(v.data());
+  const std::uintptr_t lo = (a + kHugePage - 1) & ~(kHugePage - 1);
+  const std::uintptr_t hi = (a + bytes) & ~(kHugePage - 1);
+  if (hi > lo)
+    parallelFor(static_cast<int>((hi - lo) / kHugePage), [lo](int i) {
+      // Failure (an older kernel) only means the fill below faults them in.
+      madvise(reinterpret_cast<void*>(lo + static_cast<std::uintptr_t>(i) * kHugePage), kHugePage,
+              MADV_POPULATE_WRITE);
+    });
+#else
+  (void)parallelFor;
+#endif
   v.resize(n, 0.0f);
   return v;
 }

@@ -308,7 +308,14 @@ void strokesOfCellRow(const LayerContext& L, int cy, CellRowStrokes& out) {
   }
 }
 
+/// Rows of the bands the figures are summed over.
 constexpr int kBandRows = 32;
+/// Blocks the compositing is split into: small enough for a core's cache.
+constexpr int kBlockRows = 32, kBlockCols = 256;
+/// How many strokes ahead the compositing loop prefetches.
+constexpr int kPrefetch = 4;
+/// Slices of the painting order binned in parallel.
+constexpr int kBinSlices = 16;
 /// Chunks of cell rows a layer's stroke making is split into.
 constexpr int kChunks = 64;
 
@@ -350,7 +357,7 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
   result.image.height = H;
   result.image.channels = outC;
   result.image.encoding = photo.encoding;
-  result.image.pixels = detail::largeZeroVector(N * outC);
+  result.image.pixels = detail::largeZeroVector(N * outC, [](int n, auto&& body) { parallelFor(n, body); });
   float* const srcData = result.image.pixels.data();
   detail::LargeBuffer<float> canvas(3 * N);
   detail::LargeBuffer<std::uint8_t> flags(N);
@@ -372,6 +379,9 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
   const CanvasView view{canvas.data(), flags.data(), W, H};
   // Stroke storage, per chunk of cell rows, reused from layer to layer.
   std::vector<CellRowStrokes> chunks(kChunks);
+  // Per block, the strokes touching it in painting order:
+  // binned[binStart[b], binStart[b + 1]); binOffset is scratch of the binning.
+  std::vector<int> binned, binStart, binOffset;
 
   const int nLayers = static_cast<int>(style.brushes.size());
   for (int layer = 0; layer < nLayers; ++layer) {
@@ -415,7 +425,13 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
       const int cy0 = static_cast<int>(static_cast<long long>(c) * ncy / kChunks);
       const int cy1 = static_cast<int>(static_cast<long long>(c + 1) * ncy / kChunks);
       for (int cy = cy0; cy < cy1; ++cy) strokesOfCellRow(L, cy, r);
-      for (RasterStroke& s : r.strokes) detail::strokeRows(s, r.segments.data(), H, s.rowBegin, s.rowEnd);
+      for (RasterStroke& s : r.strokes) {
+        const detail::PixelBox b = detail::strokeBox(s, r.segments.data(), W, H);
+        s.rowBegin = b.rowBegin;
+        s.rowEnd = b.rowEnd;
+        s.colBegin = b.colBegin;
+        s.colEnd = b.colEnd;
+      }
     });
     // The layer's strokes in cell order, pointing into the chunks' storage.
     struct StrokeRef {
@@ -444,32 +460,75 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
     for (int i = nStrokes - 1; i > 0; --i)
       std::swap(order[i], order[static_cast<int>(orderRng.below(static_cast<std::uint64_t>(i) + 1))]);
 
-    // Bands of rows, each with the strokes touching it in painting order.
-    const int nBands = (H + kBandRows - 1) / kBandRows;
-    std::vector<std::vector<int>> bins(nBands);
-    for (int k = 0; k < nStrokes; ++k) {
+    // Blocks of the canvas.
+    const int nBlockRows = (H + kBlockRows - 1) / kBlockRows;
+    const int nBlockCols = (W + kBlockCols - 1) / kBlockCols;
+    const int nBlocks = nBlockRows * nBlockCols;
+    // Binning in slices of the painting order, in parallel: count per slice
+    // and block, turn the counts into offsets, then fill.
+    const auto forBlocksOf = [&](int k, auto&& f) {
       const RasterStroke& s = *strokes[order[k]].stroke;
-      if (s.rowEnd <= s.rowBegin) continue;
-      for (int b = s.rowBegin / kBandRows; b <= (s.rowEnd - 1) / kBandRows; ++b) bins[b].push_back(k);
+      if (s.rowEnd <= s.rowBegin || s.colEnd <= s.colBegin) return;
+      for (int by = s.rowBegin / kBlockRows; by <= (s.rowEnd - 1) / kBlockRows; ++by)
+        for (int bx = s.colBegin / kBlockCols; bx <= (s.colEnd - 1) / kBlockCols; ++bx)
+          f(by * nBlockCols + bx);
+    };
+    const auto slice = [&](int c) {
+      return std::pair<int, int>(static_cast<int>(static_cast<long long>(c) * nStrokes / kBinSlices),
+                                 static_cast<int>(static_cast<long long>(c + 1) * nStrokes / kBinSlices));
+    };
+    binOffset.assign(static_cast<size_t>(kBinSlices) * nBlocks, 0);
+    parallelFor(kBinSlices, [&](int c) {
+      int* count = binOffset.data() + static_cast<size_t>(c) * nBlocks;
+      const auto [k0, k1] = slice(c);
+      for (int k = k0; k < k1; ++k) forBlocksOf(k, [&](int b) { ++count[b]; });
+    });
+    binStart.assign(nBlocks + 1, 0);
+    for (int b = 0, total = 0; b < nBlocks; ++b) {
+      binStart[b] = total;
+      for (int c = 0; c < kBinSlices; ++c) {
+        int& o = binOffset[static_cast<size_t>(c) * nBlocks + b];
+        const int n = o;
+        o = total;
+        total += n;
+      }
+      binStart[b + 1] = total;
     }
+    binned.resize(binStart[nBlocks]);
+    parallelFor(kBinSlices, [&](int c) {
+      int* at = binOffset.data() + static_cast<size_t>(c) * nBlocks;
+      const auto [k0, k1] = slice(c);
+      for (int k = k0; k < k1; ++k) forBlocksOf(k, [&](int b) { binned[at[b]++] = order[k]; });
+    });
     const float opacity = static_cast<float>(style.opacity);
     std::mutex progressMutex;
-    int bandsDone = 0;
-    parallelFor(nBands, [&](int b) {
-      const int y0 = b * kBandRows, y1 = std::min(H, y0 + kBandRows);
-      detail::BandCompositor band(view, y0, y1, opacity);
-      const auto& bin = bins[b];
-      for (auto k = bin.rbegin(); k != bin.rend(); ++k) {
-        const StrokeRef& sr = strokes[order[*k]];
-        band.addBelow(*sr.stroke, sr.segments);
+    int blocksDone = 0;
+    parallelFor(nBlocks, [&](int b) {
+      detail::PixelBox box;
+      box.rowBegin = (b / nBlockCols) * kBlockRows;
+      box.rowEnd = std::min(H, box.rowBegin + kBlockRows);
+      box.colBegin = (b % nBlockCols) * kBlockCols;
+      box.colEnd = std::min(W, box.colBegin + kBlockCols);
+      detail::BlockCompositor block(view, box, opacity);
+      const int* bin = binned.data() + binStart[b];
+      const int nb = binStart[b + 1] - binStart[b];
+      for (int k = nb - 1; k >= 0 && !block.done(); --k) {
+        if (k >= kPrefetch) {  // the stroke kPrefetch ahead: its header and first segments
+          const StrokeRef& ahead = strokes[bin[k - kPrefetch]];
+          __builtin_prefetch(ahead.stroke);
+          __builtin_prefetch(ahead.segments + ahead.stroke->segBegin);
+        }
+        const StrokeRef& sr = strokes[bin[k]];
+        block.addBelow(*sr.stroke, sr.segments);
       }
-      band.finish();
+      block.finish();
       const std::lock_guard<std::mutex> lock(progressMutex);
-      ++bandsDone;
-      report(options.progress, 0.2 + 0.8 * bandsDone / nBands, stage);
+      ++blocksDone;
+      report(options.progress, 0.2 + 0.8 * blocksDone / nBlocks, stage);
     });
 
     // Figures of the layer.
+    const int nBands = (H + kBandRows - 1) / kBandRows;
     std::vector<double> errSum(nBands, 0.0);
     std::vector<long long> uncovered(nBands, 0);
     parallelFor(nBands, [&](int b) {

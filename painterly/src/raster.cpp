@@ -40,18 +40,25 @@ void appendSpline(const Eigen::Vector2f* P, int n, std::vector<Segment>& out) {
   }
 }
 
-void strokeRows(const RasterStroke& s, const Segment* segs, int height, int& rowBegin,
-                int& rowEnd) {
-  float ymin = std::numeric_limits<float>::max(), ymax = std::numeric_limits<float>::lowest();
+PixelBox strokeBox(const RasterStroke& s, const Segment* segs, int width, int height) {
+  float xmin = std::numeric_limits<float>::max(), xmax = std::numeric_limits<float>::lowest();
+  float ymin = xmin, ymax = xmax;
   for (int i = s.segBegin; i < s.segEnd; ++i) {
+    xmin = std::min({xmin, segs[i].ax, segs[i].bx});
+    xmax = std::max({xmax, segs[i].ax, segs[i].bx});
     ymin = std::min({ymin, segs[i].ay, segs[i].by});
     ymax = std::max({ymax, segs[i].ay, segs[i].by});
   }
   const float ro = s.radius + 0.5f;
-  // Row y (centre y + 0.5) can be covered when |y + 0.5 - yseg| <= ro.
-  rowBegin = std::max(0, static_cast<int>(std::ceil(ymin - ro - 0.5f)));
-  rowEnd = std::min(height, static_cast<int>(std::floor(ymax + ro - 0.5f)) + 1);
-  if (rowEnd < rowBegin) rowEnd = rowBegin;
+  // Pixel y (centre y + 0.5) can be covered when |y + 0.5 - yseg| <= ro; same in x.
+  PixelBox b;
+  b.rowBegin = std::max(0, static_cast<int>(std::ceil(ymin - ro - 0.5f)));
+  b.rowEnd = std::min(height, static_cast<int>(std::floor(ymax + ro - 0.5f)) + 1);
+  if (b.rowEnd < b.rowBegin) b.rowEnd = b.rowBegin;
+  b.colBegin = std::max(0, static_cast<int>(std::ceil(xmin - ro - 0.5f)));
+  b.colEnd = std::min(width, static_cast<int>(std::floor(xmax + ro - 0.5f)) + 1);
+  if (b.colEnd < b.colBegin) b.colEnd = b.colBegin;
+  return b;
 }
 
 namespace {
@@ -90,63 +97,80 @@ inline bool capsuleSpan(const Segment& s, float dx, float dy, float len, float r
   return lo <= hi;
 }
 
+/// True when bits [x0, x1] of a row are all set.
+inline bool allFinal(const std::uint64_t* bits, int x0, int x1) {
+  for (int w = x0 >> 6; w <= (x1 >> 6); ++w) {
+    std::uint64_t m = ~0ull;
+    if (w == (x0 >> 6)) m &= ~0ull << (x0 & 63);
+    if (w == (x1 >> 6)) m &= ~0ull >> (63 - (x1 & 63));
+    if ((bits[w] & m) != m) return false;
+  }
+  return true;
+}
+
 constexpr int kTile = 16;
 constexpr float kFinalT = 1.0f / 4096;
 
-/// Per-thread buffers of the band being composited (reused across bands).
-struct BandState {
-  std::vector<float> cover;  // rows x width, all zero between strokes
+/// Per-thread buffers of the block being composited (reused across blocks).
+/// Indices are relative to the block's corner.
+struct BlockState {
+  std::vector<float> cover;  // rows x cols, all zero between strokes
   std::vector<int> rowMin, rowMax;
-  std::vector<float> gathered;  // rows x width x 3
-  std::vector<float> trans;     // rows x width
+  std::vector<float> gathered;  // rows x cols x 3
+  std::vector<float> trans;     // rows x cols
   std::vector<int> tileFinal;   // final pixels per tile
   std::vector<int> tileSize;    // pixels per tile
   std::vector<std::uint64_t> finalBits;  // rows x words: 1 = final pixel
   int words = 0;                         // 64-bit words a row
+  int finalPixels = 0;                   // of the block
 };
 
-thread_local BandState band;
+thread_local BlockState block;
 
 }  // namespace
 
-BandCompositor::BandCompositor(const CanvasView& canvas, int y0, int y1, float alpha)
-    : canvas_(canvas), y0_(y0), y1_(y1), W_(canvas.width), alpha_(alpha),
-      tilesX_((canvas.width + kTile - 1) / kTile) {
-  const int rows = y1 - y0;
-  const size_t n = static_cast<size_t>(rows) * W_;
-  if (band.cover.size() < n) band.cover.assign(n, 0.0f);
-  band.rowMin.assign(rows, W_);
-  band.rowMax.assign(rows, -1);
-  band.gathered.assign(3 * n, 0.0f);
-  band.trans.assign(n, 1.0f);
+BlockCompositor::BlockCompositor(const CanvasView& canvas, const PixelBox& box, float alpha)
+    : canvas_(canvas), y0_(box.rowBegin), y1_(box.rowEnd), x0_(box.colBegin), x1_(box.colEnd),
+      cols_(box.colEnd - box.colBegin), alpha_(alpha), tilesX_((cols_ + kTile - 1) / kTile) {
+  const int rows = y1_ - y0_;
+  const size_t n = static_cast<size_t>(rows) * cols_;
+  if (block.cover.size() < n) block.cover.assign(n, 0.0f);
+  block.rowMin.assign(rows, cols_);
+  block.rowMax.assign(rows, -1);
+  block.gathered.assign(3 * n, 0.0f);
+  block.trans.assign(n, 1.0f);
   const int tilesY = (rows + kTile - 1) / kTile;
-  band.tileFinal.assign(static_cast<size_t>(tilesX_) * tilesY, 0);
-  band.tileSize.assign(band.tileFinal.size(), 0);
-  band.words = (W_ + 63) / 64;
-  band.finalBits.assign(static_cast<size_t>(rows) * band.words, 0);
+  block.tileFinal.assign(static_cast<size_t>(tilesX_) * tilesY, 0);
+  block.tileSize.assign(block.tileFinal.size(), 0);
+  block.words = (cols_ + 63) / 64;
+  block.finalBits.assign(static_cast<size_t>(rows) * block.words, 0);
+  block.finalPixels = 0;
   for (int ty = 0; ty < tilesY; ++ty)
     for (int tx = 0; tx < tilesX_; ++tx)
-      band.tileSize[static_cast<size_t>(ty) * tilesX_ + tx] =
-          (std::min(W_, (tx + 1) * kTile) - tx * kTile) * (std::min(rows, (ty + 1) * kTile) - ty * kTile);
+      block.tileSize[static_cast<size_t>(ty) * tilesX_ + tx] =
+          (std::min(cols_, (tx + 1) * kTile) - tx * kTile) * (std::min(rows, (ty + 1) * kTile) - ty * kTile);
 }
 
-bool BandCompositor::tilesFinal(int x0, int x1, int ya, int yb) const {
+bool BlockCompositor::tilesFinal(int xa, int xb, int ya, int yb) const {
   for (int ty = (ya - y0_) / kTile; ty <= (yb - y0_) / kTile; ++ty)
-    for (int tx = x0 / kTile; tx <= x1 / kTile; ++tx) {
+    for (int tx = (xa - x0_) / kTile; tx <= (xb - x0_) / kTile; ++tx) {
       const size_t t = static_cast<size_t>(ty) * tilesX_ + tx;
-      if (band.tileFinal[t] < band.tileSize[t]) return false;
+      if (block.tileFinal[t] < block.tileSize[t]) return false;
     }
   return true;
 }
 
-void BandCompositor::addBelow(const RasterStroke& s, const Segment* segs) {
+bool BlockCompositor::done() const { return block.finalPixels == (y1_ - y0_) * cols_; }
+
+void BlockCompositor::addBelow(const RasterStroke& s, const Segment* segs) {
   const int y0 = std::max(y0_, s.rowBegin), y1 = std::min(y1_, s.rowEnd);
-  if (y1 <= y0) return;
-  const int W = W_;
-  float* cover = band.cover.data();
-  int* rowMin = band.rowMin.data();
-  int* rowMax = band.rowMax.data();
-  const float* trans = band.trans.data();
+  const int c0 = std::max(x0_, s.colBegin), c1 = std::min(x1_, s.colEnd);
+  if (y1 <= y0 || c1 <= c0 || tilesFinal(c0, c1 - 1, y0, y1 - 1)) return;
+  const int cols = cols_, bx = x0_;
+  float* cover = block.cover.data();
+  int* rowMin = block.rowMin.data();
+  int* rowMax = block.rowMax.data();
+  const float* trans = block.trans.data();
 
   const float r = s.radius, ro = r + 0.5f, ri = r - 0.5f;
   for (int si = s.segBegin; si < s.segEnd; ++si) {
@@ -154,43 +178,36 @@ void BandCompositor::addBelow(const RasterStroke& s, const Segment* segs) {
     const int gy0 = std::max(y0, static_cast<int>(std::ceil(std::min(g.ay, g.by) - ro - 0.5f)));
     const int gy1 = std::min(y1 - 1, static_cast<int>(std::floor(std::max(g.ay, g.by) + ro - 0.5f)));
     if (gy1 < gy0) continue;
-    const int gx0 = std::max(0, static_cast<int>(std::ceil(std::min(g.ax, g.bx) - ro - 0.5f)));
-    const int gx1 = std::min(W - 1, static_cast<int>(std::floor(std::max(g.ax, g.bx) + ro - 0.5f)));
+    const int gx0 = std::max(c0, static_cast<int>(std::ceil(std::min(g.ax, g.bx) - ro - 0.5f)));
+    const int gx1 = std::min(c1 - 1, static_cast<int>(std::floor(std::max(g.ax, g.bx) + ro - 0.5f)));
     if (gx1 < gx0 || tilesFinal(gx0, gx1, gy0, gy1)) continue;
     const float dx = g.bx - g.ax, dy = g.by - g.ay;
     const float len2 = dx * dx + dy * dy, len = std::sqrt(len2);
     const float inv = len2 > 0 ? 1.0f / len2 : 0.0f;
     for (int y = gy0; y <= gy1; ++y) {
+      const std::uint64_t* bits = block.finalBits.data() + static_cast<size_t>(y - y0_) * block.words;
+      // Skip the row when every pixel the segment could touch on it is final.
+      if (allFinal(bits, gx0 - bx, gx1 - bx)) continue;
       const float yc = y + 0.5f;
       float lo, hi;
       if (!capsuleSpan(g, dx, dy, len, ro, yc, lo, hi)) continue;
-      const int x0 = std::max(0, static_cast<int>(std::ceil(lo - 0.5f)));
-      const int x1 = std::min(W - 1, static_cast<int>(std::floor(hi - 0.5f)));
-      if (x1 < x0) continue;
-      {  // Skip the row when every pixel of the span is final.
-        const std::uint64_t* bits = band.finalBits.data() + static_cast<size_t>(y - y0_) * band.words;
-        bool all = true;
-        for (int w = x0 >> 6; w <= (x1 >> 6) && all; ++w) {
-          std::uint64_t m = ~0ull;
-          if (w == (x0 >> 6)) m &= ~0ull << (x0 & 63);
-          if (w == (x1 >> 6)) m &= ~0ull >> (63 - (x1 & 63));
-          all = (bits[w] & m) == m;
-        }
-        if (all) continue;
-      }
+      // Block-relative span [x0, x1].
+      const int x0 = std::max(c0, static_cast<int>(std::ceil(lo - 0.5f))) - bx;
+      const int x1 = std::min(c1 - 1, static_cast<int>(std::floor(hi - 0.5f))) - bx;
+      if (x1 < x0 || allFinal(bits, x0, x1)) continue;
       int xi0 = x1 + 1, xi1 = x1;  // inner (fully covered) pixels: [xi0, xi1]
       float ilo, ihi;
       if (ri > 0 && capsuleSpan(g, dx, dy, len, ri, yc, ilo, ihi)) {
-        xi0 = std::max(x0, static_cast<int>(std::ceil(ilo - 0.5f)));
-        xi1 = std::min(x1, static_cast<int>(std::floor(ihi - 0.5f)));
+        xi0 = std::max(x0, static_cast<int>(std::ceil(ilo - 0.5f)) - bx);
+        xi1 = std::min(x1, static_cast<int>(std::floor(ihi - 0.5f)) - bx);
         if (xi1 < xi0) xi0 = x1 + 1, xi1 = x1;
       }
-      const size_t off = static_cast<size_t>(y - y0_) * W;
+      const size_t off = static_cast<size_t>(y - y0_) * cols;
       float* row = cover + off;
       const float* t = trans + off;
       const auto rim = [&](int x) {
         if (row[x] >= 1.0f || t[x] <= kFinalT) return;
-        const float px = x + 0.5f - g.ax, py = yc - g.ay;
+        const float px = static_cast<float>(x + bx) + 0.5f - g.ax, py = yc - g.ay;
         const float u = std::clamp((px * dx + py * dy) * inv, 0.0f, 1.0f);
         const float ex = px - u * dx, ey = py - u * dy;
         const float c = std::clamp(ro - std::sqrt(ex * ex + ey * ey), 0.0f, 1.0f);
@@ -212,12 +229,13 @@ void BandCompositor::addBelow(const RasterStroke& s, const Segment* segs) {
     int& mn = rowMin[y - y0_];
     int& mx = rowMax[y - y0_];
     if (mx < mn) continue;
-    const size_t off = static_cast<size_t>(y - y0_) * W;
+    const size_t off = static_cast<size_t>(y - y0_) * cols;
     float* row = cover + off;
-    float* t = band.trans.data() + off;
-    float* acc = band.gathered.data() + 3 * off;
-    std::uint8_t* fl = canvas_.flags + static_cast<size_t>(y) * W;
-    int* tileRow = band.tileFinal.data() + static_cast<size_t>((y - y0_) / kTile) * tilesX_;
+    float* t = block.trans.data() + off;
+    float* acc = block.gathered.data() + 3 * off;
+    std::uint8_t* fl = canvas_.flags + static_cast<size_t>(y) * canvas_.width + bx;
+    int* tileRow = block.tileFinal.data() + static_cast<size_t>((y - y0_) / kTile) * tilesX_;
+    std::uint64_t* bits = block.finalBits.data() + static_cast<size_t>(y - y0_) * block.words;
     for (int x = mn; x <= mx; ++x) {
       const float c = row[x];
       if (c <= 0) continue;
@@ -234,22 +252,22 @@ void BandCompositor::addBelow(const RasterStroke& s, const Segment* segs) {
         t[x] = 0.0f;
         fl[x] |= kCovered;
         ++tileRow[x / kTile];
-        band.finalBits[static_cast<size_t>(y - y0_) * band.words + (x >> 6)] |= 1ull << (x & 63);
+        ++block.finalPixels;
+        bits[x >> 6] |= 1ull << (x & 63);
       }
     }
-    mn = W;
+    mn = cols;
     mx = -1;
   }
 }
 
-void BandCompositor::finish() {
-  const int W = W_;
+void BlockCompositor::finish() {
   for (int y = y0_; y < y1_; ++y) {
-    const size_t off = static_cast<size_t>(y - y0_) * W;
-    const float* t = band.trans.data() + off;
-    const float* acc = band.gathered.data() + 3 * off;
-    float* px = canvas_.rgb + static_cast<size_t>(y) * W * 3;
-    for (int x = 0; x < W; ++x)
+    const size_t off = static_cast<size_t>(y - y0_) * cols_;
+    const float* t = block.trans.data() + off;
+    const float* acc = block.gathered.data() + 3 * off;
+    float* px = canvas_.rgb + (static_cast<size_t>(y) * canvas_.width + x0_) * 3;
+    for (int x = 0; x < cols_; ++x)
       for (int k = 0; k < 3; ++k) px[3 * x + k] = acc[3 * x + k] + t[x] * px[3 * x + k];
   }
 }

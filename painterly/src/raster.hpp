@@ -5,8 +5,8 @@
 // with a one-pixel antialiased rim, so overlapping parts of one stroke are
 // painted once. Rows are filled span by span: pixels well inside a segment's
 // capsule are set without a distance evaluation, only the rim is measured.
-// Painting is done per horizontal band of rows so that bands can run in
-// parallel; a pixel's result never depends on how rows are split into bands.
+// Painting is done per block of pixels so that blocks can run in parallel; a
+// pixel's result never depends on how the canvas is split into blocks.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -25,6 +25,7 @@ struct RasterStroke {
   std::array<float, 3> color{};  // 0-255
   int segBegin = 0, segEnd = 0;
   int rowBegin = 0, rowEnd = 0;  // rows it may touch, [rowBegin, rowEnd)
+  int colBegin = 0, colEnd = 0;  // columns it may touch, [colBegin, colEnd)
 };
 
 /// Bits of the per-pixel coverage flags.
@@ -36,9 +37,14 @@ enum : std::uint8_t { kTouched = 1, kCovered = 2 };
 /// points interpolated through mirrored phantom points) as segments.
 void appendSpline(const Eigen::Vector2f* P, int n, std::vector<Segment>& out);
 
-/// Rows [rowBegin, rowEnd) the stroke can touch (clipped to [0, height)).
-void strokeRows(const RasterStroke& s, const Segment* segs, int height, int& rowBegin,
-                int& rowEnd);
+/// Pixels a stroke can touch: rows [rowBegin, rowEnd), columns [colBegin, colEnd).
+struct PixelBox {
+  int rowBegin = 0, rowEnd = 0, colBegin = 0, colEnd = 0;
+};
+
+/// The pixels the stroke can touch, clipped to the width x height canvas
+/// (empty ranges when it touches none).
+PixelBox strokeBox(const RasterStroke& s, const Segment* segs, int width, int height);
 
 /// The canvas being painted: RGB floats on the 0-255 scale and flags.
 struct CanvasView {
@@ -47,30 +53,36 @@ struct CanvasView {
   int width = 0, height = 0;
 };
 
-/// Paints the strokes of one layer onto rows [y0, y1) of the canvas. Strokes
-/// are added front to back (the last painted first): per pixel it keeps the
-/// colour gathered so far and the transmittance T of the strokes above, so
+/// Paints the strokes of one layer onto a block (rectangle) of the canvas.
+/// Strokes are added front to back (the last painted first): per pixel it
+/// keeps the colour gathered so far and the transmittance T of the strokes
+/// above, so
 ///   result = sum_i T_i a_i c_i + T * canvas,  a_i = alpha * coverage_i,
 /// which is exactly painting them back to front with "over". Where T falls to
 /// 1/4096 or below (at once for alpha = 1) the pixel is final and strokes
-/// underneath are skipped: whole segments where the 16x16 tiles they touch are
-/// final, whole rows of a segment where its span is final (a bit per pixel),
-/// single pixels otherwise. That keeps Hertzmann's heavy overdraw on the
-/// coarse layers (every pixel ~30 times) cheap. The
-/// result of a pixel does not depend on the band split. Not thread-safe; use
-/// one per band.
-class BandCompositor {
+/// underneath are skipped: whole strokes and segments where the 16x16 tiles
+/// they touch are final, whole rows of a segment where its span is final (a
+/// bit per pixel), single pixels otherwise, and everything once the block is
+/// final. That keeps Hertzmann's heavy overdraw on the coarse layers (every
+/// pixel ~30 times) cheap; blocks small enough for the core's cache keep the
+/// rest cheap. The result of a pixel does not depend on the block split. Not
+/// thread-safe; use one per block (its buffers are per thread).
+class BlockCompositor {
  public:
-  BandCompositor(const CanvasView& canvas, int y0, int y1, float alpha);
+  /// `box`: the block's rows and columns (non-empty, inside the canvas).
+  BlockCompositor(const CanvasView& canvas, const PixelBox& box, float alpha);
   /// Adds the stroke below all strokes added so far.
   void addBelow(const RasterStroke& s, const Segment* segs);
-  /// Composites the gathered strokes over the canvas rows and marks flags.
+  /// Composites the gathered strokes over the canvas block and marks flags.
   void finish();
+  /// True when every pixel of the block is final: strokes added from now on
+  /// change nothing.
+  bool done() const;
 
  private:
-  bool tilesFinal(int x0, int x1, int ya, int yb) const;
+  bool tilesFinal(int xa, int xb, int ya, int yb) const;
   CanvasView canvas_;
-  int y0_, y1_, W_;
+  int y0_, y1_, x0_, x1_, cols_;
   float alpha_;
   int tilesX_;
 };
