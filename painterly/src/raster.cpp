@@ -1,13 +1,60 @@
 #include "raster.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 
 namespace vfd::painterly::detail {
 
+namespace {
+
+/// Pieces a span is cut into: clamp(ceil(turn / 0.35), 1, 8), turn =
+/// acos(c) the angle the control polygon turns by at the span's ends, c its
+/// cosine. acos falls monotonically, so the count exceeds j exactly where c
+/// is below the smallest float whose count is j or less: those seven
+/// thresholds are found once by bisection over the floats, and a span needs
+/// comparisons instead of an acos.
+class SpanPieces {
+ public:
+  SpanPieces() {
+    for (int j = 1; j <= 7; ++j) {
+      std::uint32_t lo = key(-1.0f), hi = key(1.0f);  // count(lo) > j >= count(hi)
+      while (hi - lo > 1) {
+        const std::uint32_t mid = lo + (hi - lo) / 2;
+        (count(fromKey(mid)) <= j ? hi : lo) = mid;
+      }
+      threshold_[j - 1] = fromKey(hi);
+    }
+  }
+  /// The count for cosine c (1 for a degenerate corner, c = 1).
+  int operator()(float c) const {
+    int k = 1;
+    for (float t : threshold_) k += c < t;
+    return k;
+  }
+  /// The definition the thresholds reproduce.
+  static int count(float c) {
+    return std::clamp(static_cast<int>(std::ceil(std::acos(c) / 0.35f)), 1, 8);
+  }
+
+ private:
+  // Floats in an order-preserving unsigned encoding.
+  static std::uint32_t key(float f) {
+    const std::uint32_t u = std::bit_cast<std::uint32_t>(f);
+    return (u & 0x80000000u) ? ~u : (u | 0x80000000u);
+  }
+  static float fromKey(std::uint32_t k) {
+    return std::bit_cast<float>((k & 0x80000000u) ? (k & 0x7FFFFFFFu) : ~k);
+  }
+  float threshold_[7];
+};
+
+}  // namespace
+
 void appendSpline(const Eigen::Vector2f* P, int n, std::vector<Segment>& out) {
   using V = Eigen::Vector2f;
+  static const SpanPieces pieces;
   if (n <= 0) return;
   if (n == 1) {
     out.push_back({P[0].x(), P[0].y(), P[0].x(), P[0].y()});
@@ -18,17 +65,21 @@ void appendSpline(const Eigen::Vector2f* P, int n, std::vector<Segment>& out) {
     if (i >= n) return 2 * P[n - 1] - P[n - 2];
     return P[i];
   };
-  const auto turn = [](const V& a, const V& b) {
+  // Cosine of the turn from a to b (1 when either vanishes).
+  const auto turnCos = [](const V& a, const V& b) {
     const float na = a.norm(), nb = b.norm();
-    if (na <= 0 || nb <= 0) return 0.0f;
-    return std::acos(std::clamp(a.dot(b) / (na * nb), -1.0f, 1.0f));
+    if (na <= 0 || nb <= 0) return 1.0f;
+    return std::clamp(a.dot(b) / (na * nb), -1.0f, 1.0f);
   };
   V prev = P[0];
+  float startCos = turnCos(Q(0) - Q(-1), Q(1) - Q(0));
   for (int j = 0; j + 1 < n; ++j) {
     const V q0 = Q(j - 1), q1 = Q(j), q2 = Q(j + 1), q3 = Q(j + 2);
-    // Subdivide a span by how much the control polygon turns at its ends.
-    const float a = std::max(turn(q1 - q0, q2 - q1), turn(q2 - q1, q3 - q2));
-    const int k = std::clamp(static_cast<int>(std::ceil(a / 0.35f)), 1, 8);
+    // Subdivide a span by how much the control polygon turns at its ends
+    // (its end's turn is the next span's start).
+    const float endCos = turnCos(q2 - q1, q3 - q2);
+    const int k = std::max(pieces(startCos), pieces(endCos));
+    startCos = endCos;
     for (int s = 1; s <= k; ++s) {
       const float t = static_cast<float>(s) / k, t2 = t * t, t3 = t2 * t, u = 1 - t;
       const V p = (u * u * u * q0 + (3 * t3 - 6 * t2 + 4) * q1 +
