@@ -75,11 +75,11 @@ Attempt cancelRotated(const VectorField& V, const std::vector<Singularity>& sing
     if (t.end == Separatrix::End::Singularity && t.end_singularity == sp.id) out.orbit = true;
   }
   const int fp = sp.point.face, fm = sm.point.face;
-  const FlowRegionGrower grower(W);
   const double pair = std::max((sp.position - sm.position).norm(), m.meanEdgeLength());
   const FaceRegion allowed = detail::growthFaces(
       m, ws, {fp, fm}, sp.position, sm.position,
       o.max_region_radius > 0 ? std::max(o.max_region_radius * pair, 8 * m.meanEdgeLength()) : 0);
+  const FlowRegionGrower grower(W, allowed);
   const FaceRegion omega = grower.grow({fp}, FlowDirection::Forward, allowed);
   if (!omega.contains(fm)) {
     out.reason = "the saddle is not in the forward image of the source (no connecting orbit)";

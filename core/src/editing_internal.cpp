@@ -62,13 +62,16 @@ GammaResult gammaSearch(double delta, const std::function<FaceRegion(double)>& r
                         const std::function<std::optional<VectorField>(const FaceRegion&)>& attempt) {
   GammaResult best;
   double gamma = 1.0, dgamma = 0.5;
-  FaceRegion last_region;
-  bool last_ok = false, have_last = false;
+  // Face sets already decided (a later gamma often gives the same faces as
+  // an earlier one, not only the previous one) and their decisions.
+  std::vector<std::pair<FaceRegion, bool>> decided;
   while (gamma > 0.0 && dgamma > delta) {
     const FaceRegion region = region_for(gamma);
-    bool ok;
-    if (have_last && region == last_region) {
-      ok = last_ok;  // same faces as the previous gamma: same decision
+    bool ok = false;
+    const auto seen = std::find_if(decided.begin(), decided.end(),
+                                   [&](const auto& d) { return d.first == region; });
+    if (seen != decided.end()) {
+      ok = seen->second;  // same faces as an earlier gamma: same decision
     } else {
       const ConleyCheck c = check(region);
       ok = c.ok;
@@ -85,9 +88,7 @@ GammaResult gammaSearch(double delta, const std::function<FaceRegion(double)>& r
         ok = false;
         best.last_reason = "smoothing the region left a singularity in it";
       }
-      last_region = region;
-      last_ok = ok;
-      have_last = true;
+      decided.emplace_back(region, ok);
     }
     if (ok && gamma >= 1.0) break;  // the whole length works: nothing larger to try
     gamma += ok ? dgamma : -dgamma;

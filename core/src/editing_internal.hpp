@@ -42,8 +42,8 @@ Trajectory traceFromSaddle(const StreamlineTracer& tracer, const VectorField& fi
 /// (an undo is simply not keeping it). gamma starts at 1, dgamma at 0.5; on a
 /// failed check or attempt gamma -= dgamma, on success gamma += dgamma, then
 /// dgamma halves, until dgamma <= delta (the paper's pseudo-code halves
-/// first, which never tries gamma < 1/2). Consecutive gammas that give the same face set are
-/// decided once.
+/// first, which never tries gamma < 1/2). Gammas that give a face set already
+/// decided for an earlier gamma reuse that decision.
 struct GammaResult {
   bool ok = false;
   double gamma = 0.0;

@@ -41,11 +41,11 @@ Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& si
   const std::vector<Singularity> ws = detail::singularitiesAt(W, sings, o.singularities);
   const Singularity& s = ws[which];
   const int f_old = s.point.face;
-  const FlowRegionGrower grower(W);
   const double span = std::max((s.position - target).norm(), m.meanEdgeLength());
   const FaceRegion allowed = detail::growthFaces(
       m, ws, {f_old}, s.position, target,
       o.max_region_radius > 0 ? std::max(o.max_region_radius * span, 8 * m.meanEdgeLength()) : 0);
+  const FlowRegionGrower grower(W, allowed);
   const FaceRegion omega = grower.grow({f_old}, FlowDirection::Forward, allowed);
   if (!omega.contains(T)) {
     out.reason = "the target is not downstream of the singularity (no connecting orbit)";

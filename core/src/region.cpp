@@ -262,6 +262,12 @@ FaceRegion connectedComponent(const Mesh& mesh, const FaceRegion& region, int se
 
 FaceRegion fillHoles(const Mesh& mesh, const FaceRegion& region,
                      const std::vector<int>& keep_out) {
+  // A single edge-connected component with one boundary loop and no pinched
+  // vertex has no hole: a hole's border would be a second loop (the usual
+  // case, decided without flooding the whole complement).
+  if (region.empty()) return region;
+  const RegionTopology t = regionTopology(mesh, region);
+  if (t.components == 1 && t.boundary_loops == 1 && !t.pinched) return region;
   const int nf = mesh.numFaces();
   std::vector<int> comp(nf, -1);
   std::vector<int> comp_size;

@@ -18,17 +18,30 @@ Vec2 halfedgeFlux(const VectorField& field, int h) {
   return {n.dot(a), n.dot(b)};
 }
 
-FlowRegionGrower::FlowRegionGrower(const VectorField& field) : mesh_(&field.mesh()) {
+FlowRegionGrower::FlowRegionGrower(const VectorField& field)
+    : FlowRegionGrower(field, FaceRegion()) {}
+
+FlowRegionGrower::FlowRegionGrower(const VectorField& field, const FaceRegion& within)
+    : mesh_(&field.mesh()) {
   const int nh = mesh_->numHalfedges();
   forward_exit_.assign(nh, 0);
   backward_exit_.assign(nh, 0);
-  flux_.resize(2 * static_cast<size_t>(nh));
-  for (int h = 0; h < nh; ++h) {
+  flux_.assign(2 * static_cast<size_t>(nh), 0.0);
+  if (!within.empty() && within.numMeshFaces() != mesh_->numFaces())
+    throw InvalidInputError("region growing: region of " + std::to_string(within.numMeshFaces()) +
+                            " faces for a mesh of " + std::to_string(mesh_->numFaces()));
+  auto evaluate = [&](int h) {
     const Vec2 fl = halfedgeFlux(field, h);
     flux_[2 * h] = fl.x();
     flux_[2 * h + 1] = fl.y();
     forward_exit_[h] = std::max(fl.x(), fl.y()) > 0.0;
     backward_exit_[h] = std::min(fl.x(), fl.y()) < 0.0;
+  };
+  if (within.empty()) {
+    for (int h = 0; h < nh; ++h) evaluate(h);
+  } else {
+    for (int f : within.faces())
+      for (int c = 0; c < 3; ++c) evaluate(3 * f + c);
   }
 }
 

@@ -9,32 +9,54 @@
 
 namespace vfd {
 
-std::vector<std::pair<int, double>> meanValueWeights(const Mesh& mesh, int v) {
+namespace {
+
+// Floater's weights of interior vertex v before normalisation, and their sum.
+struct RawWeights {
+  std::vector<std::pair<int, double>> w;
+  double sum = 0;
+};
+
+RawWeights rawMeanValueWeights(const Mesh& mesh, int v) {
   if (v < 0 || v >= mesh.numVertices() || mesh.isBoundaryVertex(v) || mesh.outgoing(v).empty())
     throw InvalidInputError("mean-value weights: vertex " + std::to_string(v) +
                             " is not an interior vertex");
   const auto& fan = mesh.outgoing(v);
   const size_t n = fan.size();
-  std::vector<std::pair<int, double>> w(n);
+  RawWeights out;
+  std::vector<std::pair<int, double>>& w = out.w;
+  w.resize(n);
   const Vec3& p = mesh.position(v);
-  std::vector<double> inv_len(n);
+  double inv_len[64];
+  std::vector<double> inv_len_big;
+  double* inv = inv_len;
+  if (n > 64) {
+    inv_len_big.resize(n);
+    inv = inv_len_big.data();
+  }
   for (size_t k = 0; k < n; ++k) {
-    w[k].first = mesh.head(fan[k]);
-    inv_len[k] = 1.0 / (mesh.position(w[k].first) - p).norm();
+    w[k] = {mesh.head(fan[k]), 0.0};
+    inv[k] = 1.0 / (mesh.position(w[k].first) - p).norm();
   }
   // The face of fan[k] spans neighbours k and k+1 (ccw fan of an interior
   // vertex); its corner angle at v contributes to both.
-  double sum = 0;
   for (size_t k = 0; k < n; ++k) {
     const int h = fan[k];
     const double t = std::tan(0.5 * mesh.cornerAngle(Mesh::faceOf(h), Mesh::cornerOf(h)));
     const size_t k1 = (k + 1) % n;
-    w[k].second += t * inv_len[k];
-    w[k1].second += t * inv_len[k1];
-    sum += t * (inv_len[k] + inv_len[k1]);
+    w[k].second += t * inv[k];
+    w[k1].second += t * inv[k1];
+    out.sum += t * (inv[k] + inv[k1]);
   }
-  for (auto& e : w) e.second /= sum;
-  return w;
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::pair<int, double>> meanValueWeights(const Mesh& mesh, int v) {
+  RawWeights r = rawMeanValueWeights(mesh, v);
+  for (auto& e : r.w) e.second /= r.sum;
+  return std::move(r.w);
 }
 
 namespace {
@@ -45,9 +67,14 @@ double edgeTransport(const Mesh& mesh, int h) {
   return mesh.halfedgeAngle(h) + std::numbers::pi - mesh.halfedgeAngle(mesh.twin(h));
 }
 
+// The system A x = B * all of the free vertices: row r is vertex free[r]'s
+// equation x_r - sum_j w_rj T_rj x_j = 0, the fixed neighbours' terms moved
+// to B. With `scaled`, row r is multiplied by its weights' sum before
+// normalisation (Floater's unnormalised weights): the same solution, and a
+// symmetric A wherever the unnormalised weights are (as on a uniform grid).
 template <class Scalar, class Transport>
 void buildSystem(const Mesh& mesh, const std::vector<int>& free, const std::vector<int>& slot,
-                 Transport transport, Eigen::SparseMatrix<Scalar>& A,
+                 Transport transport, bool scaled, Eigen::SparseMatrix<Scalar>& A,
                  Eigen::SparseMatrix<Scalar>& B) {
   using Trip = Eigen::Triplet<Scalar>;
   std::vector<Trip> a, b;
@@ -55,11 +82,14 @@ void buildSystem(const Mesh& mesh, const std::vector<int>& free, const std::vect
   b.reserve(free.size() * 2);
   for (size_t r = 0; r < free.size(); ++r) {
     const int v = free[r];
-    a.emplace_back(static_cast<int>(r), static_cast<int>(r), Scalar(1));
-    const auto w = meanValueWeights(mesh, v);
+    const RawWeights raw = rawMeanValueWeights(mesh, v);
+    const double scale = scaled ? 1.0 : 1.0 / raw.sum;
+    a.emplace_back(static_cast<int>(r), static_cast<int>(r), Scalar(scaled ? raw.sum : 1.0));
+    const auto& w = raw.w;
     const auto& fan = mesh.outgoing(v);
     for (size_t k = 0; k < w.size(); ++k) {
-      const auto [j, wj] = w[k];
+      const auto [j, wj_raw] = w[k];
+      const double wj = scaled ? wj_raw : wj_raw * scale;
       const Scalar c = transport(fan[k]) * wj;
       if (slot[j] >= 0)
         a.emplace_back(static_cast<int>(r), slot[j], -c);
@@ -88,7 +118,18 @@ RegionSmoother::RegionSmoother(std::shared_ptr<const Mesh> mesh, const FaceRegio
   if (free_.empty()) return;
   if (planar_) {
     Eigen::SparseMatrix<double> A;
-    buildSystem<double>(m, free_, slot_, [](int) { return 1.0; }, A, fixed_real_);
+    buildSystem<double>(m, free_, slot_, [](int) { return 1.0; }, true, A, fixed_real_);
+    // Symmetric (to rounding) scaled system: a sparse Cholesky (LDL^T) of
+    // its lower half, several times faster than the LU.
+    const Eigen::SparseMatrix<double> At = A.transpose();
+    const Eigen::SparseMatrix<double> diff = A - At;
+    const double size = A.coeffs().cwiseAbs().maxCoeff();
+    const double asym = diff.nonZeros() > 0 ? diff.coeffs().cwiseAbs().maxCoeff() : 0.0;
+    if (asym <= 1e-12 * size) {
+      ldlt_.compute(A);
+      symmetric_ = ldlt_.info() == Eigen::Success;
+      if (symmetric_) return;
+    }
     lu_real_.analyzePattern(A);
     lu_real_.factorize(A);
     if (lu_real_.info() != Eigen::Success)
@@ -97,7 +138,7 @@ RegionSmoother::RegionSmoother(std::shared_ptr<const Mesh> mesh, const FaceRegio
   } else {
     Eigen::SparseMatrix<std::complex<double>> A;
     buildSystem<std::complex<double>>(
-        m, free_, slot_, [&m](int h) { return std::polar(1.0, edgeTransport(m, h)); }, A,
+        m, free_, slot_, [&m](int h) { return std::polar(1.0, edgeTransport(m, h)); }, false, A,
         fixed_complex_);
     lu_complex_.analyzePattern(A);
     lu_complex_.factorize(A);
@@ -106,6 +147,18 @@ RegionSmoother::RegionSmoother(std::shared_ptr<const Mesh> mesh, const FaceRegio
                         std::to_string(free_.size()) +
                         " vertices: " + lu_complex_.lastErrorMessage());
   }
+}
+
+std::optional<Eigen::MatrixX2d> RegionSmoother::solveReal(const Eigen::MatrixX2d& rhs) const {
+  Eigen::MatrixX2d x;
+  if (symmetric_) {
+    x = ldlt_.solve(rhs);
+    if (ldlt_.info() != Eigen::Success) return std::nullopt;
+  } else {
+    x = lu_real_.solve(rhs);
+    if (lu_real_.info() != Eigen::Success) return std::nullopt;
+  }
+  return x;
 }
 
 VectorField RegionSmoother::smooth(const VectorField& field) const {
@@ -119,10 +172,9 @@ VectorField RegionSmoother::smooth(const VectorField& field) const {
   if (planar_) {
     Eigen::MatrixX2d all(nv, 2);
     for (int v = 0; v < nv; ++v) all.row(v) = field.value(v).transpose();
-    const Eigen::MatrixX2d rhs = fixed_real_ * all;
-    const Eigen::MatrixX2d x = lu_real_.solve(rhs);
-    if (lu_real_.info() != Eigen::Success) throw SolverError("smoothing: sparse LU solve failed");
-    for (size_t i = 0; i < free_.size(); ++i) out.setValue(free_[i], x.row(i).transpose());
+    const std::optional<Eigen::MatrixX2d> x = solveReal(fixed_real_ * all);
+    if (!x) throw SolverError("smoothing: sparse solve failed");
+    for (size_t i = 0; i < free_.size(); ++i) out.setValue(free_[i], x->row(i).transpose());
   } else {
     Eigen::VectorXcd all(nv);
     for (int v = 0; v < nv; ++v) all[v] = {field.value(v).x(), field.value(v).y()};
@@ -181,12 +233,12 @@ std::optional<VectorField> RegionSmoother::smoothPolar(const VectorField& field,
   }
   const Eigen::MatrixX2d rhs = fixed_real_ * polar;
   if (!rhs.allFinite()) return std::nullopt;
-  const Eigen::MatrixX2d x = lu_real_.solve(rhs);
-  if (lu_real_.info() != Eigen::Success) return std::nullopt;
+  const std::optional<Eigen::MatrixX2d> x = solveReal(rhs);
+  if (!x) return std::nullopt;
   VectorField out = field;
   for (size_t i = 0; i < free_.size(); ++i) {
-    const double a = x(i, 0) + poleAngle(free_[i]);
-    out.setValue(free_[i], x(i, 1) * Vec2(std::cos(a), std::sin(a)));
+    const double a = (*x)(i, 0) + poleAngle(free_[i]);
+    out.setValue(free_[i], (*x)(i, 1) * Vec2(std::cos(a), std::sin(a)));
   }
   return out;
 }

@@ -20,6 +20,11 @@ enum class FlowDirection { Forward, Backward };
 class FlowRegionGrower {
  public:
   explicit FlowRegionGrower(const VectorField& field);
+  /// Grower whose growth never leaves the faces of `within` (empty: every
+  /// face): exits and fluxes are evaluated only on their half-edges (the
+  /// others are never exits and have zero flux), which is what makes a
+  /// bounded growth on a large mesh cheap.
+  FlowRegionGrower(const VectorField& field, const FaceRegion& within);
 
   /// Omega(seeds) (Forward) or Omega^-1(seeds) (Backward): the smallest face
   /// set containing the seeds that no exit edge of the given direction leaves

@@ -5,13 +5,18 @@
 //   W(v_i) = sum_j w_ij T_ij W(v_j),  w_ij >= 0, sum_j w_ij = 1,
 // where T_ij carries a vector from v_j's frame into v_i's frame by the
 // rotation that keeps its angle to the edge (identity on a planar mesh, where
-// all vertex frames coincide). The weights are not symmetric, so the system is
-// factorised once per region with a sparse LU and reused for every solve.
+// all vertex frames coincide). The system is factorised once per region and
+// reused for every solve: with the rows scaled by the weights' sums it is
+// symmetric positive definite wherever Floater's unnormalised weights are
+// symmetric (a uniform planar grid: every plane/image domain), and factorised
+// by a sparse Cholesky (LDL^T); otherwise (surfaces, irregular meshes) by a
+// sparse LU.
 #include <complex>
 #include <memory>
 #include <optional>
 #include <vector>
 
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
 
@@ -67,9 +72,16 @@ class RegionSmoother {
   FaceRegion region_;
   std::vector<int> free_;
   std::vector<int> slot_;  // vertex -> row, -1 when fixed
+  /// The planar system's solution for right-hand sides rhs (nullopt when the
+  /// solve fails).
+  std::optional<Eigen::MatrixX2d> solveReal(const Eigen::MatrixX2d& rhs) const;
+
   bool planar_ = true;
-  // Planar meshes: a real system with two right-hand sides (x and y).
+  // Planar meshes: a real system with two right-hand sides (x and y), rows
+  // scaled by the weights' sums; LDL^T when symmetric, else LU.
   Eigen::SparseMatrix<double> fixed_real_;  // rows: free vertices, cols: all vertices
+  bool symmetric_ = false;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu_real_;
   // Surfaces: one complex system (vertex values as complex numbers, transports
   // as unit complex factors).
