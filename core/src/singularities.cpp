@@ -52,6 +52,8 @@ SingularityType classifyJacobian(const Mat2& j, const SingularityOptions& option
   }
   if (std::abs(ev[0].real()) <= options.center_tolerance * std::abs(ev[0]))
     return j(1, 0) > j(0, 1) ? SingularityType::CcwCenter : SingularityType::CwCenter;
+  if (std::abs(ev[0].imag()) <= options.node_tolerance * std::abs(ev[0]))
+    return ev[0].real() > 0 ? SingularityType::Source : SingularityType::Sink;
   return ev[0].real() > 0 ? SingularityType::RepellingFocus : SingularityType::AttractingFocus;
 }
 
@@ -64,15 +66,34 @@ Singularity makeSingularity(const VectorField& field, int f, const Vec2& x, int 
   Vec3 b = barycentricOf(m, f, x).cwiseMax(0.0);
   s.point.bary = b / b.sum();
   s.position = s.point.position(m);
-  s.jacobian = faceJacobian(field, f, s.point.local(m));
+  int at = -1;  // corner at a non-Euclidean vertex, if the point is there
+  for (int c = 0; c < 3; ++c)
+    if (!m.isEuclidean(m.face(f)[c]) && s.point.bary[c] >= 1.0 - options.vertex_tolerance) at = c;
+  Mat2 vertex_j = Mat2::Zero();
+  if (at >= 0) {
+    // Vertex frame -> face frame along the corner's first edge (rotation).
+    vertex_j = vertexJacobian(field, m.face(f)[at]);
+    Mat2 rot;
+    const double cs = m.cornerTransportCos(f, at), sn = m.cornerTransportSin(f, at);
+    rot << cs, -sn, sn, cs;
+    s.jacobian = rot * vertex_j * rot.transpose();
+  } else {
+    s.jacobian = faceJacobian(field, f, s.point.local(m));
+  }
   s.type = classifyJacobian(s.jacobian, options);
   const auto ev = eigenvalues2(s.jacobian);
   s.eigenvalues[0] = ev[0];
   s.eigenvalues[1] = ev[1];
   if (s.type == SingularityType::Saddle) {
-    const Frame& fr = m.faceFrame(f);
-    s.outgoing = fr.toWorld(eigenvector2(s.jacobian, ev[0].real()));
-    s.incoming = fr.toWorld(eigenvector2(s.jacobian, ev[1].real()));
+    if (at >= 0) {  // the eigen-directions as rays on the surface
+      const int v = m.face(f)[at];
+      s.outgoing = vertexTangentToSurface(m, v, eigenvector2(vertex_j, ev[0].real()));
+      s.incoming = vertexTangentToSurface(m, v, eigenvector2(vertex_j, ev[1].real()));
+    } else {
+      const Frame& fr = m.faceFrame(f);
+      s.outgoing = fr.toWorld(eigenvector2(s.jacobian, ev[0].real()));
+      s.incoming = fr.toWorld(eigenvector2(s.jacobian, ev[1].real()));
+    }
   }
   return s;
 }

@@ -39,4 +39,21 @@ std::pair<Vec2, Vec2> edgeEndValues(const VectorField& field, int h);
 /// x is near the face boundary.
 Mat2 faceJacobian(const VectorField& field, int f, const Vec2& x, double h = 1e-5);
 
+/// Jacobian of the field at vertex v, in v's vertex frame: the least-squares
+/// linear map J with J p_j = u_j - V(v) over the 1-ring edges, where p_j is
+/// the edge to neighbour j in v's tangent plane (length and normalized angle,
+/// Mesh::halfedgeAngle, as the map rho of §6.2.1 places it) and u_j the
+/// neighbour's value carried along that edge into v's frame (Eq. 10 is linear
+/// along it). Exact for a field linear in the tangent plane (on a flat 1-ring:
+/// the affine form's M); at a non-Euclidean vertex it is the local linear
+/// approximation over the whole 1-ring that no single face provides.
+/// Throws InvalidInputError for an isolated vertex.
+Mat2 vertexJacobian(const VectorField& field, int v);
+
+/// The 3D surface direction at vertex v of a direction given in v's tangent
+/// plane (vertex-frame coordinates): the ray at Euclidean angle r * (alpha -
+/// alpha_h) from the fan edge h whose normalized-angle wedge holds its angle
+/// alpha (the inverse of rho). Unit length; zero for a zero direction.
+Vec3 vertexTangentToSurface(const Mesh& mesh, int v, const Vec2& direction);
+
 }  // namespace vfd
