@@ -88,12 +88,13 @@ Attempt cancelRotated(const VectorField& V, const std::vector<Singularity>& sing
   const Trajectory s1 = detail::traceFromSaddle(tracer, W, sm, saddle, sm.outgoing, 1.0, true);
   const Trajectory s2 = detail::traceFromSaddle(tracer, W, sm, saddle, sm.outgoing, -1.0, true);
   const PoincareIndexResult idx = indicesOf(m, ws);
-  // The pair must lie well inside R, not on its boundary (in the exact
-  // intersection the source and the saddle sit on it): R also takes a
-  // capsule of faces around the pair, disks of radius c * |s+ - s-| about
-  // s+, the midpoint and s-. Larger capsules give rounder regions, whose
-  // smoothing removes the pair more reliably; smaller ones avoid other
-  // singularities. Each c runs its own gamma search, largest first.
+  // R always holds the pair's triangles (in the exact intersection the
+  // source and the saddle may sit on its boundary) and, for c > 0, a capsule
+  // of faces around the pair, disks of radius c * |s+ - s-| about s+, the
+  // midpoint and s-. Larger capsules give rounder regions, whose smoothing
+  // removes the pair more reliably, but cost more to smooth; smaller ones
+  // avoid other singularities. Each c runs its own gamma search, in the
+  // order of CancelOptions::capsule_radii.
   const double dist = std::max((sp.position - sm.position).norm(), m.meanEdgeLength());
   auto capsule = [&](double c) {
     FaceRegion r = detail::capsuleFaces(m, sp.position, sm.position,

@@ -1,5 +1,6 @@
 #include "vfd/core/region_growing.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include "vfd/core/errors.hpp"
@@ -24,18 +25,14 @@ FlowRegionGrower::FlowRegionGrower(const VectorField& field)
 FlowRegionGrower::FlowRegionGrower(const VectorField& field, const FaceRegion& within)
     : mesh_(&field.mesh()) {
   const int nh = mesh_->numHalfedges();
-  forward_exit_.assign(nh, 0);
-  backward_exit_.assign(nh, 0);
-  flux_.assign(2 * static_cast<size_t>(nh), 0.0);
+  exit_.assign(nh, 0);
   if (!within.empty() && within.numMeshFaces() != mesh_->numFaces())
     throw InvalidInputError("region growing: region of " + std::to_string(within.numMeshFaces()) +
                             " faces for a mesh of " + std::to_string(mesh_->numFaces()));
   auto evaluate = [&](int h) {
     const Vec2 fl = halfedgeFlux(field, h);
-    flux_[2 * h] = fl.x();
-    flux_[2 * h + 1] = fl.y();
-    forward_exit_[h] = std::max(fl.x(), fl.y()) > 0.0;
-    backward_exit_[h] = std::min(fl.x(), fl.y()) < 0.0;
+    exit_[h] = static_cast<unsigned char>((std::max(fl.x(), fl.y()) > 0.0 ? kForward : 0) |
+                                          (std::min(fl.x(), fl.y()) < 0.0 ? kBackward : 0));
   };
   if (within.empty()) {
     for (int h = 0; h < nh; ++h) evaluate(h);
@@ -49,7 +46,7 @@ FaceRegion FlowRegionGrower::grow(const std::vector<int>& seeds, FlowDirection d
                                   const FaceRegion& allowed) const {
   const Mesh& m = *mesh_;
   const bool restricted = !allowed.empty();
-  const std::vector<char>& exit = dir == FlowDirection::Forward ? forward_exit_ : backward_exit_;
+  const unsigned char bit = dir == FlowDirection::Forward ? kForward : kBackward;
   std::vector<char> in(m.numFaces(), 0);
   std::vector<int> stack;
   for (int f : seeds) {
@@ -66,7 +63,7 @@ FaceRegion FlowRegionGrower::grow(const std::vector<int>& seeds, FlowDirection d
     stack.pop_back();
     for (int c = 0; c < 3; ++c) {
       const int h = 3 * f + c;
-      if (!exit[h]) continue;
+      if (!(exit_[h] & bit)) continue;
       const int g = m.adjacentFace(h);
       if (g < 0 || in[g] || (restricted && !allowed.contains(g))) continue;
       in[g] = 1;

@@ -1,5 +1,6 @@
 #include "vfd/core/smoothing.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -103,6 +104,38 @@ void buildSystem(const Mesh& mesh, const std::vector<int>& free, const std::vect
   B.setFromTriplets(b.begin(), b.end());
 }
 
+// Whether |A_ij - A_ji| <= tol * max |A| for every entry (A compressed,
+// column-major, with sorted inner indices as setFromTriplets leaves them).
+bool isSymmetric(const Eigen::SparseMatrix<double>& A, double tol) {
+  if (A.rows() != A.cols() || A.nonZeros() == 0) return A.rows() == A.cols();
+  const double limit = tol * A.coeffs().cwiseAbs().maxCoeff();
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  const double* value = A.valuePtr();
+  for (int j = 0; j < A.outerSize(); ++j)
+    for (int k = outer[j]; k < outer[j + 1]; ++k) {
+      const int i = inner[k];
+      if (i <= j) continue;
+      // A_ij is (row i, column j); find A_ji in column i.
+      const int* b = inner + outer[i];
+      const int* e = inner + outer[i + 1];
+      const int* at = std::lower_bound(b, e, j);
+      const double mirror = (at != e && *at == j) ? value[at - inner] : 0.0;
+      if (std::abs(value[k] - mirror) > limit) return false;
+    }
+  // Entries (i, j), i < j, without a mirror below the diagonal.
+  for (int j = 0; j < A.outerSize(); ++j)
+    for (int k = outer[j]; k < outer[j + 1]; ++k) {
+      const int i = inner[k];
+      if (i >= j) continue;
+      const int* b = inner + outer[i];
+      const int* e = inner + outer[i + 1];
+      const int* at = std::lower_bound(b, e, j);
+      if ((at == e || *at != j) && std::abs(value[k]) > limit) return false;
+    }
+  return true;
+}
+
 }  // namespace
 
 RegionSmoother::RegionSmoother(std::shared_ptr<const Mesh> mesh, const FaceRegion& region)
@@ -121,11 +154,7 @@ RegionSmoother::RegionSmoother(std::shared_ptr<const Mesh> mesh, const FaceRegio
     buildSystem<double>(m, free_, slot_, [](int) { return 1.0; }, true, A, fixed_real_);
     // Symmetric (to rounding) scaled system: a sparse Cholesky (LDL^T) of
     // its lower half, several times faster than the LU.
-    const Eigen::SparseMatrix<double> At = A.transpose();
-    const Eigen::SparseMatrix<double> diff = A - At;
-    const double size = A.coeffs().cwiseAbs().maxCoeff();
-    const double asym = diff.nonZeros() > 0 ? diff.coeffs().cwiseAbs().maxCoeff() : 0.0;
-    if (asym <= 1e-12 * size) {
+    if (isSymmetric(A, 1e-12)) {
       ldlt_.compute(A);
       symmetric_ = ldlt_.info() == Eigen::Success;
       if (symmetric_) return;

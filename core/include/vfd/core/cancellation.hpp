@@ -38,8 +38,11 @@ struct CancelOptions {
   bool fill_holes = true;
   /// Radii, relative to the distance between the pair, of the capsules of
   /// faces added to R around the pair (disks about s+, the midpoint and s-),
-  /// tried in order, each with its own gamma search.
-  std::vector<double> capsule_radii{0.8, 0.5, 0.0};
+  /// tried in order, each with its own gamma search. 0.5 first: it keeps the
+  /// pair well inside R (with c = 0, the paper's bare intersection, the pair
+  /// often sits on R's boundary and the old source still shows as a corner
+  /// of radiating flow) at half the region of 0.8, which is the fallback.
+  std::vector<double> capsule_radii{0.5, 0.8, 0.0};
   /// Separatrices are traced at most this long (mesh units); 0 = a quarter
   /// of the bounding-box diagonal or 4 times the distance between the pair,
   /// whichever is shorter (longer ones only make R larger and slower).
@@ -49,7 +52,9 @@ struct CancelOptions {
   /// limit. Growth across exit edges leaks over separatrices, where the flow
   /// runs along the edges, and would otherwise flood much of the domain; the
   /// Conley check still decides whether the bounded region is a block.
-  double max_region_radius = 1.5;
+  /// (1.0 keeps the 300-random-design success rate of 1.5 at less than half
+  /// the region.)
+  double max_region_radius = 1.0;
   /// Rotations tried besides the source-making one: this many on each side,
   /// pi/8 apart (each keeps the +1 singularity repelling).
   int extra_rotations = 2;

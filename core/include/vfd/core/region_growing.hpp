@@ -34,16 +34,13 @@ class FlowRegionGrower {
   FaceRegion grow(const std::vector<int>& seeds, FlowDirection dir,
                   const FaceRegion& allowed = FaceRegion()) const;
 
-  bool forwardExit(int h) const { return forward_exit_[h] != 0; }
-  bool backwardExit(int h) const { return backward_exit_[h] != 0; }
-  /// N·V at the tail and head of half-edge h (in h's face frame).
-  double fluxAtTail(int h) const { return flux_[2 * h]; }
-  double fluxAtHead(int h) const { return flux_[2 * h + 1]; }
+  bool forwardExit(int h) const { return (exit_[h] & kForward) != 0; }
+  bool backwardExit(int h) const { return (exit_[h] & kBackward) != 0; }
 
  private:
+  static constexpr unsigned char kForward = 1, kBackward = 2;
   const Mesh* mesh_;
-  std::vector<char> forward_exit_, backward_exit_;
-  std::vector<double> flux_;
+  std::vector<unsigned char> exit_;  // per half-edge: kForward | kBackward bits
 };
 
 /// Normal flux N·V of the field across half-edge h at its tail and head, N
