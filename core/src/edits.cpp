@@ -30,7 +30,6 @@ std::pair<VectorField, FaceRegion> runEdit(const VectorField& field, const Edit&
       return {rotateField(field, edit.angle, r), std::move(r)};
     }
     case Edit::Op::Reflect: {
-      if (!m.isPlanar()) throw EditError("reflection needs a plane/image domain");
       FaceRegion r = regionFromSpec(m, edit.region);
       if (r.empty()) throw EditError("the region holds no face");
       return {reflectField(field, edit.axis, r), std::move(r)};

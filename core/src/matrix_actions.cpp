@@ -1,10 +1,12 @@
 #include "vfd/core/matrix_actions.hpp"
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "vfd/core/elements.hpp"
 #include "vfd/core/errors.hpp"
+#include "vfd/core/vector_heat.hpp"
 
 namespace vfd {
 
@@ -52,11 +54,46 @@ VectorField rotateField(const VectorField& field, double theta, const FaceRegion
   return applyMatrix(field, rotationMatrix(theta), regionVertices(field.mesh(), region));
 }
 
+SurfacePoint regionCenter(const Mesh& mesh, const FaceRegion& region) {
+  if (region.empty()) throw InvalidInputError("region center: the region holds no face");
+  Vec3 mean = Vec3::Zero();
+  double area = 0;
+  for (int f : region.faces()) {
+    const auto& t = mesh.face(f);
+    const Vec3 c = (mesh.position(t[0]) + mesh.position(t[1]) + mesh.position(t[2])) / 3.0;
+    const double a = mesh.faceArea(f);
+    mean += a * c;
+    area += a;
+  }
+  mean = area > 0 ? Vec3(mean / area) : mesh.position(mesh.face(region.faces()[0])[0]);
+  SurfacePoint best{region.faces()[0]};
+  double bd = std::numeric_limits<double>::infinity();
+  for (int f : region.faces()) {
+    const SurfacePoint p{f};
+    const double d = (p.position(mesh) - mean).squaredNorm();
+    if (d < bd) {
+      bd = d;
+      best = p;
+    }
+  }
+  return best;
+}
+
 VectorField reflectField(const VectorField& field, double axis, const FaceRegion& region) {
-  if (!field.mesh().isPlanar())
-    throw InvalidInputError("reflect: needs a plane/image domain (surface vertex frames are not "
-                            "correlated)");
-  return applyMatrix(field, mirrorMatrix(axis), regionVertices(field.mesh(), region));
+  const Mesh& mesh = field.mesh();
+  if (mesh.isPlanar()) return applyMatrix(field, mirrorMatrix(axis), regionVertices(mesh, region));
+  if (!regionTopology(mesh, region).simplyConnected())
+    throw InvalidInputError("reflect: on a curved mesh the region must be a disk (one "
+                            "simply connected piece), not the whole surface or a ring");
+  // The axis lives in the center's face frame and is carried to every vertex
+  // by parallel transport (vector heat method): vertex v mirrors across the
+  // line at axis + transport[v] in its own frame.
+  const VectorHeat heat(field.meshPtr());
+  const std::vector<double> transport = heat.transport(regionCenter(mesh, region));
+  VectorField out = field;
+  for (int v : regionVertices(mesh, region))
+    out.setValue(v, mirrorMatrix(axis + transport[v]) * field.value(v));
+  return out;
 }
 
 double sourceRotationAngle(const Mat2& J) {

@@ -4,7 +4,12 @@
 #include <random>
 
 #include "core/edit_fixtures.hpp"
+#include "vfd/core/edits.hpp"
+#include "vfd/core/elements.hpp"
 #include "vfd/core/errors.hpp"
+#include "vfd/core/generators.hpp"
+#include "vfd/core/polar_map.hpp"
+#include "vfd/core/surface_basis.hpp"
 #include "vfd/core/face_quantities.hpp"
 #include "vfd/core/matrix_actions.hpp"
 #include "vfd/core/poincare_index.hpp"
@@ -154,7 +159,82 @@ TEST(MatrixActions, RegionActionChangesOnlyTheRegion) {
   EXPECT_EQ(inside, 1);
 }
 
-TEST(MatrixActions, MirrorsNeedAPlanarMesh) {
+// On a sphere a disk region is mirrored in a frame transported from its
+// center: the source inside becomes index -1 (det F = -1) next to where it
+// was, everything outside the region's vertices is untouched, the mirror is
+// an involution, and the index sum stays the Euler characteristic.
+TEST(MatrixActions, RegionReflectionOnASphereUsesATransportedFrame) {
+  auto mesh = std::make_shared<const Mesh>(makeIcosphere(1.0, 4));
+  const PolarMapper mapper(mesh);
+  SurfaceElement e;
+  e.at = closestSurfacePoint(*mesh, Vec3(0, 0, 1));
+  e.matrix = elementMatrix(ElementType::Source, 1.0);
+  e.decay = 0.5;
+  const VectorField field = surfaceDesignField(mapper, {e});
+  Region disk;
+  disk.kind = Region::Kind::Disk;
+  disk.center = Vec3(0, 0, 1);
+  disk.radius = 0.6;
+  const FaceRegion region = regionFromSpec(*mesh, disk);
+  ASSERT_TRUE(regionTopology(*mesh, region).simplyConnected());
+  const VectorField ref = reflectField(field, 0.3, region);
+
+  std::vector<char> in_region(mesh->numVertices(), 0);
+  for (int v : regionVertices(*mesh, region)) in_region[v] = 1;
+  int changed = 0;
+  for (int v = 0; v < mesh->numVertices(); ++v) {
+    if (!in_region[v]) {
+      ASSERT_EQ(ref.value(v), field.value(v)) << v;
+    } else {
+      EXPECT_NEAR(ref.value(v).norm(), field.value(v).norm(), 1e-12);
+      changed += ref.value(v) != field.value(v);
+    }
+  }
+  EXPECT_GT(changed, 50);
+  const VectorField back = reflectField(ref, 0.3, region);
+  for (int v = 0; v < mesh->numVertices(); ++v)
+    ASSERT_NEAR((back.value(v) - field.value(v)).norm(), 0, 1e-12) << v;
+
+  const PoincareIndexResult before = poincareIndices(field);
+  const PoincareIndexResult after = poincareIndices(ref);
+  EXPECT_EQ(before.index_sum, 2);
+  EXPECT_EQ(after.index_sum, 2);
+  // Faces well inside the region (every vertex interior): indices negated.
+  std::vector<char> interior(mesh->numVertices(), 0);
+  for (int v : interiorVertices(*mesh, region)) interior[v] = 1;
+  int sum_before = 0, sum_after = 0, saddles = 0;
+  for (int f : region.faces()) {
+    const auto& t = mesh->face(f);
+    if (!interior[t[0]] || !interior[t[1]] || !interior[t[2]]) continue;
+    sum_before += before.face_index[f];
+    sum_after += after.face_index[f];
+    if (after.face_index[f] == -1) {
+      ++saddles;
+      const Vec3 c = SurfacePoint{f}.position(*mesh);
+      EXPECT_LT((c - e.at.position(*mesh)).norm(), 2.0 * mesh->meanEdgeLength());
+    }
+  }
+  EXPECT_EQ(sum_before, 1);
+  EXPECT_EQ(sum_after, -1);
+  EXPECT_EQ(saddles, 1);
+
+  // As a design edit: a disk works, the whole sphere is refused and says why.
+  Edit edit;
+  edit.op = Edit::Op::Reflect;
+  edit.axis = 0.3;
+  edit.region = disk;
+  const EditsOutcome ok = applyEdit(field, edit, 0);
+  ASSERT_TRUE(ok.results[0].ok) << ok.results[0].message;
+  for (int v = 0; v < mesh->numVertices(); ++v) ASSERT_EQ(ok.field.value(v), ref.value(v));
+  edit.region = Region{};
+  const EditsOutcome whole = applyEdit(field, edit, 3);
+  EXPECT_FALSE(whole.results[0].ok);
+  EXPECT_NE(whole.results[0].message.find("edits[3] (reflect)"), std::string::npos);
+  EXPECT_NE(whole.results[0].message.find("disk"), std::string::npos) << whole.results[0].message;
+  for (int v = 0; v < mesh->numVertices(); ++v) ASSERT_EQ(whole.field.value(v), field.value(v));
+}
+
+TEST(MatrixActions, MirrorsOnAClosedSurfaceNeedADiskRegion) {
   std::vector<Vec3> pos{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   std::vector<Eigen::Vector3i> tri{{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
   auto tet = std::make_shared<const Mesh>(pos, tri);

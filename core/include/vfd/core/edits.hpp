@@ -6,7 +6,8 @@
 //
 //   rotate   R_theta on the vertices of the region's faces (whole domain when
 //            no region), `angle` counter-clockwise on screen;
-//   reflect  mirror across the line at `axis` (plane/image domains);
+//   reflect  mirror across the line at `axis` (on a curved mesh in a disk
+//            region, the axis in a frame transported from its center);
 //   smooth   flow smoothing of the region's interior vertices (§5.2);
 //   cancel   pair cancellation (§5.3.1); with one position the partner is
 //            chosen automatically and reported;

@@ -8,7 +8,8 @@
 // Rotation keeps the position and the Poincaré index of every singularity in
 // the changed area (det R = 1) and satisfies Eq. 6 per face
 // (curl^2 + div^2 is invariant); reflection keeps positions and negates the
-// indices (det F = -1).
+// indices (det F = -1). On a curved mesh a reflection needs a frame shared by
+// the region's vertices: one parallel-transported from the region's center.
 #include <vector>
 
 #include "vfd/core/region.hpp"
@@ -47,9 +48,22 @@ VectorField applyMatrix(const VectorField& field, const Mat2& M);
 VectorField rotateField(const VectorField& field, double theta, const FaceRegion& region);
 
 /// Mirror across the line at `axis` on the vertices of the region's faces.
-/// Throws InvalidInputError on a non-planar mesh (vertex frames are not
-/// correlated there; the paper's global polar map is not implemented).
+/// On a plane the axis is measured from e1 (+x). On a curved mesh vertex
+/// frames are not correlated, so the axis is measured in the face frame of
+/// the region's center (regionCenter) and parallel-transported from there to
+/// every vertex of the region (VectorHeat::transport); the region must then
+/// be simply connected (a disk), since a frame transported around a handle or
+/// over a whole closed surface does not come back to itself. Values outside
+/// the region's vertices are copied bit-for-bit. Throws InvalidInputError for
+/// a region on a curved mesh that is not a disk, SolverError when the
+/// transport's factorisation fails.
 VectorField reflectField(const VectorField& field, double axis, const FaceRegion& region);
+
+/// The region's face nearest to its area-weighted mean centroid, as a
+/// surface point at that face's centroid (the origin of the frame that
+/// region-local operations on a curved mesh transport). Throws
+/// InvalidInputError for an empty region.
+SurfacePoint regionCenter(const Mesh& mesh, const FaceRegion& region);
 
 /// Rotation angle theta for which R_theta J has zero curl and positive
 /// divergence: the most source-like rotation of a singularity with Jacobian J
