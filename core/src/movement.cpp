@@ -46,7 +46,16 @@ Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& si
   const FaceRegion allowed = detail::growthFaces(
       m, ws, {f_old}, s.position, target,
       o.max_region_radius > 0 ? std::max(o.max_region_radius * span, 8 * m.meanEdgeLength()) : 0);
-  const FaceRegion omega = grower.grow({f_old}, FlowDirection::Forward, allowed);
+  // M, a neighbourhood of the singularity (§5.3.2): two rings of faces, so
+  // that a singularity on an edge or a vertex reaches every side.
+  const FaceRegion source_ring = [&] {
+    const FaceRegion ring = dilate(m, FaceRegion(m.numFaces(), {f_old}), 2);
+    std::vector<int> keep;
+    for (int f : ring.faces())
+      if (f == f_old || allowed.contains(f)) keep.push_back(f);
+    return FaceRegion(m.numFaces(), keep);
+  }();
+  const FaceRegion omega = grower.grow(source_ring.faces(), FlowDirection::Forward, allowed);
   if (!omega.contains(T)) {
     out.reason = "the target is not downstream of the singularity (no connecting orbit)";
     return out;
@@ -153,6 +162,9 @@ Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& si
                                   c > 0 ? std::max(c * dist, m.meanEdgeLength()) : 0.0);
     around.insert(f_old);
     for (int f : target_ring.faces()) around.insert(f);
+    // M belongs to R: without it a wedge-shaped R has the singularity's face
+    // on its boundary, whose vertices smoothing must keep.
+    for (int f : source_ring.faces()) around.insert(f);
     g = detail::gammaSearch(o.delta, region_for, check, attempt);
     if (g.ok) break;
     if (out.reason.empty()) out.reason = g.last_reason;
@@ -204,9 +216,25 @@ EditOutcome moveSingularity(const VectorField& field, const std::vector<Singular
     if (m.isBoundaryVertex(m.face(T)[c]))
       return detail::failure(field, "move: the target " + point(target) +
                                         " is in a triangle on the domain boundary");
+  // A source forced at a point near T's boundary leaves T only if it is
+  // almost isotropic, and on an edge or a vertex (round numbers on a grid
+  // often are) its index goes to a neighbour: keep the target at least
+  // options.target_margin (barycentric) inside T.
+  const Vec3 inside = [&] {
+    const auto& tv = m.face(T);
+    const Vec3 b = barycentricOf(m, T, faceLocal(m, T, target));
+    const double bmin = b.minCoeff(), margin = std::clamp(options.target_margin, 0.0, 0.3);
+    if (bmin >= margin) return target;
+    const double lambda = (margin - bmin) / (1.0 / 3.0 - bmin);
+    const Vec3 c = (1 - lambda) * b + Vec3::Constant(lambda / 3.0);
+    return Vec3(c[0] * m.position(tv[0]) + c[1] * m.position(tv[1]) + c[2] * m.position(tv[2]));
+  }();
   Mat2 F = Mat2::Identity();
   if (s.index < 0) F = mirrorMatrix(0.0);  // Fig. 12: the saddle becomes index +1
-  const double theta0 = sourceRotationAngle(F * s.jacobian);
+  // The tiny extra turn breaks ties of an exactly radial field (an element
+  // placed on a vertex), along whose edges the flux would be exactly zero so
+  // that region growing and the Conley index see tangencies everywhere.
+  const double theta0 = sourceRotationAngle(F * s.jacobian) + 1e-10;
   std::vector<double> angles{theta0};
   for (int k = 1; k <= options.extra_rotations; ++k) {
     angles.push_back(theta0 + k * std::numbers::pi / 8);
@@ -214,7 +242,7 @@ EditOutcome moveSingularity(const VectorField& field, const std::vector<Singular
   }
   std::string reason;
   for (double theta : angles) {
-    Attempt a = moveTransformed(field, singularities, which, T, target,
+    Attempt a = moveTransformed(field, singularities, which, T, inside,
                                 rotationMatrix(theta) * F, options);
     if (a.outcome.ok) {
       a.outcome.rotation = theta;

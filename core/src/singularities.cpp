@@ -45,7 +45,9 @@ SingularityType classifyJacobian(const Mat2& j, const SingularityOptions& option
   const double smin = std::abs(det) / std::sqrt(smax2);
   if (smin <= options.degenerate_tolerance * std::sqrt(smax2)) return SingularityType::Degenerate;
   const auto ev = eigenvalues2(j);
-  if (ev[0].imag() == 0.0) {
+  // A double real eigenvalue (an isotropic node) turns complex under the
+  // slightest rounding: imaginary parts within node_tolerance count as zero.
+  if (std::abs(ev[0].imag()) <= options.node_tolerance * std::abs(ev[0])) {
     if (ev[1].real() > 0) return SingularityType::Source;
     if (ev[0].real() < 0) return SingularityType::Sink;
     return SingularityType::Saddle;

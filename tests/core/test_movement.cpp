@@ -26,7 +26,14 @@ void expectMoved(const VectorField& before, const std::vector<Singularity>& sb, 
     ++in_t;
     EXPECT_EQ(s.type, sb[which].type);
     EXPECT_EQ(s.index, sb[which].index);
-    EXPECT_NEAR((s.position - target).norm(), 0, 1e-9);
+    // At the target, or pulled at most target_margin of the triangle inside
+    // when the target lies on (or next to) an edge or a vertex of T.
+    const Vec3 b = barycentricOf(m, T, m.faceFrame(T).toLocal(target - m.position(m.face(T)[0])));
+    if (b.minCoeff() >= MoveOptions{}.target_margin) {
+      EXPECT_NEAR((s.position - target).norm(), 0, 1e-9);
+    } else {
+      EXPECT_LE((s.position - target).norm(), 2 * MoveOptions{}.target_margin * m.meanEdgeLength());
+    }
   }
   EXPECT_EQ(in_t, 1);
   // The rest unchanged.
@@ -81,6 +88,35 @@ TEST(Movement, SaddleAndCenter) {
   expectMoved(f, s, cen, t2, b);
   EXPECT_FALSE(b.reflected);
   EXPECT_GT(std::abs(b.rotation), 1.0);  // a quarter turn, roughly
+}
+
+// Users place elements and targets at round numbers, which on a grid lie on
+// vertices and edges: a lone singularity of every kind moves from a vertex,
+// an edge or a face interior to targets on vertices, edges and inside faces,
+// in every direction (the element's own field is exactly radial on a vertex).
+TEST(Movement, FromAndToVerticesAndEdgesInEveryDirection) {
+  const std::vector<Mat2> kinds{test::sourceJ(), test::sinkJ(), test::saddleJ(),
+                                test::ccwCenterJ(), -test::ccwCenterJ(), test::focusJ(1, 0.6)};
+  const std::vector<Vec2> starts{{32, 32}, {31.5, 32.5}, {32.4, 32.7}};
+  const std::vector<Vec3> targets{{37, 32, 0},   {32, 27, 0},   {27.5, 27.5, 0},
+                                  {36.5, 36, 0}, {26, 37.25, 0}, {38.3, 25.6, 0}};
+  int moved = 0, tried = 0;
+  for (const Mat2& J : kinds) {
+    for (const Vec2& at : starts) {
+      const VectorField f = test::elementField(test::grid(64, 64), {{at, J}}, 0.006);
+      const auto s = findSingularities(f);
+      ASSERT_EQ(s.size(), 1u);
+      for (const Vec3& target : targets) {
+        SCOPED_TRACE(testing::Message() << "J = " << J.reshaped().transpose() << " from ("
+                                        << at.transpose() << ") to (" << target.transpose() << ")");
+        const EditOutcome e = moveSingularity(f, s, 0, target);
+        ++tried;
+        if (e.ok) ++moved;
+        expectMoved(f, s, 0, target, e);
+      }
+    }
+  }
+  EXPECT_EQ(moved, tried);
 }
 
 TEST(Movement, FailuresLeaveTheFieldAndSayWhy) {

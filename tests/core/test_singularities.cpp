@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <cmath>
 #include <memory>
@@ -152,6 +153,13 @@ TEST(Singularities, ClassificationTolerances) {
             SingularityType::RepellingFocus);
   EXPECT_EQ(classifyJacobian((Mat2() << -0.05, 1, -1, -0.05).finished(), o),
             SingularityType::AttractingFocus);
+  // An isotropic node turned by pi (rounding leaves 1e-16 of curl) stays a
+  // node; a turn of 1e-4 is a focus.
+  const Mat2 half_turn = Eigen::Rotation2Dd(std::numbers::pi).toRotationMatrix();
+  EXPECT_EQ(classifyJacobian(half_turn * Mat2::Identity(), o), SingularityType::Sink);
+  EXPECT_EQ(classifyJacobian(half_turn * -Mat2::Identity(), o), SingularityType::Source);
+  const Mat2 small_turn = Eigen::Rotation2Dd(1e-4).toRotationMatrix();
+  EXPECT_EQ(classifyJacobian(small_turn, o), SingularityType::RepellingFocus);
 }
 
 // Winding number of the field along the domain boundary, sampled densely and

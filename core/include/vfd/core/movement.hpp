@@ -51,6 +51,11 @@ struct MoveOptions {
   /// singularity and the target, relative to their distance (at least 8
   /// edges); 0 = no limit (see CancelOptions::max_region_radius).
   double max_region_radius = 1.5;
+  /// The singularity is placed at least this far inside the target's
+  /// triangle, in barycentric coordinates (the target is pulled towards the
+  /// centroid by at most this share of the triangle when it lies on or near an
+  /// edge or a vertex).
+  double target_margin = 0.05;
   /// Rotations tried besides the source-making one: this many on each side,
   /// pi/8 apart.
   int extra_rotations = 2;

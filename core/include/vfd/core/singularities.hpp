@@ -9,7 +9,8 @@
 // comes from the eigenvalues of the Jacobian J there (in the face frame,
 // right-handed about the normal):
 //   degenerate  sigma_min(J) <= degenerate_tolerance * sigma_max(J) (or J = 0);
-//   real eigenvalues: both > 0 source, both < 0 sink, opposite signs saddle;
+//   real eigenvalues (|Im| <= node_tolerance * |lambda|): both > 0 source,
+//   both < 0 sink, opposite signs saddle;
 //   complex: |Re| <= center_tolerance * |lambda| center (ccw when J(1,0) >
 //   J(0,1), i.e. positive curl, else cw), otherwise repelling focus (Re > 0)
 //   or attracting focus (Re < 0).
@@ -33,6 +34,9 @@ struct SingularityOptions {
   /// Relative tolerance sigma_min / sigma_max of J below which a singularity
   /// is degenerate.
   double degenerate_tolerance = 1e-9;
+  /// Relative tolerance |Im lambda| / |lambda| below which eigenvalues count
+  /// as real (a node, not a focus): rounding makes a double eigenvalue complex.
+  double node_tolerance = 1e-9;
   /// Relative tolerance |Re lambda| / |lambda| below which complex
   /// eigenvalues make a center rather than a focus.
   double center_tolerance = 2e-2;
