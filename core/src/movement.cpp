@@ -41,7 +41,6 @@ Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& si
   const std::vector<Singularity> ws = detail::singularitiesAt(W, sings, o.singularities);
   const Singularity& s = ws[which];
   const int f_old = s.point.face;
-  const FlowRegionGrower grower(W);
   const double span = std::max((s.position - target).norm(), m.meanEdgeLength());
   const FaceRegion allowed = detail::growthFaces(
       m, ws, {f_old}, s.position, target,
@@ -55,6 +54,7 @@ Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& si
       if (f == f_old || allowed.contains(f)) keep.push_back(f);
     return FaceRegion(m.numFaces(), keep);
   }();
+  const FlowRegionGrower grower(W, allowed);
   const FaceRegion omega = grower.grow(source_ring.faces(), FlowDirection::Forward, allowed);
   if (!omega.contains(T)) {
     out.reason = "the target is not downstream of the singularity (no connecting orbit)";
