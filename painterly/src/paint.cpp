@@ -310,6 +310,15 @@ void strokesOfCellRow(const LayerContext& L, int cy, CellRowStrokes& out) {
 
 /// Rows of the bands the figures are summed over.
 constexpr int kBandRows = 32;
+
+/// A stroke of the layer ready to composite (one cache line): a copy of the
+/// stroke and pointers into the storage of the chunk that made it.
+struct alignas(64) StrokeRef {
+  RasterStroke stroke;
+  const Segment* segments;  // the chunk's segments (stroke.segBegin indexes them)
+  const Vec2f* points;      // its control points
+  int pointCount;
+};
 /// Blocks the compositing is split into: small enough for a core's cache.
 constexpr int kBlockRows = 32, kBlockCols = 256;
 /// How many strokes ahead the compositing loop prefetches.
@@ -382,6 +391,8 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
   // Per block, the strokes touching it in painting order:
   // binned[binStart[b], binStart[b + 1]); binOffset is scratch of the binning.
   std::vector<int> binned, binStart, binOffset;
+  std::vector<detail::PixelBox> paintBoxes;  // the strokes' boxes in painting order
+  std::vector<StrokeRef> strokes;            // the layer's strokes in cell order
 
   const int nLayers = static_cast<int>(style.brushes.size());
   for (int layer = 0; layer < nLayers; ++layer) {
@@ -433,23 +444,23 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
         s.colEnd = b.colEnd;
       }
     });
-    // The layer's strokes in cell order, pointing into the chunks' storage.
-    struct StrokeRef {
-      const RasterStroke* stroke;
-      const Segment* segments;
-      const Vec2f* points;
-      int pointCount;
-    };
-    std::vector<StrokeRef> strokes;
+    // The layer's strokes in cell order: one cache line each, a copy of the
+    // stroke and pointers into its chunk's storage.
+    std::vector<int> chunkStart(kChunks + 1, 0);
     size_t pointTotal = 0;
-    for (const auto& r : chunks) {
+    for (int c = 0; c < kChunks; ++c) {
+      chunkStart[c + 1] = chunkStart[c] + static_cast<int>(chunks[c].strokes.size());
+      pointTotal += chunks[c].points.size();
+    }
+    strokes.resize(chunkStart[kChunks]);
+    parallelFor(kChunks, [&](int c) {
+      const CellRowStrokes& r = chunks[c];
       for (size_t i = 0; i < r.strokes.size(); ++i) {
         const int pb = r.pointBegin[i];
         const int pe = i + 1 < r.strokes.size() ? r.pointBegin[i + 1] : static_cast<int>(r.points.size());
-        strokes.push_back({&r.strokes[i], r.segments.data(), r.points.data() + pb, pe - pb});
+        strokes[chunkStart[c] + i] = {r.strokes[i], r.segments.data(), r.points.data() + pb, pe - pb};
       }
-      pointTotal += r.points.size();
-    }
+    });
     const int nStrokes = static_cast<int>(strokes.size());
     report(options.progress, 0.2, stage);
 
@@ -466,8 +477,18 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
     const int nBlocks = nBlockRows * nBlockCols;
     // Binning in slices of the painting order, in parallel: count per slice
     // and block, turn the counts into offsets, then fill.
+    // The boxes in painting order.
+    paintBoxes.resize(nStrokes);
+    parallelFor(kBinSlices, [&](int c) {
+      const int k0 = static_cast<int>(static_cast<long long>(c) * nStrokes / kBinSlices);
+      const int k1 = static_cast<int>(static_cast<long long>(c + 1) * nStrokes / kBinSlices);
+      for (int k = k0; k < k1; ++k) {
+        const RasterStroke& s = strokes[order[k]].stroke;
+        paintBoxes[k] = {s.rowBegin, s.rowEnd, s.colBegin, s.colEnd};
+      }
+    });
     const auto forBlocksOf = [&](int k, auto&& f) {
-      const RasterStroke& s = *strokes[order[k]].stroke;
+      const detail::PixelBox& s = paintBoxes[k];
       if (s.rowEnd <= s.rowBegin || s.colEnd <= s.colBegin) return;
       for (int by = s.rowBegin / kBlockRows; by <= (s.rowEnd - 1) / kBlockRows; ++by)
         for (int bx = s.colBegin / kBlockCols; bx <= (s.colEnd - 1) / kBlockCols; ++bx)
@@ -513,13 +534,15 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
       const int* bin = binned.data() + binStart[b];
       const int nb = binStart[b + 1] - binStart[b];
       for (int k = nb - 1; k >= 0 && !block.done(); --k) {
-        if (k >= kPrefetch) {  // the stroke kPrefetch ahead: its header and first segments
+        // Prefetch the stroke 2*kPrefetch ahead, and the segments of the one
+        // kPrefetch ahead (whose stroke was prefetched kPrefetch steps ago).
+        if (k >= 2 * kPrefetch) __builtin_prefetch(&strokes[bin[k - 2 * kPrefetch]]);
+        if (k >= kPrefetch) {
           const StrokeRef& ahead = strokes[bin[k - kPrefetch]];
-          __builtin_prefetch(ahead.stroke);
-          __builtin_prefetch(ahead.segments + ahead.stroke->segBegin);
+          __builtin_prefetch(ahead.segments + ahead.stroke.segBegin);
         }
         const StrokeRef& sr = strokes[bin[k]];
-        block.addBelow(*sr.stroke, sr.segments);
+        block.addBelow(sr.stroke, sr.segments);
       }
       block.finish();
       const std::lock_guard<std::mutex> lock(progressMutex);
@@ -564,7 +587,7 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
         Stroke out;
         out.layer = layer;
         out.radius = R;
-        out.color = strokes[s].stroke->color;
+        out.color = strokes[s].stroke.color;
         out.points.assign(strokes[s].points, strokes[s].points + strokes[s].pointCount);
         result.strokes.push_back(std::move(out));
       }
