@@ -2,7 +2,11 @@
 // 0.3 s median on 2 cores and 3840x2160 under 2 s. The photo is synthetic
 // (colour blobs with fine texture, so every layer has work); the field is a
 // center with a regular element, as a design would give. Counters report the
-// strokes of each layer.
+// strokes and milliseconds of each layer; the 1-thread runs show what the
+// second core brings. Only the stripes (period 1% of the longer side) need
+// the small brushes: at 1280x850 (12.8 px) the R4 reference (sigma 2) keeps
+// too little of them to exceed the threshold, so R4 paints a few dozen
+// strokes there against ~47K at 3840x2160 (38.4 px).
 //
 //   build/bench/vfd_bench_painterly --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
@@ -86,6 +90,7 @@ BENCHMARK(BM_PaintImpressionist)
     ->Args({1280, 850, 0})
     ->Args({1280, 850, 1})
     ->Args({3840, 2160, 0})
+    ->Args({3840, 2160, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(1.0);

@@ -103,6 +103,7 @@ endif()
 if(TARGET vfd_painterly)
   vfd_test_executable(vfd_painterly_tests
     painterly/test_paint.cpp
+    painterly/test_raster.cpp
     painterly/test_style.cpp
   )
   target_link_libraries(vfd_painterly_tests PRIVATE vfd_painterly)
