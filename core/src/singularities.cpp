@@ -54,8 +54,6 @@ SingularityType classifyJacobian(const Mat2& j, const SingularityOptions& option
   }
   if (std::abs(ev[0].real()) <= options.center_tolerance * std::abs(ev[0]))
     return j(1, 0) > j(0, 1) ? SingularityType::CcwCenter : SingularityType::CwCenter;
-  if (std::abs(ev[0].imag()) <= options.node_tolerance * std::abs(ev[0]))
-    return ev[0].real() > 0 ? SingularityType::Source : SingularityType::Sink;
   return ev[0].real() > 0 ? SingularityType::RepellingFocus : SingularityType::AttractingFocus;
 }
 

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <random>
 
+#include "core/element_types.hpp"
 #include "core/linear_field.hpp"
 #include "vfd/core/design_field.hpp"
 #include "vfd/core/face_quantities.hpp"
@@ -20,19 +21,8 @@
 namespace vfd {
 namespace {
 
+using test::expectedType;
 using test::linearField;
-
-SingularityType expectedType(ElementType t) {
-  switch (t) {
-    case ElementType::Source: return SingularityType::Source;
-    case ElementType::Sink: return SingularityType::Sink;
-    case ElementType::Saddle: return SingularityType::Saddle;
-    case ElementType::CwCenter: return SingularityType::CwCenter;
-    case ElementType::CcwCenter: return SingularityType::CcwCenter;
-    case ElementType::Regular: break;
-  }
-  return SingularityType::Degenerate;
-}
 
 TEST(Singularities, EachElementAloneGivesOneSingularityOfItsTypeAtItsPosition) {
   std::mt19937 rng(5);

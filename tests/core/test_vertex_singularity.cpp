@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "element_types.hpp"
 #include "linear_field.hpp"
 #include "test_support.hpp"
 #include "vfd/core/elements.hpp"
@@ -21,16 +22,7 @@
 namespace vfd {
 namespace {
 
-SingularityType expectedType(ElementType t) {
-  switch (t) {
-    case ElementType::Source: return SingularityType::Source;
-    case ElementType::Sink: return SingularityType::Sink;
-    case ElementType::Saddle: return SingularityType::Saddle;
-    case ElementType::CwCenter: return SingularityType::CwCenter;
-    case ElementType::CcwCenter: return SingularityType::CcwCenter;
-    default: return SingularityType::Degenerate;
-  }
-}
+using test::expectedType;
 
 // Interior vertex of largest angle defect of the given sign up to 0.5 rad
 // (the original vertices of a 4-fold subdivided mesh are the only
@@ -69,13 +61,18 @@ void expectOneSingularityOfTypeAt(const std::shared_ptr<const Mesh>& mesh, doubl
   ::testing::Test::RecordProperty(std::string(name) + "_angle_defect", std::to_string(mesh->gaussianCurvature(q)));
   PolarMapper mapper(mesh);
   const double d = mesh->bboxDiagonal();
+  // The designed source on the cow turns by |Im| / |lambda| ~ 1e-3 in the
+  // 1-ring (its polar angles are not exactly the normalized angles): a node
+  // for this test, well below the 2e-2 that separates centers.
+  SingularityOptions options;
+  options.node_tolerance = 1e-2;
   for (double offset : {0.0, 1e-13})
   for (ElementType type : {ElementType::Source, ElementType::Sink, ElementType::Saddle,
                            ElementType::CwCenter, ElementType::CcwCenter}) {
     SCOPED_TRACE(std::string(name) + ": " + toString(expectedType(type)) + " at offset " + std::to_string(offset));
     const VectorField field =
         surfaceDesignField(mapper, {elementAtVertex(*mesh, q, type, 16.0 / (d * d), offset)});
-    const auto sings = findSingularities(field);
+    const auto sings = findSingularities(field, options);
     int at_q = 0, sum = 0;
     const double near = 1e-6 * mesh->meanEdgeLength();
     for (const auto& s : sings) {
@@ -90,7 +87,7 @@ void expectOneSingularityOfTypeAt(const std::shared_ptr<const Mesh>& mesh, doubl
     // Whichever incident face reports it, the type is the same.
     for (int h : mesh->outgoing(q)) {
       const int f = Mesh::faceOf(h);
-      const Singularity s = makeSingularity(field, f, mesh->cornerLocal(f, Mesh::cornerOf(h)), 1);
+      const Singularity s = makeSingularity(field, f, mesh->cornerLocal(f, Mesh::cornerOf(h)), 1, options);
       EXPECT_STREQ(toString(s.type), toString(expectedType(type))) << "reported by face " << f;
     }
   }
@@ -114,13 +111,6 @@ TEST(VertexSingularity, VertexJacobianOfALinearFieldIsExact) {
   const VectorField field = test::linearField(mesh, a, Vec2(0.3, -0.1));
   for (int v = 0; v < mesh->numVertices(); ++v)
     EXPECT_LT((vertexJacobian(field, v) - a).norm(), 1e-12 * a.norm()) << "vertex " << v;
-}
-
-// A nearly repeated eigenvalue with a tiny rotation is a node, not a focus.
-TEST(VertexSingularity, NodeTolerance) {
-  EXPECT_EQ(classifyJacobian((Mat2() << 1, -0.01, 0.01, 1).finished()), SingularityType::Source);
-  EXPECT_EQ(classifyJacobian((Mat2() << -1, 0.01, -0.01, -1).finished()), SingularityType::Sink);
-  EXPECT_EQ(classifyJacobian((Mat2() << 1, -0.05, 0.05, 1).finished()), SingularityType::RepellingFocus);
 }
 
 }  // namespace

@@ -12,11 +12,8 @@
 //   real eigenvalues (|Im| <= node_tolerance * |lambda|): both > 0 source,
 //   both < 0 sink, opposite signs saddle;
 //   complex: |Re| <= center_tolerance * |lambda| center (ccw when J(1,0) >
-//   J(0,1), i.e. positive curl, else cw); |Im| <= node_tolerance * |lambda|
-//   source (Re > 0) or sink (Re < 0): a nearly repeated eigenvalue whose tiny
-//   rotation is discretisation noise (an isotropic source sampled on a curved
-//   mesh, Im / |lambda| ~ 1e-3); otherwise repelling focus (Re > 0) or
-//   attracting focus (Re < 0).
+//   J(0,1), i.e. positive curl, else cw), otherwise repelling focus (Re > 0)
+//   or attracting focus (Re < 0).
 // A singularity at (within vertex_tolerance, barycentrically, of) a vertex
 // with non-zero angle defect has a neighbourhood spanning that vertex's whole
 // 1-ring: its Jacobian is vertexJacobian (fitted in the vertex's tangent plane
@@ -48,10 +45,6 @@ struct SingularityOptions {
   /// Relative tolerance |Re lambda| / |lambda| below which complex
   /// eigenvalues make a center rather than a focus.
   double center_tolerance = 2e-2;
-  /// Relative tolerance |Im lambda| / |lambda| below which complex
-  /// eigenvalues make a source or sink rather than a focus (a spiral turning
-  /// by less than 0.02 rad while its radius grows by a factor e).
-  double node_tolerance = 2e-2;
   /// A singularity whose barycentric coordinate of a non-Euclidean vertex is
   /// at least 1 - vertex_tolerance sits at that vertex (see above).
   double vertex_tolerance = 1e-8;
