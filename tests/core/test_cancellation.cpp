@@ -1,14 +1,21 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <memory>
 #include <numbers>
 #include <random>
 
 #include "core/edit_fixtures.hpp"
 #include "vfd/core/cancellation.hpp"
+#include "vfd/core/elements.hpp"
 #include "vfd/core/errors.hpp"
+#include "vfd/core/generators.hpp"
 #include "vfd/core/matrix_actions.hpp"
+#include "vfd/core/poincare_index.hpp"
+#include "vfd/core/polar_map.hpp"
 #include "vfd/core/singularities.hpp"
+#include "vfd/core/surface_basis.hpp"
 
 namespace vfd {
 namespace {
@@ -133,6 +140,38 @@ TEST(Cancellation, FailuresLeaveTheFieldAndSayWhy) {
   const EditOutcome n = cancelWithPartner(s.field, s.sings, 0);
   EXPECT_FALSE(n.ok);
   EXPECT_NE(n.message.find("no singularity of index -1"), std::string::npos) << n.message;
+}
+
+// Pair cancellation on a curved mesh (rotations only, so no shared frame is
+// needed): on an icosphere, a saddle and its nearest source cancel with the
+// same guarantees as on the plane, and the index sum stays 2.
+TEST(Cancellation, SaddleAndSourceOnASphere) {
+  auto mesh = std::make_shared<const Mesh>(makeIcosphere(1.0, 4));
+  const PolarMapper mapper(mesh);
+  auto element = [&](ElementType t, const Vec3& p) {
+    SurfaceElement e;
+    e.at = closestSurfacePoint(*mesh, p.normalized());
+    e.matrix = elementMatrix(t, 1.0);
+    e.decay = 2.0;
+    return e;
+  };
+  const VectorField field = surfaceDesignField(
+      mapper, {element(ElementType::Source, Vec3(0, 0, 1)),
+               element(ElementType::Saddle, Vec3(std::sin(0.6), 0, std::cos(0.6))),
+               element(ElementType::Sink, Vec3(0, 0, -1)),
+               element(ElementType::Source, Vec3(0, 1, 0.2))});
+  const std::vector<Singularity> s = findSingularities(field);
+  ASSERT_EQ(poincareIndices(field).index_sum, 2);
+  int saddle = -1;
+  for (int i = 0; i < static_cast<int>(s.size()); ++i)
+    if (s[i].index == -1) saddle = i;
+  ASSERT_GE(saddle, 0);
+  const int source = test::nearestOfIndex(s, 1, s[saddle].position);
+  ASSERT_EQ(s[source].type, SingularityType::Source);
+  const EditOutcome e = cancelPair(field, s, source, saddle);
+  expectCancelled(field, s, source, saddle, e);
+  EXPECT_GT(e.region.size(), 20);
+  EXPECT_EQ(poincareIndices(e.field).index_sum, 2);
 }
 
 // Over 300 random designs, every saddle is cancelled with its nearest index +1
