@@ -14,6 +14,7 @@ add_executable(vfd
   main.cpp
   cmd_demo.cpp
   cmd_design.cpp
+  demo_design.cpp
 )
 target_link_libraries(vfd PRIVATE vfd_cli)
 # Default root of the bundled samples for `vfd demo` (override with --samples).

@@ -1,5 +1,5 @@
 // vfd demo [-o DIR]: the main job on the bundled samples, with a gallery.
-// Steps register themselves (demo.hpp); the design steps are here.
+// Steps register themselves (demo.hpp): the design steps are in demo_design.cpp.
 #include <algorithm>
 #include <cstdint>
 #include <iostream>
@@ -18,108 +18,6 @@ std::vector<DemoStep>& demoSteps() {
   static std::vector<DemoStep> steps;
   return steps;
 }
-
-/// A planar design with one element of most kinds, so that the field has a
-/// source, a sink, a saddle and a center to find.
-Design demoPlaneDesign() {
-  Design d;
-  d.domain.kind = Domain::Kind::Plane;
-  d.domain.size = {640, 480};
-  d.domain.resolution = 128;
-  d.decay = 1.0 / (150.0 * 150.0);
-  auto add = [&](ElementType type, double x, double y, double strength, double rotation = 0.0) {
-    Element e;
-    e.type = type;
-    e.at = {x, y, 0};
-    e.strength = strength;
-    e.rotation = rotation;
-    d.elements.push_back(e);
-  };
-  add(ElementType::Source, 130, 150, 1.0);
-  add(ElementType::Saddle, 320, 230, 1.0, 0.4);
-  add(ElementType::Sink, 520, 330, 1.0);
-  add(ElementType::CcwCenter, 500, 110, 0.8);
-  Element regular;
-  regular.type = ElementType::Regular;
-  regular.at = {140, 400, 0};
-  regular.vector = {1.0, -0.3, 0};
-  regular.decay = 1.0 / (100.0 * 100.0);
-  d.elements.push_back(regular);
-  return d;
-}
-
-/// Designs a field on the plane: the document, its report, the field as EXR
-/// and two pictures (grey and coloured by curl).
-std::vector<GalleryItem> planeDesignStep(const DemoContext& ctx) {
-  const fs::path doc = ctx.out_dir / "plane_design.json";
-  saveDesign(demoPlaneDesign(), doc);
-  const Design design = loadDesignInput(doc);
-  DesignOutputs outputs;
-  outputs.report = ctx.out_dir / "plane_report.json";
-  outputs.field = ctx.out_dir / "plane_field.exr";
-  outputs.picture = ctx.out_dir / "plane_field.png";
-  outputs.picture_options.seed = static_cast<std::uint32_t>(ctx.common->seed);
-  checkOutputKinds(design, outputs);
-  checkOutputs({outputs.report, outputs.field, outputs.picture}, {doc});
-  const DesignRun run = runDesign(design, doc, {ctx.common->threads, ctx.progress});
-  writeDesignOutputs(run, outputs);
-  DesignOutputs curl;
-  curl.picture = ctx.out_dir / "plane_field_curl.png";
-  curl.picture_options = outputs.picture_options;
-  curl.picture_options.coloring = PictureOptions::Coloring::Curl;
-  writeDesignOutputs(run, curl);
-  return {{"Field design on the plane",
-           "A source, a saddle, a sink, a counter-clockwise center and a regular element on a "
-           "640 x 480 plane (vfd design plane_design.json --picture ...): " + summaryLine(run) +
-               ". Dots mark the singularities the analysis found (source green, sink red, saddle "
-               "yellow with its eigen-directions, foci with a white core); incoming separatrices "
-               "are green, outgoing red. Elements interact: next to the sink the center becomes "
-               "a focus. The second picture is coloured by curl (blue clockwise, red "
-               "counter-clockwise).",
-           {"plane_field.png", "plane_field_curl.png", doc.filename().string(),
-            outputs.report.filename().string(), outputs.field.filename().string()}}};
-}
-
-/// Checks the bundled meshes as domains: vertices, faces, Euler
-/// characteristic and boundary loops of each after one level of subdivision.
-std::vector<GalleryItem> meshDomainStep(const DemoContext& ctx) {
-  const fs::path meshes = ctx.samples_root / "meshes";
-  std::vector<fs::path> files;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(meshes, ec)) {
-    const std::string ext = e.path().extension().string();
-    if (ext == ".obj" || ext == ".ply" || ext == ".off") files.push_back(e.path());
-  }
-  if (files.empty()) return {};
-  std::sort(files.begin(), files.end());
-  GalleryItem item{"Mesh domains", "The bundled meshes as design domains (vfd design on "
-                                   "{\"domain\": {\"kind\": \"mesh\", ...}, \"elements\": []}):",
-                   {}};
-  for (size_t i = 0; i < files.size(); ++i) {
-    Design d;
-    d.domain.kind = Domain::Kind::Mesh;
-    d.domain.path = fs::absolute(files[i]).string();
-    const std::string stem = files[i].stem().string();
-    const fs::path report = ctx.out_dir / ("mesh_" + stem + "_report.json");
-    DesignOutputs outputs;
-    outputs.report = report;
-    checkOutputs({report}, {files[i]});
-    const DesignRun run = runDesign(d, files[i], {ctx.common->threads, {}});
-    writeDesignOutputs(run, outputs);
-    const DomainSummary& m = run.report.domain;
-    item.description += " " + files[i].filename().string() + ": " + std::to_string(m.vertices) +
-                        " vertices, " + std::to_string(m.faces) + " faces, Euler characteristic " +
-                        std::to_string(m.euler_characteristic) + ", " +
-                        std::to_string(m.boundary_loops) + " boundary loops" +
-                        (i + 1 < files.size() ? ";" : ".");
-    item.files.push_back(report.filename().string());
-    vfd::report(ctx.progress, double(i + 1) / files.size(), "meshes");
-  }
-  return {item};
-}
-
-[[maybe_unused]] const bool plane_registered = registerDemoStep({"plane design", 10, planeDesignStep});
-[[maybe_unused]] const bool mesh_registered = registerDemoStep({"mesh domains", 50, meshDomainStep});
 
 std::string htmlEscape(const std::string& s) {
   std::string out;

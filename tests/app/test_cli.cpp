@@ -370,6 +370,20 @@ TEST(Cli, DemoWritesAGallery) {
   int saddles = 0;
   for (const json& s : report["singularities"]) saddles += s["type"] == "saddle";
   EXPECT_GE(saddles, 1);
+  // The edited plane: both edits applied, exactly the cancelled pair gone.
+  const json edited = json::parse(readFile(dir / "out/plane_edited_report.json"));
+  ASSERT_EQ(edited["edits"].size(), 2u);
+  for (const json& e : edited["edits"]) EXPECT_TRUE(e["ok"].get<bool>()) << e.dump();
+  EXPECT_EQ(edited["singularities"].size() + 2, report["singularities"].size());
+  EXPECT_NE(index.find("<img src=\"plane_edited.png\""), std::string::npos);
+  // Surfaces: the torus of three regular elements has no singularity, the
+  // bunny's indices sum to its Euler characteristic 2.
+  const json torus = json::parse(readFile(dir / "out/mesh_torus_regular_report.json"));
+  EXPECT_EQ(torus["singularities"].size(), 0u);
+  EXPECT_EQ(torus["domain"]["euler_characteristic"], 0);
+  const json bunny = json::parse(readFile(dir / "out/mesh_bunny_source_report.json"));
+  EXPECT_EQ(bunny["index_sum"], 2);
+  EXPECT_EQ(readFile(dir / "out/mesh_bunny_source.png").substr(1, 3), "PNG");
   // The demo's design document is itself valid input.
   const CliResult again = runVfd({"design", (dir / "out/plane_design.json").string(), "--quiet"});
   EXPECT_EQ(again.exit_code, 0) << again.err;

@@ -1,0 +1,257 @@
+// The design steps of `vfd demo`: a field designed on the plane, the same
+// field edited (pair cancellation and movement, regions outlined), fields on
+// the bundled meshes (Fig. 14 of the paper: a dipole from one source, a
+// singularity-free torus from three regular elements) and the meshes checked
+// as domains.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+#include "cli_common.hpp"
+#include "demo.hpp"
+#include "design_run.hpp"
+#include "vfd/core/design_io.hpp"
+
+namespace vfd::cli {
+namespace {
+
+/// A planar design with one element of most kinds, so that the field has a
+/// source, a sink, a saddle and a center to find.
+Design demoPlaneDesign() {
+  Design d;
+  d.domain.kind = Domain::Kind::Plane;
+  d.domain.size = {640, 480};
+  d.domain.resolution = 128;
+  d.decay = 1.0 / (150.0 * 150.0);
+  auto add = [&](ElementType type, double x, double y, double strength, double rotation = 0.0) {
+    Element e;
+    e.type = type;
+    e.at = {x, y, 0};
+    e.strength = strength;
+    e.rotation = rotation;
+    d.elements.push_back(e);
+  };
+  add(ElementType::Source, 130, 150, 1.0);
+  add(ElementType::Saddle, 320, 230, 1.0, 0.4);
+  add(ElementType::Sink, 520, 330, 1.0);
+  add(ElementType::CcwCenter, 500, 110, 0.8);
+  Element regular;
+  regular.type = ElementType::Regular;
+  regular.at = {140, 400, 0};
+  regular.vector = {1.0, -0.3, 0};
+  regular.decay = 1.0 / (100.0 * 100.0);
+  d.elements.push_back(regular);
+  return d;
+}
+
+/// Designs a field on the plane: the document, its report, the field as EXR
+/// and two pictures (grey and coloured by curl).
+std::vector<GalleryItem> planeDesignStep(const DemoContext& ctx) {
+  const fs::path doc = ctx.out_dir / "plane_design.json";
+  saveDesign(demoPlaneDesign(), doc);
+  const Design design = loadDesignInput(doc);
+  DesignOutputs outputs;
+  outputs.report = ctx.out_dir / "plane_report.json";
+  outputs.field = ctx.out_dir / "plane_field.exr";
+  outputs.picture = ctx.out_dir / "plane_field.png";
+  outputs.picture_options.seed = static_cast<std::uint32_t>(ctx.common->seed);
+  checkOutputKinds(design, outputs);
+  checkOutputs({outputs.report, outputs.field, outputs.picture}, {doc});
+  const DesignRun run = runDesign(design, doc, {ctx.common->threads, ctx.progress});
+  writeDesignOutputs(run, outputs);
+  DesignOutputs curl;
+  curl.picture = ctx.out_dir / "plane_field_curl.png";
+  curl.picture_options = outputs.picture_options;
+  curl.picture_options.coloring = PictureOptions::Coloring::Curl;
+  writeDesignOutputs(run, curl);
+  return {{"Field design on the plane",
+           "A source, a saddle, a sink, a counter-clockwise center and a regular element on a "
+           "640 x 480 plane (vfd design plane_design.json --picture ...): " + summaryLine(run) +
+               ". Dots mark the singularities the analysis found (source green, sink red, saddle "
+               "yellow with its eigen-directions, foci with a white core); incoming separatrices "
+               "are green, outgoing red. Elements interact: next to the sink the center becomes "
+               "a focus. The second picture is coloured by curl (blue clockwise, red "
+               "counter-clockwise).",
+           {"plane_field.png", "plane_field_curl.png", doc.filename().string(),
+            outputs.report.filename().string(), outputs.field.filename().string()}}};
+}
+
+/// Checks the bundled meshes as domains: vertices, faces, Euler
+/// characteristic and boundary loops of each after one level of subdivision.
+std::vector<GalleryItem> meshDomainStep(const DemoContext& ctx) {
+  const fs::path meshes = ctx.samples_root / "meshes";
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(meshes, ec)) {
+    const std::string ext = e.path().extension().string();
+    if (ext == ".obj" || ext == ".ply" || ext == ".off") files.push_back(e.path());
+  }
+  if (files.empty()) return {};
+  std::sort(files.begin(), files.end());
+  GalleryItem item{"Mesh domains", "The bundled meshes as design domains (vfd design on "
+                                   "{\"domain\": {\"kind\": \"mesh\", ...}, \"elements\": []}):",
+                   {}};
+  for (size_t i = 0; i < files.size(); ++i) {
+    Design d;
+    d.domain.kind = Domain::Kind::Mesh;
+    d.domain.path = fs::absolute(files[i]).string();
+    const std::string stem = files[i].stem().string();
+    const fs::path report = ctx.out_dir / ("mesh_" + stem + "_report.json");
+    DesignOutputs outputs;
+    outputs.report = report;
+    checkOutputs({report}, {files[i]});
+    const DesignRun run = runDesign(d, files[i], {ctx.common->threads, {}});
+    writeDesignOutputs(run, outputs);
+    const DomainSummary& m = run.report.domain;
+    item.description += " " + files[i].filename().string() + ": " + std::to_string(m.vertices) +
+                        " vertices, " + std::to_string(m.faces) + " faces, Euler characteristic " +
+                        std::to_string(m.euler_characteristic) + ", " +
+                        std::to_string(m.boundary_loops) + " boundary loops" +
+                        (i + 1 < files.size() ? ";" : ".");
+    item.files.push_back(report.filename().string());
+    vfd::report(ctx.progress, double(i + 1) / files.size(), "meshes");
+  }
+  return {item};
+}
+
+/// The singularity of `type` nearest to `near` in a run's analysis.
+const Singularity& nearestOfType(const DesignRun& run, SingularityType type, const Vec3& near) {
+  const Singularity* best = nullptr;
+  for (const auto& s : run.report.topology.singularities)
+    if (s.type == type && (!best || (s.position - near).norm() < (best->position - near).norm()))
+      best = &s;
+  if (!best)
+    throw SolverError(std::string("demo: the plane design has no ") + toString(type) +
+                      " to edit");
+  return *best;
+}
+
+/// Edits the plane design (§5.3): cancels the saddle with the focus the
+/// source element became and moves the focus near the sink element. The
+/// singularities are named from the analysis of the unedited field.
+std::vector<GalleryItem> planeEditStep(const DemoContext& ctx) {
+  Design design = demoPlaneDesign();
+  const DesignRun before = runDesign(design, "plane_design.json", {ctx.common->threads, {}});
+  const Singularity& saddle =
+      nearestOfType(before, SingularityType::Saddle, design.elements[1].at);
+  const Singularity& repeller =
+      nearestOfType(before, SingularityType::RepellingFocus, design.elements[0].at);
+  const Singularity& attractor =
+      nearestOfType(before, SingularityType::AttractingFocus, design.elements[2].at);
+  Edit cancel;
+  cancel.op = Edit::Op::Cancel;
+  cancel.singularities = {saddle.position, repeller.position};
+  Edit move;
+  move.op = Edit::Op::Move;
+  move.singularities = {attractor.position};
+  move.to = Vec3(450, 400, 0);
+  design.edits = {cancel, move};
+  const fs::path doc = ctx.out_dir / "plane_edited_design.json";
+  saveDesign(design, doc);
+  const Design loaded = loadDesignInput(doc);
+  DesignOutputs outputs;
+  outputs.report = ctx.out_dir / "plane_edited_report.json";
+  outputs.picture = ctx.out_dir / "plane_edited.png";
+  outputs.picture_options.seed = static_cast<std::uint32_t>(ctx.common->seed);
+  outputs.show_regions = true;
+  checkOutputKinds(loaded, outputs);
+  checkOutputs({outputs.report, outputs.picture}, {doc});
+  const DesignRun run = runDesign(loaded, doc, {ctx.common->threads, ctx.progress});
+  for (const auto& e : run.report.edits)
+    if (!e.ok) throw SolverError("demo: " + e.message);
+  writeDesignOutputs(run, outputs);
+  return {{"Editing on the plane",
+           "The same design after two edits (vfd design plane_edited_design.json --picture ... "
+           "--show-regions): the saddle and the repelling focus are cancelled inside an isolating "
+           "block with the trivial Conley index, then the attracting focus is moved to (450, 400) "
+           "(§5.3). Outlines show each edit's region; outside them the field is bit-for-bit the "
+           "one above: " + summaryLine(run) + ".",
+           {"plane_edited.png", doc.filename().string(), outputs.report.filename().string()}}};
+}
+
+struct MeshScene {
+  std::string stem;     ///< output names: mesh_<stem>.png, ...
+  std::string mesh;     ///< file in <samples>/meshes
+  double decay;         ///< the document's decay
+  std::vector<Element> elements;
+  MeshPictureOptions view;
+  std::string caption;
+};
+
+Element meshElement(ElementType type, const Vec3& at, const Vec3& vector = Vec3::Zero()) {
+  Element e;
+  e.type = type;
+  e.at = at;
+  e.vector = vector;
+  return e;
+}
+
+std::vector<MeshScene> meshScenes() {
+  std::vector<MeshScene> scenes;
+  MeshScene bunny{"bunny_source", "bunny_small.obj", 0.01,
+                  {meshElement(ElementType::Source, {-1.5, 5, 1.5})}, {},
+                  "one source on the bunny's cheek, its vectors parallel-transported along "
+                  "geodesics from a geodesic polar map (§6.1); the flow drains into sinks at the "
+                  "ear tips and feet"};
+  scenes.push_back(bunny);
+  // Three regular elements along the outer equator of the torus (R = 1,
+  // r = 0.25), pointing along the ring.
+  MeshScene torus{"torus_regular", "torus.obj", 0.3, {}, {},
+                  "three regular elements along the ring of the torus: a field without "
+                  "singularities, as the torus's Euler characteristic 0 allows (Fig. 14)"};
+  for (int k = 0; k < 3; ++k) {
+    const double a = 2 * std::acos(-1.0) * k / 3;
+    torus.elements.push_back(meshElement(ElementType::Regular,
+                                         {1.25 * std::cos(a), 1.25 * std::sin(a), 0},
+                                         {-std::sin(a), std::cos(a), 0}));
+  }
+  torus.view.camera.azimuth = 30 * std::acos(-1.0) / 180;  // its axis is z, the view's up y
+  torus.view.camera.elevation = 50 * std::acos(-1.0) / 180;
+  scenes.push_back(torus);
+  return scenes;
+}
+
+/// Designs fields on bundled meshes and draws them (headless CPU renderer).
+std::vector<GalleryItem> meshFieldStep(const DemoContext& ctx) {
+  GalleryItem item{"Fields on surfaces", "", {}};
+  const std::vector<MeshScene> scenes = meshScenes();
+  for (size_t i = 0; i < scenes.size(); ++i) {
+    const MeshScene& sc = scenes[i];
+    const fs::path mesh = ctx.samples_root / "meshes" / sc.mesh;
+    if (!fs::exists(mesh)) continue;
+    Design d;
+    d.domain.kind = Domain::Kind::Mesh;
+    d.domain.path = fs::absolute(mesh).string();
+    d.decay = sc.decay;
+    d.elements = sc.elements;
+    const fs::path doc = ctx.out_dir / ("mesh_" + sc.stem + "_design.json");
+    saveDesign(d, doc);
+    const Design loaded = loadDesignInput(doc);
+    DesignOutputs outputs;
+    outputs.report = ctx.out_dir / ("mesh_" + sc.stem + "_report.json");
+    outputs.picture = ctx.out_dir / ("mesh_" + sc.stem + ".png");
+    outputs.mesh_picture = sc.view;
+    checkOutputKinds(loaded, outputs);
+    checkOutputs({outputs.report, outputs.picture}, {doc, mesh});
+    const DesignRun run = runDesign(loaded, doc, {ctx.common->threads, {}});
+    writeDesignOutputs(run, outputs);
+    item.description += (i ? " " : "") + std::string(1, char(std::toupper(sc.caption[0]))) +
+                        sc.caption.substr(1) + " (" + singularityCounts(run.report.topology) + ").";
+    item.files.push_back(outputs.picture.filename().string());
+    item.files.push_back(doc.filename().string());
+    item.files.push_back(outputs.report.filename().string());
+    vfd::report(ctx.progress, double(i + 1) / scenes.size(), "surfaces");
+  }
+  if (item.files.empty()) return {};
+  return {item};
+}
+
+[[maybe_unused]] const bool plane_registered = registerDemoStep({"plane design", 10, planeDesignStep});
+[[maybe_unused]] const bool edit_registered = registerDemoStep({"plane editing", 15, planeEditStep});
+[[maybe_unused]] const bool surface_registered = registerDemoStep({"surfaces", 40, meshFieldStep});
+[[maybe_unused]] const bool mesh_registered = registerDemoStep({"mesh domains", 50, meshDomainStep});
+
+}  // namespace
+}  // namespace vfd::cli
