@@ -186,20 +186,28 @@ class DirectionSampler {
   float fieldEps2_ = 0;
 };
 
-FieldGrid luminanceGradient(const cv::Mat& ref) {
-  cv::Mat lum;
-  cv::transform(ref, lum, cv::Matx13f(0.299f, 0.587f, 0.114f));
-  cv::Mat gx, gy;
-  cv::Sobel(lum, gx, CV_32F, 1, 0, 3, 1.0 / 8, 0, cv::BORDER_REPLICATE);
-  cv::Sobel(lum, gy, CV_32F, 0, 1, 3, 1.0 / 8, 0, cv::BORDER_REPLICATE);
-  FieldGrid g(ref.cols, ref.rows);
-  for (int y = 0; y < ref.rows; ++y) {
-    const float* px = gx.ptr<float>(y);
-    const float* py = gy.ptr<float>(y);
-    for (int x = 0; x < ref.cols; ++x) g.at(x, y) = Vec2f(px[x], py[x]);
+/// The Sobel gradient of a reference's luminance, in buffers reused from
+/// layer to layer (a 4K layer would otherwise fault in ~175 MB afresh).
+class LuminanceGradient {
+ public:
+  /// The gradient of `ref` (CV_32FC3, 0-255), valid until the next call.
+  const FieldGrid& operator()(const cv::Mat& ref) {
+    cv::transform(ref, lum_, cv::Matx13f(0.299f, 0.587f, 0.114f));
+    cv::Sobel(lum_, gx_, CV_32F, 1, 0, 3, 1.0 / 8, 0, cv::BORDER_REPLICATE);
+    cv::Sobel(lum_, gy_, CV_32F, 0, 1, 3, 1.0 / 8, 0, cv::BORDER_REPLICATE);
+    if (grid_.width != ref.cols || grid_.height != ref.rows) grid_ = FieldGrid(ref.cols, ref.rows);
+    parallelFor(ref.rows, [&](int y) {
+      const float* px = gx_.ptr<float>(y);
+      const float* py = gy_.ptr<float>(y);
+      for (int x = 0; x < ref.cols; ++x) grid_.at(x, y) = Vec2f(px[x], py[x]);
+    });
+    return grid_;
   }
-  return g;
-}
+
+ private:
+  cv::Mat lum_, gx_, gy_;
+  FieldGrid grid_;
+};
 
 // ---- strokes ------------------------------------------------------------
 
@@ -388,6 +396,7 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
   const CanvasView view{canvas.data(), flags.data(), W, H};
   // Stroke storage, per chunk of cell rows, reused from layer to layer.
   std::vector<CellRowStrokes> chunks(kChunks);
+  LuminanceGradient luminanceGradient;  // Gradient and Blend
   // Per block, the strokes touching it in painting order:
   // binned[binStart[b], binStart[b + 1]); binOffset is scratch of the binning.
   std::vector<int> binned, binStart, binOffset;
@@ -410,9 +419,8 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
       cv::GaussianBlur(src, ref, cv::Size(k, k), sigma, sigma, cv::BORDER_REFLECT_101);
     }
     else ref = src;
-    FieldGrid gradient;
-    if (guide.direction != Direction::Field) gradient = luminanceGradient(ref);
-    const DirectionSampler dir(guide, &gradient);
+    const FieldGrid* gradient = guide.direction != Direction::Field ? &luminanceGradient(ref) : nullptr;
+    const DirectionSampler dir(guide, gradient);
 
     LayerContext L;
     L.W = W;
