@@ -7,6 +7,7 @@
 #include <mutex>
 #include <numeric>
 #include <string>
+#include <utility>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -483,28 +484,28 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
     const int nBlockRows = (H + kBlockRows - 1) / kBlockRows;
     const int nBlockCols = (W + kBlockCols - 1) / kBlockCols;
     const int nBlocks = nBlockRows * nBlockCols;
-    // Binning in slices of the painting order, in parallel: count per slice
-    // and block, turn the counts into offsets, then fill.
+    // Slice c of the painting order, [first, second).
+    const auto slice = [&](int c) {
+      return std::pair<int, int>(static_cast<int>(static_cast<long long>(c) * nStrokes / kBinSlices),
+                                 static_cast<int>(static_cast<long long>(c + 1) * nStrokes / kBinSlices));
+    };
     // The boxes in painting order.
     paintBoxes.resize(nStrokes);
     parallelFor(kBinSlices, [&](int c) {
-      const int k0 = static_cast<int>(static_cast<long long>(c) * nStrokes / kBinSlices);
-      const int k1 = static_cast<int>(static_cast<long long>(c + 1) * nStrokes / kBinSlices);
+      const auto [k0, k1] = slice(c);
       for (int k = k0; k < k1; ++k) {
         const RasterStroke& s = strokes[order[k]].stroke;
         paintBoxes[k] = {s.rowBegin, s.rowEnd, s.colBegin, s.colEnd};
       }
     });
+    // Binning by slices of the painting order, in parallel: count per slice
+    // and block, turn the counts into offsets, then fill.
     const auto forBlocksOf = [&](int k, auto&& f) {
       const detail::PixelBox& s = paintBoxes[k];
       if (s.rowEnd <= s.rowBegin || s.colEnd <= s.colBegin) return;
       for (int by = s.rowBegin / kBlockRows; by <= (s.rowEnd - 1) / kBlockRows; ++by)
         for (int bx = s.colBegin / kBlockCols; bx <= (s.colEnd - 1) / kBlockCols; ++bx)
           f(by * nBlockCols + bx);
-    };
-    const auto slice = [&](int c) {
-      return std::pair<int, int>(static_cast<int>(static_cast<long long>(c) * nStrokes / kBinSlices),
-                                 static_cast<int>(static_cast<long long>(c + 1) * nStrokes / kBinSlices));
     };
     binOffset.assign(static_cast<size_t>(kBinSlices) * nBlocks, 0);
     parallelFor(kBinSlices, [&](int c) {
