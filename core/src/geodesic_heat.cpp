@@ -65,9 +65,9 @@ HeatGeodesics::HeatGeodesics(std::shared_ptr<const Mesh> mesh, const HeatGeodesi
     A.coeffRef(v, v) += mass_[v];
     B.coeffRef(v, v) += shift * mass_[v] / (h * h);
   }
-  heat_ = std::make_shared<const SparseCholesky<double>>(A);
+  heat_ = std::make_shared<const SparseCholesky<double>>(A, threads_);
   if (!heat_->ok()) throw SolverError("heat geodesics: factorising M + tL failed (degenerate mesh?)");
-  poisson_ = std::make_shared<const SparseCholesky<double>>(B);
+  poisson_ = std::make_shared<const SparseCholesky<double>>(B, threads_);
   if (!poisson_->ok()) throw SolverError("heat geodesics: factorising the cotangent Laplacian failed");
 
   grad_ops_.resize(m.numFaces());

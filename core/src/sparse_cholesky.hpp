@@ -1,11 +1,16 @@
 #pragma once
-// Internal: factorisation of a sparse symmetric (Hermitian) positive
-// definite matrix, reused for many solves. With CHOLMOD (VFD_HAVE_CHOLMOD,
-// Debian libsuitesparse-dev) it is CHOLMOD's supernodal Cholesky, several
-// times faster to factor and to solve on large meshes; without it Eigen's
-// SimplicialLDLT, so that vfd_core still builds with Eigen alone.
+// Internal: Cholesky factorisation L L^H = P A P^T of a sparse symmetric
+// (Hermitian) positive definite matrix, reused for many solves. The factor
+// is computed by CHOLMOD (VFD_HAVE_CHOLMOD, Debian libsuitesparse-dev) with
+// a METIS nested-dissection ordering, or by Eigen's SimplicialLLT (AMD
+// ordering) so that vfd_core still builds with Eigen alone. The solves are
+// our own: a forward substitution that skips zero entries (a point source's
+// right-hand side touches only its elimination-tree path) and both
+// substitutions split over the two largest independent subtrees, run on two
+// threads with the same arithmetic as on one.
 #include <Eigen/SparseCore>
 #include <memory>
+#include <vector>
 
 namespace vfd {
 
@@ -15,21 +20,36 @@ class SparseCholesky {
   using Matrix = Eigen::SparseMatrix<Scalar>;
   using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
 
-  /// Factorises a (both triangles stored; the lower one is read).
-  explicit SparseCholesky(const Matrix& a);
-  ~SparseCholesky();
-  SparseCholesky(const SparseCholesky&) = delete;
-  SparseCholesky& operator=(const SparseCholesky&) = delete;
+  /// Factorises a (both triangles stored; the lower one is read). threads:
+  /// workers for the solves (0 = all hardware threads; at most two are used).
+  explicit SparseCholesky(const Matrix& a, int threads = 0);
 
   /// False when the factorisation failed (not positive definite).
-  bool ok() const;
-  /// Solves a x = b. Safe to call from several threads (CHOLMOD's workspace
-  /// is shared by the solves of one factorisation, so they are serialised).
+  bool ok() const { return ok_; }
+  /// Entries of L.
+  long long factorNonZeros() const { return static_cast<long long>(values_.size()); }
+  /// Solves a x = b. Safe to call from several threads.
   Vector solve(const Vector& b) const;
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  // Substitutions over one part's columns (increasing for forward,
+  // decreasing for backward). forward writes updates of rows inside the part
+  // to y and of rows outside it (common ancestors) to outside.
+  void forward(int part, Scalar* y, Scalar* outside) const;
+  void backward(int part, Scalar* y) const;
+
+  int n_ = 0;
+  int threads_ = 0;
+  bool ok_ = false;
+  std::vector<int> perm_;  // row k of P A P^T is row perm_[k] of a
+  // L in compressed columns: the diagonal first, then the rows inside the
+  // column's part, then (from inside_end_[j]) those outside it.
+  std::vector<int> colptr_, inside_end_, rows_;
+  std::vector<Scalar> values_;
+  // Columns of the two largest independent subtrees of the elimination tree
+  // (parts 1 and 2) and of the rest, their common ancestors (part 0), each
+  // in increasing order.
+  std::vector<int> part_cols_[3];
 };
 
 }  // namespace vfd

@@ -177,6 +177,33 @@ TEST(HeatGeodesics, SphereDistanceConvergesAndFactorisationIsReused) {
   }
 }
 
+// The stored factorisation solves M + tL exactly (to rounding) for a point
+// source (its forward substitution skips the zero entries) and for a dense
+// right-hand side, and gives bit-identical results on one or two threads
+// (the elimination tree is split the same way for both).
+TEST(HeatGeodesics, DiffuseSolvesTheHeatSystemOnAnyThreadCount) {
+  auto mesh = std::make_shared<Mesh>(makeIcosphere(1.0, 6));  // 40962 vertices: two workers
+  const int n = mesh->numVertices();
+  Eigen::VectorXd point = Eigen::VectorXd::Zero(n), dense(n);
+  point[123] = 0.7;
+  point[124] = 0.3;
+  for (int v = 0; v < n; ++v) dense[v] = std::sin(3.0 * mesh->position(v).x()) + mesh->position(v).z();
+  HeatGeodesicOptions o;
+  o.threads = 1;
+  const HeatGeodesics one(mesh, o);
+  o.threads = 2;
+  const HeatGeodesics two(mesh, o);
+  Eigen::SparseMatrix<double> A = cotanLaplacian(*mesh) * one.time();
+  for (int v = 0; v < n; ++v) A.coeffRef(v, v) += one.mass()[v];
+  for (const Eigen::VectorXd* rhs : {&point, &dense}) {
+    const Eigen::VectorXd u = one.diffuse(*rhs);
+    EXPECT_LT((A * u - *rhs).norm(), 1e-12 * rhs->norm());
+    EXPECT_TRUE(u == two.diffuse(*rhs));
+  }
+  const SurfacePoint src{77, Vec3(0.1, 0.6, 0.3)};
+  EXPECT_EQ(one.distance(src), two.distance(src));
+}
+
 TEST(HeatGeodesics, FlatGridAndOtherComponentsAreInfinite) {
   const Mesh a = makePlaneGrid(1.0, 1.0, 32, 32);
   std::vector<Vec3> p = a.positions();
