@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <thread>
 
 #include "sparse_cholesky.hpp"
 #include "vfd/core/errors.hpp"
@@ -107,25 +108,32 @@ std::vector<double> HeatGeodesics::distance(const SurfacePoint& source) const {
   for (int c = 0; c < 3; ++c) delta[m.face(source.face)[c]] += source.bary[c];
   const Eigen::VectorXd u = heat_->solve(delta);
 
-  // X = -grad u / |grad u| per face (zero where the gradient vanishes).
-  std::vector<Vec3> X(nf);
-  parallelChunks(nf, threads_, [&](long long lo, long long hi, int) {
-    for (long long f = lo; f < hi; ++f) {
-      const auto& t = m.face(static_cast<int>(f));
-      const Vec3 g = u[t[0]] * grad_ops_[f][0] + u[t[1]] * grad_ops_[f][1] + u[t[2]] * grad_ops_[f][2];
+  // Integrated divergence of X = -grad u / |grad u| (zero where the gradient
+  // vanishes) at the vertices, face by face. The faces are always split in
+  // two halves, the second accumulating into its own buffer, so that the sum
+  // is the same on one thread or two.
+  Eigen::VectorXd div = Eigen::VectorXd::Zero(n), div_second = Eigen::VectorXd::Zero(n);
+  auto accumulate = [&](int begin, int end, double* out) {
+    for (int f = begin; f < end; ++f) {
+      const auto& t = m.face(f);
+      const auto& ops = grad_ops_[f];
+      const Vec3 g = u[t[0]] * ops[0] + u[t[1]] * ops[1] + u[t[2]] * ops[2];
       const double len = g.norm();
-      X[f] = len > 0.0 ? Vec3(-g / len) : Vec3::Zero();
+      if (!(len > 0.0)) continue;
+      const Vec3 X = -g / len;
+      for (int c = 0; c < 3; ++c) out[t[c]] += div_ops_[3 * f + c].dot(X);
     }
-  });
-  // Integrated divergence of X at the vertices, gathered over each fan.
-  Eigen::VectorXd div(n);
-  parallelChunks(n, threads_, [&](long long lo, long long hi, int) {
-    for (int v = static_cast<int>(lo); v < hi; ++v) {
-      double sum = 0.0;
-      for (int h : m.outgoing(v)) sum += div_ops_[h].dot(X[Mesh::faceOf(h)]);
-      div[v] = sum;
-    }
-  });
+  };
+  const int half = nf / 2;
+  if (chunkWorkers(nf, threads_, 16384) > 1) {
+    std::thread second([&] { accumulate(half, nf, div_second.data()); });
+    accumulate(0, half, div.data());
+    second.join();
+  } else {
+    accumulate(0, half, div.data());
+    accumulate(half, nf, div_second.data());
+  }
+  div += div_second;
   // L phi = -div (L positive semi-definite); project out the constant part
   // per component so the shifted system stays accurate.
   std::vector<double> sum(m.numComponents(), 0.0);

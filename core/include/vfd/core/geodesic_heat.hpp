@@ -3,8 +3,8 @@
 // diffuse heat from the source for a short time t, normalise its gradient,
 // and recover the distance whose gradient best matches it by a Poisson solve.
 // Both sparse systems (M + tL and L) are factorised once in the constructor
-// (CHOLMOD's supernodal Cholesky when built with it, else Eigen's
-// SimplicialLDLT) and reused for every source.
+// (CHOLMOD with a METIS ordering when built with it, else Eigen's
+// SimplicialLLT) and reused for every source.
 #include <Eigen/SparseCore>
 #include <array>
 #include <memory>
@@ -21,8 +21,9 @@ struct HeatGeodesicOptions {
   /// Diffusion time t = time_factor * h^2, h the mean edge length (the paper's
   /// recommendation is 1).
   double time_factor = 1.0;
-  /// Worker threads for the per-face work of a distance (0 = all hardware
-  /// threads); the result does not depend on it.
+  /// Worker threads for the solves and the per-face work of a distance
+  /// (0 = all hardware threads; at most two are used); the result does not
+  /// depend on it.
   int threads = 0;
 };
 
