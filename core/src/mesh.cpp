@@ -84,6 +84,7 @@ Mesh::Mesh(std::vector<Vec3> positions, std::vector<Eigen::Vector3i> triangles,
 Mesh::Mesh(GridTag, std::vector<Vec3> positions, std::vector<Eigen::Vector3i> triangles, int nx,
            int ny, const MeshBuildOptions& options)
     : positions_(std::move(positions)), faces_(std::move(triangles)) {
+  validate(options.threads);  // e.g. an infinite size gives non-finite positions
   buildGridAdjacency(nx, ny, options.threads);
   buildGeometry(options);
 }

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <numbers>
 #include <string>
 #include <tuple>
@@ -67,6 +68,17 @@ TEST(PlaneGrid, ClosedFormAdjacencyEqualsGenericConstruction) {
     const Mesh grid = makePlaneGrid(w, h, nx, ny);
     test::expectConsistentAdjacency(grid);
     test::expectIdenticalMeshes(grid, Mesh(grid.positions(), grid.faces()));
+  }
+}
+
+// The closed-form path rejects what the generic one rejects, with the same
+// message (an infinite size gives a non-finite position).
+TEST(PlaneGrid, InfiniteSizeIsRejectedLikeTheGenericConstruction) {
+  try {
+    makePlaneGrid(std::numeric_limits<double>::infinity(), 1.0, 4, 3);
+    FAIL() << "no exception";
+  } catch (const InvalidInputError& e) {
+    EXPECT_STREQ(e.what(), "vertex 0 has a non-finite coordinate");
   }
 }
 
