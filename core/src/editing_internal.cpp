@@ -151,7 +151,22 @@ FaceRegion blockRegion(const Mesh& mesh, const FlowRegionGrower& grower, const F
 
 FaceRegion capsuleFaces(const Mesh& mesh, const Vec3& p, const Vec3& q, double radius) {
   std::vector<char> mask(mesh.numFaces(), 0);
-  if (radius > 0) {
+  if (radius > 0 && mesh.isPlanar()) {
+    // One pass: a face's centroid tested against the three disks.
+    const Vec3 centers[3] = {p, Vec3(0.5 * (p + q)), q};
+    const double r2 = radius * radius;
+    for (int f = 0; f < mesh.numFaces(); ++f) {
+      const auto& t = mesh.face(f);
+      const Vec3 c = (mesh.position(t[0]) + mesh.position(t[1]) + mesh.position(t[2])) / 3.0;
+      for (const Vec3& o : centers) {
+        const double dx = c.x() - o.x(), dy = c.y() - o.y();
+        if (dx * dx + dy * dy <= r2) {
+          mask[f] = 1;
+          break;
+        }
+      }
+    }
+  } else if (radius > 0) {
     for (const Vec3& c : {p, Vec3(0.5 * (p + q)), q}) {
       Region disk;
       disk.kind = Region::Kind::Disk;

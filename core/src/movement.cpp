@@ -112,8 +112,10 @@ Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& si
     for (int c = 0; c < 3; ++c) w[c] = J * (m.cornerLocal(T, c) - xt);
     return w;
   };
+  // One copy of W whose three values at T are set per candidate (the
+  // fluxes across T's edges only read those).
+  VectorField probe = W;
   auto leavesT = [&](const std::array<Vec2, 3>& w) {
-    VectorField probe = W;
     for (int c = 0; c < 3; ++c) probe.setValue(tv[c], w[c]);
     for (int c = 0; c < 3; ++c) {
       const Vec2 fl = halfedgeFlux(probe, 3 * T + c);

@@ -199,9 +199,12 @@ VectorField RegionSmoother::smooth(const VectorField& field) const {
   if (free_.empty()) return out;
   const int nv = mesh_->numVertices();
   if (planar_) {
-    Eigen::MatrixX2d all(nv, 2);
-    for (int v = 0; v < nv; ++v) all.row(v) = field.value(v).transpose();
-    const std::optional<Eigen::MatrixX2d> x = solveReal(fixed_real_ * all);
+    // fixed_real_ * (all values), reading only the fixed vertices it names.
+    Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(fixed_real_.rows(), 2);
+    for (int v = 0; v < fixed_real_.outerSize(); ++v)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(fixed_real_, v); it; ++it)
+        rhs.row(it.row()) += it.value() * field.value(v).transpose();
+    const std::optional<Eigen::MatrixX2d> x = solveReal(rhs);
     if (!x) throw SolverError("smoothing: sparse solve failed");
     for (size_t i = 0; i < free_.size(); ++i) out.setValue(free_[i], x->row(i).transpose());
   } else {
