@@ -14,6 +14,11 @@
 //   complex: |Re| <= center_tolerance * |lambda| center (ccw when J(1,0) >
 //   J(0,1), i.e. positive curl, else cw), otherwise repelling focus (Re > 0)
 //   or attracting focus (Re < 0).
+// A singularity at (within vertex_tolerance, barycentrically, of) a vertex
+// with non-zero angle defect has a neighbourhood spanning that vertex's whole
+// 1-ring: its Jacobian is vertexJacobian (fitted in the vertex's tangent plane
+// over the 1-ring, §6.2.1), rotated into the reporting face's frame along the
+// corner's first edge, so every incident face gives the same type.
 // The default center tolerance 2e-2 accepts a spiral whose radius changes by
 // less than ~13 % per turn as a center. Sampling a designed center (whose
 // analytic field is divergence-free) on triangles of edge h leaves a
@@ -40,6 +45,9 @@ struct SingularityOptions {
   /// Relative tolerance |Re lambda| / |lambda| below which complex
   /// eigenvalues make a center rather than a focus.
   double center_tolerance = 2e-2;
+  /// A singularity whose barycentric coordinate of a non-Euclidean vertex is
+  /// at least 1 - vertex_tolerance sits at that vertex (see above).
+  double vertex_tolerance = 1e-8;
   /// Worker threads for the per-face index pass (0 = all hardware threads).
   int threads = 0;
 };
