@@ -450,9 +450,9 @@ void Mesh::buildGeometry(const MeshBuildOptions& options) {
   total_angles_.resize(n);
   angle_scale_.resize(n);
   halfedge_angles_.resize(3 * m);
-  corner_transport_cs_.resize(3 * m);
+  std::vector<char> nonzero_transport(chunkWorkers(n, threads), 0);
   const double tol = options.flat_tolerance * std::max(mean_edge_length_, 1e-300);
-  forChunks(n, threads, [&](long long vb, long long ve, int) {
+  forChunks(n, threads, [&](long long vb, long long ve, int worker) {
     std::vector<int> by_halfedge;
     for (int v = static_cast<int>(vb); v < ve; ++v) {
       const std::span<const int> fan = outgoing(v);
@@ -489,7 +489,6 @@ void Mesh::buildGeometry(const MeshBuildOptions& options) {
           // The same frame gives the same local edge: the transport is 0.
           if (sameBits(ff.e1, fr.e1) && sameBits(ff.e2, fr.e2)) {
             corner_transport_[h] = 0.0;
-            corner_transport_cs_[h] = Vec2(1.0, 0.0);
             phi += corner_angles_[h] / r;
             continue;
           }
@@ -500,8 +499,22 @@ void Mesh::buildGeometry(const MeshBuildOptions& options) {
         const Vec2 d = ff.toLocal(edge);
         transport = wrapAngle(std::atan2(d.y(), d.x()) - halfedge_angles_[h]);
         corner_transport_[h] = transport;
-        corner_transport_cs_[h] = transport == 0.0 ? Vec2(1.0, 0.0) : Vec2(std::cos(transport), std::sin(transport));
+        if (transport != 0.0 || std::signbit(transport)) nonzero_transport[worker] = 1;
       }
+    }
+  });
+  // Cached cos/sin, unless every transport is exactly +0 (then nothing is
+  // stored and the accessors return 0, 1, 0).
+  zero_transport_ = std::find(nonzero_transport.begin(), nonzero_transport.end(), 1) == nonzero_transport.end();
+  if (zero_transport_) {
+    LargeArray<double>().swap(corner_transport_);
+    return;
+  }
+  corner_transport_cs_.resize(3 * m);
+  forChunks(3LL * m, threads, [&](long long b, long long e, int) {
+    for (long long h = b; h < e; ++h) {
+      const double a = corner_transport_[h];
+      corner_transport_cs_[h] = a == 0.0 ? Vec2(1.0, 0.0) : Vec2(std::cos(a), std::sin(a));
     }
   });
 }

@@ -133,9 +133,13 @@ class Mesh {
   /// the vertex at corner c into the frame of face f along the corner's first
   /// edge (c -> c+1): the transport mu of Eq. 10 at Euclidean angle 0. Exactly
   /// 0 on a planar mesh. cos/sin are cached.
-  double cornerTransport(int f, int c) const { return corner_transport_[3 * f + c]; }
-  double cornerTransportCos(int f, int c) const { return corner_transport_cs_[3 * f + c].x(); }
-  double cornerTransportSin(int f, int c) const { return corner_transport_cs_[3 * f + c].y(); }
+  double cornerTransport(int f, int c) const { return zero_transport_ ? 0.0 : corner_transport_[3 * f + c]; }
+  double cornerTransportCos(int f, int c) const {
+    return zero_transport_ ? 1.0 : corner_transport_cs_[3 * f + c].x();
+  }
+  double cornerTransportSin(int f, int c) const {
+    return zero_transport_ ? 0.0 : corner_transport_cs_[3 * f + c].y();
+  }
   /// True when all three vertices of f are Euclidean: the interpolated field is
   /// then exactly affine in the face (planar meshes: every face).
   bool isLinearFace(int f) const;
@@ -178,6 +182,8 @@ class Mesh {
   LargeArray<Frame> face_frames_, vertex_frames_;
   LargeArray<double> corner_angles_, total_angles_, angle_scale_, halfedge_angles_;
   LargeArray<Vec2> corner_local_;
+  // Not stored when every corner transport is exactly 0 (planar meshes).
+  bool zero_transport_ = false;
   LargeArray<double> corner_transport_;
   LargeArray<Vec2> corner_transport_cs_;
   double mean_edge_length_ = 0;
