@@ -1,5 +1,9 @@
 // The `vfd` command line (DESIGN.md §6). Subcommands register themselves from
 // their own files (cmd_*.cpp); see cli_common.hpp.
 #include "cli_common.hpp"
+#include "vfd/core/process_memory.hpp"
 
-int main(int argc, char** argv) { return vfd::cli::run(argc, argv); }
+int main(int argc, char** argv) {
+  vfd::keepFreedMemoryForReuse();
+  return vfd::cli::run(argc, argv);
+}

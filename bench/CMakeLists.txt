@@ -1,8 +1,8 @@
 # Google Benchmark programs (-DVFD_BUILD_BENCH=ON); never part of ctest.
 # Run e.g. `build/bench/vfd_bench_core --benchmark_repetitions=5 --benchmark_report_aggregates_only=true`.
 function(vfd_benchmark name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE benchmark::benchmark)
+  add_executable(${name} ${ARGN} ${CMAKE_CURRENT_SOURCE_DIR}/bench_process.cpp)
+  target_link_libraries(${name} PRIVATE vfd_core benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE VFD_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
                                              VFD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   vfd_warnings(${name})

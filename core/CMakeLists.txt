@@ -25,6 +25,7 @@ add_library(vfd_core
   src/mesh_io_ply.cpp
   src/poincare_index.cpp
   src/polar_map.cpp
+  src/process_memory.cpp
   src/region.cpp
   src/region_growing.cpp
   src/report_io.cpp
