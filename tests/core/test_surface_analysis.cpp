@@ -4,6 +4,7 @@
 #include <memory>
 #include <random>
 
+#include "core/random_field.hpp"
 #include "vfd/core/analysis.hpp"
 #include "vfd/core/elements.hpp"
 #include "vfd/core/face_quantities.hpp"
@@ -17,13 +18,7 @@
 namespace vfd {
 namespace {
 
-VectorField randomField(std::shared_ptr<const Mesh> mesh, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> g;
-  VectorField field(mesh);
-  for (int v = 0; v < mesh->numVertices(); ++v) field.setValue(v, Vec2(g(rng), g(rng)));
-  return field;
-}
+using test::randomField;
 
 // Eq. 11/12: per-triangle curl and divergence are edge integrals of a field
 // that is linear and continuous along every edge, so over a closed mesh they

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <random>
 
+#include "core/random_field.hpp"
 #include "surface_test_meshes.hpp"
 #include "test_support.hpp"
 #include "vfd/core/design_field.hpp"
@@ -200,13 +201,7 @@ TEST(SurfaceField, TwoCentersOnTorus) {
 
 // ---- Eq. 10 on curved meshes
 
-VectorField randomField(std::shared_ptr<const Mesh> mesh, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> g;
-  VectorField field(mesh);
-  for (int v = 0; v < mesh->numVertices(); ++v) field.setValue(v, Vec2(g(rng), g(rng)));
-  return field;
-}
+using test::randomField;
 
 // Vector in face f's frame -> (along edge h, perpendicular into f's side).
 Vec2 edgeCoordinates(const Vec2& dir, const Vec2& v) {
