@@ -20,6 +20,7 @@ vfd_test_executable(vfd_core_tests
   core/test_cancellation.cpp
   core/test_design_field.cpp
   core/test_design_io.cpp
+  core/test_edit_checks.cpp
   core/test_edits.cpp
   core/test_elements.cpp
   core/test_generators.cpp
@@ -30,6 +31,7 @@ vfd_test_executable(vfd_core_tests
   core/test_mesh_io.cpp
   core/test_polar_map.cpp
   core/test_region.cpp
+  core/test_region_sets.cpp
   core/test_region_growing.cpp
   core/test_report_io.cpp
   core/test_sample_grid.cpp

@@ -55,17 +55,20 @@ void filterFlicker(std::vector<char>& s, size_t min_len) {
 }  // namespace
 
 ConleyIndex conleyIndex(const VectorField& field, const FaceRegion& region, int min_arc_edges) {
+  return conleyIndex(field, region, regionStructure(field.mesh(), region), min_arc_edges);
+}
+
+ConleyIndex conleyIndex(const VectorField& field, const FaceRegion& region,
+                        const RegionStructure& structure, int min_arc_edges) {
   ConleyIndex ci;
-  const Mesh& m = field.mesh();
   if (region.empty()) return ci;
-  const ComponentLabels labels = regionComponents(m, region);
-  const std::vector<int>& comp = labels.label;
-  const int ncomp = labels.count;
-  std::vector<int> arcs(ncomp, 0), loops(ncomp, 0), full(ncomp, 0), chi(ncomp, 0);
-  const auto boundary = regionBoundaryLoops(m, region);
-  ci.boundary_loops = static_cast<int>(boundary.size());
-  for (const auto& loop : boundary) {
-    const int k = comp[Mesh::faceOf(loop.front())];
+  const int ncomp = structure.components.count;
+  const std::vector<int>& chi = structure.component_euler;
+  std::vector<int> arcs(ncomp, 0), loops(ncomp, 0), full(ncomp, 0);
+  ci.boundary_loops = static_cast<int>(structure.loops.size());
+  for (size_t l = 0; l < structure.loops.size(); ++l) {
+    const std::vector<int>& loop = structure.loops[l];
+    const int k = structure.loop_component[l];
     ++loops[k];
     // Exit signs at both ends of every edge, in boundary order (cyclic).
     std::vector<char> s;
@@ -89,15 +92,6 @@ ConleyIndex conleyIndex(const VectorField& field, const FaceRegion& region, int 
       ci.exit_arcs += runs;
     }
   }
-  // Euler characteristic per component: V - E + F, counting each vertex and
-  // edge once per component (components share no edge; a vertex shared by two
-  // components is counted in both, as their disjoint union would).
-  std::vector<std::vector<int>> comp_faces(ncomp);
-  for (int f : region.faces()) comp_faces[comp[f]].push_back(f);
-  for (int k = 0; k < ncomp; ++k) {
-    const FaceRegion part(m.numFaces(), comp_faces[k]);
-    chi[k] = regionTopology(m, part).euler;
-  }
   for (int k = 0; k < ncomp; ++k) {
     const int b0 = (arcs[k] == 0 && full[k] == 0) ? 1 : 0;
     const int b2 = (full[k] == loops[k] && loops[k] > 0) ? 1 : 0;
@@ -119,7 +113,8 @@ ConleyCheck checkConleyConditions(const VectorField& field, const PoincareIndexR
       out.reason = "the region does not contain the singularity in face " + std::to_string(f);
       return out;
     }
-  if (!regionTopology(m, region).simplyConnected()) {
+  const RegionStructure structure = regionStructure(m, region);
+  if (!structure.topology.simplyConnected()) {
     out.reason = "the region is not simply connected";
     return out;
   }
@@ -128,7 +123,7 @@ ConleyCheck checkConleyConditions(const VectorField& field, const PoincareIndexR
       out.reason = "the region contains another singularity (face " + std::to_string(f) + ")";
       return out;
     }
-  out.index = conleyIndex(field, region, min_arc_edges);
+  out.index = conleyIndex(field, region, structure, min_arc_edges);
   const bool good = kind == BlockKind::Trivial ? out.index.trivial() : out.index.isSource();
   if (!good) {
     out.reason = std::string("the region's Conley index is ") + out.index.describe() + ", not " +

@@ -97,12 +97,34 @@ GammaResult gammaSearch(double delta, const std::function<FaceRegion(double)>& r
   return best;
 }
 
+namespace {
+// True when faceIndex(field, f) is certainly 0, decided without its atan2s. On
+// a planar mesh faceIndex sums, over the face's edges, the angle atan2(cross,
+// dot) between the corner values (frames coincide, no corner turn), with
+// exactly the dot products below. When all three are positive, each angle is
+// within (-pi/2, pi/2) and the three values lie in an open half-plane, so
+// the angles sum to 0 up to a few ulps and round to index 0. Exactly-zero
+// values (faceIndex perturbs them) are left to faceIndex.
+bool indexCertainlyZero(const VectorField& field, int f) {
+  const Mesh& m = field.mesh();
+  if (!m.isPlanar()) return false;
+  Vec2 w[3];
+  for (int c = 0; c < 3; ++c) {
+    const Vec2& x = field.value(m.face(f)[c]);
+    if (x.x() == 0.0 && x.y() == 0.0) return false;
+    w[c] = field.transported(f, c, 0.0);
+  }
+  return w[0].dot(w[1]) > 0.0 && w[1].dot(w[2]) > 0.0 && w[2].dot(w[0]) > 0.0;
+}
+}  // namespace
+
 bool regionIndicesAre(const VectorField& field, const FaceRegion& region,
                       const std::vector<std::pair<int, int>>& expected) {
   for (int f : region.faces()) {
     int want = 0;
     for (const auto& [g, idx] : expected)
       if (g == f) want = idx;
+    if (want == 0 && indexCertainlyZero(field, f)) continue;
     if (faceIndex(field, f) != want) return false;
   }
   return true;
@@ -118,17 +140,16 @@ VectorField writeBack(const VectorField& original, const VectorField& working,
 FaceRegion growthFaces(const Mesh& mesh, const std::vector<Singularity>& sings,
                        const std::vector<int>& keep, const Vec3& p, const Vec3& q,
                        double radius) {
-  std::vector<char> mask(mesh.numFaces(), 1);
+  Region spec;  // the whole mesh, or the disk about the midpoint
   if (radius > 0) {
-    Region disk;
-    disk.kind = Region::Kind::Disk;
-    disk.center = 0.5 * (p + q);
-    disk.radius = radius;
-    mask = regionFromSpec(mesh, disk).mask();
+    spec.kind = Region::Kind::Disk;
+    spec.center = 0.5 * (p + q);
+    spec.radius = radius;
   }
-  for (const auto& s : sings) mask[s.point.face] = 0;
-  for (int f : keep) mask[f] = 1;
-  return FaceRegion::fromMask(std::move(mask));
+  std::vector<int> singular;
+  for (const auto& s : sings) singular.push_back(s.point.face);
+  const int nf = mesh.numFaces();
+  return regionFromSpec(mesh, spec).minus(FaceRegion(nf, singular)).united(FaceRegion(nf, keep));
 }
 
 FaceRegion blockRegion(const Mesh& mesh, const FlowRegionGrower& grower, const FaceRegion& omega,
@@ -143,40 +164,40 @@ FaceRegion blockRegion(const Mesh& mesh, const FlowRegionGrower& grower, const F
   for (int f : n)
     if (allowed.contains(f)) seeds.push_back(f);
   const FaceRegion back = grower.grow(seeds, FlowDirection::Backward, allowed);
-  std::vector<char> mask = omega.intersection(back).mask();
-  for (int f : extra.faces()) mask[f] = 1;
-  FaceRegion r = connectedComponent(mesh, FaceRegion::fromMask(std::move(mask)), seed);
+  FaceRegion r = connectedComponent(mesh, omega.intersection(back).united(extra), seed);
   return fill ? fillHoles(mesh, r, keep_out) : r;
 }
 
 FaceRegion capsuleFaces(const Mesh& mesh, const Vec3& p, const Vec3& q, double radius) {
-  std::vector<char> mask(mesh.numFaces(), 0);
-  if (radius > 0 && mesh.isPlanar()) {
-    // One pass: a face's centroid tested against the three disks.
-    const Vec3 centers[3] = {p, Vec3(0.5 * (p + q)), q};
-    const double r2 = radius * radius;
-    for (int f = 0; f < mesh.numFaces(); ++f) {
-      const auto& t = mesh.face(f);
-      const Vec3 c = (mesh.position(t[0]) + mesh.position(t[1]) + mesh.position(t[2])) / 3.0;
-      for (const Vec3& o : centers) {
-        const double dx = c.x() - o.x(), dy = c.y() - o.y();
-        if (dx * dx + dy * dy <= r2) {
-          mask[f] = 1;
-          break;
-        }
-      }
-    }
-  } else if (radius > 0) {
-    for (const Vec3& c : {p, Vec3(0.5 * (p + q)), q}) {
+  const int nf = mesh.numFaces();
+  if (!(radius > 0)) return FaceRegion(nf);
+  const Vec3 centers[3] = {p, Vec3(0.5 * (p + q)), q};
+  if (!mesh.isPlanar()) {
+    FaceRegion r(nf);
+    for (const Vec3& c : centers) {
       Region disk;
       disk.kind = Region::Kind::Disk;
       disk.center = c;
       disk.radius = radius;
-      const FaceRegion d = regionFromSpec(mesh, disk);
-      for (int f : d.faces()) mask[f] = 1;
+      r = r.united(regionFromSpec(mesh, disk));
+    }
+    return r;
+  }
+  // One pass: a face's centroid tested against the three disks.
+  std::vector<int> faces;
+  const double r2 = radius * radius;
+  for (int f = 0; f < nf; ++f) {
+    const auto& t = mesh.face(f);
+    const Vec3 c = (mesh.position(t[0]) + mesh.position(t[1]) + mesh.position(t[2])) / 3.0;
+    for (const Vec3& o : centers) {
+      const double dx = c.x() - o.x(), dy = c.y() - o.y();
+      if (dx * dx + dy * dy <= r2) {
+        faces.push_back(f);
+        break;
+      }
     }
   }
-  return FaceRegion::fromMask(std::move(mask));
+  return FaceRegion(nf, faces);
 }
 
 EditOutcome failure(const VectorField& field, std::string message) {

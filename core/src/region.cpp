@@ -1,6 +1,8 @@
 #include "vfd/core/region.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <limits>
 #include <queue>
 #include <string>
@@ -9,47 +11,90 @@
 
 namespace vfd {
 
-FaceRegion::FaceRegion(int num_faces) : mask_(static_cast<size_t>(std::max(num_faces, 0)), 0) {}
+namespace {
+
+size_t wordsFor(int n) { return (static_cast<size_t>(std::max(n, 0)) + 63) / 64; }
+
+// Set bits of a bit array, in increasing order.
+std::vector<int> setBits(const std::vector<uint64_t>& bits) {
+  std::vector<int> out;
+  for (size_t i = 0; i < bits.size(); ++i)
+    for (uint64_t w = bits[i]; w; w &= w - 1)
+      out.push_back(static_cast<int>(64 * i) + std::countr_zero(w));
+  return out;
+}
+
+void setBit(std::vector<uint64_t>& bits, int i) { bits[i >> 6] |= uint64_t{1} << (i & 63); }
+bool testBit(const std::vector<uint64_t>& bits, int i) { return (bits[i >> 6] >> (i & 63)) & 1u; }
+
+}  // namespace
+
+FaceRegion::FaceRegion(int num_faces)
+    : num_faces_(std::max(num_faces, 0)), bits_(wordsFor(num_faces), 0), rank_(bits_.size(), 0) {}
 
 FaceRegion::FaceRegion(int num_faces, const std::vector<int>& faces) : FaceRegion(num_faces) {
   for (int f : faces) {
     if (f < 0 || f >= num_faces)
       throw InvalidInputError("region: face " + std::to_string(f) + " is not in [0, " +
                               std::to_string(num_faces) + ")");
-    mask_[f] = 1;
+    setBit(bits_, f);
   }
-  for (int f = 0; f < num_faces; ++f)
-    if (mask_[f]) faces_.push_back(f);
+  index();
 }
 
-FaceRegion FaceRegion::fromMask(std::vector<char> mask) {
-  FaceRegion r;
-  r.mask_ = std::move(mask);
-  for (int f = 0; f < static_cast<int>(r.mask_.size()); ++f)
-    if (r.mask_[f]) {
-      r.mask_[f] = 1;
-      r.faces_.push_back(f);
-    }
+FaceRegion FaceRegion::fromMask(const std::vector<char>& mask) {
+  FaceRegion r(static_cast<int>(mask.size()));
+  for (size_t f = 0; f < mask.size(); ++f)
+    if (mask[f]) setBit(r.bits_, static_cast<int>(f));
+  r.index();
   return r;
 }
 
+void FaceRegion::index() {
+  faces_ = setBits(bits_);
+  // rank_[i]: members before word i, read off the sorted face list.
+  size_t k = 0;
+  for (size_t i = 0; i < bits_.size(); ++i) {
+    while (k < faces_.size() && faces_[k] < static_cast<int>(64 * i)) ++k;
+    rank_[i] = static_cast<int>(k);
+  }
+}
+
+std::vector<char> FaceRegion::mask() const {
+  std::vector<char> m(static_cast<size_t>(num_faces_), 0);
+  for (int f : faces_) m[f] = 1;
+  return m;
+}
+
 void FaceRegion::insert(int f) {
-  if (mask_[f]) return;
-  mask_[f] = 1;
+  if (contains(f)) return;
+  setBit(bits_, f);
   faces_.insert(std::lower_bound(faces_.begin(), faces_.end(), f), f);
+  for (size_t i = static_cast<size_t>(f >> 6) + 1; i < rank_.size(); ++i) ++rank_[i];
 }
 
 FaceRegion FaceRegion::intersection(const FaceRegion& other) const {
-  std::vector<char> m(mask_.size(), 0);
-  for (int f : faces_)
-    if (other.mask_[f]) m[f] = 1;
-  return fromMask(std::move(m));
+  FaceRegion r(num_faces_);
+  for (size_t i = 0; i < bits_.size(); ++i)
+    r.bits_[i] = bits_[i] & (i < other.bits_.size() ? other.bits_[i] : 0);
+  r.index();
+  return r;
 }
 
 FaceRegion FaceRegion::minus(const FaceRegion& other) const {
-  std::vector<char> m = mask_;
-  for (int f : other.faces_) m[f] = 0;
-  return fromMask(std::move(m));
+  FaceRegion r(num_faces_);
+  for (size_t i = 0; i < bits_.size(); ++i)
+    r.bits_[i] = bits_[i] & ~(i < other.bits_.size() ? other.bits_[i] : 0);
+  r.index();
+  return r;
+}
+
+FaceRegion FaceRegion::united(const FaceRegion& other) const {
+  FaceRegion r(num_faces_);
+  for (size_t i = 0; i < bits_.size(); ++i)
+    r.bits_[i] = bits_[i] | (i < other.bits_.size() ? other.bits_[i] : 0);
+  r.index();
+  return r;
 }
 
 namespace {
@@ -107,9 +152,12 @@ std::vector<double> edgeDistances(const Mesh& mesh, const Vec3& p) {
 
 FaceRegion regionFromSpec(const Mesh& mesh, const Region& spec) {
   const int nf = mesh.numFaces();
+  std::vector<int> faces;
   switch (spec.kind) {
     case Region::Kind::Whole:
-      return FaceRegion::fromMask(std::vector<char>(nf, 1));
+      faces.resize(static_cast<size_t>(nf));
+      for (int f = 0; f < nf; ++f) faces[f] = f;
+      return FaceRegion(nf, faces);
     case Region::Kind::Faces:
       return FaceRegion(nf, spec.faces);
     case Region::Kind::Polygon: {
@@ -119,46 +167,48 @@ FaceRegion regionFromSpec(const Mesh& mesh, const Region& spec) {
       if (!mesh.isPlanar())
         throw InvalidInputError("region.polygon: polygons need a plane/image domain; use faces "
                                 "or disk on a mesh");
-      std::vector<char> m(nf, 0);
       for (int f = 0; f < nf; ++f) {
         const Vec3 c = centroid(mesh, f);
-        m[f] = insidePolygon(spec.polygon, c.x(), c.y());
+        if (insidePolygon(spec.polygon, c.x(), c.y())) faces.push_back(f);
       }
-      return FaceRegion::fromMask(std::move(m));
+      return FaceRegion(nf, faces);
     }
     case Region::Kind::Disk: {
       if (!(spec.radius > 0))
         throw InvalidInputError("region.disk.radius: " + std::to_string(spec.radius) +
                                 " is not positive");
-      std::vector<char> m(nf, 0);
       if (mesh.isPlanar()) {
         const double r2 = spec.radius * spec.radius;
         for (int f = 0; f < nf; ++f) {
           const Vec3 c = centroid(mesh, f);
           const double dx = c.x() - spec.center.x(), dy = c.y() - spec.center.y();
-          m[f] = dx * dx + dy * dy <= r2;
+          if (dx * dx + dy * dy <= r2) faces.push_back(f);
         }
       } else {
         const std::vector<double> d = edgeDistances(mesh, spec.center);
         for (int f = 0; f < nf; ++f) {
           const auto& t = mesh.face(f);
-          m[f] = (d[t[0]] + d[t[1]] + d[t[2]]) / 3.0 <= spec.radius;
+          if ((d[t[0]] + d[t[1]] + d[t[2]]) / 3.0 <= spec.radius) faces.push_back(f);
         }
       }
-      return FaceRegion::fromMask(std::move(m));
+      return FaceRegion(nf, faces);
     }
   }
   return FaceRegion(nf);
 }
 
-std::vector<int> regionVertices(const Mesh& mesh, const FaceRegion& region) {
-  std::vector<char> seen(mesh.numVertices(), 0);
+namespace {
+// Vertices of the region's faces as a bit array over the mesh vertices.
+std::vector<uint64_t> vertexBits(const Mesh& mesh, const FaceRegion& region) {
+  std::vector<uint64_t> bits(wordsFor(mesh.numVertices()), 0);
   for (int f : region.faces())
-    for (int c = 0; c < 3; ++c) seen[mesh.face(f)[c]] = 1;
-  std::vector<int> out;
-  for (int v = 0; v < mesh.numVertices(); ++v)
-    if (seen[v]) out.push_back(v);
-  return out;
+    for (int c = 0; c < 3; ++c) setBit(bits, mesh.face(f)[c]);
+  return bits;
+}
+}  // namespace
+
+std::vector<int> regionVertices(const Mesh& mesh, const FaceRegion& region) {
+  return setBits(vertexBits(mesh, region));
 }
 
 std::vector<int> interiorVertices(const Mesh& mesh, const FaceRegion& region) {
@@ -185,15 +235,19 @@ bool isRegionBoundary(const Mesh& mesh, const FaceRegion& region, int h) {
 
 std::vector<std::vector<int>> regionBoundaryLoops(const Mesh& mesh, const FaceRegion& region) {
   std::vector<std::vector<int>> loops;
-  std::vector<char> seen(mesh.numHalfedges(), 0);
-  for (int f : region.faces())
+  // seen[3 i + c]: half-edge c of the i-th region face is in a loop already.
+  std::vector<char> seen(3 * static_cast<size_t>(region.size()), 0);
+  auto slot = [&](int h) -> char& {
+    return seen[3 * static_cast<size_t>(region.indexOf(Mesh::faceOf(h))) + Mesh::cornerOf(h)];
+  };
+  for (int i = 0; i < region.size(); ++i)
     for (int c = 0; c < 3; ++c) {
-      const int h0 = 3 * f + c;
-      if (seen[h0] || !isRegionBoundary(mesh, region, h0)) continue;
+      const int h0 = 3 * region.faces()[i] + c;
+      if (!isRegionBoundary(mesh, region, h0) || seen[3 * static_cast<size_t>(i) + c]) continue;
       std::vector<int> loop;
       int h = h0;
-      while (!seen[h]) {
-        seen[h] = 1;
+      while (!slot(h)) {
+        slot(h) = 1;
         loop.push_back(h);
         // Next boundary half-edge out of head(h): turn about the head through
         // region faces until the edge has no region face on its right.
@@ -208,21 +262,23 @@ std::vector<std::vector<int>> regionBoundaryLoops(const Mesh& mesh, const FaceRe
 
 ComponentLabels regionComponents(const Mesh& mesh, const FaceRegion& region) {
   ComponentLabels out;
-  out.label.assign(mesh.numFaces(), -1);
+  out.label.assign(static_cast<size_t>(region.size()), -1);
+  std::vector<uint64_t> seen(wordsFor(mesh.numFaces()), 0);
   std::vector<int> stack;
-  for (int f0 : region.faces()) {
-    if (out.label[f0] >= 0) continue;
+  for (int i0 = 0; i0 < region.size(); ++i0) {
+    if (out.label[i0] >= 0) continue;
+    const int f0 = region.faces()[i0];
     stack.assign(1, f0);
-    out.label[f0] = out.count;
+    setBit(seen, f0);
     while (!stack.empty()) {
       const int f = stack.back();
       stack.pop_back();
+      out.label[region.indexOf(f)] = out.count;
       for (int c = 0; c < 3; ++c) {
         const int g = mesh.adjacentFace(3 * f + c);
-        if (g >= 0 && region.contains(g) && out.label[g] < 0) {
-          out.label[g] = out.count;
-          stack.push_back(g);
-        }
+        if (g < 0 || !region.contains(g) || testBit(seen, g)) continue;
+        setBit(seen, g);
+        stack.push_back(g);
       }
     }
     ++out.count;
@@ -230,34 +286,89 @@ ComponentLabels regionComponents(const Mesh& mesh, const FaceRegion& region) {
   return out;
 }
 
-RegionTopology regionTopology(const Mesh& mesh, const FaceRegion& region) {
-  RegionTopology t;
-  if (region.empty()) return t;
-  t.components = regionComponents(mesh, region).count;
-  const auto loops = regionBoundaryLoops(mesh, region);
-  t.boundary_loops = static_cast<int>(loops.size());
-  // Euler characteristic: boundary edges are seen once among the 3F face
-  // sides, interior edges twice.
+RegionStructure regionStructure(const Mesh& mesh, const FaceRegion& region) {
+  RegionStructure s;
+  if (region.empty()) return s;
+  s.components = regionComponents(mesh, region);
+  s.loops = regionBoundaryLoops(mesh, region);
+  const int ncomp = s.components.count;
+  const std::vector<int>& label = s.components.label;
+  const std::vector<int>& faces = region.faces();
+  // Faces, boundary half-edges (= boundary edges) and vertices per component.
+  std::vector<int> nfaces(ncomp, 0), nboundary(ncomp, 0), nverts(ncomp, 0);
+  for (int l : label) ++nfaces[l];
   int boundary_edges = 0;
-  for (const auto& l : loops) boundary_edges += static_cast<int>(l.size());
-  const int edges = (3 * region.size() - boundary_edges) / 2 + boundary_edges;
-  const auto verts = regionVertices(mesh, region);
-  t.euler = static_cast<int>(verts.size()) - edges + region.size();
+  for (const auto& loop : s.loops) {
+    const int k = label[region.indexOf(Mesh::faceOf(loop.front()))];
+    s.loop_component.push_back(k);
+    nboundary[k] += static_cast<int>(loop.size());
+    boundary_edges += static_cast<int>(loop.size());
+  }
+  std::vector<uint64_t> vbits = vertexBits(mesh, region);
+  const int verts = static_cast<int>(setBits(vbits).size());
+  if (ncomp == 1) {
+    nverts[0] = verts;
+  } else {
+    // Components in turn (faces bucketed by label), each with its own marks.
+    std::vector<int> start(ncomp + 1, 0), order(faces.size());
+    for (int l : label) ++start[l + 1];
+    for (int k = 0; k < ncomp; ++k) start[k + 1] += start[k];
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (size_t i = 0; i < faces.size(); ++i) order[fill[label[i]]++] = faces[i];
+    std::fill(vbits.begin(), vbits.end(), 0);
+    std::vector<int> touched;
+    for (int k = 0; k < ncomp; ++k) {
+      touched.clear();
+      for (int i = start[k]; i < start[k + 1]; ++i)
+        for (int c = 0; c < 3; ++c) {
+          const int v = mesh.face(order[i])[c];
+          if (testBit(vbits, v)) continue;
+          setBit(vbits, v);
+          touched.push_back(v);
+        }
+      nverts[k] = static_cast<int>(touched.size());
+      for (int v : touched) vbits[v >> 6] = 0;
+    }
+  }
+  // Euler characteristics: boundary edges are seen once among the 3F face
+  // sides, interior edges twice.
+  auto euler = [](int v, int f, int b) { return v - ((3 * f - b) / 2 + b) + f; };
+  for (int k = 0; k < ncomp; ++k) s.component_euler.push_back(euler(nverts[k], nfaces[k], nboundary[k]));
+  RegionTopology& t = s.topology;
+  t.components = ncomp;
+  t.boundary_loops = static_cast<int>(s.loops.size());
+  t.euler = euler(verts, region.size(), boundary_edges);
   // Pinched vertices: a vertex that starts more than one boundary half-edge.
-  std::vector<int> starts(mesh.numVertices(), 0);
-  for (const auto& l : loops)
-    for (int h : l)
-      if (++starts[mesh.tail(h)] > 1) t.pinched = true;
-  return t;
+  std::vector<int> tails;
+  for (const auto& loop : s.loops)
+    for (int h : loop) tails.push_back(mesh.tail(h));
+  std::sort(tails.begin(), tails.end());
+  t.pinched = std::adjacent_find(tails.begin(), tails.end()) != tails.end();
+  return s;
+}
+
+RegionTopology regionTopology(const Mesh& mesh, const FaceRegion& region) {
+  return regionStructure(mesh, region).topology;
 }
 
 FaceRegion connectedComponent(const Mesh& mesh, const FaceRegion& region, int seed) {
-  std::vector<char> m(mesh.numFaces(), 0);
   if (seed < 0 || seed >= mesh.numFaces() || !region.contains(seed))
-    return FaceRegion::fromMask(std::move(m));
-  const ComponentLabels c = regionComponents(mesh, region);
-  for (int f : region.faces()) m[f] = c.label[f] == c.label[seed];
-  return FaceRegion::fromMask(std::move(m));
+    return FaceRegion(mesh.numFaces());
+  std::vector<uint64_t> in(wordsFor(mesh.numFaces()), 0);
+  std::vector<int> faces{seed}, stack{seed};
+  setBit(in, seed);
+  while (!stack.empty()) {
+    const int f = stack.back();
+    stack.pop_back();
+    for (int c = 0; c < 3; ++c) {
+      const int g = mesh.adjacentFace(3 * f + c);
+      if (g < 0 || !region.contains(g) || testBit(in, g)) continue;
+      setBit(in, g);
+      faces.push_back(g);
+      stack.push_back(g);
+    }
+  }
+  return FaceRegion(mesh.numFaces(), faces);
 }
 
 FaceRegion fillHoles(const Mesh& mesh, const FaceRegion& region,
@@ -303,24 +414,28 @@ FaceRegion fillHoles(const Mesh& mesh, const FaceRegion& region,
     outside[std::max_element(comp_size.begin(), comp_size.end()) - comp_size.begin()] = 1;
   for (int f : keep_out)
     if (f >= 0 && f < nf && comp[f] >= 0) outside[comp[f]] = 1;
-  std::vector<char> m = region.mask();
+  std::vector<int> faces = region.faces();
   for (int f = 0; f < nf; ++f)
-    if (comp[f] >= 0 && !outside[comp[f]]) m[f] = 1;
-  return FaceRegion::fromMask(std::move(m));
+    if (comp[f] >= 0 && !outside[comp[f]]) faces.push_back(f);
+  return FaceRegion(nf, faces);
 }
 
 FaceRegion dilate(const Mesh& mesh, const FaceRegion& region, int rings) {
-  std::vector<char> m = region.mask();
+  // Each ring adds every face around every vertex of the faces so far.
+  std::vector<uint64_t> in(wordsFor(mesh.numFaces()), 0);
+  std::vector<int> faces = region.faces();
+  for (int f : faces) setBit(in, f);
   for (int r = 0; r < rings; ++r) {
-    std::vector<char> vert(mesh.numVertices(), 0);
-    for (int f = 0; f < mesh.numFaces(); ++f)
-      if (m[f])
-        for (int c = 0; c < 3; ++c) vert[mesh.face(f)[c]] = 1;
-    for (int v = 0; v < mesh.numVertices(); ++v)
-      if (vert[v])
-        for (int h : mesh.outgoing(v)) m[Mesh::faceOf(h)] = 1;
+    const std::vector<int> verts = setBits(vertexBits(mesh, FaceRegion(mesh.numFaces(), faces)));
+    for (int v : verts)
+      for (int h : mesh.outgoing(v)) {
+        const int f = Mesh::faceOf(h);
+        if (testBit(in, f)) continue;
+        setBit(in, f);
+        faces.push_back(f);
+      }
   }
-  return FaceRegion::fromMask(std::move(m));
+  return FaceRegion(mesh.numFaces(), faces);
 }
 
 int locatePlanarFace(const Mesh& mesh, const Vec3& point) {

@@ -1,6 +1,7 @@
 #include "vfd/core/region_growing.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <string>
 
 #include "vfd/core/errors.hpp"
@@ -23,23 +24,28 @@ FlowRegionGrower::FlowRegionGrower(const VectorField& field)
     : FlowRegionGrower(field, FaceRegion()) {}
 
 FlowRegionGrower::FlowRegionGrower(const VectorField& field, const FaceRegion& within)
-    : mesh_(&field.mesh()) {
-  const int nh = mesh_->numHalfedges();
-  exit_.assign(nh, 0);
+    : mesh_(&field.mesh()), within_(within) {
   if (!within.empty() && within.numMeshFaces() != mesh_->numFaces())
     throw InvalidInputError("region growing: region of " + std::to_string(within.numMeshFaces()) +
                             " faces for a mesh of " + std::to_string(mesh_->numFaces()));
-  auto evaluate = [&](int h) {
-    const Vec2 fl = halfedgeFlux(field, h);
-    exit_[h] = static_cast<unsigned char>((std::max(fl.x(), fl.y()) > 0.0 ? kForward : 0) |
-                                          (std::min(fl.x(), fl.y()) < 0.0 ? kBackward : 0));
-  };
-  if (within.empty()) {
-    for (int h = 0; h < nh; ++h) evaluate(h);
-  } else {
-    for (int f : within.faces())
-      for (int c = 0; c < 3; ++c) evaluate(3 * f + c);
+  const int nf = within.empty() ? mesh_->numFaces() : within.size();
+  exit_.assign(3 * static_cast<size_t>(nf), 0);
+  for (int i = 0; i < nf; ++i) {
+    const int f = within.empty() ? i : within.faces()[i];
+    for (int c = 0; c < 3; ++c) {
+      const Vec2 fl = halfedgeFlux(field, 3 * f + c);
+      exit_[3 * static_cast<size_t>(i) + c] =
+          static_cast<unsigned char>((std::max(fl.x(), fl.y()) > 0.0 ? kForward : 0) |
+                                     (std::min(fl.x(), fl.y()) < 0.0 ? kBackward : 0));
+    }
   }
+}
+
+const unsigned char* FlowRegionGrower::faceExits(int f) const {
+  static constexpr unsigned char kNone[3] = {0, 0, 0};
+  if (within_.empty()) return &exit_[3 * static_cast<size_t>(f)];
+  if (!within_.contains(f)) return kNone;
+  return &exit_[3 * static_cast<size_t>(within_.indexOf(f))];
 }
 
 FaceRegion FlowRegionGrower::grow(const std::vector<int>& seeds, FlowDirection dir,
@@ -47,30 +53,35 @@ FaceRegion FlowRegionGrower::grow(const std::vector<int>& seeds, FlowDirection d
   const Mesh& m = *mesh_;
   const bool restricted = !allowed.empty();
   const unsigned char bit = dir == FlowDirection::Forward ? kForward : kBackward;
-  std::vector<char> in(m.numFaces(), 0);
-  std::vector<int> stack;
+  std::vector<int> faces, stack;
   for (int f : seeds) {
     if (f < 0 || f >= m.numFaces())
       throw InvalidInputError("region growing: seed face " + std::to_string(f) +
                               " is not in [0, " + std::to_string(m.numFaces()) + ")");
-    if (!in[f]) {
-      in[f] = 1;
-      stack.push_back(f);
-    }
   }
+  // Visited faces as bits (the result is built from the face list at the end).
+  std::vector<uint64_t> visited((static_cast<size_t>(m.numFaces()) + 63) / 64, 0);
+  auto visit = [&](int f) {
+    uint64_t& w = visited[f >> 6];
+    const uint64_t b = uint64_t{1} << (f & 63);
+    if (w & b) return;
+    w |= b;
+    faces.push_back(f);
+    stack.push_back(f);
+  };
+  for (int f : seeds) visit(f);
   while (!stack.empty()) {
     const int f = stack.back();
     stack.pop_back();
+    const unsigned char* e = faceExits(f);
     for (int c = 0; c < 3; ++c) {
-      const int h = 3 * f + c;
-      if (!(exit_[h] & bit)) continue;
-      const int g = m.adjacentFace(h);
-      if (g < 0 || in[g] || (restricted && !allowed.contains(g))) continue;
-      in[g] = 1;
-      stack.push_back(g);
+      if (!(e[c] & bit)) continue;
+      const int g = m.adjacentFace(3 * f + c);
+      if (g < 0 || (restricted && !allowed.contains(g))) continue;
+      visit(g);
     }
   }
-  return FaceRegion::fromMask(std::move(in));
+  return FaceRegion(m.numFaces(), faces);
 }
 
 }  // namespace vfd

@@ -45,6 +45,9 @@ struct ConleyIndex {
 /// every run. Empty region: all ranks 0.
 ConleyIndex conleyIndex(const VectorField& field, const FaceRegion& region,
                         int min_arc_edges = 3);
+/// The same with the region's structure (regionStructure) already computed.
+ConleyIndex conleyIndex(const VectorField& field, const FaceRegion& region,
+                        const RegionStructure& structure, int min_arc_edges = 3);
 
 /// What an editing region must be, for checkConleyConditions.
 enum class BlockKind { Trivial, Source };

@@ -3,6 +3,7 @@
 // document's region (polygon, disk, face list or the whole domain), with the
 // topological facts the editing operations need (components, boundary loops,
 // simple connectivity, interior vertices). Works on any Mesh, plane or surface.
+#include <cstdint>
 #include <vector>
 
 #include "vfd/core/design.hpp"
@@ -10,36 +11,61 @@
 
 namespace vfd {
 
-/// A set of faces of one mesh: a per-face membership mask plus the sorted
-/// list of member faces.
+/// A set of faces of one mesh: a per-face membership bit plus the sorted list
+/// of member faces. Bits (not bytes) keep a region of a 131K-face mesh at
+/// 16 KiB, so building one costs little more than its faces; every operation
+/// below costs O(size + mesh faces / 64).
 class FaceRegion {
  public:
   FaceRegion() = default;
   /// Empty region of a mesh with num_faces faces.
   explicit FaceRegion(int num_faces);
-  /// Region from a face list (duplicates ignored). Throws InvalidInputError
-  /// naming the first face id outside [0, num_faces).
+  /// Region from a face list in any order (duplicates ignored). Throws
+  /// InvalidInputError naming the first face id outside [0, num_faces).
   FaceRegion(int num_faces, const std::vector<int>& faces);
   /// Region from a membership mask (size = number of mesh faces).
-  static FaceRegion fromMask(std::vector<char> mask);
+  static FaceRegion fromMask(const std::vector<char>& mask);
 
-  int numMeshFaces() const { return static_cast<int>(mask_.size()); }
+  int numMeshFaces() const { return num_faces_; }
   int size() const { return static_cast<int>(faces_.size()); }
   bool empty() const { return faces_.empty(); }
-  bool contains(int f) const { return mask_[f] != 0; }
+  bool contains(int f) const { return (bits_[f >> 6] >> (f & 63)) & 1u; }
+  /// Position of member face f in faces(), in constant time (f must be a
+  /// member): per-face data of a region lives in arrays of the region's size.
+  int indexOf(int f) const {
+    const uint64_t below = (uint64_t{1} << (f & 63)) - 1;
+    return rank_[f >> 6] + popcount(bits_[f >> 6] & below);
+  }
   /// Member faces in increasing order.
   const std::vector<int>& faces() const { return faces_; }
-  const std::vector<char>& mask() const { return mask_; }
+  /// Membership mask, one char per mesh face (linear in the mesh size).
+  std::vector<char> mask() const;
 
   void insert(int f);
   /// Faces in both regions (same mesh).
   FaceRegion intersection(const FaceRegion& other) const;
   /// Faces in this region and not in other.
   FaceRegion minus(const FaceRegion& other) const;
-  bool operator==(const FaceRegion& other) const { return mask_ == other.mask_; }
+  /// Faces in either region (same mesh).
+  FaceRegion united(const FaceRegion& other) const;
+  bool operator==(const FaceRegion& other) const {
+    return num_faces_ == other.num_faces_ && bits_ == other.bits_;
+  }
 
  private:
-  std::vector<char> mask_;
+  // Set bits of x, inline: without -mpopcnt std::popcount is a library call,
+  // which made indexOf the hot spot of the region loops.
+  static int popcount(uint64_t x) {
+    x -= (x >> 1) & 0x5555555555555555u;
+    x = (x & 0x3333333333333333u) + ((x >> 2) & 0x3333333333333333u);
+    x = (x + (x >> 4)) & 0x0f0f0f0f0f0f0f0fu;
+    return static_cast<int>((x * 0x0101010101010101u) >> 56);
+  }
+  // Recomputes faces_ and rank_ from bits_.
+  void index();
+  int num_faces_ = 0;
+  std::vector<uint64_t> bits_;  // bit f % 64 of word f / 64: face f is a member
+  std::vector<int> rank_;       // members in the words before each word
   std::vector<int> faces_;
 };
 
@@ -82,13 +108,28 @@ struct RegionTopology {
 };
 RegionTopology regionTopology(const Mesh& mesh, const FaceRegion& region);
 
-/// Edge-connected components of the region: a label per mesh face (-1 outside
-/// the region, 0..count-1 inside, numbered in order of their lowest face).
+/// Edge-connected components of the region: label[i] is the component of
+/// faces()[i], numbered 0..count-1 in order of their lowest face.
 struct ComponentLabels {
   std::vector<int> label;
   int count = 0;
 };
 ComponentLabels regionComponents(const Mesh& mesh, const FaceRegion& region);
+
+/// Components, boundary loops and Euler characteristics of a face set, found
+/// together in one pass over its faces: what regionTopology, conleyIndex and
+/// fillHoles each need, computed once when one caller needs several.
+struct RegionStructure {
+  ComponentLabels components;
+  /// regionBoundaryLoops, and the component each loop bounds.
+  std::vector<std::vector<int>> loops;
+  std::vector<int> loop_component;
+  /// Euler characteristic of each component taken on its own (a vertex
+  /// shared by two components counts in both).
+  std::vector<int> component_euler;
+  RegionTopology topology;
+};
+RegionStructure regionStructure(const Mesh& mesh, const FaceRegion& region);
 
 /// The edge-connected component of the region that contains face seed (empty
 /// when seed is not in the region).

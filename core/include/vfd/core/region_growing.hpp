@@ -34,13 +34,22 @@ class FlowRegionGrower {
   FaceRegion grow(const std::vector<int>& seeds, FlowDirection dir,
                   const FaceRegion& allowed = FaceRegion()) const;
 
-  bool forwardExit(int h) const { return (exit_[h] & kForward) != 0; }
-  bool backwardExit(int h) const { return (exit_[h] & kBackward) != 0; }
+  bool forwardExit(int h) const {
+    return (faceExits(Mesh::faceOf(h))[Mesh::cornerOf(h)] & kForward) != 0;
+  }
+  bool backwardExit(int h) const {
+    return (faceExits(Mesh::faceOf(h))[Mesh::cornerOf(h)] & kBackward) != 0;
+  }
 
  private:
   static constexpr unsigned char kForward = 1, kBackward = 2;
+  // kForward | kBackward bits of the three half-edges of face f.
+  const unsigned char* faceExits(int f) const;
   const Mesh* mesh_;
-  std::vector<unsigned char> exit_;  // per half-edge: kForward | kBackward bits
+  FaceRegion within_;
+  // Per half-edge 3 i + c of the i-th face of within_ (of the mesh when
+  // within_ is empty): a region-sized table, not a mesh-sized one.
+  std::vector<unsigned char> exit_;
 };
 
 /// Normal flux N·V of the field across half-edge h at its tail and head, N
