@@ -39,6 +39,7 @@ vfd_test_executable(vfd_core_tests
   core/test_subdivision.cpp
   core/test_surface_analysis.cpp
   core/test_surface_field.cpp
+  core/test_surface_movement.cpp
   core/test_vertex_singularity.cpp
   core/test_vector_field.cpp
 )

@@ -12,14 +12,18 @@
 #include "vfd/core/errors.hpp"
 #include "vfd/core/matrix_actions.hpp"
 #include "vfd/core/region_growing.hpp"
+#include "vfd/core/surface_basis.hpp"
 
 namespace vfd {
 
 namespace {
 
-std::string point(const Vec3& p) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "(%.4g, %.4g)", p.x(), p.y());
+std::string point(const Mesh& m, const Vec3& p) {
+  char buf[96];
+  if (m.isPlanar())
+    std::snprintf(buf, sizeof buf, "(%.4g, %.4g)", p.x(), p.y());
+  else
+    std::snprintf(buf, sizeof buf, "(%.4g, %.4g, %.4g)", p.x(), p.y(), p.z());
   return buf;
 }
 
@@ -27,24 +31,75 @@ Vec2 faceLocal(const Mesh& m, int f, const Vec3& p) {
   return m.faceFrame(f).toLocal(p - m.position(m.face(f)[0]));
 }
 
+// Rotation by the angle whose cosine and sine are (c, s).
+Mat2 rotationCs(double c, double s) {
+  Mat2 r;
+  r << c, -s, s, c;
+  return r;
+}
+
+// The working transform of one attempt, under which the singularity is a
+// source: vertex v's value is multiplied by A_v = global * mirror_v.
+// Without mirrors A_v = global everywhere, a scaled rotation on a curved mesh
+// (frame independent, §6.3) or any matrix on the plane (where it is also the
+// global mirror of a saddle, Fig. 12). With mirrors (a saddle on a curved
+// mesh), mirror_v reflects across an axis parallel-transported from the
+// centre of a disk D (see moveSingularity) and is the identity off D.
+struct Working {
+  Mat2 global = Mat2::Identity();
+  const std::vector<Mat2>* mirrors = nullptr;
+  Mat2 at(int v) const { return mirrors ? Mat2(global * (*mirrors)[v]) : global; }
+  VectorField apply(const VectorField& field) const {
+    if (!mirrors) return applyMatrix(field, global);
+    VectorField out = field;
+    for (int v = 0; v < field.size(); ++v) out.setValue(v, at(v) * field.value(v));
+    return out;
+  }
+  // out = original with out[v] = A_v^-1 working[v] for the listed vertices.
+  VectorField undo(const VectorField& original, const VectorField& working,
+                   const std::vector<int>& vertices) const {
+    if (!mirrors) return detail::writeBack(original, working, vertices, global.inverse());
+    VectorField out = original;
+    for (int v : vertices) out.setValue(v, at(v).inverse() * working.value(v));
+    return out;
+  }
+  // A^-1 in the face frame of f (the frame the Jacobians there live in): the
+  // matrix of f's corner 0 carried into f's frame.
+  Mat2 inverseInFace(const Mesh& m, int f) const {
+    if (!mirrors) return global.inverse();
+    const Mat2 t = rotationCs(m.cornerTransportCos(f, 0), m.cornerTransportSin(f, 0));
+    return t * at(m.face(f)[0]).inverse() * t.transpose();
+  }
+};
+
 struct Attempt {
   EditOutcome outcome;
   std::string reason;
 };
 
+bool within(const FaceRegion& r, const FaceRegion& outer) {
+  for (int f : r.faces())
+    if (!outer.contains(f)) return false;
+  return true;
+}
+
 // Movement in the field transformed by A (the singularity is a source there).
+// `valid` (empty: every face) holds the faces on which the transformed field
+// is meaningful; every region the movement uses stays inside it.
 Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& sings, int which,
-                        int T, const Vec3& target, const Mat2& A, const MoveOptions& o) {
+                        int T, const Vec3& target, const Working& A, const FaceRegion& valid,
+                        const MoveOptions& o) {
   Attempt out;
   const Mesh& m = V.mesh();
-  const VectorField W = applyMatrix(V, A);
+  const VectorField W = A.apply(V);
   const std::vector<Singularity> ws = detail::singularitiesAt(W, sings, o.singularities);
   const Singularity& s = ws[which];
   const int f_old = s.point.face;
   const double span = std::max((s.position - target).norm(), m.meanEdgeLength());
-  const FaceRegion allowed = detail::growthFaces(
+  FaceRegion allowed = detail::growthFaces(
       m, ws, {f_old}, s.position, target,
       o.max_region_radius > 0 ? std::max(o.max_region_radius * span, 8 * m.meanEdgeLength()) : 0);
+  if (!valid.empty()) allowed = allowed.intersection(valid);
   // M, a neighbourhood of the singularity (§5.3.2): two rings of faces, so
   // that a singularity on an edge or a vertex reaches every side.
   const FaceRegion source_ring = [&] {
@@ -103,20 +158,58 @@ Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& si
       c.ok = false;
       c.reason = "the region does not reach the target";
     }
+    if (c.ok && !valid.empty() && !within(r, valid)) {
+      c.ok = false;
+      c.reason = "the region leaves the disk the saddle is reflected in";
+    }
     return c;
   };
-  // Linear field in T with its zero at the target.
+  // The forced linear source in T, given in T's face frame: J (x - x0) at
+  // T's corners, with its zero x0 at the target. The vertex values live in
+  // the vertex frames, so each is carried back from T's frame by its corner
+  // transport (the transport of Eq. 10 along the corner's first edge; 0 on
+  // the plane). At a non-Euclidean vertex Eq. 10 turns the value further
+  // along rays inside T, and per-vertex mirrors (a saddle on a curved mesh)
+  // differ slightly between T's corners, both of which move the zero of the
+  // field transformed back: x0 is corrected until faceZero of the final
+  // field lands on the target (a few fixed-point steps).
   const Vec2 xt = faceLocal(m, T, target);
-  auto forced = [&](const Mat2& J) {
+  const bool planar = m.isPlanar();
+  const bool exact_zero = m.isLinearFace(T) && !A.mirrors;
+  // Copies of W and V whose three values at T are set per candidate (the
+  // fluxes across T's edges and T's zero only read those).
+  VectorField probe = W;
+  VectorField probe_back = V;
+  auto setT = [&](const std::array<Vec2, 3>& w) {
+    for (int c = 0; c < 3; ++c) probe.setValue(tv[c], w[c]);
+  };
+  auto zeroBack = [&](const std::array<Vec2, 3>& w) {
+    for (int c = 0; c < 3; ++c) probe_back.setValue(tv[c], A.at(tv[c]).inverse() * w[c]);
+    return faceZero(probe_back, T);
+  };
+  auto vertexValues = [&](const Mat2& J, const Vec2& x0) {
     std::array<Vec2, 3> w;
-    for (int c = 0; c < 3; ++c) w[c] = J * (m.cornerLocal(T, c) - xt);
+    for (int c = 0; c < 3; ++c) {
+      w[c] = J * (m.cornerLocal(T, c) - x0);
+      if (!planar)
+        w[c] = rotationCs(m.cornerTransportCos(T, c), m.cornerTransportSin(T, c)).transpose() * w[c];
+    }
     return w;
   };
-  // One copy of W whose three values at T are set per candidate (the
-  // fluxes across T's edges only read those).
-  VectorField probe = W;
+  auto forced = [&](const Mat2& J) {
+    std::array<Vec2, 3> w = vertexValues(J, xt);
+    if (exact_zero) return w;
+    Vec2 x0 = xt;
+    for (int it = 0; it < 8; ++it) {
+      const Vec2 miss = xt - zeroBack(w);
+      if (miss.norm() <= 1e-13 * m.meanEdgeLength()) break;
+      x0 += miss;
+      w = vertexValues(J, x0);
+    }
+    return w;
+  };
   auto leavesT = [&](const std::array<Vec2, 3>& w) {
-    for (int c = 0; c < 3; ++c) probe.setValue(tv[c], w[c]);
+    setT(w);
     for (int c = 0; c < 3; ++c) {
       const Vec2 fl = halfedgeFlux(probe, 3 * T + c);
       if (!(fl.x() > 0 && fl.y() > 0)) return false;
@@ -125,9 +218,20 @@ Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& si
   };
   // The singularity's own Jacobian (transformed), blended towards an
   // isotropic source until the flow leaves T on every edge and the Jacobian,
-  // transformed back, keeps the singularity's type.
-  const Mat2 Ainv = A.inverse();
-  const Mat2 Jw = s.jacobian / std::max(s.jacobian.norm(), 1e-300);
+  // transformed back, keeps the singularity's type. On a curved mesh the
+  // Jacobian is carried from the singularity's face frame into T's by the
+  // rotation that takes the old face's e1, projected onto T's plane, to its
+  // direction in T's frame (parallel transport to first order for a nearby
+  // target; a conjugation by a rotation, which keeps the type).
+  const Mat2 Ainv = A.inverseInFace(m, T);
+  Mat2 Jw = s.jacobian / std::max(s.jacobian.norm(), 1e-300);
+  if (!planar && f_old != T) {
+    const Vec2 e = m.faceFrame(T).toLocal(m.faceFrame(f_old).e1);
+    if (e.norm() > 1e-6) {
+      const Mat2 P = rotationCs(e.x() / e.norm(), e.y() / e.norm());
+      Jw = P * Jw * P.transpose();
+    }
+  }
   std::array<Vec2, 3> force = forced(Mat2::Identity());
   for (double t : {0.0, 0.25, 0.5, 0.75, 1.0}) {
     const Mat2 J = (1 - t) * Jw + t * Mat2::Identity() / std::sqrt(2.0);
@@ -152,8 +256,11 @@ Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& si
     const RegionSmoother smoother(V.meshPtr(), L);
     VectorField sm = smoother.smooth(w);
     if (detail::regionIndicesAre(sm, r, {{T, 1}})) return sm;
-    // The vector Laplacian left a pair: extend the boundary angles about the
-    // forced source instead (same factorisation).
+    // The vector Laplacian left a pair: on the plane, extend the boundary
+    // angles about the forced source instead (same factorisation). The polar
+    // extension needs one frame for every vertex, so a curved mesh has no
+    // such fallback (RegionSmoother::smoothPolar does not apply there).
+    if (!planar) return std::nullopt;
     std::optional<VectorField> p = smoother.smoothPolar(w, target);
     if (p && detail::regionIndicesAre(*p, r, {{T, 1}})) return p;
     return std::nullopt;
@@ -176,7 +283,7 @@ Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& si
   for (int c = 0; c < 3; ++c) changed.push_back(tv[c]);
   std::sort(changed.begin(), changed.end());
   changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
-  VectorField result = detail::writeBack(V, g.field, changed, Ainv);
+  VectorField result = A.undo(V, g.field, changed);
   if (!detail::regionIndicesAre(result, g.region, {{T, sings[which].index}})) {
     out.reason = "transforming back left a singularity in the region";
     return out;
@@ -196,6 +303,49 @@ Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& si
   return out;
 }
 
+// Fig. 12 on a curved mesh. Vertex frames of a surface are not correlated,
+// so a global mirror is undefined (applyMatrix refuses it, and a mirror of a
+// closed surface would add singularities of its own, §6.3). The saddle is
+// reflected in a disk D about it and the target instead, with reflectField's
+// construction (regionMirrorAxes): the axis e1 of the frame at D's centre,
+// carried to D's vertices by parallel transport (vector heat method). D is
+// the disk the region growing is confined to, two edges wider, with its
+// holes filled; on D's faces the reflected field turns the saddle into an
+// index +1 singularity, while across D's boundary reflected and unreflected
+// values meet. Every region of the movement therefore stays inside D (growth
+// is confined to D and a block leaving it is refused), and the compensating
+// reflection uses the same axes on the changed vertices only. Returns the
+// per-vertex mirrors and D, or the reason D is unusable.
+struct SaddleDisk {
+  std::vector<Mat2> mirrors;
+  FaceRegion disk;
+  std::string reason;
+};
+
+SaddleDisk saddleDisk(const VectorField& field, const Singularity& s, int T, const Vec3& target,
+                      const MoveOptions& o) {
+  const Mesh& m = field.mesh();
+  SaddleDisk out;
+  const double span = std::max((s.position - target).norm(), m.meanEdgeLength());
+  const double growth = o.max_region_radius > 0 ? o.max_region_radius : MoveOptions{}.max_region_radius;
+  Region spec;
+  spec.kind = Region::Kind::Disk;
+  spec.center = 0.5 * (s.position + target);
+  spec.radius = std::max(growth * span, 8 * m.meanEdgeLength()) + 2 * m.meanEdgeLength();
+  const FaceRegion disk = fillHoles(m, regionFromSpec(m, spec));
+  if (!disk.contains(s.point.face) || !disk.contains(T) ||
+      !regionTopology(m, disk).simplyConnected()) {
+    out.reason = "the disk about the saddle and the target that its reflection needs is not simply "
+                 "connected";
+    return out;
+  }
+  const std::vector<double> axes = regionMirrorAxes(field.meshPtr(), 0.0, disk);
+  out.mirrors.assign(m.numVertices(), Mat2::Identity());
+  for (int v : regionVertices(m, disk)) out.mirrors[v] = mirrorMatrix(axes[v]);
+  out.disk = disk;
+  return out;
+}
+
 }  // namespace
 
 EditOutcome moveSingularity(const VectorField& field, const std::vector<Singularity>& singularities,
@@ -205,18 +355,28 @@ EditOutcome moveSingularity(const VectorField& field, const std::vector<Singular
                             std::to_string(singularities.size()) + ")");
   const Mesh& m = field.mesh();
   const Singularity& s = singularities[which];
-  const std::string name = std::string(toString(s.type)) + " at " + point(s.position);
-  if (!m.isPlanar())
-    return detail::failure(field, "move: moving a singularity needs a plane/image domain");
+  const std::string name = std::string(toString(s.type)) + " at " + point(m, s.position);
   if (std::abs(s.index) != 1)
     return detail::failure(field, "move: the " + name + " has Poincaré index " +
                                       std::to_string(s.index) + ", not +1 or -1");
-  const int T = locatePlanarFace(m, target);
-  if (T < 0)
-    return detail::failure(field, "move: the target " + point(target) + " is outside the domain");
+  if (!target.allFinite()) return detail::failure(field, "move: the target is not a finite point");
+  // On the plane the target is a document point inside a triangle; on a mesh
+  // a 3D point snapped to the nearest surface point (as design elements are).
+  int T = -1;
+  Vec3 on = target;
+  if (m.isPlanar()) {
+    T = locatePlanarFace(m, target);
+    if (T < 0)
+      return detail::failure(field,
+                             "move: the target " + point(m, target) + " is outside the domain");
+  } else {
+    const SurfacePoint p = closestSurfacePoint(m, target);
+    T = p.face;
+    on = p.position(m);
+  }
   for (int c = 0; c < 3; ++c)
     if (m.isBoundaryVertex(m.face(T)[c]))
-      return detail::failure(field, "move: the target " + point(target) +
+      return detail::failure(field, "move: the target " + point(m, on) +
                                         " is in a triangle on the domain boundary");
   // A source forced at a point near T's boundary leaves T only if it is
   // almost isotropic, and on an edge or a vertex (round numbers on a grid
@@ -224,19 +384,34 @@ EditOutcome moveSingularity(const VectorField& field, const std::vector<Singular
   // options.target_margin (barycentric) inside T.
   const Vec3 inside = [&] {
     const auto& tv = m.face(T);
-    const Vec3 b = barycentricOf(m, T, faceLocal(m, T, target));
+    const Vec3 b = barycentricOf(m, T, faceLocal(m, T, on));
     const double bmin = b.minCoeff(), margin = std::clamp(options.target_margin, 0.0, 0.3);
-    if (bmin >= margin) return target;
+    if (bmin >= margin) return on;
     const double lambda = (margin - bmin) / (1.0 / 3.0 - bmin);
     const Vec3 c = (1 - lambda) * b + Vec3::Constant(lambda / 3.0);
     return Vec3(c[0] * m.position(tv[0]) + c[1] * m.position(tv[1]) + c[2] * m.position(tv[2]));
   }();
-  Mat2 F = Mat2::Identity();
-  if (s.index < 0) F = mirrorMatrix(0.0);  // Fig. 12: the saddle becomes index +1
+  // The transform that makes the singularity index +1: a saddle is mirrored
+  // (Fig. 12) across e1 on the plane, in a disk on a curved mesh
+  // (saddleDisk); sources, sinks, centers and foci need only the rotation.
+  Working base;
+  SaddleDisk disk;
+  Mat2 J = s.jacobian;
+  if (s.index < 0 && m.isPlanar()) {
+    base.global = mirrorMatrix(0.0);
+    J = base.global * J;
+  } else if (s.index < 0) {
+    disk = saddleDisk(field, s, T, inside, options);
+    if (!disk.reason.empty())
+      return detail::failure(field, "move: cannot move the " + name + " to " + point(m, on) +
+                                        ": " + disk.reason);
+    base.mirrors = &disk.mirrors;
+    J = detail::singularitiesAt(base.apply(field), {s}, options.singularities)[0].jacobian;
+  }
   // The tiny extra turn breaks ties of an exactly radial field (an element
   // placed on a vertex), along whose edges the flux would be exactly zero so
   // that region growing and the Conley index see tangencies everywhere.
-  const double theta0 = sourceRotationAngle(F * s.jacobian) + 1e-10;
+  const double theta0 = sourceRotationAngle(J) + 1e-10;
   std::vector<double> angles{theta0};
   for (int k = 1; k <= options.extra_rotations; ++k) {
     angles.push_back(theta0 + k * std::numbers::pi / 8);
@@ -244,8 +419,9 @@ EditOutcome moveSingularity(const VectorField& field, const std::vector<Singular
   }
   std::string reason;
   for (double theta : angles) {
-    Attempt a = moveTransformed(field, singularities, which, T, inside,
-                                rotationMatrix(theta) * F, options);
+    Working A = base;
+    A.global = rotationMatrix(theta) * base.global;
+    Attempt a = moveTransformed(field, singularities, which, T, inside, A, disk.disk, options);
     if (a.outcome.ok) {
       a.outcome.rotation = theta;
       a.outcome.reflected = s.index < 0;
@@ -253,7 +429,7 @@ EditOutcome moveSingularity(const VectorField& field, const std::vector<Singular
     }
     if (reason.empty()) reason = a.reason;
   }
-  return detail::failure(field, "move: cannot move the " + name + " to " + point(target) + ": " +
+  return detail::failure(field, "move: cannot move the " + name + " to " + point(m, on) + ": " +
                                     reason);
 }
 
