@@ -1,6 +1,8 @@
 // Editing speed on a 256 x 256-cell plane (66,049 vertices): a pair
 // cancellation, a singularity movement, and smoothing a 10K-vertex region
-// (factorise + solve, and solve with a reused factorisation). Run:
+// (factorise + solve, and solve with a reused factorisation); and a source
+// and a saddle movement on a 40,962-vertex icosphere (curved: every vertex
+// non-Euclidean; the saddle through a reflection in a disk). Run:
 //   build/bench/vfd_bench_editing --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -10,8 +12,11 @@
 
 #include "vfd/core/cancellation.hpp"
 #include "vfd/core/design_field.hpp"
+#include "vfd/core/elements.hpp"
 #include "vfd/core/generators.hpp"
 #include "vfd/core/movement.hpp"
+#include "vfd/core/polar_map.hpp"
+#include "vfd/core/surface_basis.hpp"
 #include "vfd/core/singularities.hpp"
 #include "vfd/core/region.hpp"
 #include "vfd/core/smoothing.hpp"
@@ -116,6 +121,58 @@ void BM_MoveSource256(benchmark::State& state) {
   state.counters["region_faces"] = faces;
 }
 BENCHMARK(BM_MoveSource256)->Unit(benchmark::kMillisecond);
+
+
+// One element of each kind on a unit icosphere with 40,962 vertices (built once).
+struct SphereScene {
+  std::shared_ptr<const Mesh> mesh = std::make_shared<const Mesh>(makeIcosphere(1.0, 6));
+  VectorField field;
+  std::vector<Singularity> sings;
+  SphereScene() {
+    const PolarMapper mapper(mesh);
+    std::vector<SurfaceElement> elements;
+    for (const auto& [type, at] : {std::pair{ElementType::Source, Vec3(0, 0, 1)},
+                                   std::pair{ElementType::Sink, Vec3(0, 0, -1)},
+                                   std::pair{ElementType::CcwCenter, Vec3(1, 0, 0)},
+                                   std::pair{ElementType::Saddle, Vec3(0, 1, 0)}}) {
+      SurfaceElement e;
+      e.at = closestSurfacePoint(*mesh, at);
+      e.matrix = elementMatrix(type, 1.0);
+      e.decay = 3.0;
+      elements.push_back(e);
+    }
+    field = surfaceDesignField(mapper, elements);
+    sings = findSingularities(field);
+  }
+};
+
+const SphereScene& sphereScene() {
+  static const SphereScene s;
+  return s;
+}
+
+// Moves the singularity nearest `from` by about 0.12 (6 mean edges).
+void moveOnSphere(benchmark::State& state, const Vec3& from, const Vec3& to) {
+  const SphereScene& sc = sphereScene();
+  const int which = nearestSingularity(sc.sings, from);
+  int faces = 0;
+  for (auto _ : state) {
+    const EditOutcome e = moveSingularity(sc.field, sc.sings, which, to);
+    if (!e.ok) state.SkipWithError(e.message.c_str());
+    faces = e.region.size();
+  }
+  state.counters["region_faces"] = faces;
+}
+
+void BM_MoveSourceSphere40K(benchmark::State& state) {
+  moveOnSphere(state, Vec3(0, 0, 1), Vec3(0.1, 0.06, 1));
+}
+BENCHMARK(BM_MoveSourceSphere40K)->Unit(benchmark::kMillisecond);
+
+void BM_MoveSaddleSphere40K(benchmark::State& state) {
+  moveOnSphere(state, Vec3(0, 1, 0), Vec3(0.08, 1, -0.08));
+}
+BENCHMARK(BM_MoveSaddleSphere40K)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace vfd

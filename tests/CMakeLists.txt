@@ -67,6 +67,7 @@ if(TARGET vfd)
   vfd_test_executable(vfd_cli_tests
     app/cli_runner.cpp
     app/test_cli.cpp
+    app/test_cli_surface_move.cpp
   )
   # Links no image libraries: each test process starts fast.
   target_compile_definitions(vfd_cli_tests PRIVATE VFD_CLI_PATH="$<TARGET_FILE:vfd>")

@@ -79,28 +79,20 @@ SurfacePoint regionCenter(const Mesh& mesh, const FaceRegion& region) {
   return best;
 }
 
-std::vector<double> regionMirrorAxes(const std::shared_ptr<const Mesh>& mesh, double axis,
-                                     const FaceRegion& region) {
-  if (mesh->isPlanar()) return std::vector<double>(mesh->numVertices(), axis);
-  if (!regionTopology(*mesh, region).simplyConnected())
+VectorField reflectField(const VectorField& field, double axis, const FaceRegion& region) {
+  const Mesh& mesh = field.mesh();
+  if (mesh.isPlanar()) return applyMatrix(field, mirrorMatrix(axis), regionVertices(mesh, region));
+  if (!regionTopology(mesh, region).simplyConnected())
     throw InvalidInputError("reflect: on a curved mesh the region must be a disk (one "
                             "simply connected piece), not the whole surface or a ring");
   // The axis lives in the center's face frame and is carried to every vertex
   // by parallel transport (vector heat method): vertex v mirrors across the
   // line at axis + transport[v] in its own frame.
-  const VectorHeat heat(mesh);
-  std::vector<double> axes = heat.transport(regionCenter(*mesh, region));
-  for (double& a : axes) a += axis;
-  return axes;
-}
-
-VectorField reflectField(const VectorField& field, double axis, const FaceRegion& region) {
-  const Mesh& mesh = field.mesh();
-  if (mesh.isPlanar()) return applyMatrix(field, mirrorMatrix(axis), regionVertices(mesh, region));
-  const std::vector<double> axes = regionMirrorAxes(field.meshPtr(), axis, region);
+  const VectorHeat heat(field.meshPtr());
+  const std::vector<double> transport = heat.transport(regionCenter(mesh, region));
   VectorField out = field;
   for (int v : regionVertices(mesh, region))
-    out.setValue(v, mirrorMatrix(axes[v]) * field.value(v));
+    out.setValue(v, mirrorMatrix(axis + transport[v]) * field.value(v));
   return out;
 }
 

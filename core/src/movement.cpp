@@ -13,6 +13,7 @@
 #include "vfd/core/matrix_actions.hpp"
 #include "vfd/core/region_growing.hpp"
 #include "vfd/core/surface_basis.hpp"
+#include "vfd/core/vector_heat.hpp"
 
 namespace vfd {
 
@@ -306,18 +307,21 @@ Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& si
 // Fig. 12 on a curved mesh. Vertex frames of a surface are not correlated,
 // so a global mirror is undefined (applyMatrix refuses it, and a mirror of a
 // closed surface would add singularities of its own, §6.3). The saddle is
-// reflected in a disk D about it and the target instead, with reflectField's
-// construction (regionMirrorAxes): the axis e1 of the frame at D's centre,
-// carried to D's vertices by parallel transport (vector heat method). D is
-// the disk the region growing is confined to, two edges wider, with its
-// holes filled; on D's faces the reflected field turns the saddle into an
-// index +1 singularity, while across D's boundary reflected and unreflected
-// values meet. Every region of the movement therefore stays inside D (growth
-// is confined to D and a block leaving it is refused), and the compensating
-// reflection uses the same axes on the changed vertices only. Returns the
-// per-vertex mirrors and D, or the reason D is unusable.
+// reflected in a disk D about it and the target instead, with the
+// construction of reflectField: the axis e1 of the face frame at D's centre
+// (regionCenter), carried to D's vertices by parallel transport (vector heat
+// method). The transport is computed on D alone (a mesh of D's faces, so its
+// cost follows D's size, not the surface's; the angles are carried back into
+// the surface's vertex frames, which coincide with the piece's except at D's
+// boundary vertices, whose normals see only part of their fan). D is the
+// disk the region growing is confined to, two edges wider, with its holes
+// filled; on D's faces the reflected field turns the saddle into an index +1
+// singularity, while across D's boundary reflected and unreflected values
+// meet. Every region of the movement therefore stays inside D (growth is
+// confined to D and a block leaving it is refused), and the compensating
+// reflection uses the same axes on the changed vertices only.
 struct SaddleDisk {
-  std::vector<Mat2> mirrors;
+  std::vector<Mat2> mirrors;  // per vertex: identity off D
   FaceRegion disk;
   std::string reason;
 };
@@ -339,9 +343,32 @@ SaddleDisk saddleDisk(const VectorField& field, const Singularity& s, int T, con
                  "connected";
     return out;
   }
-  const std::vector<double> axes = regionMirrorAxes(field.meshPtr(), 0.0, disk);
+  // D as a mesh of its own.
+  const std::vector<int> verts = regionVertices(m, disk);
+  std::vector<int> local(m.numVertices(), -1);
+  std::vector<Vec3> positions;
+  for (int v : verts) {
+    local[v] = static_cast<int>(positions.size());
+    positions.push_back(m.position(v));
+  }
+  std::vector<Eigen::Vector3i> triangles;
+  for (int f : disk.faces()) {
+    const auto& t = m.face(f);
+    triangles.emplace_back(local[t[0]], local[t[1]], local[t[2]]);
+  }
+  auto piece = std::make_shared<const Mesh>(std::move(positions), std::move(triangles));
+  const SurfacePoint c = regionCenter(m, disk);
+  SurfacePoint pc = c;
+  pc.face = static_cast<int>(std::lower_bound(disk.faces().begin(), disk.faces().end(), c.face) -
+                             disk.faces().begin());
+  const std::vector<double> transport = VectorHeat(piece).transport(pc);
   out.mirrors.assign(m.numVertices(), Mat2::Identity());
-  for (int v : regionVertices(m, disk)) out.mirrors[v] = mirrorMatrix(axes[v]);
+  for (size_t i = 0; i < verts.size(); ++i) {
+    const Vec3 axis = piece->vertexFrame(static_cast<int>(i))
+                          .toWorld(Vec2(std::cos(transport[i]), std::sin(transport[i])));
+    const Vec2 a = m.vertexFrame(verts[i]).toLocal(axis);
+    out.mirrors[verts[i]] = mirrorMatrix(std::atan2(a.y(), a.x()));
+  }
   out.disk = disk;
   return out;
 }

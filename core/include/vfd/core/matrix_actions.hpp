@@ -10,7 +10,6 @@
 // (curl^2 + div^2 is invariant); reflection keeps positions and negates the
 // indices (det F = -1). On a curved mesh a reflection needs a frame shared by
 // the region's vertices: one parallel-transported from the region's center.
-#include <memory>
 #include <vector>
 
 #include "vfd/core/region.hpp"
@@ -59,13 +58,6 @@ VectorField rotateField(const VectorField& field, double theta, const FaceRegion
 /// a region on a curved mesh that is not a disk, SolverError when the
 /// transport's factorisation fails.
 VectorField reflectField(const VectorField& field, double axis, const FaceRegion& region);
-
-/// The mirror axis reflectField(field, axis, region) uses at every vertex, in
-/// that vertex's own frame (one entry per mesh vertex; only the region's
-/// vertices are mirrored): `axis` itself on a planar mesh, axis + the parallel
-/// transport from regionCenter on a curved one. Throws as reflectField.
-std::vector<double> regionMirrorAxes(const std::shared_ptr<const Mesh>& mesh, double axis,
-                                     const FaceRegion& region);
 
 /// The region's face nearest to its area-weighted mean centroid, as a
 /// surface point at that face's centroid (the origin of the frame that
