@@ -33,6 +33,7 @@ add_library(vfd_core
   src/separatrices.cpp
   src/singularities.cpp
   src/smoothing.cpp
+  src/multifrontal_cholesky.cpp
   src/sparse_cholesky.cpp
   src/subdivision.cpp
   src/surface_basis.cpp

@@ -27,6 +27,7 @@ vfd_test_executable(vfd_core_tests
   core/test_matrix_actions.cpp
   core/test_mesh.cpp
   core/test_movement.cpp
+  core/test_multifrontal_cholesky.cpp
   core/test_mesh_io.cpp
   core/test_polar_map.cpp
   core/test_region.cpp
@@ -43,6 +44,8 @@ vfd_test_executable(vfd_core_tests
   core/test_vector_field.cpp
 )
 target_link_libraries(vfd_core_tests PRIVATE vfd_core)
+# Internal solver headers (core/src) are tested directly.
+target_include_directories(vfd_core_tests PRIVATE ${CMAKE_SOURCE_DIR}/core/src)
 
 if(TARGET vfd_images)
   vfd_test_executable(vfd_images_tests

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <string>
 
+#include "multifrontal_cholesky.hpp"
 #include "vfd/core/errors.hpp"
 
 namespace vfd {
@@ -152,12 +153,16 @@ RegionSmoother::RegionSmoother(std::shared_ptr<const Mesh> mesh, const FaceRegio
   if (planar_) {
     Eigen::SparseMatrix<double> A;
     buildSystem<double>(m, free_, slot_, [](int) { return 1.0; }, true, A, fixed_real_);
-    // Symmetric (to rounding) scaled system: a sparse Cholesky (LDL^T) of
-    // its lower half, several times faster than the LU.
+    // Symmetric (to rounding) scaled system: a sparse Cholesky, several
+    // times faster than the LU.
     if (isSymmetric(A, 1e-12)) {
-      ldlt_.compute(A);
-      symmetric_ = ldlt_.info() == Eigen::Success;
-      if (symmetric_) return;
+      std::vector<Vec3> points(free_.size());
+      for (size_t i = 0; i < free_.size(); ++i) points[i] = m.position(free_[i]);
+      auto c = std::make_shared<const MultifrontalCholesky>(A, points);
+      if (c->ok()) {
+        cholesky_ = std::move(c);
+        return;
+      }
     }
     lu_real_.analyzePattern(A);
     lu_real_.factorize(A);
@@ -180,9 +185,9 @@ RegionSmoother::RegionSmoother(std::shared_ptr<const Mesh> mesh, const FaceRegio
 
 std::optional<Eigen::MatrixX2d> RegionSmoother::solveReal(const Eigen::MatrixX2d& rhs) const {
   Eigen::MatrixX2d x;
-  if (symmetric_) {
-    x = ldlt_.solve(rhs);
-    if (ldlt_.info() != Eigen::Success) return std::nullopt;
+  if (cholesky_) {
+    x = cholesky_->solve(rhs);
+    if (!x.allFinite()) return std::nullopt;
   } else {
     x = lu_real_.solve(rhs);
     if (lu_real_.info() != Eigen::Success) return std::nullopt;

@@ -9,14 +9,14 @@
 // reused for every solve: with the rows scaled by the weights' sums it is
 // symmetric positive definite wherever Floater's unnormalised weights are
 // symmetric (a uniform planar grid: every plane/image domain), and factorised
-// by a sparse Cholesky (LDL^T); otherwise (surfaces, irregular meshes) by a
-// sparse LU.
+// by a sparse Cholesky (multifrontal, over a geometric nested dissection of
+// the region's vertices); otherwise (surfaces, irregular meshes) by a sparse
+// LU.
 #include <complex>
 #include <memory>
 #include <optional>
 #include <vector>
 
-#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
 
@@ -24,6 +24,8 @@
 #include "vfd/core/vector_field.hpp"
 
 namespace vfd {
+
+class MultifrontalCholesky;
 
 /// Mean-value weights of interior vertex v over its 1-ring neighbours
 /// (Floater 2003: w_j ∝ (tan(a_{j-1}/2) + tan(a_j/2)) / |v_j - v|, with the
@@ -78,10 +80,9 @@ class RegionSmoother {
 
   bool planar_ = true;
   // Planar meshes: a real system with two right-hand sides (x and y), rows
-  // scaled by the weights' sums; LDL^T when symmetric, else LU.
+  // scaled by the weights' sums; Cholesky when symmetric, else LU.
   Eigen::SparseMatrix<double> fixed_real_;  // rows: free vertices, cols: all vertices
-  bool symmetric_ = false;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
+  std::shared_ptr<const MultifrontalCholesky> cholesky_;
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu_real_;
   // Surfaces: one complex system (vertex values as complex numbers, transports
   // as unit complex factors).
