@@ -28,6 +28,7 @@ vfd_test_executable(vfd_core_tests
   core/test_matrix_actions.cpp
   core/test_mesh.cpp
   core/test_movement.cpp
+  core/test_multifrontal_cholesky.cpp
   core/test_mesh_io.cpp
   core/test_polar_map.cpp
   core/test_region.cpp
@@ -41,10 +42,13 @@ vfd_test_executable(vfd_core_tests
   core/test_subdivision.cpp
   core/test_surface_analysis.cpp
   core/test_surface_field.cpp
+  core/test_surface_movement.cpp
   core/test_vertex_singularity.cpp
   core/test_vector_field.cpp
 )
 target_link_libraries(vfd_core_tests PRIVATE vfd_core)
+# Internal solver headers (core/src) are tested directly.
+target_include_directories(vfd_core_tests PRIVATE ${CMAKE_SOURCE_DIR}/core/src)
 
 if(TARGET vfd_images)
   vfd_test_executable(vfd_images_tests
@@ -68,6 +72,7 @@ if(TARGET vfd)
   vfd_test_executable(vfd_cli_tests
     app/cli_runner.cpp
     app/test_cli.cpp
+    app/test_cli_surface_move.cpp
   )
   # Links no image libraries: each test process starts fast.
   target_compile_definitions(vfd_cli_tests PRIVATE VFD_CLI_PATH="$<TARGET_FILE:vfd>")
