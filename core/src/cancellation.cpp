@@ -104,11 +104,15 @@ Attempt cancelRotated(const VectorField& V, const std::vector<Singularity>& sing
     return r;
   };
   FaceRegion around;
+  detail::Block last;  // the latest candidate: the check reuses its structure
   auto region_for = [&](double gamma) {
-    return detail::blockRegion(m, grower, omega, allowed, s1, s2, fm, gamma, around, fp,
-                               idx.singular_faces, o.fill_holes);
+    last = detail::blockWithStructure(m, grower, omega, allowed, s1, s2, fm, gamma, around, fp,
+                                      idx.singular_faces, o.fill_holes);
+    return last.region;
   };
   auto check = [&](const FaceRegion& r) {
+    if (r == last.region)
+      return checkConleyConditions(W, idx, r, last.structure, {fp, fm}, BlockKind::Trivial);
     return checkConleyConditions(W, idx, r, {fp, fm}, BlockKind::Trivial);
   };
   auto attempt = [&](const FaceRegion& r) -> std::optional<VectorField> {

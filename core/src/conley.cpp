@@ -52,6 +52,13 @@ void filterFlicker(std::vector<char>& s, size_t min_len) {
   }
 }
 
+// The failed check for a required face outside the region.
+ConleyCheck missing(int f) {
+  ConleyCheck out;
+  out.reason = "the region does not contain the singularity in face " + std::to_string(f);
+  return out;
+}
+
 }  // namespace
 
 ConleyIndex conleyIndex(const VectorField& field, const FaceRegion& region, int min_arc_edges) {
@@ -106,14 +113,19 @@ ConleyIndex conleyIndex(const VectorField& field, const FaceRegion& region,
 ConleyCheck checkConleyConditions(const VectorField& field, const PoincareIndexResult& indices,
                                   const FaceRegion& region, const std::vector<int>& required,
                                   BlockKind kind, int min_arc_edges) {
-  ConleyCheck out;
-  const Mesh& m = field.mesh();
   for (int f : required)
-    if (!region.contains(f)) {
-      out.reason = "the region does not contain the singularity in face " + std::to_string(f);
-      return out;
-    }
-  const RegionStructure structure = regionStructure(m, region);
+    if (!region.contains(f)) return missing(f);
+  return checkConleyConditions(field, indices, region, regionStructure(field.mesh(), region),
+                               required, kind, min_arc_edges);
+}
+
+ConleyCheck checkConleyConditions(const VectorField& field, const PoincareIndexResult& indices,
+                                  const FaceRegion& region, const RegionStructure& structure,
+                                  const std::vector<int>& required, BlockKind kind,
+                                  int min_arc_edges) {
+  ConleyCheck out;
+  for (int f : required)
+    if (!region.contains(f)) return missing(f);
   if (!structure.topology.simplyConnected()) {
     out.reason = "the region is not simply connected";
     return out;

@@ -156,6 +156,15 @@ FaceRegion blockRegion(const Mesh& mesh, const FlowRegionGrower& grower, const F
                        const FaceRegion& allowed, const Trajectory& a, const Trajectory& b,
                        int n_face, double gamma, const FaceRegion& extra, int seed,
                        const std::vector<int>& keep_out, bool fill) {
+  return blockWithStructure(mesh, grower, omega, allowed, a, b, n_face, gamma, extra, seed,
+                            keep_out, fill)
+      .region;
+}
+
+Block blockWithStructure(const Mesh& mesh, const FlowRegionGrower& grower,
+                         const FaceRegion& omega, const FaceRegion& allowed, const Trajectory& a,
+                         const Trajectory& b, int n_face, double gamma, const FaceRegion& extra,
+                         int seed, const std::vector<int>& keep_out, bool fill) {
   std::vector<int> n = facesAlong(a.points, a.faces, gamma * a.length);
   const std::vector<int> n2 = facesAlong(b.points, b.faces, gamma * b.length);
   n.insert(n.end(), n2.begin(), n2.end());
@@ -164,8 +173,15 @@ FaceRegion blockRegion(const Mesh& mesh, const FlowRegionGrower& grower, const F
   for (int f : n)
     if (allowed.contains(f)) seeds.push_back(f);
   const FaceRegion back = grower.grow(seeds, FlowDirection::Backward, allowed);
-  FaceRegion r = connectedComponent(mesh, omega.intersection(back).united(extra), seed);
-  return fill ? fillHoles(mesh, r, keep_out) : r;
+  Block out;
+  out.region = connectedComponent(mesh, omega.intersection(back).united(extra), seed);
+  out.structure = regionStructure(mesh, out.region);
+  if (!fill) return out;
+  FaceRegion filled = fillHoles(mesh, out.region, out.structure, keep_out);
+  if (filled == out.region) return out;
+  out.region = std::move(filled);
+  out.structure = regionStructure(mesh, out.region);
+  return out;
 }
 
 FaceRegion capsuleFaces(const Mesh& mesh, const Vec3& p, const Vec3& q, double radius) {
@@ -183,21 +199,7 @@ FaceRegion capsuleFaces(const Mesh& mesh, const Vec3& p, const Vec3& q, double r
     }
     return r;
   }
-  // One pass: a face's centroid tested against the three disks.
-  std::vector<int> faces;
-  const double r2 = radius * radius;
-  for (int f = 0; f < nf; ++f) {
-    const auto& t = mesh.face(f);
-    const Vec3 c = (mesh.position(t[0]) + mesh.position(t[1]) + mesh.position(t[2])) / 3.0;
-    for (const Vec3& o : centers) {
-      const double dx = c.x() - o.x(), dy = c.y() - o.y();
-      if (dx * dx + dy * dy <= r2) {
-        faces.push_back(f);
-        break;
-      }
-    }
-  }
-  return FaceRegion(nf, faces);
+  return planarDiskFaces(mesh, {centers[0], centers[1], centers[2]}, radius);
 }
 
 EditOutcome failure(const VectorField& field, std::string message) {

@@ -84,6 +84,16 @@ FaceRegion blockRegion(const Mesh& mesh, const FlowRegionGrower& grower, const F
                        const FaceRegion& allowed, const Trajectory& a, const Trajectory& b,
                        int n_face, double gamma, const FaceRegion& extra, int seed,
                        const std::vector<int>& keep_out, bool fill);
+/// blockRegion with its structure (regionStructure), found once for both the
+/// hole filling and the Conley check of the block.
+struct Block {
+  FaceRegion region;
+  RegionStructure structure;
+};
+Block blockWithStructure(const Mesh& mesh, const FlowRegionGrower& grower,
+                         const FaceRegion& omega, const FaceRegion& allowed, const Trajectory& a,
+                         const Trajectory& b, int n_face, double gamma, const FaceRegion& extra,
+                         int seed, const std::vector<int>& keep_out, bool fill);
 
 /// Faces whose centroids lie within `radius` of p, of the midpoint of p and
 /// q, or of q (a capsule about the segment pq); empty for radius <= 0.

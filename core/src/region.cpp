@@ -177,14 +177,8 @@ FaceRegion regionFromSpec(const Mesh& mesh, const Region& spec) {
       if (!(spec.radius > 0))
         throw InvalidInputError("region.disk.radius: " + std::to_string(spec.radius) +
                                 " is not positive");
-      if (mesh.isPlanar()) {
-        const double r2 = spec.radius * spec.radius;
-        for (int f = 0; f < nf; ++f) {
-          const Vec3 c = centroid(mesh, f);
-          const double dx = c.x() - spec.center.x(), dy = c.y() - spec.center.y();
-          if (dx * dx + dy * dy <= r2) faces.push_back(f);
-        }
-      } else {
+      if (mesh.isPlanar()) return planarDiskFaces(mesh, {spec.center}, spec.radius);
+      {
         const std::vector<double> d = edgeDistances(mesh, spec.center);
         for (int f = 0; f < nf; ++f) {
           const auto& t = mesh.face(f);
@@ -195,6 +189,45 @@ FaceRegion regionFromSpec(const Mesh& mesh, const Region& spec) {
     }
   }
   return FaceRegion(nf);
+}
+
+FaceRegion planarDiskFaces(const Mesh& mesh, const std::vector<Vec3>& centres, double radius) {
+  const int nf = mesh.numFaces();
+  if (!(radius > 0)) return FaceRegion(nf);
+  std::vector<int> faces;
+  const double r2 = radius * radius;
+  // Bounding box of the disks, on three times the centroid: a face whose
+  // coordinate sum is outside it by more than a rounding margin fails the
+  // exact test below, so most faces are rejected without its divisions.
+  double lo[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  double hi[2] = {-lo[0], -lo[1]};
+  for (const Vec3& o : centres)
+    for (int k = 0; k < 2; ++k) {
+      lo[k] = std::min(lo[k], 3.0 * (o[k] - radius));
+      hi[k] = std::max(hi[k], 3.0 * (o[k] + radius));
+    }
+  for (int k = 0; k < 2; ++k) {
+    const double margin = 1e-9 * (std::abs(lo[k]) + std::abs(hi[k]) + 1.0);
+    lo[k] -= margin;
+    hi[k] += margin;
+  }
+  for (int f = 0; f < nf; ++f) {
+    const auto& t = mesh.face(f);
+    const Vec3& p0 = mesh.position(t[0]);
+    const Vec3& p1 = mesh.position(t[1]);
+    const Vec3& p2 = mesh.position(t[2]);
+    const double sx = p0.x() + p1.x() + p2.x(), sy = p0.y() + p1.y() + p2.y();
+    if (sx < lo[0] || sx > hi[0] || sy < lo[1] || sy > hi[1]) continue;
+    const Vec3 c = centroid(mesh, f);
+    for (const Vec3& o : centres) {
+      const double dx = c.x() - o.x(), dy = c.y() - o.y();
+      if (dx * dx + dy * dy <= r2) {
+        faces.push_back(f);
+        break;
+      }
+    }
+  }
+  return FaceRegion(nf, faces);
 }
 
 namespace {
@@ -305,7 +338,8 @@ RegionStructure regionStructure(const Mesh& mesh, const FaceRegion& region) {
     boundary_edges += static_cast<int>(loop.size());
   }
   std::vector<uint64_t> vbits = vertexBits(mesh, region);
-  const int verts = static_cast<int>(setBits(vbits).size());
+  int verts = 0;
+  for (uint64_t w : vbits) verts += std::popcount(w);
   if (ncomp == 1) {
     nverts[0] = verts;
   } else {
@@ -373,11 +407,17 @@ FaceRegion connectedComponent(const Mesh& mesh, const FaceRegion& region, int se
 
 FaceRegion fillHoles(const Mesh& mesh, const FaceRegion& region,
                      const std::vector<int>& keep_out) {
+  if (region.empty()) return region;
+  return fillHoles(mesh, region, regionStructure(mesh, region), keep_out);
+}
+
+FaceRegion fillHoles(const Mesh& mesh, const FaceRegion& region, const RegionStructure& structure,
+                     const std::vector<int>& keep_out) {
   // A single edge-connected component with one boundary loop and no pinched
   // vertex has no hole: a hole's border would be a second loop (the usual
   // case, decided without flooding the whole complement).
   if (region.empty()) return region;
-  const RegionTopology t = regionTopology(mesh, region);
+  const RegionTopology& t = structure.topology;
   if (t.components == 1 && t.boundary_loops == 1 && !t.pinched) return region;
   const int nf = mesh.numFaces();
   std::vector<int> comp(nf, -1);

@@ -8,16 +8,26 @@
 
 namespace vfd {
 
-Vec2 halfedgeFlux(const VectorField& field, int h) {
-  const Mesh& m = field.mesh();
-  const int f = Mesh::faceOf(h), c = Mesh::cornerOf(h), c1 = (c + 1) % 3;
-  const Vec2 d = m.cornerLocal(f, c1) - m.cornerLocal(f, c);
+namespace {
+
+// N·a and N·b for the field values a at the tail and b at the head of h (in
+// h's face frame), N the unit normal pointing out of h's face.
+Vec2 normalFlux(const Mesh& m, int h, const Vec2& a, const Vec2& b) {
+  const int f = Mesh::faceOf(h), c = Mesh::cornerOf(h);
+  const Vec2 d = m.cornerLocal(f, (c + 1) % 3) - m.cornerLocal(f, c);
   // Faces are counter-clockwise about the normal: the inside is on the left
   // of every half-edge, so the outward normal is d turned clockwise.
   const Vec2 n = Vec2(d.y(), -d.x()).normalized();
-  const Vec2 a = field.transported(f, c, 0.0);
-  const Vec2 b = field.transported(f, c1, m.cornerAngle(f, c1));
   return {n.dot(a), n.dot(b)};
+}
+
+}  // namespace
+
+Vec2 halfedgeFlux(const VectorField& field, int h) {
+  const Mesh& m = field.mesh();
+  const int f = Mesh::faceOf(h), c1 = (Mesh::cornerOf(h) + 1) % 3;
+  return normalFlux(m, h, field.transported(f, Mesh::cornerOf(h), 0.0),
+                    field.transported(f, c1, m.cornerAngle(f, c1)));
 }
 
 FlowRegionGrower::FlowRegionGrower(const VectorField& field)
@@ -30,10 +40,20 @@ FlowRegionGrower::FlowRegionGrower(const VectorField& field, const FaceRegion& w
                             " faces for a mesh of " + std::to_string(mesh_->numFaces()));
   const int nf = within.empty() ? mesh_->numFaces() : within.size();
   exit_.assign(3 * static_cast<size_t>(nf), 0);
+  const Mesh& m = *mesh_;
   for (int i = 0; i < nf; ++i) {
     const int f = within.empty() ? i : within.faces()[i];
+    // halfedgeFlux of the face's three half-edges, each corner value
+    // transported once: where a vertex does not rescale angles (r = 1) its
+    // value in the face frame does not depend on the angle within the corner.
+    Vec2 t[3];
+    for (int c = 0; c < 3; ++c) t[c] = field.transported(f, c, 0.0);
     for (int c = 0; c < 3; ++c) {
-      const Vec2 fl = halfedgeFlux(field, 3 * f + c);
+      const int c1 = (c + 1) % 3;
+      const Vec2 head = m.angleScale(m.face(f)[c1]) == 1.0
+                            ? t[c1]
+                            : field.transported(f, c1, m.cornerAngle(f, c1));
+      const Vec2 fl = normalFlux(m, 3 * f + c, t[c], head);
       exit_[3 * static_cast<size_t>(i) + c] =
           static_cast<unsigned char>((std::max(fl.x(), fl.y()) > 0.0 ? kForward : 0) |
                                      (std::min(fl.x(), fl.y()) < 0.0 ? kBackward : 0));

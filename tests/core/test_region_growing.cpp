@@ -1,8 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/edit_fixtures.hpp"
+#include "core/random_field.hpp"
 #include "vfd/core/conley.hpp"
 #include "vfd/core/errors.hpp"
+#include "vfd/core/generators.hpp"
 #include "vfd/core/region_growing.hpp"
 
 namespace vfd {
@@ -43,6 +47,30 @@ TEST(RegionGrowing, SourceAndSinkImages) {
   EXPECT_EQ(gk.grow({fs}, FlowDirection::Backward).size(), mesh->numFaces());
   EXPECT_EQ(gk.grow({fs}, FlowDirection::Forward).faces(), std::vector<int>{fs});
   EXPECT_THROW(gk.grow({-1}, FlowDirection::Forward), InvalidInputError);
+}
+
+// The exit classification, evaluated face by face, is that of halfedgeFlux on
+// every half-edge: on a plane, and on a sphere whose vertices rescale angles
+// (r != 1); restricted to `within`, half-edges outside it are never exits.
+TEST(RegionGrowing, ExitsAreTheSignsOfTheFlux) {
+  for (const auto& mesh : {test::grid(16, 12), std::make_shared<const Mesh>(makeIcosphere(1.0, 2))}) {
+    const VectorField field = test::randomField(mesh, 12);
+    const FaceRegion within = FaceRegion::fromMask([&] {
+      std::vector<char> m(mesh->numFaces(), 0);
+      for (int f = 0; f < mesh->numFaces(); f += 3) m[f] = 1;
+      return m;
+    }());
+    const FlowRegionGrower all(field), part(field, within);
+    for (int h = 0; h < mesh->numHalfedges(); ++h) {
+      const Vec2 fl = halfedgeFlux(field, h);
+      const bool fwd = std::max(fl.x(), fl.y()) > 0.0, bwd = std::min(fl.x(), fl.y()) < 0.0;
+      EXPECT_EQ(all.forwardExit(h), fwd) << h;
+      EXPECT_EQ(all.backwardExit(h), bwd) << h;
+      const bool in = within.contains(Mesh::faceOf(h));
+      EXPECT_EQ(part.forwardExit(h), in && fwd) << h;
+      EXPECT_EQ(part.backwardExit(h), in && bwd) << h;
+    }
+  }
 }
 
 // Omega(M) is forward invariant: no boundary edge towards another face is a

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 #include <utility>
@@ -13,6 +14,7 @@
 #include "vfd/core/conley.hpp"
 #include "vfd/core/errors.hpp"
 #include "vfd/core/generators.hpp"
+#include "vfd/core/poincare_index.hpp"
 #include "vfd/core/region.hpp"
 
 namespace vfd {
@@ -162,6 +164,16 @@ void expectStructureMatches(const Mesh& mesh, const FaceRegion& region, const Ve
   EXPECT_EQ(t.simplyConnected(), s.topology.simplyConnected());
   const ConleyIndex a = conleyIndex(field, region), b = conleyIndex(field, region, s);
   for (int i = 0; i < 3; ++i) EXPECT_EQ(a.betti[i], b.betti[i]);
+  const std::vector<int> keep_out =
+      region.empty() ? std::vector<int>{} : std::vector<int>{region.faces().front()};
+  EXPECT_EQ(fillHoles(mesh, region, s, keep_out), fillHoles(mesh, region, keep_out));
+  const PoincareIndexResult idx = poincareIndices(field);
+  for (BlockKind kind : {BlockKind::Trivial, BlockKind::Source}) {
+    const ConleyCheck c1 = checkConleyConditions(field, idx, region, keep_out, kind);
+    const ConleyCheck c2 = checkConleyConditions(field, idx, region, s, keep_out, kind);
+    EXPECT_EQ(c1.ok, c2.ok);
+    EXPECT_EQ(c1.reason, c2.reason);
+  }
   // Each component on its own, as the shared structure labels it.
   for (int k = 0; k < ref.count; ++k) {
     const FaceRegion part = connectedComponent(mesh, region, [&] {
@@ -199,6 +211,38 @@ TEST(FaceRegionSets, StructureMatchesDirectCountsOnASphere) {
       r = k == 2 ? r.minus(regionFromSpec(*mesh, d)) : r.united(regionFromSpec(*mesh, d));
     }
     expectStructureMatches(*mesh, r, field);
+  }
+}
+
+// The planar disk test with its division-free reject, against the centroid
+// test on every face: integer grid coordinates put many centroids exactly on
+// the circles, and the scales range from tiny to large coordinates.
+TEST(FaceRegionSets, PlanarDisksMatchTheCentroidTest) {
+  std::mt19937 rng(6);
+  for (double scale : {1e-6, 1.0, 3.0, 1e5}) {
+    const Mesh mesh = makePlaneGrid(24 * scale, 18 * scale, 24, 18);
+    std::uniform_real_distribution<double> at(-4 * scale, 28 * scale);
+    for (int k = 0; k < 40; ++k) {
+      std::vector<Vec3> centres;
+      const int n = 1 + k % 3;
+      for (int i = 0; i < n; ++i)
+        centres.emplace_back(k % 2 ? std::round(at(rng)) : at(rng), at(rng), 0.0);
+      const double radius = k % 4 == 0 ? std::sqrt(2.0 + k % 7) * scale : std::abs(at(rng)) / 3;
+      std::vector<int> want;
+      for (int f = 0; f < mesh.numFaces(); ++f) {
+        const auto& t = mesh.face(f);
+        const Vec3 c = (mesh.position(t[0]) + mesh.position(t[1]) + mesh.position(t[2])) / 3.0;
+        for (const Vec3& o : centres) {
+          const double dx = c.x() - o.x(), dy = c.y() - o.y();
+          if (dx * dx + dy * dy <= radius * radius) {
+            want.push_back(f);
+            break;
+          }
+        }
+      }
+      EXPECT_EQ(planarDiskFaces(mesh, centres, radius).faces(), want) << scale << " " << k;
+    }
+    EXPECT_TRUE(planarDiskFaces(mesh, {Vec3(12 * scale, 9 * scale, 0)}, 0.0).empty());
   }
 }
 

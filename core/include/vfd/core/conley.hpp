@@ -65,5 +65,10 @@ struct ConleyCheck {
 ConleyCheck checkConleyConditions(const VectorField& field, const PoincareIndexResult& indices,
                                   const FaceRegion& region, const std::vector<int>& required,
                                   BlockKind kind, int min_arc_edges = 3);
+/// The same with the region's structure (regionStructure) already computed.
+ConleyCheck checkConleyConditions(const VectorField& field, const PoincareIndexResult& indices,
+                                  const FaceRegion& region, const RegionStructure& structure,
+                                  const std::vector<int>& required, BlockKind kind,
+                                  int min_arc_edges = 3);
 
 }  // namespace vfd

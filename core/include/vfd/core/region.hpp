@@ -80,6 +80,11 @@ class FaceRegion {
 /// range.
 FaceRegion regionFromSpec(const Mesh& mesh, const Region& spec);
 
+/// Faces of a planar mesh whose centroid lies within `radius` of at least one
+/// of the centres (x and y; the test of a planar disk region); none when
+/// radius <= 0.
+FaceRegion planarDiskFaces(const Mesh& mesh, const std::vector<Vec3>& centres, double radius);
+
 /// Every vertex of the region's faces, sorted.
 std::vector<int> regionVertices(const Mesh& mesh, const FaceRegion& region);
 
@@ -140,6 +145,9 @@ FaceRegion connectedComponent(const Mesh& mesh, const FaceRegion& region, int se
 /// mesh without boundary) the largest one, which is the outside. Holes that
 /// contain a face of keep_out stay open.
 FaceRegion fillHoles(const Mesh& mesh, const FaceRegion& region,
+                     const std::vector<int>& keep_out = {});
+/// The same with the region's structure (regionStructure) already computed.
+FaceRegion fillHoles(const Mesh& mesh, const FaceRegion& region, const RegionStructure& structure,
                      const std::vector<int>& keep_out = {});
 
 /// The region grown by `rings` rings of faces sharing a vertex with it.
