@@ -19,6 +19,7 @@ add_library(vfd_core
   src/large_array.cpp
   src/mesh.cpp
   src/movement.cpp
+  src/polar_extension.cpp
   src/mesh_io.cpp
   src/mesh_io_obj.cpp
   src/mesh_io_off.cpp

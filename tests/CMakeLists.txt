@@ -29,6 +29,7 @@ vfd_test_executable(vfd_core_tests
   core/test_movement.cpp
   core/test_multifrontal_cholesky.cpp
   core/test_mesh_io.cpp
+  core/test_polar_extension.cpp
   core/test_polar_map.cpp
   core/test_region.cpp
   core/test_region_growing.cpp

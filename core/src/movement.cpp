@@ -11,6 +11,7 @@
 #include "editing_internal.hpp"
 #include "vfd/core/errors.hpp"
 #include "vfd/core/matrix_actions.hpp"
+#include "vfd/core/polar_extension.hpp"
 #include "vfd/core/region_growing.hpp"
 #include "vfd/core/surface_basis.hpp"
 #include "vfd/core/vector_heat.hpp"
@@ -233,13 +234,36 @@ Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& si
       Jw = P * Jw * P.transpose();
     }
   }
+  // On a curved mesh the type is that of the values T really gets (T's
+  // vertices stay fixed from here on): Eq. 10's extra turn at non-Euclidean
+  // vertices adds a little curl, which makes an isotropic source a focus, so
+  // a mildly anisotropic source is tried next.
+  auto keepsType = [&](const Mat2& J, const std::array<Vec2, 3>& w) {
+    if (planar) return classifyJacobian(Ainv * J, o.singularities) == sings[which].type;
+    const Vec2 z = zeroBack(w);
+    return makeSingularity(probe_back, T, z, sings[which].index, o.singularities).type ==
+           sings[which].type;
+  };
+  std::vector<Mat2> goals{Mat2::Identity() / std::sqrt(2.0)};
+  if (!planar) {
+    Mat2 D;
+    D << 1.0, 0.0, 0.0, 0.5;
+    goals.push_back(D / D.norm());
+  }
   std::array<Vec2, 3> force = forced(Mat2::Identity());
-  for (double t : {0.0, 0.25, 0.5, 0.75, 1.0}) {
-    const Mat2 J = (1 - t) * Jw + t * Mat2::Identity() / std::sqrt(2.0);
-    const std::array<Vec2, 3> w = forced(J);
-    if (!leavesT(w)) continue;
-    force = w;
-    if (classifyJacobian(Ainv * J, o.singularities) == sings[which].type) break;
+  bool typed = false;
+  for (size_t g = 0; g < goals.size() && !typed; ++g) {
+    for (double t : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+      if (g > 0 && t == 0.0) continue;  // Jw itself was tried
+      const Mat2 J = (1 - t) * Jw + t * goals[g];
+      const std::array<Vec2, 3> w = forced(J);
+      if (!leavesT(w)) continue;
+      force = w;
+      if (keepsType(J, w)) {
+        typed = true;
+        break;
+      }
+    }
   }
   double have = 0, want = 0;
   for (int c = 0; c < 3; ++c) {
@@ -257,11 +281,16 @@ Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& si
     const RegionSmoother smoother(V.meshPtr(), L);
     VectorField sm = smoother.smooth(w);
     if (detail::regionIndicesAre(sm, r, {{T, 1}})) return sm;
-    // The vector Laplacian left a pair: on the plane, extend the boundary
-    // angles about the forced source instead (same factorisation). The polar
-    // extension needs one frame for every vertex, so a curved mesh has no
-    // such fallback (RegionSmoother::smoothPolar does not apply there).
-    if (!planar) return std::nullopt;
+    // The vector Laplacian left a pair: extend the boundary angles about the
+    // forced source instead. On the plane RegionSmoother::smoothPolar does
+    // (same factorisation); it needs one frame for every vertex, so a curved
+    // mesh uses polarExtension, which measures each angle against the radial
+    // direction about the target in the vertex's own frame.
+    if (!planar) {
+      std::optional<VectorField> p = polarExtension(w, L, target);
+      if (p && detail::regionIndicesAre(*p, r, {{T, 1}})) return p;
+      return std::nullopt;
+    }
     std::optional<VectorField> p = smoother.smoothPolar(w, target);
     if (p && detail::regionIndicesAre(*p, r, {{T, 1}})) return p;
     return std::nullopt;

@@ -162,25 +162,55 @@ TEST(SurfaceMovement, SourceSinkCenterAndSaddleOnAnIcosphere) {
   }
 }
 
-// Every kind moved 2.5 edges in 8 directions: the success rate is reported
-// and must be high, and every success keeps the guarantees.
+// Every singularity of the scene moved 2.5 and 4 edges in 8 directions: the
+// success rate is reported and must be high (a move fails where the block
+// would hold a neighbour), and every success keeps the guarantees.
 TEST(SurfaceMovement, IcosphereInEveryDirection) {
   const Sphere& sp = sphere();
   const Mesh& m = *sp.mesh;
   int ok = 0, tried = 0;
   for (const Singularity& s : sp.sings) {
-    for (int k = 0; k < 8; ++k) {
-      const Vec3 target = tangentTarget(m, s.point.face, s.position, 2.5, k);
-      SCOPED_TRACE(testing::Message() << toString(s.type) << " direction " << k);
-      const EditOutcome e = moveSingularity(sp.field, sp.sings, s.id, target);
-      ++tried;
-      if (!e.ok) continue;
-      ++ok;
-      expectMovedOnSurface(sp.field, sp.sings, s.id, target, e);
+    for (double edges : {2.5, 4.0}) {
+      for (int k = 0; k < 8; ++k) {
+        const Vec3 target = tangentTarget(m, s.point.face, s.position, edges, k);
+        SCOPED_TRACE(testing::Message() << toString(s.type) << " " << edges << " edges, direction " << k);
+        const EditOutcome e = moveSingularity(sp.field, sp.sings, s.id, target);
+        ++tried;
+        if (!e.ok) continue;
+        ++ok;
+        expectMovedOnSurface(sp.field, sp.sings, s.id, target, e);
+      }
     }
   }
   std::printf("surface movement on an icosphere: %d of %d moves succeeded\n", ok, tried);
-  EXPECT_GE(ok, tried * 3 / 4);
+  EXPECT_GE(ok, tried * 9 / 10);
+}
+
+// A lone singularity of each kind (with the partner the sphere forces on it)
+// moves 2, 4 and 6 edges in every direction.
+TEST(SurfaceMovement, LoneSingularitiesInEveryDirection) {
+  const std::shared_ptr<const Mesh> mesh = sphere().mesh;
+  const Mesh& m = *mesh;
+  int moved = 0, tried = 0;
+  for (ElementType t : {ElementType::Source, ElementType::CcwCenter, ElementType::Saddle}) {
+    std::vector<Placed> els{{t, Vec3(1, 0, 0)}};
+    if (t == ElementType::Saddle) els.push_back({ElementType::Source, Vec3(-1, 0, 0)});
+    const VectorField f = surfaceField(mesh, els, 1.0);
+    const auto s = findSingularities(f);
+    const int i = nearestSingularity(s, Vec3(1, 0, 0));
+    ASSERT_EQ(s[i].index, t == ElementType::Saddle ? -1 : 1);
+    for (double edges : {2.0, 4.0, 6.0}) {
+      for (int k = 0; k < 8; ++k) {
+        SCOPED_TRACE(testing::Message() << toString(t) << " " << edges << " edges, direction " << k);
+        const Vec3 target = tangentTarget(m, s[i].point.face, s[i].position, edges, k);
+        const EditOutcome e = moveSingularity(f, s, i, target);
+        ++tried;
+        moved += e.ok;
+        expectMovedOnSurface(f, s, i, target, e);
+      }
+    }
+  }
+  EXPECT_EQ(moved, tried);
 }
 
 // A bundled mesh after one level of the paper's 4-fold subdivision (every
@@ -207,18 +237,13 @@ TEST(SurfaceMovement, SubdividedBunny) {
   ASSERT_EQ(s[sad].type, SingularityType::Saddle);
   const int foc = nearestSingularity(s, Vec3(3.5, 3.1, -0.75));
   ASSERT_EQ(s[foc].type, SingularityType::AttractingFocus);
-  int focus_ok = 0;
   for (int k = 0; k < 8; ++k) {
     SCOPED_TRACE(testing::Message() << "direction " << k);
     const Vec3 t1 = tangentTarget(m, s[sad].point.face, s[sad].position, 3, k);
-    const EditOutcome a = moveSingularity(f, s, sad, t1);
-    expectMovedOnSurface(f, s, sad, t1, a);
+    expectMovedOnSurface(f, s, sad, t1, moveSingularity(f, s, sad, t1));
     const Vec3 t2 = tangentTarget(m, s[foc].point.face, s[foc].position, 3, k);
-    const EditOutcome b = moveSingularity(f, s, foc, t2);
-    if (b.ok) ++focus_ok;
-    if (b.ok) expectMovedOnSurface(f, s, foc, t2, b);
+    expectMovedOnSurface(f, s, foc, t2, moveSingularity(f, s, foc, t2));
   }
-  EXPECT_GE(focus_ok, 6);
 }
 
 TEST(SurfaceMovement, FailuresLeaveTheFieldAndSayWhy) {

@@ -24,11 +24,15 @@
 // R must be simply connected, hold no other singularity and have the Conley
 // index of a source (Fig. 4b). T's vertices then get a linear field whose
 // zero is the target (the singularity's own Jacobian, transformed, when it
-// leaves T on every edge, else an isotropic source; defined in T's face frame
-// and carried into the vertex frames by the corner transports of Eq. 10), and
+// leaves T on every edge, else an isotropic source, on a curved mesh then a
+// mildly anisotropic one, whose node survives Eq. 10's extra turn at
+// non-Euclidean vertices; defined in T's face frame and carried into the
+// vertex frames by the corner transports of Eq. 10), and
 // L = R \ T, entered on its inner and left on its outer boundary (Fig. 4e),
-// is smoothed. The result is kept when R's only singularity is the new one in
-// T; gamma follows the same binary search as pair cancellation. The kept
+// is smoothed (when the vector Laplacian leaves a pair, the boundary angles
+// are extended about the target instead: RegionSmoother::smoothPolar on the
+// plane, polarExtension on a curved mesh). The result is kept when R's only
+// singularity is the new one in T; gamma follows the same binary search as pair cancellation. The kept
 // values are transformed back into the changed vertices only (the interior
 // vertices of R \ T and T's vertices, whose incident faces all lie in R), so
 // every singularity outside R keeps its face and position exactly and the
