@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "editing_internal.hpp"
@@ -85,23 +86,42 @@ bool within(const FaceRegion& r, const FaceRegion& outer) {
   return true;
 }
 
+// Face sets that depend only on the singularity's position and the target,
+// not on the transform: built once for all the rotations tried (on a curved
+// mesh every disk is a shortest-path search).
+struct Shared {
+  /// The faces region growing may enter.
+  FaceRegion allowed;
+  /// The capsule per MoveOptions::capsule_radii, built on first use.
+  std::vector<std::optional<FaceRegion>> capsules;
+};
+
+Shared sharedRegions(const Mesh& m, const std::vector<Singularity>& sings, int which,
+                     const Vec3& target, const FaceRegion& valid, const MoveOptions& o) {
+  Shared sh;
+  const Singularity& s = sings[which];
+  const double span = std::max((s.position - target).norm(), m.meanEdgeLength());
+  sh.allowed = detail::growthFaces(
+      m, sings, {s.point.face}, s.position, target,
+      o.max_region_radius > 0 ? std::max(o.max_region_radius * span, 8 * m.meanEdgeLength()) : 0);
+  if (!valid.empty()) sh.allowed = sh.allowed.intersection(valid);
+  sh.capsules.resize(o.capsule_radii.size());
+  return sh;
+}
+
 // Movement in the field transformed by A (the singularity is a source there).
 // `valid` (empty: every face) holds the faces on which the transformed field
 // is meaningful; every region the movement uses stays inside it.
 Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& sings, int which,
                         int T, const Vec3& target, const Working& A, const FaceRegion& valid,
-                        const MoveOptions& o) {
+                        Shared& shared, const MoveOptions& o) {
   Attempt out;
   const Mesh& m = V.mesh();
   const VectorField W = A.apply(V);
   const std::vector<Singularity> ws = detail::singularitiesAt(W, sings, o.singularities);
   const Singularity& s = ws[which];
   const int f_old = s.point.face;
-  const double span = std::max((s.position - target).norm(), m.meanEdgeLength());
-  FaceRegion allowed = detail::growthFaces(
-      m, ws, {f_old}, s.position, target,
-      o.max_region_radius > 0 ? std::max(o.max_region_radius * span, 8 * m.meanEdgeLength()) : 0);
-  if (!valid.empty()) allowed = allowed.intersection(valid);
+  const FaceRegion& allowed = shared.allowed;
   // M, a neighbourhood of the singularity (§5.3.2): two rings of faces, so
   // that a singularity on an edge or a vertex reaches every side.
   const FaceRegion source_ring = [&] {
@@ -296,9 +316,12 @@ Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& si
     return std::nullopt;
   };
   detail::GammaResult g;
-  for (double c : o.capsule_radii) {
-    around = detail::capsuleFaces(m, s.position, target,
-                                  c > 0 ? std::max(c * dist, m.meanEdgeLength()) : 0.0);
+  for (size_t i = 0; i < o.capsule_radii.size(); ++i) {
+    const double c = o.capsule_radii[i];
+    if (!shared.capsules[i])
+      shared.capsules[i] = detail::capsuleFaces(
+          m, s.position, target, c > 0 ? std::max(c * dist, m.meanEdgeLength()) : 0.0);
+    around = *shared.capsules[i];
     around.insert(f_old);
     for (int f : target_ring.faces()) around.insert(f);
     // M belongs to R: without it a wedge-shaped R has the singularity's face
@@ -474,10 +497,12 @@ EditOutcome moveSingularity(const VectorField& field, const std::vector<Singular
     angles.push_back(theta0 - k * std::numbers::pi / 8);
   }
   std::string reason;
+  Shared shared = sharedRegions(m, singularities, which, inside, disk.disk, options);
   for (double theta : angles) {
     Working A = base;
     A.global = rotationMatrix(theta) * base.global;
-    Attempt a = moveTransformed(field, singularities, which, T, inside, A, disk.disk, options);
+    Attempt a =
+        moveTransformed(field, singularities, which, T, inside, A, disk.disk, shared, options);
     if (a.outcome.ok) {
       a.outcome.rotation = theta;
       a.outcome.reflected = s.index < 0;
