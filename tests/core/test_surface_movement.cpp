@@ -65,11 +65,20 @@ void expectMovedOnSurface(const VectorField& before, const std::vector<Singulari
       ++in_t;
       EXPECT_EQ(s.type, sb[which].type);
       EXPECT_EQ(s.index, sb[which].index);
-      if (snapped.bary.minCoeff() >= MoveOptions{}.target_margin) {
+      // At the snapped target, or, when that is within target_margin
+      // (barycentric) of T's boundary, pulled towards T's centroid just far
+      // enough to be target_margin inside.
+      const double margin = MoveOptions{}.target_margin;
+      if (snapped.bary.minCoeff() >= margin) {
         EXPECT_NEAR((s.position - snapped.position(m)).norm(), 0, 1e-9 * m.meanEdgeLength());
       } else {
-        EXPECT_LE((s.position - snapped.position(m)).norm(),
-                  2 * MoveOptions{}.target_margin * m.meanEdgeLength());
+        EXPECT_NEAR(s.point.bary.minCoeff(), margin, 1e-9);
+        const Vec3 centroid = SurfacePoint{T}.position(m);
+        const Vec3 pull = centroid - snapped.position(m);
+        const Vec3 got = s.position - snapped.position(m);
+        EXPECT_NEAR(got.cross(pull).norm(), 0, 1e-9 * pull.squaredNorm());  // along the pull
+        EXPECT_GT(got.dot(pull), 0);
+        EXPECT_LT(got.norm(), pull.norm());
       }
     } else {
       // No other singularity in the region.
@@ -94,7 +103,13 @@ void expectMovedOnSurface(const VectorField& before, const std::vector<Singulari
     if (!changed[v]) {
       ASSERT_EQ(e.field.value(v), before.value(v)) << v;
     }
-  EXPECT_EQ(poincareIndices(e.field).index_sum, m.eulerCharacteristic());
+  // The index sum is kept (Poincaré-Hopf: the Euler characteristic on a
+  // closed surface).
+  const int sum = poincareIndices(e.field).index_sum;
+  EXPECT_EQ(sum, poincareIndices(before).index_sum);
+  if (m.boundaryLoops().empty()) {
+    EXPECT_EQ(sum, m.eulerCharacteristic());
+  }
 }
 
 // A point `edges` mean edge lengths from p in the tangent plane of face f,
@@ -300,6 +315,54 @@ TEST(SurfaceMovement, MoveEditOnAMesh) {
   EXPECT_EQ(bad.results[0].message.rfind("edits[3] (move): cannot move the ccw_center", 0), 0u)
       << bad.results[0].message;
   for (int v = 0; v < sp.field.size(); ++v) ASSERT_EQ(bad.field.value(v), sp.field.value(v));
+}
+
+// Other topologies: on a torus (chi = 0) a focus, a saddle and a center each
+// move 3 edges in every direction; on an open cylinder (boundary: the index
+// sum is kept, not chi) most moves succeed, and a target in a triangle on the
+// boundary is refused.
+TEST(SurfaceMovement, TorusAndOpenCylinder) {
+  for (const bool torus : {true, false}) {
+    SCOPED_TRACE(torus ? "torus" : "open cylinder");
+    auto mesh = torus ? std::make_shared<const Mesh>(makeTorus(1.0, 0.4, 64, 32))
+                      : std::make_shared<const Mesh>(makeOpenCylinder(1.0, 2.0, 48, 24));
+    const Mesh& m = *mesh;
+    const std::vector<Placed> els =
+        torus ? std::vector<Placed>{{ElementType::Source, Vec3(1.4, 0, 0)},
+                                    {ElementType::Saddle, Vec3(-1.4, 0, 0)},
+                                    {ElementType::CcwCenter, Vec3(0, 1.4, 0)}}
+              : std::vector<Placed>{{ElementType::Source, Vec3(1, 0, 1)},
+                                    {ElementType::CcwCenter, Vec3(-1, 0, 1)},
+                                    {ElementType::Saddle, Vec3(0, 1, 1)}};
+    const VectorField f = surfaceField(mesh, els, 1.0);
+    const auto s = findSingularities(f);
+    if (torus) {
+      EXPECT_EQ(poincareIndices(f).index_sum, 0);
+    }
+    int ok = 0, tried = 0;
+    for (const Placed& p : els) {
+      const int i = nearestSingularity(s, p.at);
+      for (int k = 0; k < 8; ++k) {
+        SCOPED_TRACE(testing::Message() << toString(s[i].type) << " direction " << k);
+        const Vec3 target = tangentTarget(m, s[i].point.face, s[i].position, 3, k);
+        const EditOutcome e = moveSingularity(f, s, i, target);
+        ++tried;
+        if (!e.ok) continue;
+        ++ok;
+        expectMovedOnSurface(f, s, i, target, e);
+      }
+    }
+    if (torus) {
+      EXPECT_EQ(ok, tried);
+    } else {
+      EXPECT_GE(ok, tried * 2 / 3);
+      const EditOutcome edge = moveSingularity(f, s, nearestSingularity(s, Vec3(1, 0, 1)),
+                                               Vec3(1, 0, -0.5));
+      EXPECT_FALSE(edge.ok);
+      EXPECT_NE(edge.message.find("on the domain boundary"), std::string::npos) << edge.message;
+      for (int v = 0; v < f.size(); ++v) ASSERT_EQ(edge.field.value(v), f.value(v));
+    }
+  }
 }
 
 }  // namespace
