@@ -1,8 +1,12 @@
 // Editing speed on a 256 x 256-cell plane (66,049 vertices): a pair
 // cancellation, a singularity movement, and smoothing a 10K-vertex region
-// (factorise + solve, and solve with a reused factorisation). Run:
+// (factorise + solve, and solve with a reused factorisation), and the
+// region system's factorisation by our multifrontal Cholesky next to Eigen's
+// SimplicialLDLT (the previous solver) on the same matrix. Run:
 //   build/bench/vfd_bench_editing --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
+
+#include <Eigen/SparseCholesky>
 
 #include <cmath>
 #include <memory>
@@ -15,6 +19,7 @@
 #include "vfd/core/singularities.hpp"
 #include "vfd/core/region.hpp"
 #include "vfd/core/smoothing.hpp"
+#include "multifrontal_cholesky.hpp"  // internal (core/src)
 
 namespace vfd {
 namespace {
@@ -63,6 +68,57 @@ void BM_SmoothRegion10K_SolveOnly(benchmark::State& state) {
   state.counters["free_vertices"] = smoother.numFree();
 }
 BENCHMARK(BM_SmoothRegion10K_SolveOnly)->Unit(benchmark::kMillisecond);
+
+// The pattern of the 10K region's smoothing system: the graph Laplacian of
+// the mesh edges among its interior vertices, the other vertices fixed.
+struct RegionSystem {
+  Eigen::SparseMatrix<double> a;
+  std::vector<Vec3> points;
+};
+const RegionSystem& tenKSystem() {
+  static const RegionSystem sys = [] {
+    const auto mesh = plane256();
+    const std::vector<int> free = interiorVertices(*mesh, tenKRegion(*mesh));
+    std::vector<int> slot(mesh->numVertices(), -1);
+    for (size_t i = 0; i < free.size(); ++i) slot[free[i]] = static_cast<int>(i);
+    std::vector<Eigen::Triplet<double>> t;
+    RegionSystem s;
+    for (size_t i = 0; i < free.size(); ++i) {
+      const int v = free[i];
+      s.points.push_back(mesh->position(v));
+      const auto& fan = mesh->outgoing(v);
+      t.emplace_back(static_cast<int>(i), static_cast<int>(i), static_cast<double>(fan.size()));
+      for (int h : fan)
+        if (slot[mesh->head(h)] >= 0) t.emplace_back(static_cast<int>(i), slot[mesh->head(h)], -1.0);
+    }
+    s.a.resize(static_cast<int>(free.size()), static_cast<int>(free.size()));
+    s.a.setFromTriplets(t.begin(), t.end());
+    return s;
+  }();
+  return sys;
+}
+
+void BM_Factorise10K_Multifrontal(benchmark::State& state) {
+  const RegionSystem& s = tenKSystem();
+  MultifrontalOptions o;
+  o.threads = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    const MultifrontalCholesky c(s.a, s.points, o);
+    if (!c.ok()) state.SkipWithError("not positive definite");
+  }
+  state.counters["unknowns"] = static_cast<double>(s.points.size());
+}
+BENCHMARK(BM_Factorise10K_Multifrontal)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+void BM_Factorise10K_EigenSimplicialLDLT(benchmark::State& state) {
+  const RegionSystem& s = tenKSystem();
+  for (auto _ : state) {
+    const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> c(s.a);
+    if (c.info() != Eigen::Success) state.SkipWithError("not positive definite");
+  }
+  state.counters["unknowns"] = static_cast<double>(s.points.size());
+}
+BENCHMARK(BM_Factorise10K_EigenSimplicialLDLT)->Unit(benchmark::kMillisecond);
 
 // A 512 x 512 document on 256 x 256 cells: a source feeding a saddle 112 px
 // away (its incoming axis turned to the source) and a sink elsewhere.
