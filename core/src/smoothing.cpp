@@ -1,5 +1,6 @@
 #include "vfd/core/smoothing.hpp"
 
+#include <Eigen/Geometry>  // cross
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -13,52 +14,47 @@ namespace vfd {
 
 namespace {
 
-// Floater's weights of interior vertex v before normalisation, and their sum.
-struct RawWeights {
-  std::vector<std::pair<int, double>> w;
-  double sum = 0;
-};
-
-RawWeights rawMeanValueWeights(const Mesh& mesh, int v) {
+// Floater's weights of interior vertex v before normalisation, one per
+// half-edge of Mesh::outgoing(v), written to w (fan size; a scratch buffer
+// reused across vertices by the system builder); returns their sum.
+double rawMeanValueWeights(const Mesh& mesh, int v, std::vector<double>& w) {
   if (v < 0 || v >= mesh.numVertices() || mesh.isBoundaryVertex(v) || mesh.outgoing(v).empty())
     throw InvalidInputError("mean-value weights: vertex " + std::to_string(v) +
                             " is not an interior vertex");
   const auto& fan = mesh.outgoing(v);
   const size_t n = fan.size();
-  RawWeights out;
-  std::vector<std::pair<int, double>>& w = out.w;
-  w.resize(n);
+  w.assign(2 * n, 0.0);  // weights, then 1 / edge lengths
+  double* inv = w.data() + n;
   const Vec3& p = mesh.position(v);
-  double inv_len[64];
-  std::vector<double> inv_len_big;
-  double* inv = inv_len;
-  if (n > 64) {
-    inv_len_big.resize(n);
-    inv = inv_len_big.data();
-  }
-  for (size_t k = 0; k < n; ++k) {
-    w[k] = {mesh.head(fan[k]), 0.0};
-    inv[k] = 1.0 / (mesh.position(w[k].first) - p).norm();
-  }
+  for (size_t k = 0; k < n; ++k) inv[k] = 1.0 / (mesh.position(mesh.head(fan[k])) - p).norm();
   // The face of fan[k] spans neighbours k and k+1 (ccw fan of an interior
-  // vertex); its corner angle at v contributes to both.
+  // vertex); its corner angle a at v contributes tan(a/2) to both, computed
+  // as |e x e'| / (|e||e'| + e.e') from the two edges (the corner angle is
+  // atan2(|e x e'|, e.e')) without a call to tan.
+  double sum = 0;
   for (size_t k = 0; k < n; ++k) {
-    const int h = fan[k];
-    const double t = std::tan(0.5 * mesh.cornerAngle(Mesh::faceOf(h), Mesh::cornerOf(h)));
     const size_t k1 = (k + 1) % n;
-    w[k].second += t * inv[k];
-    w[k1].second += t * inv[k1];
-    out.sum += t * (inv[k] + inv[k1]);
+    const Vec3 e = mesh.position(mesh.head(fan[k])) - p;
+    const Vec3 e1 = mesh.position(mesh.head(fan[k1])) - p;
+    const double t = e.cross(e1).norm() / (1.0 / (inv[k] * inv[k1]) + e.dot(e1));
+    w[k] += t * inv[k];
+    w[k1] += t * inv[k1];
+    sum += t * (inv[k] + inv[k1]);
   }
-  return out;
+  w.resize(n);
+  return sum;
 }
 
 }  // namespace
 
 std::vector<std::pair<int, double>> meanValueWeights(const Mesh& mesh, int v) {
-  RawWeights r = rawMeanValueWeights(mesh, v);
-  for (auto& e : r.w) e.second /= r.sum;
-  return std::move(r.w);
+  std::vector<double> w;
+  const double sum = rawMeanValueWeights(mesh, v, w);
+  std::vector<std::pair<int, double>> out;
+  out.reserve(w.size());
+  const auto& fan = mesh.outgoing(v);
+  for (size_t k = 0; k < w.size(); ++k) out.emplace_back(mesh.head(fan[k]), w[k] / sum);
+  return out;
 }
 
 namespace {
@@ -69,40 +65,38 @@ double edgeTransport(const Mesh& mesh, int h) {
   return mesh.halfedgeAngle(h) + std::numbers::pi - mesh.halfedgeAngle(mesh.twin(h));
 }
 
-// The system A x = B * all of the free vertices: row r is vertex free[r]'s
+// The system A x = b of the free vertices: row r is vertex free[r]'s
 // equation x_r - sum_j w_rj T_rj x_j = 0, the fixed neighbours' terms moved
-// to B. With `scaled`, row r is multiplied by its weights' sum before
+// to the right-hand side (`fixed`: b_r = sum of weight * value(vertex)).
+// With `scaled`, row r is multiplied by its weights' sum before
 // normalisation (Floater's unnormalised weights): the same solution, and a
 // symmetric A wherever the unnormalised weights are (as on a uniform grid).
 template <class Scalar, class Transport>
 void buildSystem(const Mesh& mesh, const std::vector<int>& free, const std::vector<int>& slot,
                  Transport transport, bool scaled, Eigen::SparseMatrix<Scalar>& A,
-                 Eigen::SparseMatrix<Scalar>& B) {
+                 std::vector<FixedTerm<Scalar>>& fixed) {
   using Trip = Eigen::Triplet<Scalar>;
-  std::vector<Trip> a, b;
+  std::vector<Trip> a;
   a.reserve(free.size() * 7);
-  b.reserve(free.size() * 2);
+  fixed.clear();
+  std::vector<double> w;
   for (size_t r = 0; r < free.size(); ++r) {
     const int v = free[r];
-    const RawWeights raw = rawMeanValueWeights(mesh, v);
-    const double scale = scaled ? 1.0 : 1.0 / raw.sum;
-    a.emplace_back(static_cast<int>(r), static_cast<int>(r), Scalar(scaled ? raw.sum : 1.0));
-    const auto& w = raw.w;
+    const double sum = rawMeanValueWeights(mesh, v, w);
+    const double scale = scaled ? 1.0 : 1.0 / sum;
+    a.emplace_back(static_cast<int>(r), static_cast<int>(r), Scalar(scaled ? sum : 1.0));
     const auto& fan = mesh.outgoing(v);
     for (size_t k = 0; k < w.size(); ++k) {
-      const auto [j, wj_raw] = w[k];
-      const double wj = scaled ? wj_raw : wj_raw * scale;
-      const Scalar c = transport(fan[k]) * wj;
+      const int j = mesh.head(fan[k]);
+      const Scalar c = transport(fan[k]) * (w[k] * scale);
       if (slot[j] >= 0)
         a.emplace_back(static_cast<int>(r), slot[j], -c);
       else
-        b.emplace_back(static_cast<int>(r), j, c);
+        fixed.push_back({static_cast<int>(r), j, c});
     }
   }
   A.resize(static_cast<int>(free.size()), static_cast<int>(free.size()));
   A.setFromTriplets(a.begin(), a.end());
-  B.resize(static_cast<int>(free.size()), mesh.numVertices());
-  B.setFromTriplets(b.begin(), b.end());
 }
 
 // Whether |A_ij - A_ji| <= tol * max |A| for every entry (A compressed,
@@ -202,20 +196,16 @@ VectorField RegionSmoother::smooth(const VectorField& field) const {
                             std::to_string(mesh_->numVertices()) + " vertices");
   VectorField out = field;
   if (free_.empty()) return out;
-  const int nv = mesh_->numVertices();
   if (planar_) {
-    // fixed_real_ * (all values), reading only the fixed vertices it names.
-    Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(fixed_real_.rows(), 2);
-    for (int v = 0; v < fixed_real_.outerSize(); ++v)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(fixed_real_, v); it; ++it)
-        rhs.row(it.row()) += it.value() * field.value(v).transpose();
+    Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(static_cast<int>(free_.size()), 2);
+    for (const auto& t : fixed_real_) rhs.row(t.row) += t.weight * field.value(t.vertex).transpose();
     const std::optional<Eigen::MatrixX2d> x = solveReal(rhs);
     if (!x) throw SolverError("smoothing: sparse solve failed");
     for (size_t i = 0; i < free_.size(); ++i) out.setValue(free_[i], x->row(i).transpose());
   } else {
-    Eigen::VectorXcd all(nv);
-    for (int v = 0; v < nv; ++v) all[v] = {field.value(v).x(), field.value(v).y()};
-    const Eigen::VectorXcd rhs = fixed_complex_ * all;
+    Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(static_cast<int>(free_.size()));
+    for (const auto& t : fixed_complex_)
+      rhs[t.row] += t.weight * std::complex<double>(field.value(t.vertex).x(), field.value(t.vertex).y());
     const Eigen::VectorXcd x = lu_complex_.solve(rhs);
     if (lu_complex_.info() != Eigen::Success)
       throw SolverError("smoothing: sparse LU solve failed");
@@ -268,8 +258,9 @@ std::optional<VectorField> RegionSmoother::smoothPolar(const VectorField& field,
     const double shift = kTwoPi * std::round((loop_mean[0] - loop_mean[1]) / kTwoPi);
     for (int h : loops[1]) polar(m.tail(h), 0) += shift;
   }
-  const Eigen::MatrixX2d rhs = fixed_real_ * polar;
-  if (!rhs.allFinite()) return std::nullopt;
+  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(static_cast<int>(free_.size()), 2);
+  for (const auto& t : fixed_real_) rhs.row(t.row) += t.weight * polar.row(t.vertex);
+  if (!rhs.allFinite()) return std::nullopt;  // a fixed vertex off the loops
   const std::optional<Eigen::MatrixX2d> x = solveReal(rhs);
   if (!x) return std::nullopt;
   VectorField out = field;

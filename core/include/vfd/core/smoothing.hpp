@@ -27,6 +27,15 @@ namespace vfd {
 
 class MultifrontalCholesky;
 
+/// One fixed vertex's term in a free vertex's equation: the right-hand side
+/// of row `row` gets weight * value(vertex).
+template <class Scalar>
+struct FixedTerm {
+  int row;
+  int vertex;
+  Scalar weight;
+};
+
 /// Mean-value weights of interior vertex v over its 1-ring neighbours
 /// (Floater 2003: w_j ∝ (tan(a_{j-1}/2) + tan(a_j/2)) / |v_j - v|, with the
 /// corner angles a at v), normalised to sum to 1. Returns (neighbour, weight)
@@ -81,12 +90,12 @@ class RegionSmoother {
   bool planar_ = true;
   // Planar meshes: a real system with two right-hand sides (x and y), rows
   // scaled by the weights' sums; Cholesky when symmetric, else LU.
-  Eigen::SparseMatrix<double> fixed_real_;  // rows: free vertices, cols: all vertices
+  std::vector<FixedTerm<double>> fixed_real_;
   std::shared_ptr<const MultifrontalCholesky> cholesky_;
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu_real_;
   // Surfaces: one complex system (vertex values as complex numbers, transports
   // as unit complex factors).
-  Eigen::SparseMatrix<std::complex<double>> fixed_complex_;
+  std::vector<FixedTerm<std::complex<double>>> fixed_complex_;
   Eigen::SparseLU<Eigen::SparseMatrix<std::complex<double>>> lu_complex_;
 };
 
