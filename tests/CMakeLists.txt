@@ -20,6 +20,7 @@ vfd_test_executable(vfd_core_tests
   core/test_cancellation.cpp
   core/test_design_field.cpp
   core/test_design_io.cpp
+  core/test_edit_checks.cpp
   core/test_edits.cpp
   core/test_elements.cpp
   core/test_generators.cpp
@@ -29,8 +30,10 @@ vfd_test_executable(vfd_core_tests
   core/test_movement.cpp
   core/test_multifrontal_cholesky.cpp
   core/test_mesh_io.cpp
+  core/test_polar_extension.cpp
   core/test_polar_map.cpp
   core/test_region.cpp
+  core/test_region_sets.cpp
   core/test_region_growing.cpp
   core/test_report_io.cpp
   core/test_sample_grid.cpp
@@ -70,6 +73,7 @@ if(TARGET vfd)
   vfd_test_executable(vfd_cli_tests
     app/cli_runner.cpp
     app/test_cli.cpp
+    app/test_cli_surface_move.cpp
   )
   # Links no image libraries: each test process starts fast.
   target_compile_definitions(vfd_cli_tests PRIVATE VFD_CLI_PATH="$<TARGET_FILE:vfd>")

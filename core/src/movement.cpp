@@ -11,8 +11,10 @@
 #include "editing_internal.hpp"
 #include "vfd/core/errors.hpp"
 #include "vfd/core/matrix_actions.hpp"
+#include "vfd/core/polar_extension.hpp"
 #include "vfd/core/region_growing.hpp"
 #include "vfd/core/surface_basis.hpp"
+#include "vfd/core/vector_heat.hpp"
 
 namespace vfd {
 
@@ -232,13 +234,36 @@ Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& si
       Jw = P * Jw * P.transpose();
     }
   }
+  // On a curved mesh the type is that of the values T really gets (T's
+  // vertices stay fixed from here on): Eq. 10's extra turn at non-Euclidean
+  // vertices adds a little curl, which makes an isotropic source a focus, so
+  // a mildly anisotropic source is tried next.
+  auto keepsType = [&](const Mat2& J, const std::array<Vec2, 3>& w) {
+    if (planar) return classifyJacobian(Ainv * J, o.singularities) == sings[which].type;
+    const Vec2 z = zeroBack(w);
+    return makeSingularity(probe_back, T, z, sings[which].index, o.singularities).type ==
+           sings[which].type;
+  };
+  std::vector<Mat2> goals{Mat2::Identity() / std::sqrt(2.0)};
+  if (!planar) {
+    Mat2 D;
+    D << 1.0, 0.0, 0.0, 0.5;
+    goals.push_back(D / D.norm());
+  }
   std::array<Vec2, 3> force = forced(Mat2::Identity());
-  for (double t : {0.0, 0.25, 0.5, 0.75, 1.0}) {
-    const Mat2 J = (1 - t) * Jw + t * Mat2::Identity() / std::sqrt(2.0);
-    const std::array<Vec2, 3> w = forced(J);
-    if (!leavesT(w)) continue;
-    force = w;
-    if (classifyJacobian(Ainv * J, o.singularities) == sings[which].type) break;
+  bool typed = false;
+  for (size_t g = 0; g < goals.size() && !typed; ++g) {
+    for (double t : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+      if (g > 0 && t == 0.0) continue;  // Jw itself was tried
+      const Mat2 J = (1 - t) * Jw + t * goals[g];
+      const std::array<Vec2, 3> w = forced(J);
+      if (!leavesT(w)) continue;
+      force = w;
+      if (keepsType(J, w)) {
+        typed = true;
+        break;
+      }
+    }
   }
   double have = 0, want = 0;
   for (int c = 0; c < 3; ++c) {
@@ -256,11 +281,16 @@ Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& si
     const RegionSmoother smoother(V.meshPtr(), L);
     VectorField sm = smoother.smooth(w);
     if (detail::regionIndicesAre(sm, r, {{T, 1}})) return sm;
-    // The vector Laplacian left a pair: on the plane, extend the boundary
-    // angles about the forced source instead (same factorisation). The polar
-    // extension needs one frame for every vertex, so a curved mesh has no
-    // such fallback (RegionSmoother::smoothPolar does not apply there).
-    if (!planar) return std::nullopt;
+    // The vector Laplacian left a pair: extend the boundary angles about the
+    // forced source instead. On the plane RegionSmoother::smoothPolar does
+    // (same factorisation); it needs one frame for every vertex, so a curved
+    // mesh uses polarExtension, which measures each angle against the radial
+    // direction about the target in the vertex's own frame.
+    if (!planar) {
+      std::optional<VectorField> p = polarExtension(w, L, target);
+      if (p && detail::regionIndicesAre(*p, r, {{T, 1}})) return p;
+      return std::nullopt;
+    }
     std::optional<VectorField> p = smoother.smoothPolar(w, target);
     if (p && detail::regionIndicesAre(*p, r, {{T, 1}})) return p;
     return std::nullopt;
@@ -306,18 +336,21 @@ Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& si
 // Fig. 12 on a curved mesh. Vertex frames of a surface are not correlated,
 // so a global mirror is undefined (applyMatrix refuses it, and a mirror of a
 // closed surface would add singularities of its own, §6.3). The saddle is
-// reflected in a disk D about it and the target instead, with reflectField's
-// construction (regionMirrorAxes): the axis e1 of the frame at D's centre,
-// carried to D's vertices by parallel transport (vector heat method). D is
-// the disk the region growing is confined to, two edges wider, with its
-// holes filled; on D's faces the reflected field turns the saddle into an
-// index +1 singularity, while across D's boundary reflected and unreflected
-// values meet. Every region of the movement therefore stays inside D (growth
-// is confined to D and a block leaving it is refused), and the compensating
-// reflection uses the same axes on the changed vertices only. Returns the
-// per-vertex mirrors and D, or the reason D is unusable.
+// reflected in a disk D about it and the target instead, with the
+// construction of reflectField: the axis e1 of the face frame at D's centre
+// (regionCenter), carried to D's vertices by parallel transport (vector heat
+// method). The transport is computed on D alone (a mesh of D's faces, so its
+// cost follows D's size, not the surface's; the angles are carried back into
+// the surface's vertex frames, which coincide with the piece's except at D's
+// boundary vertices, whose normals see only part of their fan). D is the
+// disk the region growing is confined to, two edges wider, with its holes
+// filled; on D's faces the reflected field turns the saddle into an index +1
+// singularity, while across D's boundary reflected and unreflected values
+// meet. Every region of the movement therefore stays inside D (growth is
+// confined to D and a block leaving it is refused), and the compensating
+// reflection uses the same axes on the changed vertices only.
 struct SaddleDisk {
-  std::vector<Mat2> mirrors;
+  std::vector<Mat2> mirrors;  // per vertex: identity off D
   FaceRegion disk;
   std::string reason;
 };
@@ -339,9 +372,32 @@ SaddleDisk saddleDisk(const VectorField& field, const Singularity& s, int T, con
                  "connected";
     return out;
   }
-  const std::vector<double> axes = regionMirrorAxes(field.meshPtr(), 0.0, disk);
+  // D as a mesh of its own.
+  const std::vector<int> verts = regionVertices(m, disk);
+  std::vector<int> local(m.numVertices(), -1);
+  std::vector<Vec3> positions;
+  for (int v : verts) {
+    local[v] = static_cast<int>(positions.size());
+    positions.push_back(m.position(v));
+  }
+  std::vector<Eigen::Vector3i> triangles;
+  for (int f : disk.faces()) {
+    const auto& t = m.face(f);
+    triangles.emplace_back(local[t[0]], local[t[1]], local[t[2]]);
+  }
+  auto piece = std::make_shared<const Mesh>(std::move(positions), std::move(triangles));
+  const SurfacePoint c = regionCenter(m, disk);
+  SurfacePoint pc = c;
+  pc.face = static_cast<int>(std::lower_bound(disk.faces().begin(), disk.faces().end(), c.face) -
+                             disk.faces().begin());
+  const std::vector<double> transport = VectorHeat(piece).transport(pc);
   out.mirrors.assign(m.numVertices(), Mat2::Identity());
-  for (int v : regionVertices(m, disk)) out.mirrors[v] = mirrorMatrix(axes[v]);
+  for (size_t i = 0; i < verts.size(); ++i) {
+    const Vec3 axis = piece->vertexFrame(static_cast<int>(i))
+                          .toWorld(Vec2(std::cos(transport[i]), std::sin(transport[i])));
+    const Vec2 a = m.vertexFrame(verts[i]).toLocal(axis);
+    out.mirrors[verts[i]] = mirrorMatrix(std::atan2(a.y(), a.x()));
+  }
   out.disk = disk;
   return out;
 }
