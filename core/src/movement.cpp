@@ -6,11 +6,13 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "editing_internal.hpp"
 #include "vfd/core/errors.hpp"
 #include "vfd/core/matrix_actions.hpp"
+#include "vfd/core/polar_extension.hpp"
 #include "vfd/core/region_growing.hpp"
 #include "vfd/core/surface_basis.hpp"
 #include "vfd/core/vector_heat.hpp"
@@ -84,23 +86,42 @@ bool within(const FaceRegion& r, const FaceRegion& outer) {
   return true;
 }
 
+// Face sets that depend only on the singularity's position and the target,
+// not on the transform: built once for all the rotations tried (on a curved
+// mesh every disk is a shortest-path search).
+struct Shared {
+  /// The faces region growing may enter.
+  FaceRegion allowed;
+  /// The capsule per MoveOptions::capsule_radii, built on first use.
+  std::vector<std::optional<FaceRegion>> capsules;
+};
+
+Shared sharedRegions(const Mesh& m, const std::vector<Singularity>& sings, int which,
+                     const Vec3& target, const FaceRegion& valid, const MoveOptions& o) {
+  Shared sh;
+  const Singularity& s = sings[which];
+  const double span = std::max((s.position - target).norm(), m.meanEdgeLength());
+  sh.allowed = detail::growthFaces(
+      m, sings, {s.point.face}, s.position, target,
+      o.max_region_radius > 0 ? std::max(o.max_region_radius * span, 8 * m.meanEdgeLength()) : 0);
+  if (!valid.empty()) sh.allowed = sh.allowed.intersection(valid);
+  sh.capsules.resize(o.capsule_radii.size());
+  return sh;
+}
+
 // Movement in the field transformed by A (the singularity is a source there).
 // `valid` (empty: every face) holds the faces on which the transformed field
 // is meaningful; every region the movement uses stays inside it.
 Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& sings, int which,
                         int T, const Vec3& target, const Working& A, const FaceRegion& valid,
-                        const MoveOptions& o) {
+                        Shared& shared, const MoveOptions& o) {
   Attempt out;
   const Mesh& m = V.mesh();
   const VectorField W = A.apply(V);
   const std::vector<Singularity> ws = detail::singularitiesAt(W, sings, o.singularities);
   const Singularity& s = ws[which];
   const int f_old = s.point.face;
-  const double span = std::max((s.position - target).norm(), m.meanEdgeLength());
-  FaceRegion allowed = detail::growthFaces(
-      m, ws, {f_old}, s.position, target,
-      o.max_region_radius > 0 ? std::max(o.max_region_radius * span, 8 * m.meanEdgeLength()) : 0);
-  if (!valid.empty()) allowed = allowed.intersection(valid);
+  const FaceRegion& allowed = shared.allowed;
   // M, a neighbourhood of the singularity (§5.3.2): two rings of faces, so
   // that a singularity on an edge or a vertex reaches every side.
   const FaceRegion source_ring = [&] {
@@ -233,13 +254,36 @@ Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& si
       Jw = P * Jw * P.transpose();
     }
   }
+  // On a curved mesh the type is that of the values T really gets (T's
+  // vertices stay fixed from here on): Eq. 10's extra turn at non-Euclidean
+  // vertices adds a little curl, which makes an isotropic source a focus, so
+  // a mildly anisotropic source is tried next.
+  auto keepsType = [&](const Mat2& J, const std::array<Vec2, 3>& w) {
+    if (planar) return classifyJacobian(Ainv * J, o.singularities) == sings[which].type;
+    const Vec2 z = zeroBack(w);
+    return makeSingularity(probe_back, T, z, sings[which].index, o.singularities).type ==
+           sings[which].type;
+  };
+  std::vector<Mat2> goals{Mat2::Identity() / std::sqrt(2.0)};
+  if (!planar) {
+    Mat2 D;
+    D << 1.0, 0.0, 0.0, 0.5;
+    goals.push_back(D / D.norm());
+  }
   std::array<Vec2, 3> force = forced(Mat2::Identity());
-  for (double t : {0.0, 0.25, 0.5, 0.75, 1.0}) {
-    const Mat2 J = (1 - t) * Jw + t * Mat2::Identity() / std::sqrt(2.0);
-    const std::array<Vec2, 3> w = forced(J);
-    if (!leavesT(w)) continue;
-    force = w;
-    if (classifyJacobian(Ainv * J, o.singularities) == sings[which].type) break;
+  bool typed = false;
+  for (size_t g = 0; g < goals.size() && !typed; ++g) {
+    for (double t : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+      if (g > 0 && t == 0.0) continue;  // Jw itself was tried
+      const Mat2 J = (1 - t) * Jw + t * goals[g];
+      const std::array<Vec2, 3> w = forced(J);
+      if (!leavesT(w)) continue;
+      force = w;
+      if (keepsType(J, w)) {
+        typed = true;
+        break;
+      }
+    }
   }
   double have = 0, want = 0;
   for (int c = 0; c < 3; ++c) {
@@ -257,19 +301,27 @@ Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& si
     const RegionSmoother smoother(V.meshPtr(), L);
     VectorField sm = smoother.smooth(w);
     if (detail::regionIndicesAre(sm, r, {{T, 1}})) return sm;
-    // The vector Laplacian left a pair: on the plane, extend the boundary
-    // angles about the forced source instead (same factorisation). The polar
-    // extension needs one frame for every vertex, so a curved mesh has no
-    // such fallback (RegionSmoother::smoothPolar does not apply there).
-    if (!planar) return std::nullopt;
+    // The vector Laplacian left a pair: extend the boundary angles about the
+    // forced source instead. On the plane RegionSmoother::smoothPolar does
+    // (same factorisation); it needs one frame for every vertex, so a curved
+    // mesh uses polarExtension, which measures each angle against the radial
+    // direction about the target in the vertex's own frame.
+    if (!planar) {
+      std::optional<VectorField> p = polarExtension(w, L, target);
+      if (p && detail::regionIndicesAre(*p, r, {{T, 1}})) return p;
+      return std::nullopt;
+    }
     std::optional<VectorField> p = smoother.smoothPolar(w, target);
     if (p && detail::regionIndicesAre(*p, r, {{T, 1}})) return p;
     return std::nullopt;
   };
   detail::GammaResult g;
-  for (double c : o.capsule_radii) {
-    around = detail::capsuleFaces(m, s.position, target,
-                                  c > 0 ? std::max(c * dist, m.meanEdgeLength()) : 0.0);
+  for (size_t i = 0; i < o.capsule_radii.size(); ++i) {
+    const double c = o.capsule_radii[i];
+    if (!shared.capsules[i])
+      shared.capsules[i] = detail::capsuleFaces(
+          m, s.position, target, c > 0 ? std::max(c * dist, m.meanEdgeLength()) : 0.0);
+    around = *shared.capsules[i];
     around.insert(f_old);
     for (int f : target_ring.faces()) around.insert(f);
     // M belongs to R: without it a wedge-shaped R has the singularity's face
@@ -445,10 +497,12 @@ EditOutcome moveSingularity(const VectorField& field, const std::vector<Singular
     angles.push_back(theta0 - k * std::numbers::pi / 8);
   }
   std::string reason;
+  Shared shared = sharedRegions(m, singularities, which, inside, disk.disk, options);
   for (double theta : angles) {
     Working A = base;
     A.global = rotationMatrix(theta) * base.global;
-    Attempt a = moveTransformed(field, singularities, which, T, inside, A, disk.disk, options);
+    Attempt a =
+        moveTransformed(field, singularities, which, T, inside, A, disk.disk, shared, options);
     if (a.outcome.ok) {
       a.outcome.rotation = theta;
       a.outcome.reflected = s.index < 0;

@@ -65,11 +65,20 @@ void expectMovedOnSurface(const VectorField& before, const std::vector<Singulari
       ++in_t;
       EXPECT_EQ(s.type, sb[which].type);
       EXPECT_EQ(s.index, sb[which].index);
-      if (snapped.bary.minCoeff() >= MoveOptions{}.target_margin) {
+      // At the snapped target, or, when that is within target_margin
+      // (barycentric) of T's boundary, pulled towards T's centroid just far
+      // enough to be target_margin inside.
+      const double margin = MoveOptions{}.target_margin;
+      if (snapped.bary.minCoeff() >= margin) {
         EXPECT_NEAR((s.position - snapped.position(m)).norm(), 0, 1e-9 * m.meanEdgeLength());
       } else {
-        EXPECT_LE((s.position - snapped.position(m)).norm(),
-                  2 * MoveOptions{}.target_margin * m.meanEdgeLength());
+        EXPECT_NEAR(s.point.bary.minCoeff(), margin, 1e-9);
+        const Vec3 centroid = SurfacePoint{T}.position(m);
+        const Vec3 pull = centroid - snapped.position(m);
+        const Vec3 got = s.position - snapped.position(m);
+        EXPECT_NEAR(got.cross(pull).norm(), 0, 1e-9 * pull.squaredNorm());  // along the pull
+        EXPECT_GT(got.dot(pull), 0);
+        EXPECT_LT(got.norm(), pull.norm());
       }
     } else {
       // No other singularity in the region.
@@ -94,7 +103,13 @@ void expectMovedOnSurface(const VectorField& before, const std::vector<Singulari
     if (!changed[v]) {
       ASSERT_EQ(e.field.value(v), before.value(v)) << v;
     }
-  EXPECT_EQ(poincareIndices(e.field).index_sum, m.eulerCharacteristic());
+  // The index sum is kept (Poincaré-Hopf: the Euler characteristic on a
+  // closed surface).
+  const int sum = poincareIndices(e.field).index_sum;
+  EXPECT_EQ(sum, poincareIndices(before).index_sum);
+  if (m.boundaryLoops().empty()) {
+    EXPECT_EQ(sum, m.eulerCharacteristic());
+  }
 }
 
 // A point `edges` mean edge lengths from p in the tangent plane of face f,
@@ -162,25 +177,55 @@ TEST(SurfaceMovement, SourceSinkCenterAndSaddleOnAnIcosphere) {
   }
 }
 
-// Every kind moved 2.5 edges in 8 directions: the success rate is reported
-// and must be high, and every success keeps the guarantees.
+// Every singularity of the scene moved 2.5 and 4 edges in 8 directions: the
+// success rate is reported and must be high (a move fails where the block
+// would hold a neighbour), and every success keeps the guarantees.
 TEST(SurfaceMovement, IcosphereInEveryDirection) {
   const Sphere& sp = sphere();
   const Mesh& m = *sp.mesh;
   int ok = 0, tried = 0;
   for (const Singularity& s : sp.sings) {
-    for (int k = 0; k < 8; ++k) {
-      const Vec3 target = tangentTarget(m, s.point.face, s.position, 2.5, k);
-      SCOPED_TRACE(testing::Message() << toString(s.type) << " direction " << k);
-      const EditOutcome e = moveSingularity(sp.field, sp.sings, s.id, target);
-      ++tried;
-      if (!e.ok) continue;
-      ++ok;
-      expectMovedOnSurface(sp.field, sp.sings, s.id, target, e);
+    for (double edges : {2.5, 4.0}) {
+      for (int k = 0; k < 8; ++k) {
+        const Vec3 target = tangentTarget(m, s.point.face, s.position, edges, k);
+        SCOPED_TRACE(testing::Message() << toString(s.type) << " " << edges << " edges, direction " << k);
+        const EditOutcome e = moveSingularity(sp.field, sp.sings, s.id, target);
+        ++tried;
+        if (!e.ok) continue;
+        ++ok;
+        expectMovedOnSurface(sp.field, sp.sings, s.id, target, e);
+      }
     }
   }
   std::printf("surface movement on an icosphere: %d of %d moves succeeded\n", ok, tried);
-  EXPECT_GE(ok, tried * 3 / 4);
+  EXPECT_GE(ok, tried * 9 / 10);
+}
+
+// A lone singularity of each kind (with the partner the sphere forces on it)
+// moves 2, 4 and 6 edges in every direction.
+TEST(SurfaceMovement, LoneSingularitiesInEveryDirection) {
+  const std::shared_ptr<const Mesh> mesh = sphere().mesh;
+  const Mesh& m = *mesh;
+  int moved = 0, tried = 0;
+  for (ElementType t : {ElementType::Source, ElementType::CcwCenter, ElementType::Saddle}) {
+    std::vector<Placed> els{{t, Vec3(1, 0, 0)}};
+    if (t == ElementType::Saddle) els.push_back({ElementType::Source, Vec3(-1, 0, 0)});
+    const VectorField f = surfaceField(mesh, els, 1.0);
+    const auto s = findSingularities(f);
+    const int i = nearestSingularity(s, Vec3(1, 0, 0));
+    ASSERT_EQ(s[i].index, t == ElementType::Saddle ? -1 : 1);
+    for (double edges : {2.0, 4.0, 6.0}) {
+      for (int k = 0; k < 8; ++k) {
+        SCOPED_TRACE(testing::Message() << toString(t) << " " << edges << " edges, direction " << k);
+        const Vec3 target = tangentTarget(m, s[i].point.face, s[i].position, edges, k);
+        const EditOutcome e = moveSingularity(f, s, i, target);
+        ++tried;
+        moved += e.ok;
+        expectMovedOnSurface(f, s, i, target, e);
+      }
+    }
+  }
+  EXPECT_EQ(moved, tried);
 }
 
 // A bundled mesh after one level of the paper's 4-fold subdivision (every
@@ -207,18 +252,13 @@ TEST(SurfaceMovement, SubdividedBunny) {
   ASSERT_EQ(s[sad].type, SingularityType::Saddle);
   const int foc = nearestSingularity(s, Vec3(3.5, 3.1, -0.75));
   ASSERT_EQ(s[foc].type, SingularityType::AttractingFocus);
-  int focus_ok = 0;
   for (int k = 0; k < 8; ++k) {
     SCOPED_TRACE(testing::Message() << "direction " << k);
     const Vec3 t1 = tangentTarget(m, s[sad].point.face, s[sad].position, 3, k);
-    const EditOutcome a = moveSingularity(f, s, sad, t1);
-    expectMovedOnSurface(f, s, sad, t1, a);
+    expectMovedOnSurface(f, s, sad, t1, moveSingularity(f, s, sad, t1));
     const Vec3 t2 = tangentTarget(m, s[foc].point.face, s[foc].position, 3, k);
-    const EditOutcome b = moveSingularity(f, s, foc, t2);
-    if (b.ok) ++focus_ok;
-    if (b.ok) expectMovedOnSurface(f, s, foc, t2, b);
+    expectMovedOnSurface(f, s, foc, t2, moveSingularity(f, s, foc, t2));
   }
-  EXPECT_GE(focus_ok, 6);
 }
 
 TEST(SurfaceMovement, FailuresLeaveTheFieldAndSayWhy) {
@@ -275,6 +315,54 @@ TEST(SurfaceMovement, MoveEditOnAMesh) {
   EXPECT_EQ(bad.results[0].message.rfind("edits[3] (move): cannot move the ccw_center", 0), 0u)
       << bad.results[0].message;
   for (int v = 0; v < sp.field.size(); ++v) ASSERT_EQ(bad.field.value(v), sp.field.value(v));
+}
+
+// Other topologies: on a torus (chi = 0) a focus, a saddle and a center each
+// move 3 edges in every direction; on an open cylinder (boundary: the index
+// sum is kept, not chi) most moves succeed, and a target in a triangle on the
+// boundary is refused.
+TEST(SurfaceMovement, TorusAndOpenCylinder) {
+  for (const bool torus : {true, false}) {
+    SCOPED_TRACE(torus ? "torus" : "open cylinder");
+    auto mesh = torus ? std::make_shared<const Mesh>(makeTorus(1.0, 0.4, 64, 32))
+                      : std::make_shared<const Mesh>(makeOpenCylinder(1.0, 2.0, 48, 24));
+    const Mesh& m = *mesh;
+    const std::vector<Placed> els =
+        torus ? std::vector<Placed>{{ElementType::Source, Vec3(1.4, 0, 0)},
+                                    {ElementType::Saddle, Vec3(-1.4, 0, 0)},
+                                    {ElementType::CcwCenter, Vec3(0, 1.4, 0)}}
+              : std::vector<Placed>{{ElementType::Source, Vec3(1, 0, 1)},
+                                    {ElementType::CcwCenter, Vec3(-1, 0, 1)},
+                                    {ElementType::Saddle, Vec3(0, 1, 1)}};
+    const VectorField f = surfaceField(mesh, els, 1.0);
+    const auto s = findSingularities(f);
+    if (torus) {
+      EXPECT_EQ(poincareIndices(f).index_sum, 0);
+    }
+    int ok = 0, tried = 0;
+    for (const Placed& p : els) {
+      const int i = nearestSingularity(s, p.at);
+      for (int k = 0; k < 8; ++k) {
+        SCOPED_TRACE(testing::Message() << toString(s[i].type) << " direction " << k);
+        const Vec3 target = tangentTarget(m, s[i].point.face, s[i].position, 3, k);
+        const EditOutcome e = moveSingularity(f, s, i, target);
+        ++tried;
+        if (!e.ok) continue;
+        ++ok;
+        expectMovedOnSurface(f, s, i, target, e);
+      }
+    }
+    if (torus) {
+      EXPECT_EQ(ok, tried);
+    } else {
+      EXPECT_GE(ok, tried * 2 / 3);
+      const EditOutcome edge = moveSingularity(f, s, nearestSingularity(s, Vec3(1, 0, 1)),
+                                               Vec3(1, 0, -0.5));
+      EXPECT_FALSE(edge.ok);
+      EXPECT_NE(edge.message.find("on the domain boundary"), std::string::npos) << edge.message;
+      for (int v = 0; v < f.size(); ++v) ASSERT_EQ(edge.field.value(v), f.value(v));
+    }
+  }
 }
 
 }  // namespace
