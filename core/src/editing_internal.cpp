@@ -146,10 +146,10 @@ FaceRegion growthFaces(const Mesh& mesh, const std::vector<Singularity>& sings,
     spec.center = 0.5 * (p + q);
     spec.radius = radius;
   }
-  std::vector<int> singular;
-  for (const auto& s : sings) singular.push_back(s.point.face);
-  const int nf = mesh.numFaces();
-  return regionFromSpec(mesh, spec).minus(FaceRegion(nf, singular)).united(FaceRegion(nf, keep));
+  FaceRegion r = regionFromSpec(mesh, spec);
+  for (const auto& s : sings) r.erase(s.point.face);
+  for (int f : keep) r.insert(f);
+  return r;
 }
 
 FaceRegion blockRegion(const Mesh& mesh, const FlowRegionGrower& grower, const FaceRegion& omega,
@@ -175,7 +175,9 @@ Block blockWithStructure(const Mesh& mesh, const FlowRegionGrower& grower,
   const FaceRegion back = grower.grow(seeds, FlowDirection::Backward, allowed);
   Block out;
   out.region = connectedComponent(mesh, omega.intersection(back).united(extra), seed);
-  out.structure = regionStructure(mesh, out.region);
+  // One component by construction: no second search for components.
+  out.structure = regionStructure(
+      mesh, out.region, ComponentLabels{std::vector<int>(out.region.faces().size(), 0), 1});
   if (!fill) return out;
   FaceRegion filled = fillHoles(mesh, out.region, out.structure, keep_out);
   if (filled == out.region) return out;

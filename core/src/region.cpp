@@ -73,6 +73,13 @@ void FaceRegion::insert(int f) {
   for (size_t i = static_cast<size_t>(f >> 6) + 1; i < rank_.size(); ++i) ++rank_[i];
 }
 
+void FaceRegion::erase(int f) {
+  if (!contains(f)) return;
+  bits_[f >> 6] &= ~(uint64_t{1} << (f & 63));
+  faces_.erase(std::lower_bound(faces_.begin(), faces_.end(), f));
+  for (size_t i = static_cast<size_t>(f >> 6) + 1; i < rank_.size(); ++i) --rank_[i];
+}
+
 FaceRegion FaceRegion::intersection(const FaceRegion& other) const {
   FaceRegion r(num_faces_);
   for (size_t i = 0; i < bits_.size(); ++i)
@@ -320,9 +327,14 @@ ComponentLabels regionComponents(const Mesh& mesh, const FaceRegion& region) {
 }
 
 RegionStructure regionStructure(const Mesh& mesh, const FaceRegion& region) {
+  return regionStructure(mesh, region, regionComponents(mesh, region));
+}
+
+RegionStructure regionStructure(const Mesh& mesh, const FaceRegion& region,
+                                ComponentLabels components) {
   RegionStructure s;
   if (region.empty()) return s;
-  s.components = regionComponents(mesh, region);
+  s.components = std::move(components);
   s.loops = regionBoundaryLoops(mesh, region);
   const int ncomp = s.components.count;
   const std::vector<int>& label = s.components.label;

@@ -70,6 +70,15 @@ TEST(FaceRegionSets, MatchAMaskModel) {
       }
       EXPECT_EQ(c, FaceRegion::fromMask(mc));
       for (int i = 0; i < c.size(); ++i) EXPECT_EQ(c.indexOf(c.faces()[i]), i);
+      // erase likewise.
+      for (int k = 0; k < 5; ++k) {
+        const int f = static_cast<int>(rng() % n);
+        c.erase(f);
+        mc[f] = 0;
+      }
+      EXPECT_EQ(c, FaceRegion::fromMask(mc));
+      EXPECT_EQ(c.faces(), membersOf(mc));
+      for (int i = 0; i < c.size(); ++i) EXPECT_EQ(c.indexOf(c.faces()[i]), i);
     }
   }
   EXPECT_THROW(FaceRegion(10, {3, 10}), InvalidInputError);
@@ -194,6 +203,20 @@ TEST(FaceRegionSets, StructureMatchesDirectCountsOnAPlane) {
   std::mt19937 rng(9);
   for (int i = 0; i < 60; ++i) expectStructureMatches(*mesh, randomRegion(*mesh, 24, rng), field);
   expectStructureMatches(*mesh, FaceRegion(mesh->numFaces()), field);
+  // A connected region's structure from the known single component.
+  for (int i = 0; i < 20; ++i) {
+    const FaceRegion r = randomRegion(*mesh, 24, rng);
+    const FaceRegion c = connectedComponent(*mesh, r, r.faces()[r.size() / 2]);
+    const RegionStructure known =
+        regionStructure(*mesh, c, ComponentLabels{std::vector<int>(c.faces().size(), 0), 1});
+    const RegionStructure found = regionStructure(*mesh, c);
+    EXPECT_EQ(known.components.label, found.components.label);
+    EXPECT_EQ(known.component_euler, found.component_euler);
+    EXPECT_EQ(known.loops, found.loops);
+    EXPECT_EQ(known.topology.euler, found.topology.euler);
+    EXPECT_EQ(known.topology.pinched, found.topology.pinched);
+    EXPECT_EQ(found.components.count, 1);
+  }
   expectStructureMatches(*mesh, regionFromSpec(*mesh, Region{}), field);
 }
 

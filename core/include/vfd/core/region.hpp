@@ -42,6 +42,7 @@ class FaceRegion {
   std::vector<char> mask() const;
 
   void insert(int f);
+  void erase(int f);
   /// Faces in both regions (same mesh).
   FaceRegion intersection(const FaceRegion& other) const;
   /// Faces in this region and not in other.
@@ -135,6 +136,11 @@ struct RegionStructure {
   RegionTopology topology;
 };
 RegionStructure regionStructure(const Mesh& mesh, const FaceRegion& region);
+/// The same with the components already known (regionComponents, or one
+/// label 0 per face for a region known to be connected, such as a
+/// connectedComponent result).
+RegionStructure regionStructure(const Mesh& mesh, const FaceRegion& region,
+                                ComponentLabels components);
 
 /// The edge-connected component of the region that contains face seed (empty
 /// when seed is not in the region).
