@@ -214,7 +214,8 @@ Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& si
     for (int c = 0; c < 3; ++c) {
       w[c] = J * (m.cornerLocal(T, c) - x0);
       if (!planar)
-        w[c] = rotationCs(m.cornerTransportCos(T, c), m.cornerTransportSin(T, c)).transpose() * w[c];
+        w[c] =
+            rotationCs(m.cornerTransportCos(T, c), m.cornerTransportSin(T, c)).transpose() * w[c];
     }
     return w;
   };
@@ -383,7 +384,8 @@ SaddleDisk saddleDisk(const VectorField& field, const Singularity& s, int T, con
   const Mesh& m = field.mesh();
   SaddleDisk out;
   const double span = std::max((s.position - target).norm(), m.meanEdgeLength());
-  const double growth = o.max_region_radius > 0 ? o.max_region_radius : MoveOptions{}.max_region_radius;
+  const double growth =
+      o.max_region_radius > 0 ? o.max_region_radius : MoveOptions{}.max_region_radius;
   Region spec;
   spec.kind = Region::Kind::Disk;
   spec.center = 0.5 * (s.position + target);
@@ -391,8 +393,9 @@ SaddleDisk saddleDisk(const VectorField& field, const Singularity& s, int T, con
   const FaceRegion disk = fillHoles(m, regionFromSpec(m, spec));
   if (!disk.contains(s.point.face) || !disk.contains(T) ||
       !regionTopology(m, disk).simplyConnected()) {
-    out.reason = "the disk about the saddle and the target that its reflection needs is not simply "
-                 "connected";
+    out.reason =
+        "the disk about the saddle and the target that its reflection needs is not simply "
+        "connected";
     return out;
   }
   // D as a mesh of its own.
@@ -455,8 +458,8 @@ EditOutcome moveSingularity(const VectorField& field, const std::vector<Singular
   }
   for (int c = 0; c < 3; ++c)
     if (m.isBoundaryVertex(m.face(T)[c]))
-      return detail::failure(field, "move: the target " + point(m, on) +
-                                        " is in a triangle on the domain boundary");
+      return detail::failure(
+          field, "move: the target " + point(m, on) + " is in a triangle on the domain boundary");
   // A source forced at a point near T's boundary leaves T only if it is
   // almost isotropic, and on an edge or a vertex (round numbers on a grid
   // often are) its index goes to a neighbour: keep the target at least
@@ -482,8 +485,8 @@ EditOutcome moveSingularity(const VectorField& field, const std::vector<Singular
   } else if (s.index < 0) {
     disk = saddleDisk(field, s, T, inside, options);
     if (!disk.reason.empty())
-      return detail::failure(field, "move: cannot move the " + name + " to " + point(m, on) +
-                                        ": " + disk.reason);
+      return detail::failure(
+          field, "move: cannot move the " + name + " to " + point(m, on) + ": " + disk.reason);
     base.mirrors = &disk.mirrors;
     J = detail::singularitiesAt(base.apply(field), {s}, options.singularities)[0].jacobian;
   }
@@ -510,8 +513,8 @@ EditOutcome moveSingularity(const VectorField& field, const std::vector<Singular
     }
     if (reason.empty()) reason = a.reason;
   }
-  return detail::failure(field, "move: cannot move the " + name + " to " + point(m, on) + ": " +
-                                    reason);
+  return detail::failure(field,
+                         "move: cannot move the " + name + " to " + point(m, on) + ": " + reason);
 }
 
 }  // namespace vfd

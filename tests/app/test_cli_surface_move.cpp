@@ -44,7 +44,8 @@ TEST(CliSurfaceMove, MoveEditsOnTheSubdividedBunny) {
                   {{"op", "move"}, {"singularity", {2.26, 0.13, 1.99}}, {"to", {-3.3, 9.0, -3.5}}}};
   writeFile(dir / "moved.json", doc.dump());
 
-  const CliResult plain = runVfd({"design", "plain.json", "--quiet", "--report", "p.json"}, dir.path());
+  const CliResult plain =
+      runVfd({"design", "plain.json", "--quiet", "--report", "p.json"}, dir.path());
   ASSERT_EQ(plain.exit_code, 0) << plain.err;
   const CliResult moved = runVfd({"design", "moved.json", "--quiet", "--report", "m.json",
                                   "--picture", "m.png", "--show-regions"},
@@ -98,7 +99,8 @@ TEST(CliSurfaceMove, MoveEditsOnTheSubdividedBunny) {
     ++kept;
   }
   EXPECT_EQ(kept + 2, static_cast<int>(before["singularities"].size()));
-  for (const auto& [old_s, p] : {std::pair{old_saddle, saddle_from}, std::pair{old_focus, focus_from}}) {
+  for (const auto& [old_s, p] :
+       {std::pair{old_saddle, saddle_from}, std::pair{old_focus, focus_from}}) {
     const json t = nearest(after["singularities"], old_s["position"].get<std::vector<double>>());
     EXPECT_GT(distance(t["position"], old_s["position"].get<std::vector<double>>()), 0.2) << t;
   }

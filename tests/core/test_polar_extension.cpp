@@ -46,13 +46,14 @@ TEST(PolarExtension, ConstantTurnIsReproducedExactly) {
   for (int surface = 0; surface < 2; ++surface) {
     auto mesh = surface ? std::make_shared<const Mesh>(makeIcosphere(1.0, 4)) : test::grid(32, 32);
     const Mesh& m = *mesh;
-    const SurfacePoint p = closestSurfacePoint(m, surface ? Vec3(0.3, 0.2, 0.9).normalized()
-                                                          : Vec3(15.3, 16.4, 0));
+    const SurfacePoint p =
+        closestSurfacePoint(m, surface ? Vec3(0.3, 0.2, 0.9).normalized() : Vec3(15.3, 16.4, 0));
     const Vec3 pole = p.position(m);
     const Ring L = ringAbout(m, p, 6 * m.meanEdgeLength());
     const double turn = 0.7, scale = 2.5;
     VectorField field(mesh);
-    for (int v : regionVertices(m, L.ring)) field.setValue(v, scale * turned(radialAt(m, v, pole), turn));
+    for (int v : regionVertices(m, L.ring))
+      field.setValue(v, scale * turned(radialAt(m, v, pole), turn));
     VectorField noisy = field;
     const std::vector<int> inner = interiorVertices(m, L.ring);
     ASSERT_GT(inner.size(), 20u);

@@ -6,9 +6,9 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <numbers>
 #include <string>
-#include <memory>
 
 #include "core/edit_fixtures.hpp"
 #include "vfd/core/cancellation.hpp"
@@ -49,8 +49,8 @@ VectorField surfaceField(const std::shared_ptr<const Mesh>& mesh, const std::vec
 
 // The guarantees of a successful movement of singularity `which` to the
 // surface point nearest `target` (see movement.hpp).
-void expectMovedOnSurface(const VectorField& before, const std::vector<Singularity>& sb,
-                          int which, const Vec3& target, const EditOutcome& e) {
+void expectMovedOnSurface(const VectorField& before, const std::vector<Singularity>& sb, int which,
+                          const Vec3& target, const EditOutcome& e) {
   ASSERT_TRUE(e.ok) << e.message;
   const Mesh& m = before.mesh();
   const SurfacePoint snapped = closestSurfacePoint(m, target);
@@ -188,7 +188,8 @@ TEST(SurfaceMovement, IcosphereInEveryDirection) {
     for (double edges : {2.5, 4.0}) {
       for (int k = 0; k < 8; ++k) {
         const Vec3 target = tangentTarget(m, s.point.face, s.position, edges, k);
-        SCOPED_TRACE(testing::Message() << toString(s.type) << " " << edges << " edges, direction " << k);
+        SCOPED_TRACE(testing::Message()
+                     << toString(s.type) << " " << edges << " edges, direction " << k);
         const EditOutcome e = moveSingularity(sp.field, sp.sings, s.id, target);
         ++tried;
         if (!e.ok) continue;
@@ -216,7 +217,8 @@ TEST(SurfaceMovement, LoneSingularitiesInEveryDirection) {
     ASSERT_EQ(s[i].index, t == ElementType::Saddle ? -1 : 1);
     for (double edges : {2.0, 4.0, 6.0}) {
       for (int k = 0; k < 8; ++k) {
-        SCOPED_TRACE(testing::Message() << toString(t) << " " << edges << " edges, direction " << k);
+        SCOPED_TRACE(testing::Message()
+                     << toString(t) << " " << edges << " edges, direction " << k);
         const Vec3 target = tangentTarget(m, s[i].point.face, s[i].position, edges, k);
         const EditOutcome e = moveSingularity(f, s, i, target);
         ++tried;
@@ -228,36 +230,41 @@ TEST(SurfaceMovement, LoneSingularitiesInEveryDirection) {
   EXPECT_EQ(moved, tried);
 }
 
-// A bundled mesh after one level of the paper's 4-fold subdivision (every
-// face has one non-Euclidean vertex, so T's zero is placed by the nonlinear
-// search): a saddle and an attracting focus move 3 edges.
-TEST(SurfaceMovement, SubdividedBunny) {
+// A bundled mesh as loaded (faces with up to three non-Euclidean vertices:
+// T's zero is placed by the Newton fallback of the nonlinear search) and
+// after one level of the paper's 4-fold subdivision (one non-Euclidean vertex
+// per face: the paper's search along rays): a saddle and an attracting focus
+// move 3 edges in every direction.
+TEST(SurfaceMovement, BunnyRawAndSubdivided) {
   const Mesh base = loadMesh(std::string(VFD_SOURCE_DIR) + "/meshes/bunny_small.obj").mesh;
-  auto mesh = std::make_shared<const Mesh>(subdivide(base, 1).mesh);
-  const Mesh& m = *mesh;
-  ASSERT_EQ(m.eulerCharacteristic(), 2);
-  const Vec3 lo = m.bboxMin(), hi = m.bboxMax();
-  auto at = [&](double a, double b, double c) {
-    return closestSurfacePoint(m, Vec3(lo + Vec3(a, b, c).cwiseProduct(hi - lo))).position(m);
-  };
-  const VectorField f = surfaceField(mesh,
-                                     {{ElementType::Source, at(0.5, 0.9, 0.5)},
-                                      {ElementType::Sink, at(0.2, 0.2, 0.5)},
-                                      {ElementType::CcwCenter, at(0.8, 0.3, 0.5)},
-                                      {ElementType::Saddle, at(0.5, 0.5, 1.0)}},
-                                     defaultDecay(m.bboxDiagonal()));
-  const auto s = findSingularities(f);
-  ASSERT_EQ(poincareIndices(f).index_sum, 2);
-  const int sad = nearestSingularity(s, at(0.5, 0.5, 1.0));
-  ASSERT_EQ(s[sad].type, SingularityType::Saddle);
-  const int foc = nearestSingularity(s, Vec3(3.5, 3.1, -0.75));
-  ASSERT_EQ(s[foc].type, SingularityType::AttractingFocus);
-  for (int k = 0; k < 8; ++k) {
-    SCOPED_TRACE(testing::Message() << "direction " << k);
-    const Vec3 t1 = tangentTarget(m, s[sad].point.face, s[sad].position, 3, k);
-    expectMovedOnSurface(f, s, sad, t1, moveSingularity(f, s, sad, t1));
-    const Vec3 t2 = tangentTarget(m, s[foc].point.face, s[foc].position, 3, k);
-    expectMovedOnSurface(f, s, foc, t2, moveSingularity(f, s, foc, t2));
+  for (int level : {0, 1}) {
+    SCOPED_TRACE(testing::Message() << "subdivision level " << level);
+    auto mesh = std::make_shared<const Mesh>(subdivide(base, level).mesh);
+    const Mesh& m = *mesh;
+    ASSERT_EQ(m.eulerCharacteristic(), 2);
+    const Vec3 lo = m.bboxMin(), hi = m.bboxMax();
+    auto at = [&](double a, double b, double c) {
+      return closestSurfacePoint(m, Vec3(lo + Vec3(a, b, c).cwiseProduct(hi - lo))).position(m);
+    };
+    const VectorField f = surfaceField(mesh,
+                                       {{ElementType::Source, at(0.5, 0.9, 0.5)},
+                                        {ElementType::Sink, at(0.2, 0.2, 0.5)},
+                                        {ElementType::CcwCenter, at(0.8, 0.3, 0.5)},
+                                        {ElementType::Saddle, at(0.5, 0.5, 1.0)}},
+                                       defaultDecay(m.bboxDiagonal()));
+    const auto s = findSingularities(f);
+    ASSERT_EQ(poincareIndices(f).index_sum, 2);
+    const int sad = nearestSingularity(s, at(0.5, 0.5, 1.0));
+    ASSERT_EQ(s[sad].type, SingularityType::Saddle);
+    const int foc = nearestSingularity(s, Vec3(3.5, 3.1, -0.75));
+    ASSERT_EQ(s[foc].type, SingularityType::AttractingFocus);
+    for (int k = 0; k < 8; ++k) {
+      SCOPED_TRACE(testing::Message() << "direction " << k);
+      const Vec3 t1 = tangentTarget(m, s[sad].point.face, s[sad].position, 3, k);
+      expectMovedOnSurface(f, s, sad, t1, moveSingularity(f, s, sad, t1));
+      const Vec3 t2 = tangentTarget(m, s[foc].point.face, s[foc].position, 3, k);
+      expectMovedOnSurface(f, s, foc, t2, moveSingularity(f, s, foc, t2));
+    }
   }
 }
 
@@ -281,8 +288,7 @@ TEST(SurfaceMovement, FailuresLeaveTheFieldAndSayWhy) {
   const EditOutcome disk = moveSingularity(sp.field, sp.sings, sad, Vec3(0.2, 1, 0), wide);
   unchanged(disk);
   EXPECT_NE(disk.message.find("not simply connected"), std::string::npos) << disk.message;
-  const EditOutcome nan =
-      moveSingularity(sp.field, sp.sings, src, Vec3(std::nan(""), 0, 1));
+  const EditOutcome nan = moveSingularity(sp.field, sp.sings, src, Vec3(std::nan(""), 0, 1));
   unchanged(nan);
   EXPECT_NE(nan.message.find("not a finite point"), std::string::npos) << nan.message;
   EXPECT_THROW(moveSingularity(sp.field, sp.sings, 99, Vec3(0, 0, 1)), InvalidInputError);
@@ -295,7 +301,7 @@ TEST(SurfaceMovement, MoveEditOnAMesh) {
   Edit move;
   move.op = Edit::Op::Move;
   move.singularities = {Vec3(0.9, 0, 0.1)};  // the center
-  move.to = Vec3(1.2, 0.24, 0.18);            // off the surface: snapped
+  move.to = Vec3(1.2, 0.24, 0.18);           // off the surface: snapped
   const EditsOutcome out = applyEdit(sp.field, move, 0);
   ASSERT_EQ(out.results.size(), 1u);
   ASSERT_TRUE(out.results[0].ok) << out.results[0].message;
@@ -356,8 +362,8 @@ TEST(SurfaceMovement, TorusAndOpenCylinder) {
       EXPECT_EQ(ok, tried);
     } else {
       EXPECT_GE(ok, tried * 2 / 3);
-      const EditOutcome edge = moveSingularity(f, s, nearestSingularity(s, Vec3(1, 0, 1)),
-                                               Vec3(1, 0, -0.5));
+      const EditOutcome edge =
+          moveSingularity(f, s, nearestSingularity(s, Vec3(1, 0, 1)), Vec3(1, 0, -0.5));
       EXPECT_FALSE(edge.ok);
       EXPECT_NE(edge.message.find("on the domain boundary"), std::string::npos) << edge.message;
       for (int v = 0; v < f.size(); ++v) ASSERT_EQ(edge.field.value(v), f.value(v));

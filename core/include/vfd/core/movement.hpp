@@ -32,11 +32,10 @@
 // is smoothed (when the vector Laplacian leaves a pair, the boundary angles
 // are extended about the target instead: RegionSmoother::smoothPolar on the
 // plane, polarExtension on a curved mesh). The result is kept when R's only
-// singularity is the new one in T; gamma follows the same binary search as pair cancellation. The kept
-// values are transformed back into the changed vertices only (the interior
-// vertices of R \ T and T's vertices, whose incident faces all lie in R), so
-// every singularity outside R keeps its face and position exactly and the
-// moved one keeps its index and type.
+// singularity is the new one in T; gamma follows the same binary search as pair cancellation. The
+// kept values are transformed back into the changed vertices only (the interior vertices of R \ T
+// and T's vertices, whose incident faces all lie in R), so every singularity outside R keeps its
+// face and position exactly and the moved one keeps its index and type.
 //
 // Guarantee of a successful move: R's only face with a non-zero Poincaré
 // index is T, with the singularity's index, and the singularity there has
