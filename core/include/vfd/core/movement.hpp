@@ -41,7 +41,8 @@
 // index is T, with the singularity's index, and the singularity there has
 // the original type. Its position is the target (snapped, and pulled inside
 // T by at most target_margin); on a face with a non-Euclidean vertex the
-// zero is placed there by a fixed-point correction (to ~1e-13 edges).
+// zero is placed there by a fixed-point correction (at most 8 steps; the
+// tests find it within 1e-9 mean edge lengths of the target).
 #include <vector>
 
 #include "vfd/core/edit_outcome.hpp"
