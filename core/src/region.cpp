@@ -13,7 +13,9 @@ namespace vfd {
 
 namespace {
 
-size_t wordsFor(int n) { return (static_cast<size_t>(std::max(n, 0)) + 63) / 64; }
+size_t wordsFor(int n) {
+  return (static_cast<size_t>(std::max(n, 0)) + 63) / 64;
+}
 
 // Set bits of a bit array, in increasing order.
 std::vector<int> setBits(const std::vector<uint64_t>& bits) {
@@ -24,8 +26,12 @@ std::vector<int> setBits(const std::vector<uint64_t>& bits) {
   return out;
 }
 
-void setBit(std::vector<uint64_t>& bits, int i) { bits[i >> 6] |= uint64_t{1} << (i & 63); }
-bool testBit(const std::vector<uint64_t>& bits, int i) { return (bits[i >> 6] >> (i & 63)) & 1u; }
+void setBit(std::vector<uint64_t>& bits, int i) {
+  bits[i >> 6] |= uint64_t{1} << (i & 63);
+}
+bool testBit(const std::vector<uint64_t>& bits, int i) {
+  return (bits[i >> 6] >> (i & 63)) & 1u;
+}
 
 }  // namespace
 
@@ -172,8 +178,9 @@ FaceRegion regionFromSpec(const Mesh& mesh, const Region& spec) {
         throw InvalidInputError("region.polygon: " + std::to_string(spec.polygon.size()) +
                                 " vertices, need at least 3");
       if (!mesh.isPlanar())
-        throw InvalidInputError("region.polygon: polygons need a plane/image domain; use faces "
-                                "or disk on a mesh");
+        throw InvalidInputError(
+            "region.polygon: polygons need a plane/image domain; use faces "
+            "or disk on a mesh");
       for (int f = 0; f < nf; ++f) {
         const Vec3 c = centroid(mesh, f);
         if (insidePolygon(spec.polygon, c.x(), c.y())) faces.push_back(f);
@@ -379,7 +386,8 @@ RegionStructure regionStructure(const Mesh& mesh, const FaceRegion& region,
   // Euler characteristics: boundary edges are seen once among the 3F face
   // sides, interior edges twice.
   auto euler = [](int v, int f, int b) { return v - ((3 * f - b) / 2 + b) + f; };
-  for (int k = 0; k < ncomp; ++k) s.component_euler.push_back(euler(nverts[k], nfaces[k], nboundary[k]));
+  for (int k = 0; k < ncomp; ++k)
+    s.component_euler.push_back(euler(nverts[k], nfaces[k], nboundary[k]));
   RegionTopology& t = s.topology;
   t.components = ncomp;
   t.boundary_loops = static_cast<int>(s.loops.size());
@@ -417,8 +425,7 @@ FaceRegion connectedComponent(const Mesh& mesh, const FaceRegion& region, int se
   return FaceRegion(mesh.numFaces(), faces);
 }
 
-FaceRegion fillHoles(const Mesh& mesh, const FaceRegion& region,
-                     const std::vector<int>& keep_out) {
+FaceRegion fillHoles(const Mesh& mesh, const FaceRegion& region, const std::vector<int>& keep_out) {
   if (region.empty()) return region;
   return fillHoles(mesh, region, regionStructure(mesh, region), keep_out);
 }

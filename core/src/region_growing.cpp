@@ -76,8 +76,8 @@ FaceRegion FlowRegionGrower::grow(const std::vector<int>& seeds, FlowDirection d
   std::vector<int> faces, stack;
   for (int f : seeds) {
     if (f < 0 || f >= m.numFaces())
-      throw InvalidInputError("region growing: seed face " + std::to_string(f) +
-                              " is not in [0, " + std::to_string(m.numFaces()) + ")");
+      throw InvalidInputError("region growing: seed face " + std::to_string(f) + " is not in [0, " +
+                              std::to_string(m.numFaces()) + ")");
   }
   // Visited faces as bits (the result is built from the face list at the end).
   std::vector<uint64_t> visited((static_cast<size_t>(m.numFaces()) + 63) / 64, 0);

@@ -56,10 +56,10 @@ TEST(EditChecks, IndexShortcutAgreesWithFaceIndexOnAPlane) {
   // A noisy field (singularities everywhere, many nearly antiparallel
   // corners), a smooth one, and one with exactly zero and axis-parallel values.
   expectSameAsDirect(test::randomField(mesh, 8), rng);
-  expectSameAsDirect(test::elementField(mesh, {{{10.2, 12.7}, test::saddleJ()},
-                                               {{20.6, 18.1}, test::sourceJ()}},
-                                        0.01),
-                     rng);
+  expectSameAsDirect(
+      test::elementField(mesh, {{{10.2, 12.7}, test::saddleJ()}, {{20.6, 18.1}, test::sourceJ()}},
+                         0.01),
+      rng);
   VectorField f = test::randomField(mesh, 9);
   for (int v = 0; v < mesh->numVertices(); v += 3)
     f.setValue(v, v % 2 ? Vec2(0, 0) : Vec2(v % 5 ? 1.0 : -1.0, 0));

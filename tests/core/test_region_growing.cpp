@@ -53,7 +53,8 @@ TEST(RegionGrowing, SourceAndSinkImages) {
 // every half-edge: on a plane, and on a sphere whose vertices rescale angles
 // (r != 1); restricted to `within`, half-edges outside it are never exits.
 TEST(RegionGrowing, ExitsAreTheSignsOfTheFlux) {
-  for (const auto& mesh : {test::grid(16, 12), std::make_shared<const Mesh>(makeIcosphere(1.0, 2))}) {
+  const auto sphere = std::make_shared<const Mesh>(makeIcosphere(1.0, 2));
+  for (const auto& mesh : {test::grid(16, 12), sphere}) {
     const VectorField field = test::randomField(mesh, 12);
     const FaceRegion within = FaceRegion::fromMask([&] {
       std::vector<char> m(mesh->numFaces(), 0);

@@ -147,7 +147,8 @@ Reference reference(const Mesh& mesh, const FaceRegion& region) {
 FaceRegion randomRegion(const Mesh& mesh, double size, std::mt19937& rng) {
   std::uniform_real_distribution<double> at(0, size), rad(0.5, size / 4);
   FaceRegion r(mesh.numFaces());
-  for (int k = 0; k < 3; ++k) r = r.united(regionFromSpec(mesh, test::disk(at(rng), at(rng), rad(rng))));
+  for (int k = 0; k < 3; ++k)
+    r = r.united(regionFromSpec(mesh, test::disk(at(rng), at(rng), rad(rng))));
   r = r.minus(regionFromSpec(mesh, test::disk(at(rng), at(rng), rad(rng) / 2)));
   for (int k = 0; k < 4; ++k) r.insert(static_cast<int>(rng() % mesh.numFaces()));
   return r;

@@ -43,8 +43,7 @@ struct ConleyIndex {
 /// min_arc_edges boundary edges are merged into their neighbours (shortest
 /// first, while more than one exit and one entrance run remain); 0 counts
 /// every run. Empty region: all ranks 0.
-ConleyIndex conleyIndex(const VectorField& field, const FaceRegion& region,
-                        int min_arc_edges = 3);
+ConleyIndex conleyIndex(const VectorField& field, const FaceRegion& region, int min_arc_edges = 3);
 /// The same with the region's structure (regionStructure) already computed.
 ConleyIndex conleyIndex(const VectorField& field, const FaceRegion& region,
                         const RegionStructure& structure, int min_arc_edges = 3);
