@@ -9,6 +9,7 @@
 
 #include "multifrontal_cholesky.hpp"
 #include "vfd/core/errors.hpp"
+#include "vfd/core/polar_extension.hpp"
 
 namespace vfd {
 
@@ -221,52 +222,28 @@ std::optional<VectorField> RegionSmoother::smoothPolar(const VectorField& field,
   const Mesh& m = *mesh_;
   const auto loops = regionBoundaryLoops(m, region_);
   if (loops.empty() || loops.size() > (pole ? 2u : 1u)) return std::nullopt;
-  constexpr double kTwoPi = 2.0 * std::numbers::pi;
-  // Angle about the pole at vertex v (0 without a pole).
-  auto poleAngle = [&](int v) {
-    if (!pole) return 0.0;
+  // Angles to the plane's x axis, or to the direction away from the pole.
+  auto reference = [&](int v) -> Vec2 {
+    if (!pole) return Vec2(1.0, 0.0);
     const Vec2 d = m.vertexFrame(v).toLocal(m.position(v) - *pole);
-    return std::atan2(d.y(), d.x());
+    const double n = d.norm();
+    return n > 0 ? Vec2(d / n) : Vec2::Zero();
   };
-  const int nv = m.numVertices();
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  Eigen::MatrixX2d polar = Eigen::MatrixX2d::Constant(nv, 2, nan);  // angle, length
-  std::vector<double> loop_mean;
-  for (const auto& loop : loops) {
-    double angle = 0, prev = 0, sum = 0;
-    for (size_t k = 0; k <= loop.size(); ++k) {
-      const int v = m.tail(loop[k % loop.size()]);
-      const Vec2& w = field.value(v);
-      if (w.x() == 0.0 && w.y() == 0.0) return std::nullopt;
-      const double a = std::atan2(w.y(), w.x()) - poleAngle(v);
-      angle = k == 0 ? a : angle + std::remainder(a - prev, kTwoPi);
-      prev = a;
-      if (k == loop.size()) {
-        if (std::abs(angle - polar(v, 0)) > 1.0) return std::nullopt;  // winding is not 0
-        break;
-      }
-      if (!std::isnan(polar(v, 0))) return std::nullopt;  // the loop visits a vertex twice
-      polar(v, 0) = angle;
-      polar(v, 1) = w.norm();
-      sum += angle;
-    }
-    loop_mean.push_back(sum / static_cast<double>(loop.size()));
-  }
-  if (loops.size() == 2) {
-    // The second loop's branch: the one whose mean angle is nearest the
-    // first's (the least twist across the ring).
-    const double shift = kTwoPi * std::round((loop_mean[0] - loop_mean[1]) / kTwoPi);
-    for (int h : loops[1]) polar(m.tail(h), 0) += shift;
-  }
+  const std::optional<PolarBoundary> b = polarBoundary(field, loops, reference);
+  if (!b) return std::nullopt;
   Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(static_cast<int>(free_.size()), 2);
-  for (const auto& t : fixed_real_) rhs.row(t.row) += t.weight * polar.row(t.vertex);
+  for (const auto& t : fixed_real_) {
+    rhs(t.row, 0) += t.weight * b->angle[t.vertex];
+    rhs(t.row, 1) += t.weight * b->length[t.vertex];
+  }
   if (!rhs.allFinite()) return std::nullopt;  // a fixed vertex off the loops
   const std::optional<Eigen::MatrixX2d> x = solveReal(rhs);
   if (!x) return std::nullopt;
   VectorField out = field;
   for (size_t i = 0; i < free_.size(); ++i) {
-    const double a = (*x)(i, 0) + poleAngle(free_[i]);
-    out.setValue(free_[i], (*x)(i, 1) * Vec2(std::cos(a), std::sin(a)));
+    const Vec2 r = reference(free_[i]);
+    if (r.squaredNorm() == 0.0) return std::nullopt;  // the pole on a vertex
+    out.setValue(free_[i], fromPolar(r, (*x)(i, 0), (*x)(i, 1)));
   }
   return out;
 }

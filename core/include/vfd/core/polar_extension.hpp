@@ -17,12 +17,31 @@
 // then |V| times the radial direction turned by the angle: they never vanish
 // and wind exactly as the radial field does, so the only zero they can make
 // is the pole's, unless the boundary turns abruptly between two vertices.
+#include <functional>
 #include <optional>
+#include <vector>
 
 #include "vfd/core/region.hpp"
 #include "vfd/core/vector_field.hpp"
 
 namespace vfd {
+
+/// Boundary data of a polar extension over the loops of a region
+/// (regionBoundaryLoops): at every loop vertex v, the angle of the field's
+/// value to reference(v) (a unit vector in v's frame), unwrapped along each
+/// loop, and the value's length; NaN at every other vertex. A second loop
+/// takes the branch whose mean angle is nearest the first's (the least twist
+/// across a ring). Returns nullopt when a value or a reference vanishes, a
+/// loop visits a vertex twice, or the angle winds along a loop.
+struct PolarBoundary {
+  std::vector<double> angle, length;  // per mesh vertex
+};
+std::optional<PolarBoundary> polarBoundary(const VectorField& field,
+                                           const std::vector<std::vector<int>>& loops,
+                                           const std::function<Vec2(int)>& reference);
+
+/// length times the unit vector `reference` turned by `angle`.
+Vec2 fromPolar(const Vec2& reference, double angle, double length);
 
 /// The field with the interior vertices of `region` (interiorVertices)
 /// replaced by the polar extension about `pole` (a 3D point, not at a

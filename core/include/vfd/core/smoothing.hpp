@@ -71,10 +71,11 @@ class RegionSmoother {
   /// an annular region, frame coordinates of the plane relative to the mesh
   /// origin, e.g. a forced source), the angle about the pole is taken out
   /// before the extension and put back after it, so a ring whose two loops
-  /// both wind once around the pole is handled too. Returns nullopt when it
-  /// does not apply: a non-planar mesh, more than one loop without a pole or
-  /// more than two with one, a zero boundary value, or a loop whose winding
-  /// (less the pole's) is not 0.
+  /// both wind once around the pole is handled too (polarBoundary in
+  /// polar_extension.hpp; polarExtension is the variant for curved meshes).
+  /// Returns nullopt when it does not apply: a non-planar mesh, more than one
+  /// loop without a pole or more than two with one, a zero boundary value, a
+  /// loop whose winding (less the pole's) is not 0, or the pole at a vertex.
   std::optional<VectorField> smoothPolar(const VectorField& field,
                                          std::optional<Vec3> pole = std::nullopt) const;
 
