@@ -127,8 +127,11 @@ bool insidePolygon(const std::vector<Vec3>& poly, double x, double y) {
   return in;
 }
 
-// Shortest edge-path distances from the vertex nearest to p (Dijkstra).
-std::vector<double> edgeDistances(const Mesh& mesh, const Vec3& p) {
+// Shortest edge-path distances from the vertex nearest to p (Dijkstra),
+// exact up to `limit`: the search stops once every remaining distance is
+// larger, leaving larger (or infinite) values there. A settled distance never
+// changes afterwards, so every distance <= limit is the full search's.
+std::vector<double> edgeDistances(const Mesh& mesh, const Vec3& p, double limit) {
   int src = 0;
   double best = std::numeric_limits<double>::infinity();
   for (int v = 0; v < mesh.numVertices(); ++v) {
@@ -145,6 +148,7 @@ std::vector<double> edgeDistances(const Mesh& mesh, const Vec3& p) {
   heap.emplace(dist[src], src);
   while (!heap.empty()) {
     const auto [d, v] = heap.top();
+    if (d > limit) break;
     heap.pop();
     if (d > dist[v]) continue;
     for (int h : mesh.outgoing(v)) {
@@ -193,7 +197,10 @@ FaceRegion regionFromSpec(const Mesh& mesh, const Region& spec) {
                                 " is not positive");
       if (mesh.isPlanar()) return planarDiskFaces(mesh, {spec.center}, spec.radius);
       {
-        const std::vector<double> d = edgeDistances(mesh, spec.center);
+        // A face whose mean vertex distance is within the radius has no
+        // vertex farther than 3 radii (a margin keeps rounding out of it).
+        const std::vector<double> d =
+            edgeDistances(mesh, spec.center, 3.0 * spec.radius * (1.0 + 1e-9));
         for (int f = 0; f < nf; ++f) {
           const auto& t = mesh.face(f);
           if ((d[t[0]] + d[t[1]] + d[t[2]]) / 3.0 <= spec.radius) faces.push_back(f);

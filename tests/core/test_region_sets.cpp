@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <set>
 #include <utility>
@@ -267,6 +268,39 @@ TEST(FaceRegionSets, PlanarDisksMatchTheCentroidTest) {
       EXPECT_EQ(planarDiskFaces(mesh, centres, radius).faces(), want) << scale << " " << k;
     }
     EXPECT_TRUE(planarDiskFaces(mesh, {Vec3(12 * scale, 9 * scale, 0)}, 0.0).empty());
+  }
+}
+
+// Surface disks stop their edge-path search past three radii; the faces are
+// those of the full search (here a plain Dijkstra over every vertex).
+TEST(FaceRegionSets, SurfaceDisksMatchTheFullSearch) {
+  std::mt19937 rng(8);
+  for (const Mesh& mesh : {makeIcosphere(1.0, 3), makeTorus(1.0, 0.3, 40, 16)}) {
+    for (int k = 0; k < 12; ++k) {
+      const int src = static_cast<int>(rng() % mesh.numVertices());
+      Region d;
+      d.kind = Region::Kind::Disk;
+      d.center = mesh.position(src);
+      d.radius = 0.05 + 0.15 * k;
+      std::vector<double> dist(mesh.numVertices(), std::numeric_limits<double>::infinity());
+      std::vector<char> done(mesh.numVertices(), 0);
+      dist[src] = 0;
+      for (int it = 0; it < mesh.numVertices(); ++it) {
+        int v = -1;
+        for (int w = 0; w < mesh.numVertices(); ++w)
+          if (!done[w] && (v < 0 || dist[w] < dist[v])) v = w;
+        done[v] = 1;
+        for (int h : mesh.outgoing(v))
+          for (int w : {mesh.head(h), mesh.tail(Mesh::prev(h))})
+            dist[w] = std::min(dist[w], dist[v] + (mesh.position(w) - mesh.position(v)).norm());
+      }
+      std::vector<int> want;
+      for (int f = 0; f < mesh.numFaces(); ++f) {
+        const auto& t = mesh.face(f);
+        if ((dist[t[0]] + dist[t[1]] + dist[t[2]]) / 3.0 <= d.radius) want.push_back(f);
+      }
+      EXPECT_EQ(regionFromSpec(mesh, d).faces(), want) << k;
+    }
   }
 }
 
