@@ -1,8 +1,8 @@
 // The design steps of `vfd demo`: a field designed on the plane, the same
 // field edited (pair cancellation and movement, regions outlined), fields on
 // the bundled meshes (Fig. 14 of the paper: a dipole from one source, a
-// singularity-free torus from three regular elements) and the meshes checked
-// as domains.
+// singularity-free torus from three regular elements), the bunny's field
+// edited on the surface, and the meshes checked as domains.
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -123,8 +123,7 @@ const Singularity& nearestOfType(const DesignRun& run, SingularityType type, con
     if (s.type == type && (!best || (s.position - near).norm() < (best->position - near).norm()))
       best = &s;
   if (!best)
-    throw SolverError(std::string("demo: the plane design has no ") + toString(type) +
-                      " to edit");
+    throw SolverError(std::string("demo: the design has no ") + toString(type) + " to edit");
   return *best;
 }
 
@@ -248,9 +247,69 @@ std::vector<GalleryItem> meshFieldStep(const DemoContext& ctx) {
   return {item};
 }
 
+/// Edits the bunny's one-source field on the surface: two saddle-sink
+/// cancellations (on the face and at the hind foot) and a move of the
+/// source down the cheek, named from the analysis of the unedited field.
+/// Pictures from the front-left and from the front show the outlined regions.
+std::vector<GalleryItem> meshEditStep(const DemoContext& ctx) {
+  const MeshScene sc = meshScenes().front();
+  const fs::path mesh = ctx.samples_root / "meshes" / sc.mesh;
+  if (!fs::exists(mesh)) return {};
+  Design design;
+  design.domain.kind = Domain::Kind::Mesh;
+  design.domain.path = fs::absolute(mesh).string();
+  design.decay = sc.decay;
+  design.elements = sc.elements;
+  const DesignRun before = runDesign(design, mesh, {ctx.common->threads, {}});
+  auto cancel = [&](const Vec3& saddle, const Vec3& sink) {
+    Edit e;
+    e.op = Edit::Op::Cancel;
+    e.singularities = {nearestOfType(before, SingularityType::Saddle, saddle).position,
+                       nearestOfType(before, SingularityType::Sink, sink).position};
+    return e;
+  };
+  Edit move;
+  move.op = Edit::Op::Move;
+  move.singularities = {nearestOfType(before, SingularityType::Source, sc.elements[0].at).position};
+  move.to = Vec3(-0.5, 4.2, 2.6);
+  design.edits = {cancel({-4.35, 5.14, 0.17}, {-4.7, 6.55, 0.8}),
+                  cancel({2.49, 0.35, -0.32}, {2.93, 0.48, -0.2}), move};
+  const fs::path doc = ctx.out_dir / "mesh_bunny_edited_design.json";
+  saveDesign(design, doc);
+  const Design loaded = loadDesignInput(doc);
+  DesignOutputs outputs;
+  outputs.report = ctx.out_dir / "mesh_bunny_edited_report.json";
+  outputs.picture = ctx.out_dir / "mesh_bunny_edited.png";
+  outputs.show_regions = true;
+  outputs.mesh_picture.camera.azimuth = -70 * std::acos(-1.0) / 180;
+  outputs.mesh_picture.camera.elevation = 15 * std::acos(-1.0) / 180;
+  checkOutputKinds(loaded, outputs);
+  const fs::path front = ctx.out_dir / "mesh_bunny_edited_front.png";
+  checkOutputs({outputs.report, outputs.picture, front}, {doc, mesh});
+  const DesignRun run = runDesign(loaded, doc, {ctx.common->threads, ctx.progress});
+  for (const auto& e : run.report.edits)
+    if (!e.ok) throw SolverError("demo: " + e.message);
+  writeDesignOutputs(run, outputs);
+  DesignOutputs front_view;
+  front_view.picture = front;
+  front_view.show_regions = true;
+  writeDesignOutputs(run, front_view);
+  return {{"Editing on a surface",
+           "The bunny's one-source field edited on the surface (vfd design "
+           "mesh_bunny_edited_design.json --picture ... --show-regions --view -70,15): the saddle "
+           "and the sink on the face and those at the hind foot are cancelled, and the source is "
+           "moved down the cheek (§5.3 with the rotations of §6 carried in each tangent plane). "
+           "Outlines show each edit's region; outside them the field is bit-for-bit the one "
+           "above: " + summaryLine(run) + ".",
+           {"mesh_bunny_edited.png", "mesh_bunny_edited_front.png", doc.filename().string(),
+            outputs.report.filename().string()}}};
+}
+
 [[maybe_unused]] const bool plane_registered = registerDemoStep({"plane design", 10, planeDesignStep});
 [[maybe_unused]] const bool edit_registered = registerDemoStep({"plane editing", 15, planeEditStep});
 [[maybe_unused]] const bool surface_registered = registerDemoStep({"surfaces", 40, meshFieldStep});
+[[maybe_unused]] const bool surface_edit_registered =
+    registerDemoStep({"surface editing", 45, meshEditStep});
 [[maybe_unused]] const bool mesh_registered = registerDemoStep({"mesh domains", 50, meshDomainStep});
 
 }  // namespace

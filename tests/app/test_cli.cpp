@@ -384,6 +384,17 @@ TEST(Cli, DemoWritesAGallery) {
   const json bunny = json::parse(readFile(dir / "out/mesh_bunny_source_report.json"));
   EXPECT_EQ(bunny["index_sum"], 2);
   EXPECT_EQ(readFile(dir / "out/mesh_bunny_source.png").substr(1, 3), "PNG");
+  // The bunny edited on the surface: two cancellations and a move applied,
+  // exactly four singularities fewer, the index sum still 2, the source kept.
+  const json bunny_edited = json::parse(readFile(dir / "out/mesh_bunny_edited_report.json"));
+  ASSERT_EQ(bunny_edited["edits"].size(), 3u);
+  for (const json& e : bunny_edited["edits"]) EXPECT_TRUE(e["ok"].get<bool>()) << e.dump();
+  EXPECT_EQ(bunny_edited["singularities"].size() + 4, bunny["singularities"].size());
+  EXPECT_EQ(bunny_edited["index_sum"], 2);
+  int sources = 0;
+  for (const json& s : bunny_edited["singularities"]) sources += s["type"] == "source";
+  EXPECT_EQ(sources, 1);
+  EXPECT_NE(index.find("<img src=\"mesh_bunny_edited.png\""), std::string::npos);
   // The demo's design document is itself valid input.
   const CliResult again = runVfd({"design", (dir / "out/plane_design.json").string(), "--quiet"});
   EXPECT_EQ(again.exit_code, 0) << again.err;
