@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <numeric>
 #include <random>
@@ -43,6 +44,88 @@ std::vector<std::pair<double, int>> byDistance(const std::vector<double>& radius
 const Mesh& checkedMesh(const std::shared_ptr<const Mesh>& mesh) {
   if (!mesh) throw InvalidInputError("polar map: null mesh");
   return *mesh;
+}
+
+// Polar angles about a non-Euclidean vertex q (the element sits on it):
+// measured in q's normalized tangent space (Polthier-Schmies, paper §6.2.1),
+// the one in which VectorField (Eq. 10) interpolates q's own vector. The
+// 1-ring gets the exact normalized half-edge angles; a farther vertex's angle
+// is its projection onto q's tangent plane mapped piecewise linearly through
+// the projected 1-ring (the map is the identity's analogue: it sends each
+// projected neighbour onto its normalized angle). Angles are then shifted by
+// the rotation t from q's vertex frame into the center face's frame (the
+// corner transport at Euclidean angle 0), so that element matrices stay
+// expressed in the face frame.
+class VertexAngles {
+ public:
+  VertexAngles(const Mesh& m, int q, int f, int c) : m_(m), q_(q), t_(m.cornerTransport(f, c)) {
+    const Frame& fq = m.vertexFrame(q);
+    const auto fan = m.outgoing(q);
+    const int k = static_cast<int>(fan.size());
+    psi_.resize(k);
+    phi_.resize(k);
+    double phi = m.halfedgeAngle(fan[0]);
+    for (int i = 0; i < k; ++i) {
+      const int h = fan[i];
+      psi_[i] = angleOf(fq.toLocal(m.position(m.head(h)) - m.position(q)));
+      phi_[i] = phi;  // unwrapped normalized angle of the i-th neighbour
+      phi += m.cornerAngle(Mesh::faceOf(h), Mesh::cornerOf(h)) / m.angleScale(q);
+    }
+    // The projected 1-ring must turn once, counter-clockwise, about q.
+    double turn = 0;
+    monotone_ = true;
+    for (int i = 0; i < k; ++i) {
+      const double step = wrapToPi(psi_[(i + 1) % k] - psi_[i]);
+      if (!(step > 0.0)) monotone_ = false;
+      turn += step;
+    }
+    if (std::abs(turn - 2.0 * std::numbers::pi) > 1e-6) monotone_ = false;
+  }
+
+  // Shift from q's normalized angles to the face frame's.
+  double shift() const { return t_; }
+
+  // Polar angle (face frame) of the 1-ring neighbour reached by h (outgoing
+  // from q) and the direction (u's vertex frame) in which edge q -> u arrives.
+  double ringAngle(int h) const { return wrapToPi(m_.halfedgeAngle(h) + t_); }
+  double ringArrival(int h) const { return wrapToPi(m_.halfedgeAngle(m_.twin(h)) + std::numbers::pi); }
+
+  // Polar angle (face frame) of a vertex beyond the 1-ring at offset d from q.
+  double angle(const Vec3& d) const {
+    const double psi = angleOf(m_.vertexFrame(q_).toLocal(d));
+    if (!monotone_) return wrapToPi(psi + t_);
+    const int k = static_cast<int>(psi_.size());
+    for (int i = 0; i < k; ++i) {
+      const double span = wrapToPi(psi_[(i + 1) % k] - psi_[i]);
+      double along = psi - psi_[i];
+      along -= 2.0 * std::numbers::pi * std::floor(along / (2.0 * std::numbers::pi));
+      if (along <= span) {
+        const double wedge = m_.cornerAngle(Mesh::faceOf(m_.outgoing(q_)[i]),
+                                            Mesh::cornerOf(m_.outgoing(q_)[i])) / m_.angleScale(q_);
+        return wrapToPi(phi_[i] + along / span * wedge + t_);
+      }
+    }
+    return wrapToPi(psi + t_);  // not reached: the wedges cover the circle
+  }
+
+ private:
+  const Mesh& m_;
+  int q_;
+  double t_;
+  bool monotone_ = false;
+  std::vector<double> psi_, phi_;
+};
+
+// The interior non-Euclidean vertex of the center's face that the center
+// coincides with (within rounding), and its corner; (-1, -1) if none.
+std::pair<int, int> nonEuclideanVertexAt(const Mesh& m, int f, const Vec3& xc) {
+  for (int c = 0; c < 3; ++c) {
+    const int v = m.face(f)[c];
+    if (!m.isEuclidean(v) && !m.isBoundaryVertex(v) &&
+        (m.position(v) - xc).norm() <= 1e-12 * m.meanEdgeLength())
+      return {v, c};
+  }
+  return {-1, -1};
 }
 
 // Where the descent from one vertex outside the disk reaches known angles.
@@ -112,6 +195,28 @@ PolarMap PolarMapper::fromDistance(const SurfacePoint& center, std::vector<doubl
   std::vector<int> rank(n, kNever);
   for (int i = 0; i < reachable; ++i) rank[order[i].second] = i;
 
+  const auto [q, qc] = nonEuclideanVertexAt(m, center.face, xc);
+  if (q >= 0) {
+    const VertexAngles angles(m, q, center.face, qc);
+    std::vector<int> ring_halfedge(n, -1);
+    for (int h : m.outgoing(q)) ring_halfedge[m.head(h)] = h;
+    parallelChunks(disk, threads, [&](long long lo, long long hi, int) {
+      for (long long i = lo; i < hi; ++i) {
+        const int v = order[i].second;
+        if (v == q) {  // from the face frame into q's normalized tangent space
+          pm.angle[v] = 0.0;
+          pm.transport[v] = wrapToPi(-angles.shift());
+        } else if (const int h = ring_halfedge[v]; h >= 0) {
+          pm.angle[v] = angles.ringAngle(h);
+          pm.transport[v] = wrapToPi(angles.ringArrival(h) - pm.angle[v]);
+        } else {
+          const Vec3 d = m.position(v) - xc;
+          pm.angle[v] = angles.angle(d);
+          pm.transport[v] = wrapToPi(angleOf(m.vertexFrame(v).toLocal(d)) - pm.angle[v]);
+        }
+      }
+    });
+  } else {
   parallelChunks(disk, threads, [&](long long lo, long long hi, int) {
     for (long long i = lo; i < hi; ++i) {
       const int v = order[i].second;
@@ -128,6 +233,7 @@ PolarMap PolarMapper::fromDistance(const SurfacePoint& center, std::vector<doubl
       }
     }
   });
+  }
   if (disk == reachable) {
     pm.radius = std::move(radius);
     return pm;

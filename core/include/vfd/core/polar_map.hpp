@@ -59,7 +59,11 @@ struct PolarMap {
   /// rho: geodesic distance per vertex (mesh units; infinity if unreachable).
   std::vector<double> radius;
   /// theta per vertex, radians, counter-clockwise about the normal from
-  /// frame.e1.
+  /// frame.e1. TwoRegion, center on an interior non-Euclidean vertex q (within
+  /// rounding): q's normalized angles (§6.2.1; exact on q's 1-ring, whose
+  /// transport follows the edges) shifted into frame by the corner transport
+  /// of q in center.face, so that the element's field winds about q in the
+  /// tangent space VectorField interpolates in.
   std::vector<double> angle;
   /// f_dp as a rotation: a vector at angle phi in the center frame arrives at
   /// vertex v at angle phi + transport[v] in v's vertex frame.
