@@ -131,7 +131,11 @@ bool insidePolygon(const std::vector<Vec3>& poly, double x, double y) {
 // exact up to `limit`: the search stops once every remaining distance is
 // larger, leaving larger (or infinite) values there. A settled distance never
 // changes afterwards, so every distance <= limit is the full search's.
-std::vector<double> edgeDistances(const Mesh& mesh, const Vec3& p, double limit) {
+struct EdgeDistances {
+  std::vector<double> dist;  // per mesh vertex
+  std::vector<int> settled;  // the vertices whose distance is <= limit
+};
+EdgeDistances edgeDistances(const Mesh& mesh, const Vec3& p, double limit) {
   int src = 0;
   double best = std::numeric_limits<double>::infinity();
   for (int v = 0; v < mesh.numVertices(); ++v) {
@@ -141,7 +145,9 @@ std::vector<double> edgeDistances(const Mesh& mesh, const Vec3& p, double limit)
       src = v;
     }
   }
-  std::vector<double> dist(mesh.numVertices(), std::numeric_limits<double>::infinity());
+  EdgeDistances out;
+  std::vector<double>& dist = out.dist;
+  dist.assign(mesh.numVertices(), std::numeric_limits<double>::infinity());
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
   dist[src] = std::sqrt(best);
@@ -151,6 +157,7 @@ std::vector<double> edgeDistances(const Mesh& mesh, const Vec3& p, double limit)
     if (d > limit) break;
     heap.pop();
     if (d > dist[v]) continue;
+    out.settled.push_back(v);
     for (int h : mesh.outgoing(v)) {
       // Both the head of h and the vertex before v in h's face are neighbours.
       for (int w : {mesh.head(h), mesh.tail(Mesh::prev(h))}) {
@@ -162,7 +169,7 @@ std::vector<double> edgeDistances(const Mesh& mesh, const Vec3& p, double limit)
       }
     }
   }
-  return dist;
+  return out;
 }
 
 }  // namespace
@@ -198,13 +205,19 @@ FaceRegion regionFromSpec(const Mesh& mesh, const Region& spec) {
       if (mesh.isPlanar()) return planarDiskFaces(mesh, {spec.center}, spec.radius);
       {
         // A face whose mean vertex distance is within the radius has no
-        // vertex farther than 3 radii (a margin keeps rounding out of it).
-        const std::vector<double> d =
-            edgeDistances(mesh, spec.center, 3.0 * spec.radius * (1.0 + 1e-9));
-        for (int f = 0; f < nf; ++f) {
-          const auto& t = mesh.face(f);
-          if ((d[t[0]] + d[t[1]] + d[t[2]]) / 3.0 <= spec.radius) faces.push_back(f);
-        }
+        // vertex farther than 3 radii (a margin keeps rounding out of it),
+        // so only faces around the vertices settled that far are tested.
+        const EdgeDistances e = edgeDistances(mesh, spec.center, 3.0 * spec.radius * (1.0 + 1e-9));
+        std::vector<uint64_t> tested(wordsFor(nf), 0);
+        for (int v : e.settled)
+          for (int h : mesh.outgoing(v)) {
+            const int f = Mesh::faceOf(h);
+            if (testBit(tested, f)) continue;
+            setBit(tested, f);
+            const auto& t = mesh.face(f);
+            if ((e.dist[t[0]] + e.dist[t[1]] + e.dist[t[2]]) / 3.0 <= spec.radius)
+              faces.push_back(f);
+          }
       }
       return FaceRegion(nf, faces);
     }

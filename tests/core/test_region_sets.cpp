@@ -271,11 +271,13 @@ TEST(FaceRegionSets, PlanarDisksMatchTheCentroidTest) {
   }
 }
 
-// Surface disks stop their edge-path search past three radii; the faces are
-// those of the full search (here a plain Dijkstra over every vertex).
+// Surface disks stop their edge-path search past three radii and test only
+// the faces around the vertices it reached; the faces are those of the full
+// search (here a plain Dijkstra over every vertex), on closed and open meshes.
 TEST(FaceRegionSets, SurfaceDisksMatchTheFullSearch) {
   std::mt19937 rng(8);
-  for (const Mesh& mesh : {makeIcosphere(1.0, 3), makeTorus(1.0, 0.3, 40, 16)}) {
+  for (const Mesh& mesh :
+       {makeIcosphere(1.0, 3), makeTorus(1.0, 0.3, 40, 16), makeOpenCylinder(1.0, 2.0, 24, 8)}) {
     for (int k = 0; k < 12; ++k) {
       const int src = static_cast<int>(rng() % mesh.numVertices());
       Region d;
