@@ -33,11 +33,13 @@ double rawMeanValueWeights(const Mesh& mesh, int v, std::vector<double>& w) {
   // as |e x e'| / (|e||e'| + e.e') from the two edges (the corner angle is
   // atan2(|e x e'|, e.e')) without a call to tan.
   double sum = 0;
+  const bool planar = mesh.isPlanar();  // z = 0: the cross product is its z part
   for (size_t k = 0; k < n; ++k) {
     const size_t k1 = (k + 1) % n;
     const Vec3 e = mesh.position(mesh.head(fan[k])) - p;
     const Vec3 e1 = mesh.position(mesh.head(fan[k1])) - p;
-    const double t = e.cross(e1).norm() / (1.0 / (inv[k] * inv[k1]) + e.dot(e1));
+    const double cross = planar ? std::abs(e.x() * e1.y() - e.y() * e1.x()) : e.cross(e1).norm();
+    const double t = cross / (1.0 / (inv[k] * inv[k1]) + e.dot(e1));
     w[k] += t * inv[k];
     w[k1] += t * inv[k1];
     sum += t * (inv[k] + inv[k1]);
