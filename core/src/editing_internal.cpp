@@ -152,15 +152,6 @@ FaceRegion growthFaces(const Mesh& mesh, const std::vector<Singularity>& sings,
   return r;
 }
 
-FaceRegion blockRegion(const Mesh& mesh, const FlowRegionGrower& grower, const FaceRegion& omega,
-                       const FaceRegion& allowed, const Trajectory& a, const Trajectory& b,
-                       int n_face, double gamma, const FaceRegion& extra, int seed,
-                       const std::vector<int>& keep_out, bool fill) {
-  return blockWithStructure(mesh, grower, omega, allowed, a, b, n_face, gamma, extra, seed,
-                            keep_out, fill)
-      .region;
-}
-
 Block blockWithStructure(const Mesh& mesh, const FlowRegionGrower& grower,
                          const FaceRegion& omega, const FaceRegion& allowed, const Trajectory& a,
                          const Trajectory& b, int n_face, double gamma, const FaceRegion& extra,

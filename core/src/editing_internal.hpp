@@ -79,13 +79,9 @@ FaceRegion growthFaces(const Mesh& mesh, const std::vector<Singularity>& sings,
 /// of each of the two trajectories plus n_face, grown backward within
 /// `allowed`; R = the component holding
 /// `seed` of Omega(M) ∩ Omega^-1(N) together with the `extra` faces, holes
-/// without a keep_out face filled when fill is set.
-FaceRegion blockRegion(const Mesh& mesh, const FlowRegionGrower& grower, const FaceRegion& omega,
-                       const FaceRegion& allowed, const Trajectory& a, const Trajectory& b,
-                       int n_face, double gamma, const FaceRegion& extra, int seed,
-                       const std::vector<int>& keep_out, bool fill);
-/// blockRegion with its structure (regionStructure), found once for both the
-/// hole filling and the Conley check of the block.
+/// without a keep_out face filled when fill is set; returned with its
+/// structure (regionStructure), found once for both the hole filling and the
+/// Conley check of the block.
 struct Block {
   FaceRegion region;
   RegionStructure structure;

@@ -169,13 +169,17 @@ Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& si
   const FaceRegion target_ring = dilate(m, FaceRegion(m.numFaces(), {T}));
   const double dist = std::max((s.position - target).norm(), m.meanEdgeLength());
   FaceRegion around;
+  detail::Block last;  // the latest candidate: the check reuses its structure
   auto region_for = [&](double gamma) {
-    return detail::blockRegion(m, grower, omega, allowed, j1, j2, fsp, gamma, around, f_old,
-                               idx.singular_faces, o.fill_holes);
+    last = detail::blockWithStructure(m, grower, omega, allowed, j1, j2, fsp, gamma, around,
+                                      f_old, idx.singular_faces, o.fill_holes);
+    return last.region;
   };
   const auto& tv = m.face(T);
   auto check = [&](const FaceRegion& r) {
-    ConleyCheck c = checkConleyConditions(W, idx, r, {f_old}, BlockKind::Source);
+    ConleyCheck c = r == last.region ? checkConleyConditions(W, idx, r, last.structure, {f_old},
+                                                              BlockKind::Source)
+                                     : checkConleyConditions(W, idx, r, {f_old}, BlockKind::Source);
     if (c.ok && !r.contains(T)) {
       c.ok = false;
       c.reason = "the region does not reach the target";
