@@ -52,10 +52,12 @@ const Mesh& checkedMesh(const std::shared_ptr<const Mesh>& mesh) {
 // 1-ring gets the exact normalized half-edge angles; a farther vertex's angle
 // is its projection onto q's tangent plane mapped piecewise linearly through
 // the projected 1-ring (the map is the identity's analogue: it sends each
-// projected neighbour onto its normalized angle). Angles are then shifted by
-// the rotation t from q's vertex frame into the center face's frame (the
-// corner transport at Euclidean angle 0), so that element matrices stay
-// expressed in the face frame.
+// projected neighbour onto its normalized angle). When the projected 1-ring
+// folds (a saddle-shaped vertex such as the cow's r = 1.5 one), farther
+// vertices keep their projected angle: only the 1-ring is exact then. All
+// angles are shifted by the rotation t from q's vertex frame into the center
+// face's frame (the corner transport at Euclidean angle 0), so that element
+// matrices stay expressed in the face frame.
 class VertexAngles {
  public:
   VertexAngles(const Mesh& m, int q, int f, int c) : m_(m), q_(q), t_(m.cornerTransport(f, c)) {
