@@ -24,10 +24,14 @@ double rawMeanValueWeights(const Mesh& mesh, int v, std::vector<double>& w) {
                             " is not an interior vertex");
   const auto& fan = mesh.outgoing(v);
   const size_t n = fan.size();
-  w.assign(2 * n, 0.0);  // weights, then 1 / edge lengths
-  double* inv = w.data() + n;
+  w.assign(3 * n, 0.0);  // weights, then edge lengths, then their inverses
+  double* len = w.data() + n;
+  double* inv = w.data() + 2 * n;
   const Vec3& p = mesh.position(v);
-  for (size_t k = 0; k < n; ++k) inv[k] = 1.0 / (mesh.position(mesh.head(fan[k])) - p).norm();
+  for (size_t k = 0; k < n; ++k) {
+    len[k] = (mesh.position(mesh.head(fan[k])) - p).norm();
+    inv[k] = 1.0 / len[k];
+  }
   // The face of fan[k] spans neighbours k and k+1 (ccw fan of an interior
   // vertex); its corner angle a at v contributes tan(a/2) to both, computed
   // as |e x e'| / (|e||e'| + e.e') from the two edges (the corner angle is
@@ -39,7 +43,7 @@ double rawMeanValueWeights(const Mesh& mesh, int v, std::vector<double>& w) {
     const Vec3 e = mesh.position(mesh.head(fan[k])) - p;
     const Vec3 e1 = mesh.position(mesh.head(fan[k1])) - p;
     const double cross = planar ? std::abs(e.x() * e1.y() - e.y() * e1.x()) : e.cross(e1).norm();
-    const double t = cross / (1.0 / (inv[k] * inv[k1]) + e.dot(e1));
+    const double t = cross / (len[k] * len[k1] + e.dot(e1));
     w[k] += t * inv[k];
     w[k1] += t * inv[k1];
     sum += t * (inv[k] + inv[k1]);
