@@ -46,23 +46,44 @@ Design demoPlaneDesign() {
   return d;
 }
 
+/// Saves `design` as `doc`, reads it back as a user's file is read, checks
+/// the outputs (names, and that none is one of the inputs: doc and
+/// `inputs`), runs it and writes `outputs`. Every edit in a demo document
+/// must apply: a failed one throws with its reason. `more` names the files a
+/// step writes from the run besides `outputs` (checked here too).
+DesignRun runDemoDocument(const DemoContext& ctx, const Design& design, const fs::path& doc,
+                          const DesignOutputs& outputs, const std::vector<fs::path>& more = {},
+                          const std::vector<fs::path>& inputs = {}, bool show_progress = true) {
+  saveDesign(design, doc);
+  const Design loaded = loadDesignInput(doc);
+  checkOutputKinds(loaded, outputs);
+  std::vector<fs::path> outs = more;
+  for (const fs::path& p : {outputs.report, outputs.field, outputs.picture})
+    if (!p.empty()) outs.push_back(p);
+  std::vector<fs::path> ins = inputs;
+  ins.push_back(doc);
+  checkOutputs(outs, ins);
+  DesignRun run =
+      runDesign(loaded, doc, {ctx.common->threads, show_progress ? ctx.progress : ProgressFn{}});
+  for (const auto& e : run.report.edits)
+    if (!e.ok) throw SolverError("demo: " + e.message);
+  writeDesignOutputs(run, outputs);
+  return run;
+}
+
 /// Designs a field on the plane: the document, its report, the field as EXR
 /// and two pictures (grey and coloured by curl).
 std::vector<GalleryItem> planeDesignStep(const DemoContext& ctx) {
   const fs::path doc = ctx.out_dir / "plane_design.json";
-  saveDesign(demoPlaneDesign(), doc);
-  const Design design = loadDesignInput(doc);
   DesignOutputs outputs;
   outputs.report = ctx.out_dir / "plane_report.json";
   outputs.field = ctx.out_dir / "plane_field.exr";
   outputs.picture = ctx.out_dir / "plane_field.png";
   outputs.picture_options.seed = static_cast<std::uint32_t>(ctx.common->seed);
-  checkOutputKinds(design, outputs);
-  checkOutputs({outputs.report, outputs.field, outputs.picture}, {doc});
-  const DesignRun run = runDesign(design, doc, {ctx.common->threads, ctx.progress});
-  writeDesignOutputs(run, outputs);
+  const fs::path curl_picture = ctx.out_dir / "plane_field_curl.png";
+  const DesignRun run = runDemoDocument(ctx, demoPlaneDesign(), doc, outputs, {curl_picture});
   DesignOutputs curl;
-  curl.picture = ctx.out_dir / "plane_field_curl.png";
+  curl.picture = curl_picture;
   curl.picture_options = outputs.picture_options;
   curl.picture_options.coloring = PictureOptions::Coloring::Curl;
   writeDesignOutputs(run, curl);
@@ -148,19 +169,12 @@ std::vector<GalleryItem> planeEditStep(const DemoContext& ctx) {
   move.to = Vec3(450, 400, 0);
   design.edits = {cancel, move};
   const fs::path doc = ctx.out_dir / "plane_edited_design.json";
-  saveDesign(design, doc);
-  const Design loaded = loadDesignInput(doc);
   DesignOutputs outputs;
   outputs.report = ctx.out_dir / "plane_edited_report.json";
   outputs.picture = ctx.out_dir / "plane_edited.png";
   outputs.picture_options.seed = static_cast<std::uint32_t>(ctx.common->seed);
   outputs.show_regions = true;
-  checkOutputKinds(loaded, outputs);
-  checkOutputs({outputs.report, outputs.picture}, {doc});
-  const DesignRun run = runDesign(loaded, doc, {ctx.common->threads, ctx.progress});
-  for (const auto& e : run.report.edits)
-    if (!e.ok) throw SolverError("demo: " + e.message);
-  writeDesignOutputs(run, outputs);
+  const DesignRun run = runDemoDocument(ctx, design, doc, outputs);
   return {{"Editing on the plane",
            "The same design after two edits (vfd design plane_edited_design.json --picture ... "
            "--show-regions): the saddle and the repelling focus are cancelled inside an isolating "
@@ -226,16 +240,11 @@ std::vector<GalleryItem> meshFieldStep(const DemoContext& ctx) {
     d.decay = sc.decay;
     d.elements = sc.elements;
     const fs::path doc = ctx.out_dir / ("mesh_" + sc.stem + "_design.json");
-    saveDesign(d, doc);
-    const Design loaded = loadDesignInput(doc);
     DesignOutputs outputs;
     outputs.report = ctx.out_dir / ("mesh_" + sc.stem + "_report.json");
     outputs.picture = ctx.out_dir / ("mesh_" + sc.stem + ".png");
     outputs.mesh_picture = sc.view;
-    checkOutputKinds(loaded, outputs);
-    checkOutputs({outputs.report, outputs.picture}, {doc, mesh});
-    const DesignRun run = runDesign(loaded, doc, {ctx.common->threads, {}});
-    writeDesignOutputs(run, outputs);
+    const DesignRun run = runDemoDocument(ctx, d, doc, outputs, {}, {mesh}, false);
     item.description += (i ? " " : "") + std::string(1, char(std::toupper(sc.caption[0]))) +
                         sc.caption.substr(1) + " (" + singularityCounts(run.report.topology) + ").";
     item.files.push_back(outputs.picture.filename().string());
@@ -275,21 +284,14 @@ std::vector<GalleryItem> meshEditStep(const DemoContext& ctx) {
   design.edits = {cancel({-4.35, 5.14, 0.17}, {-4.7, 6.55, 0.8}),
                   cancel({2.49, 0.35, -0.32}, {2.93, 0.48, -0.2}), move};
   const fs::path doc = ctx.out_dir / "mesh_bunny_edited_design.json";
-  saveDesign(design, doc);
-  const Design loaded = loadDesignInput(doc);
   DesignOutputs outputs;
   outputs.report = ctx.out_dir / "mesh_bunny_edited_report.json";
   outputs.picture = ctx.out_dir / "mesh_bunny_edited.png";
   outputs.show_regions = true;
   outputs.mesh_picture.camera.azimuth = -70 * std::acos(-1.0) / 180;
   outputs.mesh_picture.camera.elevation = 15 * std::acos(-1.0) / 180;
-  checkOutputKinds(loaded, outputs);
   const fs::path front = ctx.out_dir / "mesh_bunny_edited_front.png";
-  checkOutputs({outputs.report, outputs.picture, front}, {doc, mesh});
-  const DesignRun run = runDesign(loaded, doc, {ctx.common->threads, ctx.progress});
-  for (const auto& e : run.report.edits)
-    if (!e.ok) throw SolverError("demo: " + e.message);
-  writeDesignOutputs(run, outputs);
+  const DesignRun run = runDemoDocument(ctx, design, doc, outputs, {front}, {mesh});
   DesignOutputs front_view;
   front_view.picture = front;
   front_view.show_regions = true;
