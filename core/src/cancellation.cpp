@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "editing_internal.hpp"
@@ -52,9 +53,56 @@ struct Attempt {
   std::string reason;
 };
 
+// The face sets of a pair that do not depend on the rotation tried (only on
+// the singularities' faces and positions), built on first use and shared by
+// every rotation: the region growing may enter (growthFaces) and, per
+// capsule radius c, R's extra faces: the pair's triangles and, for c > 0, a
+// capsule of disks of radius c * |s+ - s-| about s+, the midpoint and s-.
+class PairFaces {
+ public:
+  PairFaces(const Mesh& m, const std::vector<Singularity>& sings, int plus, int saddle,
+            const CancelOptions& o)
+      : m_(m), sings_(sings), plus_(plus), saddle_(saddle), o_(o),
+        capsules_(o.capsule_radii.size()) {}
+
+  const FaceRegion& allowed() {
+    if (!allowed_) {
+      const Singularity &sp = sings_[plus_], &sm = sings_[saddle_];
+      const double pair = std::max((sp.position - sm.position).norm(), m_.meanEdgeLength());
+      allowed_ = detail::growthFaces(
+          m_, sings_, {sp.point.face, sm.point.face}, sp.position, sm.position,
+          o_.max_region_radius > 0 ? std::max(o_.max_region_radius * pair, 8 * m_.meanEdgeLength())
+                                   : 0);
+    }
+    return *allowed_;
+  }
+
+  const FaceRegion& capsule(size_t k) {
+    if (!capsules_[k]) {
+      const Singularity &sp = sings_[plus_], &sm = sings_[saddle_];
+      const double c = o_.capsule_radii[k];
+      const double dist = std::max((sp.position - sm.position).norm(), m_.meanEdgeLength());
+      FaceRegion r = detail::capsuleFaces(m_, sp.position, sm.position,
+                                          c > 0 ? std::max(c * dist, m_.meanEdgeLength()) : 0.0);
+      r.insert(sp.point.face);
+      r.insert(sm.point.face);
+      capsules_[k] = std::move(r);
+    }
+    return *capsules_[k];
+  }
+
+ private:
+  const Mesh& m_;
+  const std::vector<Singularity>& sings_;
+  int plus_, saddle_;
+  const CancelOptions& o_;
+  std::optional<FaceRegion> allowed_;
+  std::vector<std::optional<FaceRegion>> capsules_;
+};
+
 // PairCancellation in the field rotated by theta.
 Attempt cancelRotated(const VectorField& V, const std::vector<Singularity>& sings, int plus,
-                      int saddle, double theta, const CancelOptions& o) {
+                      int saddle, double theta, const CancelOptions& o, PairFaces& faces) {
   Attempt out;
   const Mesh& m = V.mesh();
   const Mat2 A = rotationMatrix(theta);
@@ -75,10 +123,7 @@ Attempt cancelRotated(const VectorField& V, const std::vector<Singularity>& sing
     if (t.end == Separatrix::End::Singularity && t.end_singularity == sp.id) out.orbit = true;
   }
   const int fp = sp.point.face, fm = sm.point.face;
-  const double pair = std::max((sp.position - sm.position).norm(), m.meanEdgeLength());
-  const FaceRegion allowed = detail::growthFaces(
-      m, ws, {fp, fm}, sp.position, sm.position,
-      o.max_region_radius > 0 ? std::max(o.max_region_radius * pair, 8 * m.meanEdgeLength()) : 0);
+  const FaceRegion& allowed = faces.allowed();
   const FlowRegionGrower grower(W, allowed);
   const FaceRegion omega = grower.grow({fp}, FlowDirection::Forward, allowed);
   if (!omega.contains(fm)) {
@@ -90,23 +135,14 @@ Attempt cancelRotated(const VectorField& V, const std::vector<Singularity>& sing
   const PoincareIndexResult idx = indicesOf(m, ws);
   // R always holds the pair's triangles (in the exact intersection the
   // source and the saddle may sit on its boundary) and, for c > 0, a capsule
-  // of faces around the pair, disks of radius c * |s+ - s-| about s+, the
-  // midpoint and s-. Larger capsules give rounder regions, whose smoothing
-  // removes the pair more reliably, but cost more to smooth; smaller ones
-  // avoid other singularities. Each c runs its own gamma search, in the
-  // order of CancelOptions::capsule_radii.
-  const double dist = std::max((sp.position - sm.position).norm(), m.meanEdgeLength());
-  auto capsule = [&](double c) {
-    FaceRegion r = detail::capsuleFaces(m, sp.position, sm.position,
-                                        c > 0 ? std::max(c * dist, m.meanEdgeLength()) : 0.0);
-    r.insert(fp);
-    r.insert(fm);
-    return r;
-  };
-  FaceRegion around;
+  // of faces around the pair (PairFaces::capsule). Larger capsules give
+  // rounder regions, whose smoothing removes the pair more reliably, but
+  // cost more to smooth; smaller ones avoid other singularities. Each c runs
+  // its own gamma search, in the order of CancelOptions::capsule_radii.
+  const FaceRegion* around = nullptr;
   detail::Block last;  // the latest candidate: the check reuses its structure
   auto region_for = [&](double gamma) {
-    last = detail::blockWithStructure(m, grower, omega, allowed, s1, s2, fm, gamma, around, fp,
+    last = detail::blockWithStructure(m, grower, omega, allowed, s1, s2, fm, gamma, *around, fp,
                                       idx.singular_faces, o.fill_holes);
     return last.region;
   };
@@ -127,8 +163,8 @@ Attempt cancelRotated(const VectorField& V, const std::vector<Singularity>& sing
     return std::nullopt;
   };
   detail::GammaResult g;
-  for (double c : o.capsule_radii) {
-    around = capsule(c);
+  for (size_t k = 0; k < o.capsule_radii.size(); ++k) {
+    around = &faces.capsule(k);
     g = detail::gammaSearch(o.delta, region_for, check, attempt);
     if (g.ok) break;
     if (out.reason.empty()) out.reason = g.last_reason;
@@ -185,8 +221,9 @@ EditOutcome cancelPair(const VectorField& field, const std::vector<Singularity>&
   }
   bool orbit = false;
   std::string first_reason;
+  PairFaces faces(field.mesh(), singularities, plus, saddle, options);
   for (double theta : angles) {
-    Attempt t = cancelRotated(field, singularities, plus, saddle, theta, options);
+    Attempt t = cancelRotated(field, singularities, plus, saddle, theta, options, faces);
     if (t.outcome.ok) return std::move(t.outcome);
     orbit = orbit || t.orbit;
     if (first_reason.empty()) first_reason = t.reason;
