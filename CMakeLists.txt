@@ -18,12 +18,33 @@ if(VFD_CCACHE)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${VFD_CCACHE})
 endif()
 
+# Every object may end up in a shared module (the `vfd` subcommands and the
+# OpenImageIO plugin are dlopen'ed), so all code is position independent;
+# without semantic interposition it optimises as well as position-dependent code.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
+# A binary records only the shared libraries it calls: Debian's linker would
+# otherwise record every library on its command line, and each costs start-up.
+add_link_options(LINKER:--as-needed)
+
 # Per-target warnings: every project target calls vfd_warnings(<target>).
 function(vfd_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow=local
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic
+                         $<$<CXX_COMPILER_ID:GNU>:-Wshadow=local>
                          -Wno-deprecated-enum-enum-conversion
                          # GCC 12 reports false -Wrestrict positives inside std::string.
-                         -Wno-restrict)
+                         $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+endfunction()
+
+# vfd_module(<name> sources...): a plugin library loaded at run time with
+# vfd::moduleSymbol() (vfd/core/utilities/module_loader.hpp), built into
+# ${VFD_MODULE_DIR}. The static libraries it links stay private to it.
+set(VFD_MODULE_DIR ${CMAKE_BINARY_DIR}/modules)
+function(vfd_module name)
+  add_library(${name} MODULE ${ARGN})
+  set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${VFD_MODULE_DIR})
+  target_link_options(${name} PRIVATE LINKER:--exclude-libs,ALL LINKER:--no-undefined)
+  vfd_warnings(${name})
 endfunction()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -37,7 +58,9 @@ add_subdirectory(core)
 find_package(OpenImageIO QUIET)
 find_package(OpenCV QUIET COMPONENTS core imgproc)
 find_package(CLI11 QUIET)
-if(OpenImageIO_FOUND AND OpenCV_FOUND)
+find_package(PNG QUIET)
+find_package(JPEG QUIET)
+if(OpenImageIO_FOUND AND OpenCV_FOUND AND PNG_FOUND AND JPEG_FOUND)
   set(VFD_HAVE_IMAGES ON)
   foreach(module images render painterly hatching texsynth)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
@@ -50,7 +73,7 @@ if(OpenImageIO_FOUND AND OpenCV_FOUND)
     message(WARNING "CLI11 not found: the vfd command is not built (apt-get install libcli11-dev)")
   endif()
 else()
-  message(WARNING "OpenImageIO or OpenCV not found: only vfd_core is built")
+  message(WARNING "OpenImageIO, OpenCV, libpng or libjpeg not found: only vfd_core is built")
 endif()
 
 if(VFD_BUILD_TESTS)

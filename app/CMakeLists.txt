@@ -1,6 +1,14 @@
-# The `vfd` command line. Each subcommand lives in its own cmd_<name>.cpp and
-# registers itself (see cli_common.hpp); add new ones to the vfd list below.
-# The shared pieces are a static library so that tests can link them.
+# The `vfd` command line, in two parts:
+# - the program `vfd` (main.cpp, front.cpp): parses up to the command name,
+#   prints --version and --help, and loads the named command's module;
+# - one module per command, libvfd_cmd_<name>.so (vfd_command below), holding
+#   the command's cmd_<name>.cpp (its options, registered as cli_common.hpp
+#   says, and its work) and the libraries it needs.
+# So `vfd --version` and `vfd --help` load no image, solver or GUI library, and
+# each command loads only its own.
+#
+# The shared pieces are a static library so that the modules and the tests
+# link them.
 add_library(vfd_cli STATIC
   cli_common.cpp
   design_run.cpp
@@ -10,19 +18,52 @@ target_link_libraries(vfd_cli PUBLIC vfd_core vfd_images vfd_render CLI11::CLI11
 target_compile_definitions(vfd_cli PRIVATE VFD_VERSION="${PROJECT_VERSION}")
 vfd_warnings(vfd_cli)
 
-add_executable(vfd
-  main.cpp
-  cmd_demo.cpp
-  cmd_design.cpp
-  demo_design.cpp
-)
-target_link_libraries(vfd PRIVATE vfd_cli)
-# Default root of the bundled samples for `vfd demo` (override with --samples).
-target_compile_definitions(vfd PRIVATE VFD_SAMPLES_ROOT="${CMAKE_SOURCE_DIR}")
+add_executable(vfd main.cpp front.cpp)
+target_include_directories(vfd PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+# vfd_core for the module loader and process settings only (--as-needed keeps
+# its solver libraries out).
+target_link_libraries(vfd PRIVATE vfd_core CLI11::CLI11)
+target_compile_definitions(vfd PRIVATE VFD_VERSION="${PROJECT_VERSION}")
 vfd_warnings(vfd)
 
+# vfd_command(<name> ORDER <n> SUMMARY <one line> SOURCES <files> [LIBS <libraries>])
+# adds the command `vfd <name>`: its module libvfd_cmd_<name>.so, built from
+# module_main.cpp, SOURCES (cmd_<name>.cpp registers the command with the same
+# name, summary and order) and vfd_cli + LIBS, and its line in `vfd --help`
+# (ORDER sorts the list). Building `vfd` builds every command's module.
+set_property(GLOBAL PROPERTY VFD_COMMAND_TABLE "")
+function(vfd_command name)
+  cmake_parse_arguments(PARSE_ARGV 1 C "" "ORDER;SUMMARY" "SOURCES;LIBS")
+  vfd_module(vfd_cmd_${name} module_main.cpp ${C_SOURCES})
+  target_link_libraries(vfd_cmd_${name} PRIVATE vfd_cli ${C_LIBS})
+  add_dependencies(vfd vfd_cmd_${name})
+  set_property(GLOBAL APPEND_STRING PROPERTY VFD_COMMAND_TABLE
+               "    {\"${name}\", \"${C_SUMMARY}\", ${C_ORDER}},\n")
+endfunction()
+
+vfd_command(design ORDER 10
+  SUMMARY "Build, edit and analyse a designed field; write its report"
+  SOURCES cmd_design.cpp)
+
+set(demo_sources cmd_demo.cpp demo_design.cpp)
+set(demo_libs "")
 # vfd paint (painterly rendering, issue 6).
 if(TARGET vfd_painterly)
-  target_sources(vfd PRIVATE cmd_paint.cpp paint_demo.cpp paint_run.cpp)
-  target_link_libraries(vfd PRIVATE vfd_painterly)
+  add_library(vfd_paint_run STATIC paint_run.cpp)
+  target_link_libraries(vfd_paint_run PUBLIC vfd_cli vfd_painterly)
+  vfd_warnings(vfd_paint_run)
+  vfd_command(paint ORDER 20
+    SUMMARY "Paint a photo with brush strokes along the designed field (Hertzmann 1998)"
+    SOURCES cmd_paint.cpp LIBS vfd_paint_run)
+  list(APPEND demo_sources paint_demo.cpp)
+  list(APPEND demo_libs vfd_paint_run)
 endif()
+
+vfd_command(demo ORDER 90
+  SUMMARY "Run the main job on the bundled samples and write a gallery"
+  SOURCES ${demo_sources} LIBS ${demo_libs})
+# Default root of the bundled samples for `vfd demo` (override with --samples).
+target_compile_definitions(vfd_cmd_demo PRIVATE VFD_SAMPLES_ROOT="${CMAKE_SOURCE_DIR}")
+
+get_property(table GLOBAL PROPERTY VFD_COMMAND_TABLE)
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/vfd_commands.inc CONTENT "${table}")

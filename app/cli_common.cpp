@@ -8,11 +8,8 @@
 #include <new>
 #include <set>
 
+#include "cli_parse.hpp"
 #include "vfd/core/utilities/atomic_file.hpp"
-
-#ifndef VFD_VERSION
-#define VFD_VERSION "unknown"
-#endif
 
 namespace vfd::cli {
 
@@ -21,18 +18,6 @@ namespace {
 std::vector<Command>& registry() {
   static std::vector<Command> r;
   return r;
-}
-
-std::string oneLine(std::string s) {
-  for (char& c : s)
-    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
-  while (!s.empty() && s.back() == ' ') s.pop_back();
-  return s;
-}
-
-void printError(const std::string& message) {
-  std::fflush(stdout);
-  std::cerr << "error: " << oneLine(message) << std::endl;
 }
 
 bool startsWithFile(const std::string& message, const fs::path& file) {
@@ -155,11 +140,8 @@ void ProgressBar::finish() {
 // ---------------------------------------------------------------- main
 
 int run(int argc, char** argv) {
-  CLI::App app("vfd: vector field design on planes and surfaces, and the apps that use the field\n"
-               "(painterly rendering, hatching, texture synthesis).",
-               "vfd");
-  app.set_version_flag("--version", std::string("vfd ") + VFD_VERSION);
-  app.require_subcommand(1);
+  CLI::App app("", "vfd");
+  configureTopLevel(app);
   std::deque<CommonOptions> common;  // stable addresses
   std::vector<std::pair<CLI::App*, Action>> actions;
   for (const Command& c : commands()) {
@@ -168,20 +150,7 @@ int run(int argc, char** argv) {
     addCommonOptions(*sub, common.back());
     actions.emplace_back(sub, c.setup(*sub, common.back()));
   }
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::string where = "vfd";
-    for (const CLI::App* sub : app.get_subcommands()) where += " " + sub->get_name();
-    printError(where + ": " + e.what() + " (see " + where + " --help)");
-    return kExitBadInput;
-  }
+  if (const int code = parseCommandLine(app, argc, argv); code >= 0) return code;
   for (auto& [sub, action] : actions) {
     if (!sub->parsed()) continue;
     try {

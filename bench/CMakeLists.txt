@@ -43,3 +43,14 @@ endif()
 # Surface fields: geodesics, polar maps, basis fields, analysis (issue 5).
 vfd_benchmark(vfd_bench_surface bench_surface.cpp)
 target_link_libraries(vfd_bench_surface PRIVATE vfd_core)
+
+# Whole-process `vfd` runs: start-up, --help, paint at 1280x850 (issue 18).
+if(TARGET vfd AND TARGET vfd_images)
+  vfd_benchmark(vfd_bench_cli bench_cli.cpp)
+  target_link_libraries(vfd_bench_cli PRIVATE vfd_images nlohmann_json::nlohmann_json)
+  add_executable(vfd_bench_spawn spawn_rss.cpp)
+  vfd_warnings(vfd_bench_spawn)
+  target_compile_definitions(vfd_bench_cli PRIVATE VFD_CLI_PATH="$<TARGET_FILE:vfd>"
+                                                   VFD_BENCH_SPAWN="$<TARGET_FILE:vfd_bench_spawn>")
+  add_dependencies(vfd_bench_cli vfd vfd_bench_spawn)
+endif()

@@ -8,7 +8,8 @@
 # "<folder>/<name>.hpp", src being a private include folder).
 #
 # include-direction:
-#   utilities   errors, vector types, rotations, threads, progress, atomic files, large arrays
+#   utilities   errors, vector types, rotations, threads, progress, atomic files, large arrays,
+#               loading vfd's plugin modules
 #   numerical   sparse Cholesky factorisations (internal)
 #   mesh        the triangle mesh, generators, subdivision, corner transport, gradients
 #   mesh/io     reading OBJ/PLY/OFF with repairs, writing PLY
@@ -65,13 +66,17 @@ add_library(vfd_core
   src/numerical/sparse_cholesky.cpp
   src/utilities/atomic_file.cpp
   src/utilities/large_array.cpp
+  src/utilities/module_loader.cpp
   src/utilities/process_memory.cpp
   src/utilities/rotation.cpp
 )
 target_include_directories(vfd_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(vfd_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(vfd_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
+                               ${CMAKE_DL_LIBS})
+set_source_files_properties(src/utilities/module_loader.cpp PROPERTIES
+                            COMPILE_DEFINITIONS VFD_MODULE_DIR="${VFD_MODULE_DIR}")
 vfd_warnings(vfd_core)
 
 # The one internal include folder outside core: tests and benchmarks that test

@@ -10,9 +10,9 @@ mode="${1:-demo}"
 # find_package(OpenImageIO) fails when they are absent, yet libopenimageio-dev
 # does not depend on the package that ships them.
 packages=(build-essential cmake pkg-config libeigen3-dev nlohmann-json3-dev libcli11-dev
-          libopencv-dev libopenimageio-dev openimageio-tools libgtest-dev libgmock-dev
-          libbenchmark-dev libglfw3-dev libimgui-dev libgl-dev xvfb xauth python3
-          python3-jsonschema libsuitesparse-dev)
+          libopencv-dev libopenimageio-dev openimageio-tools libpng-dev libjpeg-dev
+          libgtest-dev libgmock-dev libbenchmark-dev libglfw3-dev libimgui-dev libgl-dev
+          xvfb xauth python3 python3-jsonschema libsuitesparse-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

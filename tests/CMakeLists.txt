@@ -57,13 +57,16 @@ target_link_libraries(vfd_core_tests PRIVATE vfd_core vfd_core_internal)
 if(TARGET vfd_images)
   vfd_test_executable(vfd_images_tests
     images/test_bad_images.cpp
+    images/test_codec_parity.cpp
     images/test_colour.cpp
     images/test_cv_bridge.cpp
     images/test_image_io.cpp
     images/test_resize.cpp
     images/test_samples.cpp
   )
-  target_link_libraries(vfd_images_tests PRIVATE vfd_images opencv_imgproc)
+  # PNG/JPEG: the codec parity test writes its variants with libpng/libjpeg.
+  target_link_libraries(vfd_images_tests PRIVATE vfd_images vfd_images_internal opencv_imgproc
+                                                 PNG::PNG JPEG::JPEG)
   # Cross-checks against OpenCV's own codecs (part of libopencv-dev).
   if(TARGET opencv_imgcodecs)
     target_sources(vfd_images_tests PRIVATE images/test_interop.cpp)

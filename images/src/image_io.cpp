@@ -1,7 +1,5 @@
 #include "vfd/images/image_io.hpp"
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -10,15 +8,17 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <initializer_list>
 #include <memory>
-#include <mutex>
+#include <optional>
 #include <vector>
 
-#include <fcntl.h>
-#include <unistd.h>
-
+#include "codec.hpp"
+#include "image_io_internal.hpp"
+#include "oiio_plugin.hpp"
 #include "vfd/core/utilities/atomic_file.hpp"
 #include "vfd/core/utilities/errors.hpp"
+#include "vfd/core/utilities/module_loader.hpp"
 #include "vfd/images/colour.hpp"
 
 namespace vfd {
@@ -31,8 +31,8 @@ enum class Format { PNG, JPEG, TIFF, EXR };
 
 struct FormatInfo {
   Format format;
-  const char* label;     // for messages
-  const char* oiioName;  // ImageInput::format_name()
+  const char* label;  // for messages
+  const char* name;   // ImageFileSpec::format (OpenImageIO's format_name())
 };
 
 constexpr FormatInfo kFormats[] = {
@@ -65,7 +65,7 @@ Format formatOf(const fs::path& path) {
                 " (supported: .png, .jpg, .jpeg, .tif, .tiff, .exr)");
 }
 
-/// One line of detail from an OpenImageIO error text: the first non-empty
+/// One line of detail from an OpenImageIO or codec error text: the first non-empty
 /// line, without the file name OIIO likes to quote (the caller's message
 /// already starts with it).
 std::string detail(std::string text, const fs::path& path) {
@@ -100,64 +100,6 @@ std::string detail(std::string text, const fs::path& path) {
   return "no detail given";
 }
 
-/// libpng reports errors by printing "libpng error: ..." to stderr before
-/// OpenImageIO turns them into an error text, which then reaches the user
-/// twice. While a PNG is decoded or encoded, stderr (fd 2) is pointed at
-/// /dev/null; the error text reaches the caller in our exception instead.
-/// Nested and concurrent users share one redirection (reference counted).
-/// Other formats (libjpeg, libtiff, OpenEXR) report through OIIO only and do
-/// not touch stderr.
-class QuietStderr {
- public:
-  explicit QuietStderr(bool active) : active_(active) {
-    if (!active_) return;
-    std::lock_guard<std::mutex> lock(mutex());
-    if (depth()++ > 0) return;
-    std::fflush(stderr);
-    saved() = ::fcntl(2, F_DUPFD_CLOEXEC, 3);
-    const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
-    if (saved() >= 0 && null >= 0) ::dup2(null, 2);
-    if (null >= 0) ::close(null);
-  }
-  ~QuietStderr() {
-    if (!active_) return;
-    std::lock_guard<std::mutex> lock(mutex());
-    if (--depth() > 0) return;
-    std::fflush(stderr);
-    if (saved() >= 0) {
-      ::dup2(saved(), 2);
-      ::close(saved());
-      saved() = -1;
-    }
-  }
-  QuietStderr(const QuietStderr&) = delete;
-  QuietStderr& operator=(const QuietStderr&) = delete;
-
- private:
-  static std::mutex& mutex() {
-    static std::mutex m;
-    return m;
-  }
-  static int& depth() {
-    static int d = 0;
-    return d;
-  }
-  static int& saved() {
-    static int fd = -1;
-    return fd;
-  }
-  bool active_;
-};
-
-/// True when the file starts with the 8-byte PNG signature.
-bool hasPngSignature(const fs::path& path) {
-  static constexpr unsigned char kSig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  unsigned char head[8] = {};
-  std::ifstream in(path, std::ios::binary);
-  in.read(reinterpret_cast<char*>(head), 8);
-  return in.gcount() == 8 && std::equal(head, head + 8, kSig);
-}
-
 /// Fails with a clear message unless `path` names a non-empty regular file we
 /// may read.
 void checkReadableFile(const fs::path& path) {
@@ -172,44 +114,117 @@ void checkReadableFile(const fs::path& path) {
     throw InvalidInputError(path.string() + ": empty file (0 bytes)");
 }
 
-BitDepth depthOf(OIIO::TypeDesc t) {
-  switch (t.basetype) {
-    case OIIO::TypeDesc::UINT8:
-    case OIIO::TypeDesc::INT8:
+// ---------------------------------------------------------------- content
+
+/// The format a file's first bytes announce; nullopt for anything else.
+std::optional<Format> sniff(const std::uint8_t* d, std::size_t n) {
+  const auto starts = [&](std::initializer_list<unsigned> sig) {
+    if (n < sig.size()) return false;
+    std::size_t i = 0;
+    for (unsigned b : sig)
+      if (d[i++] != b) return false;
+    return true;
+  };
+  if (starts({0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'})) return Format::PNG;
+  if (starts({0xff, 0xd8, 0xff})) return Format::JPEG;
+  if (starts({'I', 'I', 42, 0}) || starts({'M', 'M', 0, 42}) || starts({'I', 'I', 43, 0}) ||
+      starts({'M', 'M', 0, 43}))
+    return Format::TIFF;
+  if (starts({0x76, 0x2f, 0x31, 0x01})) return Format::EXR;
+  return std::nullopt;
+}
+
+/// OpenImageIO's name for a format we do not read, when the first bytes
+/// announce one ("bmp", "gif", ...); empty otherwise.
+std::string otherFormatName(const std::uint8_t* d, std::size_t n) {
+  const std::string head(reinterpret_cast<const char*>(d), std::min<std::size_t>(n, 16));
+  const auto starts = [&](const std::string& sig) { return head.compare(0, sig.size(), sig) == 0; };
+  if (starts("BM")) return "bmp";
+  if (starts("GIF87a") || starts("GIF89a")) return "gif";
+  if (starts("RIFF") && head.size() >= 12 && head.compare(8, 4, "WEBP") == 0) return "webp";
+  if (starts("#?RADIANCE") || starts("#?RGBE")) return "hdr";
+  if (head.size() >= 3 && head[0] == 'P' && head[1] >= '1' && head[1] <= '7' &&
+      std::isspace(static_cast<unsigned char>(head[2])))
+    return "pnm";
+  if (starts("8BPS")) return "psd";
+  if (starts("SDPX") || starts("XPDS")) return "dpx";
+  if (starts("DDS ")) return "dds";
+  if (starts("SIMPLE  =")) return "fits";
+  if (starts(std::string("\0\0\1\0", 4))) return "ico";
+  if (starts(std::string("\x80\x2a\x5f\xd7", 4))) return "cineon";
+  if (starts(std::string("\0\0\0\x0cjP  ", 8)) || starts("\xff\x4f\xff\x51")) return "jpeg2000";
+  if (head.size() >= 12 && head.compare(4, 4, "ftyp") == 0) return "heif";
+  return "";
+}
+
+/// The whole file (IoError when it cannot be read).
+std::vector<std::uint8_t> readBytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::vector<std::uint8_t> bytes;
+  if (in) {
+    in.seekg(0, std::ios::end);
+    const std::streamoff size = in.tellg();
+    in.seekg(0, std::ios::beg);
+    if (size > 0) {
+      bytes.resize(static_cast<std::size_t>(size));
+      in.read(reinterpret_cast<char*>(bytes.data()), size);
+      if (in.gcount() == size) return bytes;
+    }
+  }
+  throw IoError(path.string() + ": cannot read (" + std::strerror(errno) + ")");
+}
+
+/// The first bytes of the file, enough to tell its format.
+std::vector<std::uint8_t> readHead(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::vector<std::uint8_t> head(16);
+  in.read(reinterpret_cast<char*>(head.data()), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+  return head;
+}
+
+// ---------------------------------------------------------------- TIFF and EXR
+
+/// The OpenImageIO plugin, loaded on the first TIFF or EXR file.
+const oiio_plugin::Api& oiio() {
+  using Entry = const oiio_plugin::Api* (*)();
+  static const oiio_plugin::Api* api =
+      reinterpret_cast<Entry>(moduleSymbol("libvfd_images_oiio.so", "vfd_images_oiio_api"))();
+  return *api;
+}
+
+BitDepth depthOf(oiio_plugin::SampleType t) {
+  switch (t) {
+    case oiio_plugin::SampleType::U8:
       return BitDepth::U8;
-    case OIIO::TypeDesc::UINT16:
-    case OIIO::TypeDesc::INT16:
+    case oiio_plugin::SampleType::U16:
       return BitDepth::U16;
-    case OIIO::TypeDesc::HALF:
+    case oiio_plugin::SampleType::Half:
       return BitDepth::Half;
     default:
       return BitDepth::Float;
   }
 }
 
-Encoding encodingOf(const OIIO::ImageSpec& spec) {
-  std::string cs = spec.get_string_attribute("oiio:ColorSpace");
+Encoding encodingOf(const oiio_plugin::Header& h) {
+  std::string cs = h.color_space;
   std::transform(cs.begin(), cs.end(), cs.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (cs == "linear" || cs == "scene_linear" || cs == "lin_srgb" || cs == "lin_rec709" ||
       cs == "gammacorrected1.0")
     return Encoding::Linear;
   if (cs == "srgb" || cs.rfind("gammacorrected", 0) == 0) return Encoding::SRGB;
-  const BitDepth d = depthOf(spec.format);
+  const BitDepth d = depthOf(h.type);
   return d == BitDepth::Half || d == BitDepth::Float ? Encoding::Linear : Encoding::SRGB;
 }
 
 /// Which file channels become the Image's channels, in order.
-struct ChannelMap {
-  std::vector<int> source;  // file channel index per Image channel
-};
-
-ChannelMap channelMap(const OIIO::ImageSpec& spec, const fs::path& path) {
-  const int n = spec.nchannels;
+std::vector<int> channelMap(const oiio_plugin::Header& h, const fs::path& path) {
+  const int n = h.channels;
   const auto nameOf = [&](int c) {
-    return c < static_cast<int>(spec.channelnames.size()) ? spec.channelnames[c] : std::string();
+    return c < static_cast<int>(h.channel_names.size()) ? h.channel_names[c] : std::string();
   };
-  int alpha = spec.alpha_channel;
+  int alpha = h.alpha_channel;
   if (alpha < 0 || alpha >= n) {
     alpha = -1;
     for (int c = 0; c < n; ++c)
@@ -218,7 +233,7 @@ ChannelMap channelMap(const OIIO::ImageSpec& spec, const fs::path& path) {
   std::vector<int> colour;
   for (int c = 0; c < n; ++c)
     if (c != alpha) colour.push_back(c);
-  ChannelMap map;
+  std::vector<int> map;
   if (colour.size() >= 3) {
     // Prefer channels named R, G, B; otherwise the first three.
     int rgb[3] = {-1, -1, -1};
@@ -229,78 +244,219 @@ ChannelMap channelMap(const OIIO::ImageSpec& spec, const fs::path& path) {
       if (name == "B") rgb[2] = c;
     }
     if (rgb[0] < 0 || rgb[1] < 0 || rgb[2] < 0) std::copy_n(colour.begin(), 3, rgb);
-    map.source.assign(rgb, rgb + 3);
+    map.assign(rgb, rgb + 3);
   } else if (colour.size() == 1) {
-    map.source.push_back(colour[0]);
+    map.push_back(colour[0]);
   } else if (colour.size() == 2 && alpha < 0 && n == 2) {
-    map.source = {0, 1};  // two unnamed channels: grey + alpha by convention
-    return map;
+    return {0, 1};  // two unnamed channels: grey + alpha by convention
   } else {
     throw InvalidInputError(path.string() + ": unsupported channel layout (" + std::to_string(n) +
                             " channels; expected grey, grey+alpha, RGB or RGBA)");
   }
-  if (alpha >= 0) map.source.push_back(alpha);
+  if (alpha >= 0) map.push_back(alpha);
   return map;
 }
 
-struct OpenedInput {
-  bool png = false;  // content is PNG: silence libpng while decoding
-  std::unique_ptr<OIIO::ImageInput> input;
-  OIIO::ImageSpec spec;
-  ChannelMap map;
+/// Checks the size of an image about to be read (InvalidInputError).
+void checkSize(const fs::path& path, long long width, long long height, long long depth,
+               long long channels, std::size_t maxSamples = codec::DecodeLimits().max_samples) {
+  if (width <= 0 || height <= 0 || depth <= 0)
+    throw InvalidInputError(path.string() + ": image has zero size (" + std::to_string(width) +
+                            " x " + std::to_string(height) + ")");
+  if (depth != 1)
+    throw InvalidInputError(path.string() + ": volume images (depth " + std::to_string(depth) +
+                            ") are not supported");
+  if (static_cast<double>(width) * height * channels > static_cast<double>(maxSamples))
+    throw InvalidInputError(path.string() + ": image too large (" + std::to_string(width) + " x " +
+                            std::to_string(height) + " x " + std::to_string(channels) + ")");
+}
+
+struct OpenedForeign {
+  std::unique_ptr<oiio_plugin::Reader> reader;
+  std::vector<int> map;
 };
 
-/// Opens the file and validates its header.
-OpenedInput openInput(const fs::path& path) {
-  checkReadableFile(path);
-  const Format expected = formatOf(path);
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);  // keep straight alpha as stored
-  OpenedInput result;
-  result.png = hasPngSignature(path);
-  {
-    const QuietStderr quiet(result.png);
-    result.input = OIIO::ImageInput::open(path.string(), &config);
-  }
-  if (!result.input)
+/// Opens a TIFF or EXR (by content) and validates its header.
+OpenedForeign openForeign(const fs::path& path, Format expected) {
+  std::string error;
+  OpenedForeign in;
+  in.reader = oiio().open(path.string(), error);
+  if (!in.reader)
     throw InvalidInputError(path.string() + ": not a valid " + info(expected).label + " file (" +
-                            detail(OIIO::geterror(), path) + ")");
-  const std::string found = result.input->format_name();
+                            detail(error, path) + ")");
+  const oiio_plugin::Header& h = in.reader->header();
   const auto known = std::find_if(std::begin(kFormats), std::end(kFormats),
-                                  [&](const FormatInfo& f) { return found == f.oiioName; });
-  if (known == std::end(kFormats)) {
-    result.input->close();
+                                  [&](const FormatInfo& f) { return h.format == f.name; });
+  if (known == std::end(kFormats))
     throw InvalidInputError(path.string() + ": not a valid " + info(expected).label +
-                            " file (its content is " + found + ")");
+                            " file (its content is " + h.format + ")");
+  checkSize(path, h.width, h.height, h.depth, h.channels);
+  in.map = channelMap(h, path);
+  return in;
+}
+
+Image readForeign(const fs::path& path, Format expected) {
+  OpenedForeign in = openForeign(path, expected);
+  const oiio_plugin::Header& h = in.reader->header();
+  const size_t pixels = static_cast<size_t>(h.width) * h.height;
+  const size_t count = pixels * h.channels;
+  // 8- and 16-bit files are read as stored and scaled here as k / 255 and
+  // k / 65535 (correctly rounded), the exact inverse of quantise() below;
+  // everything else is converted to float by OpenImageIO.
+  const bool asU8 = h.type == oiio_plugin::SampleType::U8;
+  const bool asU16 = h.type == oiio_plugin::SampleType::U16;
+  std::vector<float> all(count);
+  std::vector<uint8_t> u8(asU8 ? count : 0);
+  std::vector<uint16_t> u16(asU16 ? count : 0);
+  void* buffer = asU8    ? static_cast<void*>(u8.data())
+                 : asU16 ? static_cast<void*>(u16.data())
+                         : static_cast<void*>(all.data());
+  std::string error;
+  if (!in.reader->read(asU8    ? oiio_plugin::SampleType::U8
+                       : asU16 ? oiio_plugin::SampleType::U16
+                               : oiio_plugin::SampleType::Float,
+                       buffer, error))
+    throw IoError(path.string() +
+                  ": cannot read the pixel data, the file is truncated or damaged (" +
+                  detail(error, path) + ")");
+  if (asU8) std::transform(u8.begin(), u8.end(), all.begin(), [](uint8_t v) { return v / 255.0f; });
+  if (asU16)
+    std::transform(u16.begin(), u16.end(), all.begin(), [](uint16_t v) { return v / 65535.0f; });
+  const int channels = static_cast<int>(in.map.size());
+  Image image(h.width, h.height, channels, encodingOf(h));
+  for (size_t p = 0; p < pixels; ++p)
+    for (int c = 0; c < channels; ++c)
+      image.pixels[p * channels + c] = all[p * h.channels + in.map[c]];
+  return image;
+}
+
+// ---------------------------------------------------------------- PNG and JPEG
+
+/// Converts decoded rows to floats, k / 255 and k / 65535 (correctly rounded:
+/// the exact inverse of quantise() below), into an image whose pixel vector
+/// has its capacity reserved and grows a row at a time: only decoded rows
+/// are touched, so a damaged file claiming a huge size costs little.
+struct FloatRows {
+  Image* image;
+  std::size_t row_samples;
+  int bits;
+  float table[256];
+};
+
+void toFloatRow(void* context, int y, const void* row) {
+  auto* s = static_cast<FloatRows*>(context);
+  std::vector<float>& pixels = s->image->pixels;
+  pixels.resize((std::size_t(y) + 1) * s->row_samples);  // within capacity: cannot throw
+  float* out = pixels.data() + std::size_t(y) * s->row_samples;
+  if (s->bits == 8) {
+    const auto* in = static_cast<const std::uint8_t*>(row);
+    for (std::size_t i = 0; i < s->row_samples; ++i) out[i] = s->table[in[i]];
+  } else {
+    const auto* in = static_cast<const std::uint16_t*>(row);
+    for (std::size_t i = 0; i < s->row_samples; ++i) out[i] = in[i] / 65535.0f;
   }
-  result.spec = result.input->spec();
-  const OIIO::ImageSpec& s = result.spec;
-  if (s.width <= 0 || s.height <= 0 || s.depth <= 0)
-    throw InvalidInputError(path.string() + ": image has zero size (" + std::to_string(s.width) +
-                            " x " + std::to_string(s.height) + ")");
-  if (s.depth != 1)
-    throw InvalidInputError(path.string() + ": volume images (depth " + std::to_string(s.depth) +
-                            ") are not supported");
-  constexpr double kMaxSamples = 1u << 30;  // 4 GiB of floats
-  if (static_cast<double>(s.width) * s.height * s.nchannels > kMaxSamples)
-    throw InvalidInputError(path.string() + ": image too large (" + std::to_string(s.width) +
-                            " x " + std::to_string(s.height) + " x " + std::to_string(s.nchannels) +
+}
+
+/// Decodes PNG or JPEG bytes (content `format`, extension `expected`) into
+/// `image` (or only reads the header when image is null), mapping the codec's
+/// failures to the documented errors.
+codec::Header decodeBuiltin(Format format, Format expected, const std::uint8_t* data,
+                            std::size_t size, const fs::path& path, Image* image,
+                            const codec::DecodeLimits& limits) {
+  const auto decode = [&](codec::RowSink sink, void* context) {
+    return format == Format::PNG ? codec::decodePng(data, size, limits, sink, context)
+                                 : codec::decodeJpeg(data, size, limits, sink, context);
+  };
+  codec::Header header;
+  try {
+    header = decode(nullptr, nullptr);
+  } catch (const codec::DecodeError& e) {
+    throw InvalidInputError(path.string() + ": not a valid " + info(expected).label + " file (" +
+                            detail(e.what(), path) + ")");
+  }
+  checkSize(path, header.width, header.height, 1, header.channels, limits.max_samples);
+  if (!image) return header;
+  *image = Image();
+  image->width = header.width;
+  image->height = header.height;
+  image->channels = header.channels;
+  image->encoding = header.encoding;
+  image->pixels.reserve(std::size_t(header.width) * header.height * header.channels);
+  FloatRows rows{image, std::size_t(header.width) * header.channels, header.bits, {}};
+  for (int v = 0; v < 256; ++v) rows.table[v] = v / 255.0f;
+  try {
+    decode(toFloatRow, &rows);
+  } catch (const codec::DecodeError& e) {
+    if (e.header())
+      throw InvalidInputError(path.string() + ": not a valid " + info(expected).label + " file (" +
+                              detail(e.what(), path) + ")");
+    throw IoError(path.string() +
+                  ": cannot read the pixel data, the file is truncated or damaged (" +
+                  detail(e.what(), path) + ")");
+  }
+  if (image->pixels.size() != image->pixels.capacity())
+    throw IoError(path.string() + ": cannot read the pixel data (rows missing)");
+  return header;
+}
+
+/// What a file holds, by content, after the checks every read makes.
+struct Source {
+  Format expected;                // from the extension
+  std::optional<Format> content;  // from the first bytes
+};
+
+Source inspect(const fs::path& path) {
+  checkReadableFile(path);
+  Source s{formatOf(path), std::nullopt};
+  const std::vector<std::uint8_t> head = readHead(path);
+  s.content = sniff(head.data(), head.size());
+  if (!s.content) {
+    const std::string other = otherFormatName(head.data(), head.size());
+    throw InvalidInputError(path.string() + ": not a valid " + info(s.expected).label + " file (" +
+                            (other.empty() ? std::string("no PNG, JPEG, TIFF or OpenEXR signature")
+                                           : "its content is " + other) +
                             ")");
-  result.map = channelMap(s, path);
-  return result;
+  }
+  return s;
+}
+
+bool isBuiltin(Format f) {
+  return f == Format::PNG || f == Format::JPEG;
 }
 
 /// Quantises [0, 1] samples to unsigned integers, rounding to nearest.
 template <typename T>
-std::vector<T> quantise(const std::vector<float>& samples) {
+T quantiseSample(float v) {
   constexpr float kMax = static_cast<float>(std::numeric_limits<T>::max());
+  if (!(v > 0.0f)) return T(0);  // also NaN
+  if (v >= 1.0f) return static_cast<T>(kMax);
+  return static_cast<T>(std::lround(v * kMax));
+}
+
+template <typename T>
+std::vector<T> quantise(const std::vector<float>& samples) {
   std::vector<T> out(samples.size());
-  std::transform(samples.begin(), samples.end(), out.begin(), [](float v) {
-    if (!(v > 0.0f)) return T(0);  // also NaN
-    if (v >= 1.0f) return static_cast<T>(kMax);
-    return static_cast<T>(std::lround(v * kMax));
-  });
+  std::transform(samples.begin(), samples.end(), out.begin(), quantiseSample<T>);
   return out;
+}
+
+/// quantise() a row at a time, for the built-in encoders.
+struct QuantisedRows {
+  const float* samples;
+  std::size_t row_samples;
+  int bits;
+};
+
+void quantiseRow(void* context, int y, void* row) {
+  const auto* s = static_cast<const QuantisedRows*>(context);
+  const float* in = s->samples + std::size_t(y) * s->row_samples;
+  if (s->bits == 8) {
+    auto* out = static_cast<std::uint8_t*>(row);
+    for (std::size_t i = 0; i < s->row_samples; ++i) out[i] = quantiseSample<std::uint8_t>(in[i]);
+  } else {
+    auto* out = static_cast<std::uint16_t*>(row);
+    for (std::size_t i = 0; i < s->row_samples; ++i) out[i] = quantiseSample<std::uint16_t>(in[i]);
+  }
 }
 
 bool formatSupports(Format f, BitDepth d) {
@@ -349,16 +505,51 @@ const char* toString(BitDepth depth) {
   return "?";
 }
 
+namespace images_detail {
+
+Image decodeImage(const std::uint8_t* data, std::size_t size, const fs::path& name,
+                  const codec::DecodeLimits& limits) {
+  const Format expected = formatOf(name);
+  if (size == 0) throw InvalidInputError(name.string() + ": empty file (0 bytes)");
+  const std::optional<Format> content = sniff(data, size);
+  if (!content || !isBuiltin(*content))
+    throw InvalidInputError(name.string() + ": not a valid " + info(expected).label +
+                            " file (not PNG or JPEG content)");
+  Image image;
+  decodeBuiltin(*content, expected, data, size, name, &image, limits);
+  return image;
+}
+
+Image readWithOpenImageIO(const fs::path& path) {
+  checkReadableFile(path);
+  return readForeign(path, formatOf(path));
+}
+
+}  // namespace images_detail
+
 ImageFileSpec readImageSpec(const fs::path& path) {
-  OpenedInput in = openInput(path);
+  const Source source = inspect(path);
   ImageFileSpec spec;
-  spec.width = in.spec.width;
-  spec.height = in.spec.height;
-  spec.channels = static_cast<int>(in.map.source.size());
-  spec.depth = depthOf(in.spec.format);
-  spec.encoding = encodingOf(in.spec);
-  spec.format = in.input->format_name();
-  in.input->close();
+  if (isBuiltin(*source.content)) {
+    const std::vector<std::uint8_t> bytes = readBytes(path);
+    const codec::Header h = decodeBuiltin(*source.content, source.expected, bytes.data(),
+                                          bytes.size(), path, nullptr, {});
+    spec.width = h.width;
+    spec.height = h.height;
+    spec.channels = h.channels;
+    spec.depth = h.bits == 16 ? BitDepth::U16 : BitDepth::U8;
+    spec.encoding = h.encoding;
+    spec.format = info(*source.content).name;
+    return spec;
+  }
+  OpenedForeign in = openForeign(path, source.expected);
+  const oiio_plugin::Header& h = in.reader->header();
+  spec.width = h.width;
+  spec.height = h.height;
+  spec.channels = static_cast<int>(in.map.size());
+  spec.depth = depthOf(h.type);
+  spec.encoding = encodingOf(h);
+  spec.format = h.format;
   return spec;
 }
 
@@ -366,47 +557,15 @@ Image readImage(const fs::path& path, const ReadOptions& options) {
   if (options.channels < 0 || options.channels > 4)
     throw InvalidInputError(path.string() + ": cannot convert to " +
                             std::to_string(options.channels) + " channels (use 1-4, or 0 to keep)");
-  OpenedInput in = openInput(path);
-  const OIIO::ImageSpec& s = in.spec;
-  const size_t pixels = static_cast<size_t>(s.width) * s.height;
-  // 8- and 16-bit files are read as stored and scaled here as k / 255 and
-  // k / 65535 (correctly rounded), the exact inverse of quantise() below;
-  // everything else is converted to float by OIIO.
-  const bool asU8 = s.format.basetype == OIIO::TypeDesc::UINT8;
-  const bool asU16 = s.format.basetype == OIIO::TypeDesc::UINT16;
-  const OIIO::TypeDesc readType = asU8    ? OIIO::TypeDesc::UINT8
-                                  : asU16 ? OIIO::TypeDesc::UINT16
-                                          : OIIO::TypeDesc::FLOAT;
-  const size_t count = pixels * s.nchannels;
-  std::vector<float> all(count);
-  std::vector<uint8_t> u8(asU8 ? count : 0);
-  std::vector<uint16_t> u16(asU16 ? count : 0);
-  void* buffer = asU8    ? static_cast<void*>(u8.data())
-                 : asU16 ? static_cast<void*>(u16.data())
-                         : all.data();
-  bool ok = false;
-  {
-    const QuietStderr quiet(in.png);
-    ok = in.input->read_image(0, 0, 0, s.nchannels, readType, buffer);
+  const Source source = inspect(path);
+  Image image;
+  if (isBuiltin(*source.content)) {
+    const std::vector<std::uint8_t> bytes = readBytes(path);
+    decodeBuiltin(*source.content, source.expected, bytes.data(), bytes.size(), path, &image, {});
+  } else {
+    image = readForeign(path, source.expected);
   }
-  // Decoders may also record a recoverable problem (e.g. a premature end of
-  // the data) yet report success; a picture with made-up pixels is no success.
-  if (!ok || in.input->has_error()) {
-    const std::string why = detail(in.input->geterror(), path);
-    in.input->close();
-    throw IoError(path.string() +
-                  ": cannot read the pixel data, the file is truncated or damaged (" + why + ")");
-  }
-  in.input->close();
-  if (asU8) std::transform(u8.begin(), u8.end(), all.begin(), [](uint8_t v) { return v / 255.0f; });
-  if (asU16)
-    std::transform(u16.begin(), u16.end(), all.begin(), [](uint16_t v) { return v / 65535.0f; });
-  const int channels = static_cast<int>(in.map.source.size());
-  Image image(s.width, s.height, channels, encodingOf(s));
-  for (size_t p = 0; p < pixels; ++p)
-    for (int c = 0; c < channels; ++c)
-      image.pixels[p * channels + c] = all[p * s.nchannels + in.map.source[c]];
-  if (options.channels != 0 && options.channels != channels)
+  if (options.channels != 0 && options.channels != image.channels)
     image = withChannels(image, options.channels);
   if (options.encoding && *options.encoding != image.encoding)
     image = withEncoding(image, *options.encoding);
@@ -455,49 +614,60 @@ void writeImage(const fs::path& path, const Image& image, const WriteOptions& op
   const Image stored = image.encoding == encoding ? Image() : withEncoding(image, encoding);
   const std::vector<float>& samples = stored.empty() ? image.pixels : stored.pixels;
 
-  OIIO::TypeDesc fileType = OIIO::TypeDesc::UINT8;
-  if (depth == BitDepth::U16) fileType = OIIO::TypeDesc::UINT16;
-  if (depth == BitDepth::Half) fileType = OIIO::TypeDesc::HALF;
-  if (depth == BitDepth::Float) fileType = OIIO::TypeDesc::FLOAT;
-  OIIO::ImageSpec spec(image.width, image.height, image.channels, fileType);
-  static const std::vector<std::string> kNames[] = {
-      {"Y"}, {"Y", "A"}, {"R", "G", "B"}, {"R", "G", "B", "A"}};
-  spec.channelnames = kNames[image.channels - 1];
-  spec.alpha_channel = hasAlpha(image) ? image.channels - 1 : -1;
-  spec.attribute("oiio:ColorSpace", encoding == Encoding::Linear ? "Linear" : "sRGB");
-  spec.attribute("oiio:UnassociatedAlpha", 1);  // our alpha is straight: store it as is
-  if (format == Format::JPEG)
-    spec.attribute("Compression", "jpeg:" + std::to_string(options.jpegQuality));
-  if (format == Format::EXR) spec.attribute("compression", "zip");
-
   // Integer files get samples quantised here (round to nearest, clamped);
-  // half/float files get the floats and OIIO narrows to half if asked.
+  // half/float files get the floats and OpenImageIO narrows to half if asked.
+  if (isBuiltin(format)) {
+    codec::Header header;
+    header.width = image.width;
+    header.height = image.height;
+    header.channels = image.channels;
+    header.bits = depth == BitDepth::U16 ? 16 : 8;
+    header.encoding = encoding;
+    QuantisedRows rows{samples.data(), std::size_t(image.width) * image.channels, header.bits};
+    writeAtomically(path, [&](const fs::path& tmp) {
+      std::FILE* out = std::fopen(tmp.c_str(), "wb");
+      if (!out) throw IoError(path.string() + ": cannot write (" + std::strerror(errno) + ")");
+      try {
+        if (format == Format::PNG)
+          codec::encodePng(out, header, quantiseRow, &rows);
+        else
+          codec::encodeJpeg(out, header, options.jpegQuality, quantiseRow, &rows);
+      } catch (const codec::EncodeError& e) {
+        std::fclose(out);
+        throw IoError(path.string() + ": cannot write (" + e.what() + ")");
+      }
+      if (std::fclose(out) != 0)
+        throw IoError(path.string() + ": cannot write (" + std::strerror(errno) + ")");
+    });
+    return;
+  }
   std::vector<uint8_t> u8;
   std::vector<uint16_t> u16;
-  OIIO::TypeDesc memType = OIIO::TypeDesc::FLOAT;
-  const void* data = samples.data();
-  if (depth == BitDepth::U8) {
-    u8 = quantise<uint8_t>(samples);
-    memType = OIIO::TypeDesc::UINT8;
-    data = u8.data();
-  } else if (depth == BitDepth::U16) {
-    u16 = quantise<uint16_t>(samples);
-    memType = OIIO::TypeDesc::UINT16;
-    data = u16.data();
-  }
+  if (depth == BitDepth::U8) u8 = quantise<uint8_t>(samples);
+  if (depth == BitDepth::U16) u16 = quantise<uint16_t>(samples);
 
+  oiio_plugin::WriteRequest request;
+  request.format = info(format).name;
+  request.width = image.width;
+  request.height = image.height;
+  request.channels = image.channels;
+  request.file_type = depth == BitDepth::U8     ? oiio_plugin::SampleType::U8
+                      : depth == BitDepth::U16  ? oiio_plugin::SampleType::U16
+                      : depth == BitDepth::Half ? oiio_plugin::SampleType::Half
+                                                : oiio_plugin::SampleType::Float;
+  request.memory_type = depth == BitDepth::U8    ? oiio_plugin::SampleType::U8
+                        : depth == BitDepth::U16 ? oiio_plugin::SampleType::U16
+                                                 : oiio_plugin::SampleType::Float;
+  request.samples = depth == BitDepth::U8    ? static_cast<const void*>(u8.data())
+                    : depth == BitDepth::U16 ? static_cast<const void*>(u16.data())
+                                             : static_cast<const void*>(samples.data());
+  request.linear = encoding == Encoding::Linear;
+  request.zip = format == Format::EXR;
+  const oiio_plugin::Api& api = oiio();
   writeAtomically(path, [&](const fs::path& tmp) {
-    const QuietStderr quiet(format == Format::PNG);
-    std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(tmp.string());
-    if (!out)
-      throw IoError(path.string() + ": cannot create a " + label + " writer (" +
-                    detail(OIIO::geterror(), tmp) + ")");
-    if (!out->open(tmp.string(), spec))
-      throw IoError(path.string() + ": cannot write (" + detail(out->geterror(), tmp) + ")");
-    const bool wrote = out->write_image(memType, data);
-    const bool closed = out->close();
-    if (!wrote || !closed)
-      throw IoError(path.string() + ": cannot write (" + detail(out->geterror(), tmp) + ")");
+    std::string error;
+    if (!api.write(tmp.string(), request, error))
+      throw IoError(path.string() + ": cannot write (" + detail(error, tmp) + ")");
   });
 }
 

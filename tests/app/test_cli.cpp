@@ -56,8 +56,14 @@ TEST(Cli, EverySubcommandHasHelp) {
     std::string name;
     if (!(words >> name)) continue;
     SCOPED_TRACE(name);
+    std::string summary;
+    std::getline(words >> std::ws, summary);
     const CliResult sub = runVfd({name, "--help"});
     EXPECT_EQ(sub.exit_code, 0);
+    // `vfd --help` lists the summary app/CMakeLists.txt gives (vfd_command);
+    // the command's own help, from its module, starts with the one its
+    // registerCommand gives: they must be the same.
+    EXPECT_EQ(sub.out.rfind(summary + "\n", 0), 0u) << "summary: " << summary << "\n" << sub.out;
     EXPECT_NE(sub.out.find("Usage: vfd " + name), std::string::npos) << sub.out;
     EXPECT_NE(sub.out.find("--quiet"), std::string::npos);
     EXPECT_NE(sub.out.find("--seed"), std::string::npos);
