@@ -1,0 +1,249 @@
+#include "stamp_brush.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace vfd::painterly::detail {
+
+namespace {
+
+using V = Eigen::Vector2d;
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// The author's stopping test of the subdivision (see authorLimitCurve).
+bool limitDone(const std::vector<V>& l) {
+  if (l.size() < 3) return true;
+  double lastTheta = std::atan2(l[1].y() - l[0].y(), l[1].x() - l[0].x());
+  for (size_t i = 2; i < l.size(); ++i) {
+    const double dx = l[i].x() - l[i - 1].x(), dy = l[i].y() - l[i - 1].y();
+    // atan2(dy, dy): pi/4, -3pi/4 or 0 (dy is never -0 here).
+    const double theta = dy > 0 ? kPi / 4 : dy < 0 ? -3 * kPi / 4 : 0.0;
+    const double diff = std::fmod(std::fabs(theta - lastTheta), kPi);
+    if ((dx >= 2 || dy >= 2) && diff > 0.1) return false;
+    lastTheta = theta;
+  }
+  return true;
+}
+
+}  // namespace
+
+void authorLimitCurve(const V* P, int n, std::vector<V>& out, std::vector<V>& scratch,
+                      int maxRounds) {
+  out.assign(P, P + n);
+  for (int round = 0; round < maxRounds && !limitDone(out); ++round) {
+    const size_t m = out.size();
+    scratch.resize(2 * m - 1);
+    for (size_t i = 0; i < scratch.size(); ++i) {
+      if (i % 2 == 0)
+        scratch[i] = out[i / 2];
+      else
+        scratch[i] =
+            V((out[i / 2].x() + out[i / 2 + 1].x()) / 2, (out[i / 2].y() + out[i / 2 + 1].y()) / 2);
+    }
+    out.resize(scratch.size());
+    out.front() = scratch.front();
+    out.back() = scratch.back();
+    for (size_t i = 1; i + 1 < scratch.size(); ++i) {
+      const V& a = scratch[i - 1];
+      const V& b = scratch[i];
+      const V& c = scratch[i + 1];
+      out[i] =
+          V(a.x() * 0.25 + b.x() * 0.5 + c.x() * 0.25, a.y() * 0.25 + b.y() * 0.5 + c.y() * 0.25);
+    }
+  }
+}
+
+void appendStamps(const V* limit, int n, std::vector<Stamp>& out) {
+  const auto add = [&](int x, int y) {
+    if (!out.empty() && out.back().x == x && out.back().y == y) return;
+    out.push_back({x, y});
+  };
+  if (n <= 0) return;
+  if (n == 1) {
+    add(static_cast<int>(limit[0].x()), static_cast<int>(limit[0].y()));
+    return;
+  }
+  for (int i = 0; i + 1 < n; ++i) {
+    const int x1 = static_cast<int>(limit[i].x()), y1 = static_cast<int>(limit[i].y());
+    const int x2 = static_cast<int>(limit[i + 1].x()), y2 = static_cast<int>(limit[i + 1].y());
+    if (x1 == x2) {
+      for (int y = std::min(y1, y2); y <= std::max(y1, y2); ++y) add(x1, y);
+      continue;
+    }
+    const bool forward = x1 < x2;
+    const int xa = forward ? x1 : x2, xb = forward ? x2 : x1;
+    const int ya = forward ? y1 : y2, yb = forward ? y2 : y1;
+    const double m = (static_cast<double>(yb) - ya) / (xb - xa);
+    double y = ya;
+    for (int x = xa; x <= xb; ++x) {
+      add(x, static_cast<int>(y));
+      y += m;
+    }
+  }
+}
+
+StampRows buildStampRows(std::vector<Stamp>& stamps, std::vector<Stamp>& scratch, int radius,
+                         LargeArray<StampRun>& runs, LargeArray<StampRow>& rowTable) {
+  StampRows r;
+  if (stamps.empty()) {
+    rowTable.push_back({0, StampRow::kEmptyX0, StampRow::kEmptyX1});
+    return r;
+  }
+  r.yMin = r.yMax = stamps.front().y;
+  for (const Stamp& s : stamps) r.yMin = std::min(r.yMin, s.y), r.yMax = std::max(r.yMax, s.y);
+  // Counting sort by row (rows span a few radii), then by column within a row
+  // (a path's stamps come nearly sorted there). The row table holds the counts
+  // first.
+  const int rows = r.yMax - r.yMin + 1;
+  const size_t base = rowTable.size();
+  rowTable.resize(base + rows + 1);
+  StampRow* table = rowTable.data() + base;
+  for (int i = 0; i <= rows; ++i) table[i] = {0, StampRow::kEmptyX0, StampRow::kEmptyX1};
+  for (const Stamp& s : stamps) ++table[s.y - r.yMin + 1].first;
+  for (int i = 0; i < rows; ++i) table[i + 1].first += table[i].first;
+  scratch.resize(stamps.size());
+  {
+    // table[i].first is row i's start; advance a copy while scattering.
+    for (int i = 0; i < rows; ++i) table[i].x1 = table[i].first;  // cursor
+    for (const Stamp& s : stamps) scratch[table[s.y - r.yMin].x1++] = s;
+  }
+  const size_t runBase = runs.size();
+  r.xMin = stamps.front().x;
+  r.xMax = stamps.front().x;
+  r.simple = true;
+  int prevX0 = 0, prevX1 = 0;
+  bool havePrev = false;
+  for (int i = 0; i < rows; ++i) {
+    const int begin = table[i].first, end = table[i + 1].first;
+    Stamp* a = scratch.data() + begin;
+    const int n = end - begin;
+    for (int j = 1; j < n; ++j) {  // insertion sort by column
+      const Stamp v = a[j];
+      int k = j;
+      for (; k > 0 && a[k - 1].x > v.x; --k) a[k] = a[k - 1];
+      a[k] = v;
+    }
+    const size_t rowRuns = runs.size();
+    table[i].first = static_cast<std::int32_t>(rowRuns - runBase);
+    table[i].x0 = StampRow::kEmptyX0;
+    table[i].x1 = StampRow::kEmptyX1;
+    for (int j = 0; j < n;) {
+      int x1 = a[j].x;
+      int k = j + 1;
+      while (k < n && a[k].x <= x1 + 1) x1 = std::max(x1, a[k++].x);
+      if (runs.size() > rowRuns && a[j].x - runs.back().x1 > 2 * radius) r.simple = false;
+      runs.push_back({a[j].y, a[j].x, x1});
+      j = k;
+    }
+    if (runs.size() > rowRuns) {
+      const int x0 = runs[rowRuns].x0, x1 = runs.back().x1;
+      table[i].x0 = x0;
+      table[i].x1 = x1;
+      r.xMin = std::min(r.xMin, x0);
+      r.xMax = std::max(r.xMax, x1);
+      // Consecutive rows' squares must meet too.
+      if (havePrev && (x0 > prevX1 + 2 * radius || prevX0 > x1 + 2 * radius)) r.simple = false;
+      prevX0 = x0, prevX1 = x1, havePrev = true;
+    }
+  }
+  table[rows].first = static_cast<std::int32_t>(runs.size() - runBase);
+  return r;
+}
+
+StampMask::StampMask(int radius, double opacity) : radius_(radius), opacity_(opacity) {
+  double falloff = 0.1 * radius;
+  if (falloff >= radius) falloff = radius - 1;
+  falloff_ = falloff;
+  const double f = radius - falloff;
+  inner2_ = f * f;
+  // Keys K have squared distance K + 1/2 to the mask centre.
+  for (int k = 0; k + 0.5 <= inner2_; ++k) innerKey_ = k;
+}
+
+double StampMask::value(int key) const {
+  const double d = key + 0.5;
+  if (d > static_cast<double>(radius_) * radius_) return 0.0;
+  double v = 1.0;
+  if (d > inner2_) {
+    const double t = (radius_ - std::sqrt(d)) / falloff_;
+    v = t * t * (3 - 2 * t);
+  }
+  return v * opacity_;
+}
+
+int smallestKey(const StampStrokeView& s, int radius, int x, int y, int limit, int stopAt) {
+  int best = limit + 1;
+  const int yMin = s.rows.yMin, yMax = s.rows.yMax;
+  // Key of the best stamp of row `row` (b = y - row, rowTerm = b(b-1)).
+  const auto visit = [&](int row, int rowTerm) {
+    if (row < yMin || row > yMax) return;
+    const StampRow& h = s.row[row - yMin];
+    if (h.x0 > h.x1) return;
+    const int count = s.row[row - yMin + 1].first - h.first;
+    if (count == 1) {
+      const int a = x - std::clamp(x, h.x0, h.x1);
+      if (a >= 1 - radius && a <= radius - 1) best = std::min(best, a * (a - 1) + rowTerm);
+      return;
+    }
+    for (int i = h.first; i < h.first + count; ++i) {
+      const int a = x - std::clamp(x, s.runs[i].x0, s.runs[i].x1);
+      if (a >= 1 - radius && a <= radius - 1) best = std::min(best, a * (a - 1) + rowTerm);
+    }
+  };
+  // Rows in order of their term b(b-1): b = -j and b = j + 1 share j(j + 1).
+  for (int j = 0; j < radius; ++j) {
+    const int rowTerm = j * (j + 1);
+    if (rowTerm >= best) break;
+    visit(y + j, rowTerm);
+    if (j + 1 <= radius - 1) visit(y - j - 1, rowTerm);
+    if (best <= stopAt) return best;
+  }
+  return best;
+}
+
+void claimIntervals(const StampStrokeView& s, int radius, int y, int c0, int c1,
+                    std::vector<std::pair<int, int>>& out,
+                    std::vector<std::pair<int, int>>& scratch) {
+  // Stamp rows whose squares reach row y: y - row in [-R, R-1].
+  const int r0 = std::max(s.rows.yMin, y - radius + 1), r1 = std::min(s.rows.yMax, y + radius);
+  if (r1 < r0) return;
+  if (s.rows.simple) {
+    int lo = std::numeric_limits<int>::max(), hi = std::numeric_limits<int>::min();
+    for (int q = r0; q <= r1; ++q) {
+      const StampRow& h = s.row[q - s.rows.yMin];
+      if (h.x0 <= h.x1) lo = std::min(lo, h.x0), hi = std::max(hi, h.x1);
+    }
+    if (lo > hi) return;
+    lo = std::max(c0, lo - radius);
+    hi = std::min(c1, hi + radius - 1);
+    if (lo <= hi) out.emplace_back(lo, hi);
+    return;
+  }
+  scratch.clear();
+  for (int i = s.row[r0 - s.rows.yMin].first; i < s.row[r1 - s.rows.yMin + 1].first; ++i) {
+    const int a = std::max(c0, s.runs[i].x0 - radius), b = std::min(c1, s.runs[i].x1 + radius - 1);
+    if (a <= b) scratch.emplace_back(a, b);
+  }
+  if (scratch.empty()) return;
+  // Insertion sort: the runs of a stroke come nearly sorted.
+  for (size_t i = 1; i < scratch.size(); ++i) {
+    const auto v = scratch[i];
+    size_t j = i;
+    for (; j > 0 && scratch[j - 1].first > v.first; --j) scratch[j] = scratch[j - 1];
+    scratch[j] = v;
+  }
+  std::pair<int, int> cur = scratch[0];
+  for (size_t i = 1; i < scratch.size(); ++i) {
+    if (scratch[i].first <= cur.second + 1)
+      cur.second = std::max(cur.second, scratch[i].second);
+    else {
+      out.push_back(cur);
+      cur = scratch[i];
+    }
+  }
+  out.push_back(cur);
+}
+
+}  // namespace vfd::painterly::detail
