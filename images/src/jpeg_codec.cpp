@@ -6,8 +6,11 @@
 // libjpeg reports errors by longjmp (error_exit below). Every function that
 // calls setjmp keeps only trivially destructible locals and calls only libjpeg
 // between the setjmp and its return; C++ objects live in the callers.
+// jpeglib.h needs size_t and FILE declared first.
+#include <cstddef>
+#include <cstdio>
+
 #include <jpeglib.h>
-#include <cstdio>  // jpeglib.h needs FILE
 
 #include <algorithm>
 #include <csetjmp>

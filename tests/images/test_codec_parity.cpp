@@ -7,8 +7,11 @@
 #include <gtest/gtest.h>
 #include <png.h>
 
-#include <jpeglib.h>
+// jpeglib.h needs size_t and FILE declared first.
+#include <cstddef>
 #include <cstdio>
+
+#include <jpeglib.h>
 
 #include <csetjmp>
 #include <filesystem>
