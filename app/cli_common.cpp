@@ -82,7 +82,8 @@ void checkOutputs(const std::vector<fs::path>& outputs, const std::vector<fs::pa
     if (fs::is_directory(out, ec)) throw IoError(out.string() + ": is a folder");
     refuseOverwrite(out, inputs);
     for (const auto& in : inputs)  // also before the input exists as a file (lexically)
-      if (!in.empty() && fs::absolute(in).lexically_normal() == fs::absolute(out).lexically_normal())
+      if (!in.empty() &&
+          fs::absolute(in).lexically_normal() == fs::absolute(out).lexically_normal())
         throw InvalidInputError(out.string() + ": refusing to overwrite an input file");
     if (!seen.insert(fs::absolute(out).lexically_normal()).second)
       throw InvalidInputError(out.string() + ": given for two different outputs");
@@ -101,7 +102,9 @@ ProgressBar::ProgressBar(std::FILE* out, bool enabled, std::chrono::milliseconds
       start_(std::chrono::steady_clock::now()),
       last_draw_(start_) {}
 
-ProgressBar::~ProgressBar() { finish(); }
+ProgressBar::~ProgressBar() {
+  finish();
+}
 
 ProgressFn ProgressBar::callback() {
   return [this](double fraction, const std::string& stage) { update(fraction, stage); };

@@ -25,7 +25,8 @@ namespace {
 
 std::string lowerExtension(const fs::path& p) {
   std::string e = p.extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(e.begin(), e.end(), e.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return e;
 }
 
@@ -44,12 +45,13 @@ PaintSummary runPaint(const PaintRequest& req) {
   requireInputFile(req.photo);
   const bool needDesign = req.direction != Direction::Gradient;
   if (needDesign && req.design.empty())
-    throw InvalidInputError(std::string("--design is required with --direction ") + toString(req.direction));
+    throw InvalidInputError(std::string("--design is required with --direction ") +
+                            toString(req.direction));
 
   // Inputs first: the photo, the design, their match; then the outputs.
   Design design;
   if (!req.design.empty()) design = loadDesignInput(req.design);
-  std::vector<fs::path> inputs = req.otherInputs;
+  std::vector<fs::path> inputs = req.other_inputs;
   inputs.push_back(req.photo);
   if (!req.design.empty()) {
     inputs.push_back(req.design);
@@ -65,16 +67,19 @@ PaintSummary runPaint(const PaintRequest& req) {
   const std::string ext = lowerExtension(req.output);
   const bool alpha = photo.channels == 2 || photo.channels == 4;
   if (alpha && (ext == ".jpg" || ext == ".jpeg"))
-    throw InvalidInputError(req.output.string() + ": JPEG cannot keep the photo's alpha; write .png, .tif or .exr");
+    throw InvalidInputError(req.output.string() +
+                            ": JPEG cannot keep the photo's alpha; write .png, .tif or .exr");
 
   StrokeGuide guide;
   guide.direction = req.direction;
   if (!req.design.empty()) {
     const std::vector<fs::path> named = {design.resolvedPath(), req.photo};
-    const Design fitted = withFile(req.design, named, [&] { return fitDesignToPhoto(design, W, H, req.photo); });
+    const Design fitted =
+        withFile(req.design, named, [&] { return fitDesignToPhoto(design, W, H, req.photo); });
     if (needDesign) {
       if (fitted.edits.empty()) {
-        guide.field = withFile(req.design, named, [&] { return photoField(fitted, W, H, req.threads); });
+        guide.field =
+            withFile(req.design, named, [&] { return photoField(fitted, W, H, req.threads); });
       } else {
         // The design pipeline applies the edits (and analyses the result).
         const DesignRun run = runDesign(fitted, req.design, {req.threads, {}});
@@ -92,14 +97,15 @@ PaintSummary runPaint(const PaintRequest& req) {
   options.rules = req.rules;
   options.texture = req.texture;
   options.threads = req.threads;
-  options.recordStrokes = !req.strokes.empty();
+  options.record_strokes = !req.strokes.empty();
   ProgressBar bar(req.quiet);
   options.progress = bar.callback();
   const Painting painting = paint(photo, guide, options);
   bar.finish();
 
   WriteOptions wo;
-  if (spec.depth == BitDepth::U16 && (ext == ".png" || ext == ".tif" || ext == ".tiff")) wo.depth = BitDepth::U16;
+  if (spec.depth == BitDepth::U16 && (ext == ".png" || ext == ".tif" || ext == ".tiff"))
+    wo.depth = BitDepth::U16;
   writeImage(req.output, painting.image, wo);
   if (!req.strokes.empty()) writeTextAtomically(req.strokes, strokesJson(painting.strokes));
 
@@ -112,9 +118,10 @@ PaintSummary runPaint(const PaintRequest& req) {
   for (const auto& l : painting.layers) total += l.strokes;
   {
     std::ostringstream s;
-    s << req.photo.filename().string() << " " << W << "x" << H << ", " << req.styleName << ", "
+    s << req.photo.filename().string() << " " << W << "x" << H << ", " << req.style_name << ", "
       << toString(req.direction) << ": " << total << " strokes in " << painting.layers.size()
-      << " layers, mean error " << (painting.layers.empty() ? 0.0 : painting.layers.back().meanError);
+      << " layers, mean error "
+      << (painting.layers.empty() ? 0.0 : painting.layers.back().mean_error);
     out.line = s.str();
   }
   if (!req.report.empty()) {
@@ -122,7 +129,7 @@ PaintSummary runPaint(const PaintRequest& req) {
                         {"size", {W, H}},
                         {"design", req.design.string()},
                         {"direction", toString(req.direction)},
-                        {"style_name", req.styleName},
+                        {"style_name", req.style_name},
                         {"style", toJson(req.style)},
                         {"reference", referenceName(req.rules)},
                         {"author_rules", authorRuleList(req.rules)},

@@ -597,9 +597,9 @@ void writeImage(const fs::path& path, const Image& image, const WriteOptions& op
     throw InvalidInputError(
         path.string() +
         ": JPEG cannot store an alpha channel (drop it with dropAlpha, or use PNG)");
-  if (format == Format::JPEG && (options.jpegQuality < 1 || options.jpegQuality > 100))
+  if (format == Format::JPEG && (options.jpeg_quality < 1 || options.jpeg_quality > 100))
     throw InvalidInputError(path.string() + ": JPEG quality " +
-                            std::to_string(options.jpegQuality) + " is outside 1..100");
+                            std::to_string(options.jpeg_quality) + " is outside 1..100");
 
   const bool isInteger = depth == BitDepth::U8 || depth == BitDepth::U16;
   const Encoding natural = isInteger ? Encoding::SRGB : Encoding::Linear;
@@ -631,7 +631,7 @@ void writeImage(const fs::path& path, const Image& image, const WriteOptions& op
         if (format == Format::PNG)
           codec::encodePng(out, header, quantiseRow, &rows);
         else
-          codec::encodeJpeg(out, header, options.jpegQuality, quantiseRow, &rows);
+          codec::encodeJpeg(out, header, options.jpeg_quality, quantiseRow, &rows);
       } catch (const codec::EncodeError& e) {
         std::fclose(out);
         throw IoError(path.string() + ": cannot write (" + e.what() + ")");

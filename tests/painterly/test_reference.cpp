@@ -126,8 +126,8 @@ TEST(Reference, CountsFollowEachReferencesDefinitions) {
   PaintStyle style = preset("impressionist");
   style.brushes = {64, 4};
   style.blur = 0;
-  style.minLength = 0;
-  style.maxLength = 0;
+  style.min_length = 0;
+  style.max_length = 0;
   const double limit = style.threshold * g * g;
   int paperCount = 0, authorCount = 0;
   for (int cy = 0; cy < H / g; ++cy)
@@ -150,12 +150,12 @@ TEST(Reference, CountsFollowEachReferencesDefinitions) {
 
   for (const Reference r : {Reference::Paper, Reference::Author}) {
     PaintOptions o = referenceOptions(style, r);
-    o.recordStrokes = true;
+    o.record_strokes = true;
     const Painting p = paint(photo, gradientGuide(), o);
     ASSERT_EQ(p.layers.size(), 2u);
     EXPECT_EQ(p.layers[0].strokes, 1) << toString(r);
-    EXPECT_EQ(p.layers[0].uncoveredPixels, 0) << toString(r);
-    EXPECT_EQ(p.layers[1].gridStep, g);
+    EXPECT_EQ(p.layers[0].uncovered_pixels, 0) << toString(r);
+    EXPECT_EQ(p.layers[1].grid_step, g);
     EXPECT_EQ(p.layers[1].cells, (W / g) * (H / g));
     EXPECT_EQ(p.layers[1].strokes, r == Reference::Paper ? paperCount : authorCount) << toString(r);
     ASSERT_FALSE(p.strokes.empty());
@@ -178,7 +178,7 @@ TEST(Reference, GridStepRoundsOrTruncates) {
     o.rules.window = window;
     const Painting p = paint(photo, gradientGuide(), o);
     const int g = window ? 1 : 2;
-    EXPECT_EQ(p.layers[0].gridStep, g);
+    EXPECT_EQ(p.layers[0].grid_step, g);
     EXPECT_EQ(p.layers[0].cells, (64 / g) * (48 / g));
     EXPECT_EQ(p.layers[0].strokes, p.layers[0].cells);  // every cell of the bare canvas
   }
@@ -190,7 +190,7 @@ TEST(Reference, BlurWindowAndStartEachChangeOnlyTheirDefinition) {
   const int W = 96, H = 64;
   const Image photo = discAndGradient(W, H, 30, 36, 14, 52, 28);
   PaintOptions base = referenceOptions(preset("impressionist"), Reference::Paper);
-  base.recordStrokes = true;
+  base.record_strokes = true;
   const Painting paper = paint(photo, gradientGuide(), base);
   const auto firstLayerStarts = [](const Painting& p) {
     std::vector<Eigen::Vector2f> s;
@@ -219,7 +219,7 @@ TEST(Reference, BlurWindowAndStartEachChangeOnlyTheirDefinition) {
     const Painting p = with("blur");
     EXPECT_EQ(firstLayerStarts(p), paperStarts);
     for (size_t l = 0; l < p.layers.size(); ++l) {
-      EXPECT_EQ(p.layers[l].gridStep, paper.layers[l].gridStep);
+      EXPECT_EQ(p.layers[l].grid_step, paper.layers[l].grid_step);
       EXPECT_EQ(p.layers[l].cells, paper.layers[l].cells);
     }
     EXPECT_EQ(p.layers[0].strokes, paper.layers[0].strokes);

@@ -14,7 +14,9 @@ namespace vfd {
 namespace {
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+double cross2(const Vec2& a, const Vec2& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 
 // Damped Newton on evaluateLocal from several start points (faces with more
 // than one non-Euclidean vertex, which the paper's subdivision rules out).
@@ -96,7 +98,8 @@ Vec2 locateSingularityNonlinear(const VectorField& field, int f,
     }
   if (curved == 0) {  // linear face: the zero of the affine form
     const AffineForm af = field.affine(f);
-    if (std::abs(af.M.determinant()) > 0.0) return clampToFace(m, f, -af.M.inverse() * af.b);
+    if (std::abs(af.matrix.determinant()) > 0.0)
+      return clampToFace(m, f, -af.matrix.inverse() * af.offset);
     return newtonZero(field, f, options, scale);
   }
   if (curved > 1) return newtonZero(field, f, options, scale);

@@ -20,11 +20,11 @@ struct CholmodType;
 #ifdef VFD_HAVE_CHOLMOD
 template <>
 struct CholmodType<double> {
-  static constexpr int xtype = CHOLMOD_REAL;
+  static constexpr int kXtype = CHOLMOD_REAL;
 };
 template <>
 struct CholmodType<std::complex<double>> {
-  static constexpr int xtype = CHOLMOD_COMPLEX;
+  static constexpr int kXtype = CHOLMOD_COMPLEX;
 };
 #endif
 
@@ -58,7 +58,7 @@ Factor<Scalar> factorise(const Eigen::SparseMatrix<Scalar>& a) {
   A.x = lower.valuePtr();
   A.stype = -1;
   A.itype = CHOLMOD_INT;
-  A.xtype = CholmodType<Scalar>::xtype;
+  A.xtype = CholmodType<Scalar>::kXtype;
   A.dtype = CHOLMOD_DOUBLE;
   A.sorted = 1;
   A.packed = 1;
@@ -166,7 +166,8 @@ SparseCholesky<Scalar>::SparseCholesky(const Matrix& a, int threads) : threads_(
     int heaviest = frontier.front();
     frontier.erase(frontier.begin());
     // Down a chain (a separator) at once: splitting there cannot help.
-    while (child_start[heaviest + 1] - child_start[heaviest] == 1) heaviest = children[child_start[heaviest]];
+    while (child_start[heaviest + 1] - child_start[heaviest] == 1)
+      heaviest = children[child_start[heaviest]];
     frontier.insert(frontier.end(), children.begin() + child_start[heaviest],
                     children.begin() + child_start[heaviest + 1]);
   }
@@ -177,7 +178,8 @@ SparseCholesky<Scalar>::SparseCholesky(const Matrix& a, int threads) : threads_(
       const int j = stack.back();
       stack.pop_back();
       part[j] = static_cast<char>(k + 1);
-      stack.insert(stack.end(), children.begin() + child_start[j], children.begin() + child_start[j + 1]);
+      stack.insert(stack.end(), children.begin() + child_start[j],
+                   children.begin() + child_start[j + 1]);
     }
   }
   for (int j = 0; j < n_; ++j) part_cols_[static_cast<int>(part[j])].push_back(j);

@@ -43,7 +43,7 @@ class ZBufferCompositor {
   bool tilesFinal(int xa, int xb, int ya, int yb) const;
   CanvasView canvas_;
   const StampMask& mask_;
-  int y0_, y1_, x0_, x1_, cols_, tilesX_;
+  int y0_, y1_, x0_, x1_, cols_, tiles_x_;
 };
 
 }  // namespace vfd::painterly::detail
