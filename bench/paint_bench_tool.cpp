@@ -4,6 +4,8 @@
 //                                     (the author's program reads PPM)
 //   vfd_paint_bench_tool compare A B  pixels that differ and the mean Euclidean RGB distance
 //                                     (0-255) of two pictures (PNG or binary PPM)
+//   vfd_paint_bench_tool resize SRC W H DST   SRC resized with vfd::resize to W x H (issue 18's
+//                                     bench/startup.sh: the bundled photo at 1280x850)
 // The shared data folder is VFD_SHARED_DATA from the environment, else the build's.
 #include <cmath>
 #include <cstdio>
@@ -16,6 +18,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vfd/images/image_io.hpp"
+#include "vfd/images/resize.hpp"
 
 namespace fs = std::filesystem;
 using vfd::Image;
@@ -110,7 +113,12 @@ int main(int argc, char** argv) {
     const std::string what = argc > 1 ? argv[1] : "";
     if (what == "inputs" && argc == 3) return inputs(argv[2]);
     if (what == "compare" && argc == 4) return compare(argv[2], argv[3]);
-    std::fprintf(stderr, "usage: %s inputs DIR | compare A B\n", argv[0]);
+    if (what == "resize" && argc == 6) {
+      vfd::writeImage(argv[5],
+                      vfd::resize(vfd::readImage(argv[2]), std::stoi(argv[3]), std::stoi(argv[4])));
+      return 0;
+    }
+    std::fprintf(stderr, "usage: %s inputs DIR | compare A B | resize SRC W H DST\n", argv[0]);
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
