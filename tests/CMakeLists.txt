@@ -104,6 +104,10 @@ if(TARGET vfd)
                      --vfd $<TARGET_FILE:vfd> --source ${CMAKE_SOURCE_DIR}
                      --work ${CMAKE_CURRENT_BINARY_DIR}/schema_validation)
     set_tests_properties(vfd_schema_validation PROPERTIES TIMEOUT 300)
+    # README.md documents every command and flag `vfd --help` names (issue 18).
+    add_test(NAME vfd_readme_documents_every_command
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/check_readme.py
+                     --vfd $<TARGET_FILE:vfd> --readme ${CMAKE_SOURCE_DIR}/README.md)
   endif()
 endif()
 
