@@ -442,10 +442,11 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
   // The z-buffer of the back-to-front sequence compositor (rule mixes).
   // The z-buffer of the back-to-front sequence compositor (rule mixes).
   detail::LargeBuffer<std::int32_t> zbuffer(rules.order && !(rules.brush && rules.color) ? N : 0);
-  detail::LargeBuffer<float> blurScratch(rules.blur ? 3 * N : 0);
-  // The author's error image of the layer (his window and tracing rules).
-  const bool errorImage = rules.window || rules.tracing;
-  detail::LargeBuffer<double> authorErrorImage(errorImage ? N : 0);
+  detail::LargeBuffer<std::uint8_t> blurScratch(rules.blur ? 3 * N : 0);
+  // The author's error image of the layer (his window and tracing rules), as
+  // exact integers where reference and canvas are 8-bit (his blur and colour).
+  const bool errorImage = (rules.window || rules.tracing) && rules.blur && rules.color;
+  detail::LargeBuffer<std::int32_t> authorErrorImage(errorImage ? N : 0);
   // The paint's height field (texture only): 0 is the bare canvas.
   detail::LargeBuffer<float> relief(textured ? N : 0);
   parallelFor(H, [&](int y) {
@@ -478,6 +479,7 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
   LargeArray<detail::SequenceStroke> sequence;  // the same for the sequence compositor
   LargeArray<std::int32_t> cellZ;               // order rule: z per column-major cell
   LargeArray<int> order, zOrder;             // painting order; the z-buffer's front-to-back order
+  LargeArray<std::uint64_t> zKeys;           // scratch of the z sort
   LargeArray<detail::StrokeHeight> heights;  // paint texture: per stroke in cell order
 
   const int nLayers = static_cast<int>(style.brushes.size());
@@ -502,7 +504,10 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
     }
     const bool needGradient = guide.direction != Direction::Field;
     const FieldGrid* gradient = needGradient && !rules.gradient ? &luminanceGradient(ref) : nullptr;
-    if (needGradient && rules.gradient) authorGradient.compute(ref.ptr<float>(0), W, H);
+    if (needGradient && rules.gradient) {
+      authorGradient.resize(W, H);
+      parallelFor(H, [&](int y) { authorGradient.fill(ref.ptr<float>(0), y, y + 1); });
+    }
     const DirectionSampler dir(guide, gradient,
                                needGradient && rules.gradient ? &authorGradient : nullptr, R);
 
@@ -667,10 +672,18 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
     // back in z order: the blocks take the strokes from the back of binOrder.
     const bool zbufferCompositing = rules.brush && rules.order && rules.color;
     if (zbufferCompositing) {
-      zOrder.assign(order.begin(), order.end());
-      std::sort(zOrder.begin(), zOrder.end(), [&](int a, int b) {
-        return sequence[a].z != sequence[b].z ? sequence[a].z > sequence[b].z : a < b;
+      // By z descending, ties by cell order, as one integer key per stroke.
+      zKeys.resize(nStrokes);
+      parallelFor(kChunks, [&](int c) {
+        for (int i = chunkStart[c]; i < chunkStart[c + 1]; ++i) {
+          const std::uint32_t zDesc =
+              0x7FFFFFFFu - static_cast<std::uint32_t>(sequence[i].z);  // wraps
+          zKeys[i] = (static_cast<std::uint64_t>(zDesc) << 32) | static_cast<std::uint32_t>(i);
+        }
       });
+      std::sort(zKeys.begin(), zKeys.end());
+      zOrder.resize(nStrokes);
+      for (int k = 0; k < nStrokes; ++k) zOrder[k] = static_cast<int>(zKeys[k] & 0xFFFFFFFFu);
     }
 
     const float opacity = static_cast<float>(style.opacity);

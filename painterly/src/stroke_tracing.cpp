@@ -34,11 +34,14 @@ size_t pixelIndex(const Vec2f& p, int w, int h) {
 
 // ---- the author's gradient -----------------------------------------------
 
-void AuthorGradient::compute(const float* ref, int width, int height) {
+void AuthorGradient::resize(int width, int height) {
   width_ = width;
   height_ = height;
   lum_.resize(static_cast<size_t>(width) * height);
-  for (size_t i = 0; i < lum_.size(); ++i) {
+}
+
+void AuthorGradient::fill(const float* ref, int y0, int y1) {
+  for (size_t i = static_cast<size_t>(y0) * width_; i < static_cast<size_t>(y1) * width_; ++i) {
     const int r = static_cast<int>(ref[3 * i]), g = static_cast<int>(ref[3 * i + 1]),
               b = static_cast<int>(ref[3 * i + 2]);
     lum_[i] = static_cast<std::int16_t>((30 * r + 59 * g + 11 * b) / 100);
@@ -152,15 +155,26 @@ bool DirectionSampler::authorPoint(double cx, double cy, Vec2d& d) const {
 // ---- tracing -----------------------------------------------------------------
 
 double authorError(const TraceInput& in, size_t i) {
-  if (in.error) return in.error[i];
+  if (in.error) {
+    const std::int32_t e = in.error[i];
+    return e < 0 ? kAuthorBareError : std::sqrt(static_cast<double>(e));
+  }
   if (!(in.flags[i] & kTouched)) return kAuthorBareError;
   return dist3d(in.ref + 3 * i, in.canvas + 3 * i);
 }
 
-void authorErrors(const TraceInput& in, size_t begin, size_t end, double* error) {
-  for (size_t i = begin; i < end; ++i)
-    error[i] =
-        in.flags[i] & kTouched ? dist3d(in.ref + 3 * i, in.canvas + 3 * i) : kAuthorBareError;
+void authorErrors(const TraceInput& in, size_t begin, size_t end, std::int32_t* error) {
+  for (size_t i = begin; i < end; ++i) {
+    if (!(in.flags[i] & kTouched)) {
+      error[i] = -1;
+      continue;
+    }
+    const float* r = in.ref + 3 * i;
+    const float* c = in.canvas + 3 * i;
+    const int d0 = static_cast<int>(r[0] - c[0]), d1 = static_cast<int>(r[1] - c[1]),
+              d2 = static_cast<int>(r[2] - c[2]);
+    error[i] = d0 * d0 + d1 * d1 + d2 * d2;
+  }
 }
 
 void tracePaper(const TraceInput& in, int x0, int y0, const std::array<float, 3>& color,

@@ -21,8 +21,10 @@ namespace vfd::painterly::detail {
 /// of the reference, zero outside the image.
 class AuthorGradient {
  public:
-  /// `ref`: interleaved RGB floats 0..255 (truncated to integers).
-  void compute(const float* ref, int width, int height);
+  /// `ref`: interleaved RGB floats 0..255 (truncated to integers). Sizes the
+  /// luminance; then fill(ref, y0, y1) computes rows [y0, y1) (in parallel).
+  void resize(int width, int height);
+  void fill(const float* ref, int y0, int y1);
   /// The Sobel sums at pixel (x, y) (integers).
   Eigen::Vector2d at(int x, int y) const;
 
@@ -69,16 +71,18 @@ struct TraceInput {
   const std::uint8_t* flags = nullptr;
   const DirectionSampler* dir = nullptr;
   bool author_filter = false;
-  /// The author's error of every pixel (authorErrors), or null to compute it
-  /// where needed.
-  const double* error = nullptr;
+  /// The squared author's error of every pixel, an integer on his 8-bit
+  /// values (-1 on the bare canvas; authorErrors), or null to compute it where
+  /// needed.
+  const std::int32_t* error = nullptr;
 };
 
 /// The author's error of pixel i: the RGB distance (double) of the reference
 /// to the canvas, sqrt(2^31 - 1) on the bare canvas.
 double authorError(const TraceInput& in, size_t i);
-/// authorError of the pixels [begin, end) into error[begin, end).
-void authorErrors(const TraceInput& in, size_t begin, size_t end, double* error);
+/// The squared error of the pixels [begin, end) into error[begin, end) (-1 on
+/// the bare canvas), for TraceInput::error. Needs integral samples.
+void authorErrors(const TraceInput& in, size_t begin, size_t end, std::int32_t* error);
 extern const double kAuthorBareError;  // sqrt(2^31 - 1)
 
 /// The paper's tracing from pixel (x0, y0): control points R apart, appended

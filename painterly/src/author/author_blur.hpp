@@ -7,6 +7,7 @@
 // the image without renormalising (the border darkens) and truncates every
 // channel to 8 bits. Sums run in double in tap order, as there, so the result
 // matches his bit for bit.
+#include <cstdint>
 #include <vector>
 
 namespace vfd::painterly::detail {
@@ -20,11 +21,11 @@ struct AuthorKernel {
 AuthorKernel authorKernel(double sigma);
 
 /// Blurs an interleaved 8-bit-valued RGB image (floats 0..255, integral,
-/// width x height) with authorKernel(sigma) into `out`, `tmp` (the same size)
-/// holding the first pass; none of them may alias.
+/// width x height) with authorKernel(sigma) into `out`, `tmp` (as many 8-bit
+/// samples) holding the first pass; none of them may alias.
 /// `parallelFor(n, body(i))` runs body over [0, n).
 template <class ParallelFor>
-void authorBlur(const float* in, float* out, float* tmp, int width, int height, double sigma,
+void authorBlur(const float* in, float* out, std::uint8_t* tmp, int width, int height, double sigma,
                 ParallelFor&& parallelFor);
 
 }  // namespace vfd::painterly::detail

@@ -2,6 +2,7 @@
 // Internal: the template body of authorBlur (see author_blur.hpp).
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <vector>
 
@@ -11,15 +12,16 @@ namespace blur_detail {
 
 /// The sums as 8-bit values (floor, at most 255) into out. The sums of a
 /// sample run over the taps in order, as there, so they match his to the bit.
-inline void finishRow(const double* acc, float* out, int n) {
+template <class T>
+inline void finishRow(const double* acc, T* out, int n) {
   // Sums are >= 0, so truncation is the floor.
-  for (int i = 0; i < n; ++i) out[i] = static_cast<float>(std::min(static_cast<int>(acc[i]), 255));
+  for (int i = 0; i < n; ++i) out[i] = static_cast<T>(std::min(static_cast<int>(acc[i]), 255));
 }
 
 }  // namespace blur_detail
 
 template <class ParallelFor>
-void authorBlur(const float* in, float* out, float* tmp, int width, int height, double sigma,
+void authorBlur(const float* in, float* out, std::uint8_t* tmp, int width, int height, double sigma,
                 ParallelFor&& parallelFor) {
   const AuthorKernel k = authorKernel(sigma);
   const size_t n = static_cast<size_t>(width) * height * 3;
@@ -73,7 +75,7 @@ void authorBlur(const float* in, float* out, float* tmp, int width, int height, 
       const int yi = y + i - c;
       if (yi < 0 || yi >= height) continue;
       const double w = k.taps[i];
-      const float* si = tmp + static_cast<size_t>(yi) * row;
+      const std::uint8_t* si = tmp + static_cast<size_t>(yi) * row;
       if (!started) {
         for (int j = 0; j < row; ++j) a[j] = si[j] * w;
         started = true;
