@@ -112,6 +112,7 @@ DesignRun runDesign(const Design& design, const fs::path& file, const DesignRunO
     }
     run.report.domain = summarize(*run.designed.mesh);
     run.report.planar_document = design.domain.kind != Domain::Kind::Mesh;
+    run.report.polyline_tolerance = kReportPolylineTolerance * run.designed.mesh->bboxDiagonal();
     if (!domain_only) {  // the zero field has nothing to analyse
       AnalysisOptions analysis;
       analysis.threads = options.threads;

@@ -24,6 +24,7 @@ add_library(vfd_core
   src/analysis/analysis.cpp
   src/analysis/field_topology.cpp
   src/analysis/poincare_index.cpp
+  src/analysis/polyline_simplification.cpp
   src/analysis/separatrices.cpp
   src/analysis/singularities.cpp
   src/analysis/surface_singularity.cpp

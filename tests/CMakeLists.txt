@@ -19,6 +19,7 @@ endfunction()
 # Core tests mirror core's folders (tests/core/<folder>/test_*.cpp); shared
 # fixtures are tests/core/*.hpp, included as "core/<name>.hpp".
 vfd_test_executable(vfd_core_tests
+  core/analysis/test_polyline_simplification.cpp
   core/analysis/test_separatrices.cpp
   core/analysis/test_singularities.cpp
   core/analysis/test_surface_analysis.cpp

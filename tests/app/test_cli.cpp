@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cctype>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -419,6 +421,37 @@ TEST(Cli, DemoWritesAGallery) {
   // The demo's design document is itself valid input.
   const CliResult again = runVfd({"design", (dir / "out/plane_design.json").string(), "--quiet"});
   EXPECT_EQ(again.exit_code, 0) << again.err;
+}
+
+// Issue 18: a report on a 150K-vertex mesh stays under 2 MB, its separatrices
+// simplified to the stated tolerance (1e-3 of the bounding-box diagonal).
+TEST(Cli, ReportOnA150kVertexMeshStaysUnderTwoMegabytes) {
+  VFD_REQUIRE_SHARED_DATA();
+  const TempDir dir("big_report");
+  const fs::path mesh = sharedData() / "meshes/bunny_closed.obj";
+  std::ofstream(dir / "bunny.json") << R"({"version": 1,
+    "domain": {"kind": "mesh", "path": ")"
+                                    << mesh.string() << R"(", "subdivide": 1},
+    "elements": [{"type": "source", "at": [-0.2, 0.3, 0.1]}, {"type": "saddle", "at": [0, 0, 0.35]},
+                 {"type": "sink", "at": [0.3, -0.2, -0.1]},
+                 {"type": "regular", "at": [-0.3, -0.3, 0], "vector": [1, 0, 0]}]})";
+  const CliResult r = runVfd({"design", "bunny.json", "--report", "r.json", "--quiet"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto bytes = fs::file_size(dir / "r.json");
+  const json report = json::parse(readFile(dir / "r.json"));
+  EXPECT_EQ(report["domain"]["vertices"], 150818);
+  EXPECT_LT(bytes, 2'000'000u);
+  // bunny_closed spans 0.998 x 0.987 x 0.773 (subdivision may shrink it a little).
+  const double diagonal =
+      std::sqrt(0.998179 * 0.998179 + 0.987201 * 0.987201 + 0.772576 * 0.772576);
+  EXPECT_NEAR(report["polyline_tolerance"].get<double>(), 1e-3 * diagonal, 0.02e-3 * diagonal);
+  // The field has separatrices to simplify (64 of them when this was written).
+  size_t points = 0;
+  for (const json& s : report["separatrices"]) points += s["points"].size();
+  EXPECT_GE(report["separatrices"].size(), 20u);
+  EXPECT_GT(points, 10 * report["separatrices"].size());
+  std::printf("report: %zu bytes, %zu separatrices, %zu points written\n",
+              static_cast<size_t>(bytes), report["separatrices"].size(), points);
 }
 
 }  // namespace

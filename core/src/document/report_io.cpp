@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "document/json_check.hpp"
+#include "vfd/core/analysis/polyline_simplification.hpp"
 #include "vfd/core/utilities/atomic_file.hpp"
 #include "vfd/core/utilities/errors.hpp"
 
@@ -29,7 +30,8 @@ json vec3(const Vec3& v, const std::string& path) {
   return {finite(v.x(), item(path, 0)), finite(v.y(), item(path, 1)), finite(v.z(), item(path, 2))};
 }
 
-json polyline(const std::vector<Vec3>& points, const std::string& path) {
+json polyline(const std::vector<Vec3>& traced, double tolerance, const std::string& path) {
+  const std::vector<Vec3> points = simplifyPolyline(traced, tolerance);
   json a = json::array();
   for (size_t i = 0; i < points.size(); ++i) a.push_back(vec3(points[i], item(path, i)));
   return a;
@@ -101,6 +103,10 @@ json reportToJson(const Report& report) {
   }
   out["singularities"] = sings;
   out["index_sum"] = topo.index_sum;
+  const double tolerance = report.polyline_tolerance;
+  if (!std::isfinite(tolerance) || tolerance < 0)
+    fail("polyline_tolerance", "must be a finite number >= 0");
+  out["polyline_tolerance"] = tolerance;
   json seps = json::array();
   for (size_t i = 0; i < topo.separatrices.size(); ++i) {
     const Separatrix& s = topo.separatrices[i];
@@ -108,7 +114,7 @@ json reportToJson(const Report& report) {
     json js;
     js["saddle"] = s.saddle;
     js["kind"] = s.kind == Separatrix::Kind::Outgoing ? "outgoing" : "incoming";
-    js["points"] = polyline(s.points, child(path, "points"));
+    js["points"] = polyline(s.points, tolerance, child(path, "points"));
     js["length"] = finite(s.length, child(path, "length"));
     if (s.end == Separatrix::End::Singularity)
       js["end"] = {{"singularity", s.end_singularity}};
@@ -120,8 +126,9 @@ json reportToJson(const Report& report) {
   json orbits = json::array();
   for (size_t i = 0; i < topo.periodic_orbits.size(); ++i) {
     const PeriodicOrbit& o = topo.periodic_orbits[i];
-    orbits.push_back({{"attracting", o.attracting},
-                      {"points", polyline(o.points, child(item("periodic_orbits", i), "points"))}});
+    orbits.push_back(
+        {{"attracting", o.attracting},
+         {"points", polyline(o.points, tolerance, child(item("periodic_orbits", i), "points"))}});
   }
   out["periodic_orbits"] = orbits;
   json edits = json::array();
@@ -200,6 +207,11 @@ Report reportFromJson(const json& doc) {
   }
   r.topology.index_sum =
       integer(required(doc, "", "index_sum", "integer"), "index_sum", -kMaxInt, kMaxInt);
+  // Reports written before polylines were simplified have no tolerance: 0.
+  if (const json* t = member(doc, "polyline_tolerance")) {
+    r.polyline_tolerance = number(*t, "polyline_tolerance");
+    if (r.polyline_tolerance < 0) fail("polyline_tolerance", "must be >= 0");
+  }
 
   const json& seps = required(doc, "", "separatrices", "array");
   requireArray(seps, "separatrices");

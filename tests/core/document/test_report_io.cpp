@@ -232,5 +232,44 @@ TEST(ReportIo, ReadingNamesTheJsonPath) {
   EXPECT_THROW(reportFromJson(j), InvalidInputError);
 }
 
+TEST(ReportIo, PolylinesAreWrittenSimplifiedToTheStatedTolerance) {
+  Report r = sampleReport(true);
+  // A separatrix traced densely along a quarter circle of radius 100 (a point
+  // every 0.01 radian), and a straight periodic-orbit run.
+  Separatrix& s = r.topology.separatrices[0];
+  s.points.clear();
+  for (int i = 0; i <= 157; ++i)
+    s.points.emplace_back(100 * std::cos(0.01 * i), 100 * std::sin(0.01 * i), 0);
+  r.topology.periodic_orbits[0].points = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}};
+  r.polyline_tolerance = 0.5;
+  const json j = reportToJson(r);
+  EXPECT_EQ(j["polyline_tolerance"], 0.5);
+  // A chord of angle a is 100 a^2 / 8 from the arc: a <= 0.2 rad, so 1.57 rad
+  // needs 8 to 16 chords (Douglas-Peucker halves, it does not place optimally).
+  const json& pts = j["separatrices"][0]["points"];
+  EXPECT_GE(pts.size(), 9u);
+  EXPECT_LE(pts.size(), 17u);
+  EXPECT_EQ(pts.front(), json::array({100.0, 0.0, 0.0}));
+  EXPECT_EQ(j["separatrices"][0]["length"], 120.75);  // the traced length, not the chords'
+  EXPECT_EQ(j["periodic_orbits"][0]["points"], json::parse("[[0, 0, 0], [3, 0, 0]]"));
+  // Reading it back gives the tolerance and the written points.
+  const Report back = reportFromJson(j);
+  EXPECT_EQ(back.polyline_tolerance, 0.5);
+  EXPECT_EQ(back.topology.separatrices[0].points.size(), pts.size());
+  // Tolerance 0: every traced point.
+  r.polyline_tolerance = 0;
+  EXPECT_EQ(reportToJson(r)["separatrices"][0]["points"].size(), 158u);
+  r.polyline_tolerance = -1;
+  EXPECT_THROW(reportToJson(r), InvalidInputError);
+}
+
+TEST(ReportIo, ReportsWithoutATolerance) {
+  json j = reportToJson(sampleReport(false));
+  j.erase("polyline_tolerance");
+  EXPECT_EQ(reportFromJson(j).polyline_tolerance, 0.0);
+  j["polyline_tolerance"] = -0.1;
+  EXPECT_THROW(reportFromJson(j), InvalidInputError);
+}
+
 }  // namespace
 }  // namespace vfd

@@ -33,7 +33,18 @@ struct Report {
   /// Plane/image domains: positions, vectors and Jacobians are written in
   /// document coordinates (y down).
   bool planar_document = true;
+  /// Separatrices and periodic orbits are written simplified
+  /// (simplifyPolyline) to this tolerance, in the report's coordinates, and
+  /// the tolerance is written with them; 0 writes every traced point. The
+  /// traced topology itself keeps every point.
+  double polyline_tolerance = 0.0;
 };
+
+/// The tolerance `vfd design` writes its reports with, as a fraction of the
+/// domain's bounding-box diagonal: 0.8 pixel on a 640 x 480 plane. Keeps a
+/// report on a 150K-vertex mesh well under 2 MB (a traced separatrix has a
+/// point every few hundredths of an edge).
+inline constexpr double kReportPolylineTolerance = 1e-3;
 
 DomainSummary summarize(const Mesh& mesh);
 
