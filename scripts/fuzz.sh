@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (fuzz/, clang with ASan + UBSan) and runs each for a bounded time
+# (issue 18): OBJ, PLY and OFF meshes, PNG/JPEG images, the design document.
+#
+#   scripts/fuzz.sh [BUILD_DIR] [SECONDS]      (defaults: build-fuzz, 60 per target)
+#   VFD_FUZZ_TARGETS="mesh_obj design"         only these targets
+#
+# Seeds: fuzz/corpus/<target> and the matching files of the bad-input corpus (tests/data/bad);
+# what a run adds to the corpus stays in BUILD_DIR/corpus/<target> (reused by the next run there).
+# A finding (crash, sanitizer report, leak, uncaught exception other than InvalidInputError or
+# IoError, an allocation over 2 GiB, an input taking over 10 s) is written to
+# BUILD_DIR/findings/<target>/ and fails the script. Fix it, then add the input to the bad-input
+# corpus (tests/data/bad/...) with its expected outcome, so the suite keeps it fixed.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$PWD
+build="${1:-build-fuzz}"
+seconds="${2:-60}"
+targets=(${VFD_FUZZ_TARGETS:-mesh_obj mesh_ply mesh_off image design})
+command -v clang++ > /dev/null || { echo "error: clang++ not found (apt-get install clang)" >&2; exit 2; }
+
+start=$(date +%s)
+flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1"
+cmake -S . -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DCMAKE_CXX_FLAGS="$flags" \
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+  -DCMAKE_MODULE_LINKER_FLAGS="-fsanitize=address,undefined" \
+  -DVFD_BUILD_TESTS=OFF -DVFD_BUILD_BENCH=OFF -DVFD_BUILD_STUDIO=OFF -DVFD_BUILD_FUZZ=ON > /dev/null
+cmake --build "$build" -j"$(nproc)" --target "${targets[@]/#/vfd_fuzz_}" > "$build/build.log" 2>&1 ||
+  { tail -40 "$build/build.log"; echo "fuzz: BUILD FAILED"; exit 1; }
+echo "fuzz: built in $(($(date +%s) - start)) s"
+
+seeds_of() {  # the bad-input corpus files that suit a target
+  case "$1" in
+    mesh_obj) ls tests/data/bad/meshes/*.obj ;;
+    mesh_ply) ls tests/data/bad/meshes/*.ply ;;
+    mesh_off) ls tests/data/bad/meshes/*.off ;;
+    image) ls tests/data/bad/images/* ;;
+    design) ls tests/data/bad/designs/*.json ;;
+  esac
+}
+
+export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export LSAN_OPTIONS="suppressions=$root/scripts/sanitizers/lsan.supp"
+status=0
+for t in "${targets[@]}"; do
+  corpus="$build/corpus/$t" findings="$build/findings/$t"
+  mkdir -p "$corpus" "$findings"
+  cp -n fuzz/corpus/"$t"/* "$corpus"/ 2> /dev/null || true
+  seeds_of "$t" | while read -r f; do cp -n "$f" "$corpus/seed_$(basename "$f")"; done
+  log="$build/fuzz-$t.log"
+  rc=0
+  "$build/fuzz/vfd_fuzz_$t" "$corpus" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+    -malloc_limit_mb=2048 -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings/" \
+    > "$log" 2>&1 || rc=$?
+  runs=$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$' || echo "?")
+  cov=$(grep -oE 'cov: [0-9]+' "$log" | tail -1 | grep -oE '[0-9]+' || echo "?")
+  found=$(find "$findings" -type f | wc -l)
+  echo "fuzz: $t: ${seconds} s, $runs inputs, coverage $cov edges, corpus $(ls "$corpus" | wc -l) files, findings $found (exit $rc)"
+  if [ "$rc" != 0 ] || [ "$found" != 0 ]; then
+    grep -E 'ERROR: |SUMMARY: |runtime error: |==[0-9]+==.*(Sanitizer|deadly|out-of-memory|timeout)' "$log" | head -5
+    echo "fuzz: $t: findings in $findings/, log $log"
+    status=1
+  fi
+done
+echo "fuzz: $([ $status = 0 ] && echo ok || echo FINDINGS) ($(($(date +%s) - start)) s in all)"
+exit $status

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer, with LeakSanitizer on
+# (issue 18). Builds the tests (no benchmarks) with GCC's -fsanitize=address,undefined in their
+# own folder, then runs every CTest test (under a virtual display when xvfb-run exists).
+# Any sanitizer report fails the test it happened in: UBSan does not recover
+# (-fno-sanitize-recover=all), ASan and LSan exit non-zero. Leaks are suppressed only inside
+# third-party libraries, by name, in scripts/sanitizers/lsan.supp.
+#
+#   scripts/sanitize.sh [BUILD_DIR]     (default build-asan)
+#   VFD_SANITIZE_JOBS   parallel build and test jobs (default: nproc)
+#   extra arguments after BUILD_DIR go to ctest (e.g. -R vfd_core)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$PWD
+build="${1:-build-asan}"
+shift || true
+jobs="${VFD_SANITIZE_JOBS:-$(nproc)}"
+
+flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1"
+start=$(date +%s)
+# RelWithDebInfo-like: -O1 keeps ASan's reports exact and the suite fast enough.
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DVFD_BUILD_TESTS=ON -DVFD_BUILD_BENCH=OFF \
+  -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DCMAKE_CXX_FLAGS="$flags" \
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
+  -DCMAKE_MODULE_LINKER_FLAGS="-fsanitize=address,undefined" > /dev/null
+cmake --build "$build" -j"$jobs" > "$build/build.log" 2>&1 || { tail -40 "$build/build.log"; echo "sanitize: BUILD FAILED"; exit 1; }
+built=$(date +%s)
+
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1:detect_odr_violation=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export LSAN_OPTIONS="suppressions=$root/scripts/sanitizers/lsan.supp:print_suppressions=1"
+status=0
+runner=()
+command -v xvfb-run > /dev/null && runner=(xvfb-run -a -s "-screen 0 1280x1024x24")
+"${runner[@]}" ctest --test-dir "$build" -j"$jobs" --timeout 1200 --output-on-failure "$@" \
+  > "$build/ctest.log" 2>&1 || status=$?
+grep -E 'tests passed|tests failed' "$build/ctest.log" || true
+[ $status = 0 ] || { grep -E '^\s*[0-9]+ - |ERROR: (Address|Leak)Sanitizer|runtime error:' "$build/ctest.log" | sort -u | head -40; }
+suppressed=$(grep -cE '^ *[0-9]+ +[0-9]+ leak:' "$build/ctest.log" || true)
+echo "sanitize: build $((built - start)) s, suite $(($(date +%s) - built)) s; suppressed-leak lines printed: $suppressed; log $build/ctest.log"
+[ $status = 0 ] && echo "sanitize: ok" || echo "sanitize: FAILED"
+exit $status
