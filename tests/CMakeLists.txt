@@ -49,6 +49,7 @@ vfd_test_executable(vfd_core_tests
   core/mesh/test_subdivision.cpp
   core/numerical/test_multifrontal_cholesky.cpp
   core/test_include_direction.cpp
+  core/utilities/test_large_array.cpp
 )
 # Internal headers (solvers, editing helpers) through the one documented
 # internal include folder, core/src (vfd_core_internal).

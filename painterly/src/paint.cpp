@@ -17,7 +17,6 @@
 #include "author/java_random.hpp"
 #include "author/stamp_brush.hpp"
 #include "author/zbuffer_compositor.hpp"
-#include "large_buffer.hpp"
 #include "random.hpp"
 #include "raster.hpp"
 #include "sequence_compositor.hpp"
@@ -434,17 +433,16 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
   result.image.channels = outC;
   result.image.encoding = photo.encoding;
   result.image.pixels =
-      detail::largeZeroVector(N * outC, [](int n, auto&& body) { parallelFor(n, body); });
+      largeZeroVector<float>(N * outC, [](int n, auto&& body) { parallelFor(n, body); });
   float* const srcData = result.image.pixels.data();
-  detail::LargeBuffer<float> canvas(3 * N);
-  detail::LargeBuffer<std::uint8_t> flags(N);
-  detail::LargeBuffer<float> refData(3 * N);
+  LargeArray<float> canvas(3 * N);
+  LargeArray<std::uint8_t> flags(N);
+  LargeArray<float> refData(3 * N);
   // The z-buffer of the back-to-front sequence compositor (rule mixes).
-  // The z-buffer of the back-to-front sequence compositor (rule mixes).
-  detail::LargeBuffer<std::int32_t> zbuffer(rules.order && !(rules.brush && rules.color) ? N : 0);
-  detail::LargeBuffer<float> blurScratch(rules.blur ? 3 * N : 0);
+  LargeArray<std::int32_t> zbuffer(rules.order && !(rules.brush && rules.color) ? N : 0);
+  LargeArray<float> blurScratch(rules.blur ? 3 * N : 0);
   // The paint's height field (texture only): 0 is the bare canvas.
-  detail::LargeBuffer<float> relief(textured ? N : 0);
+  LargeArray<float> relief(textured ? N : 0);
   parallelFor(H, [&](int y) {
     const size_t row = static_cast<size_t>(y) * W;
     for (int x = 0; x < W; ++x) {

@@ -43,6 +43,19 @@ void adviseHugePages(const void* data, std::size_t bytes) noexcept {
   const std::uintptr_t last = (begin + bytes) / kHugePage * kHugePage;
   if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
 }
+
+void populateHugePage(const void* data, std::size_t bytes, std::size_t i) noexcept {
+#if defined(MADV_POPULATE_WRITE)
+  const auto begin = reinterpret_cast<std::uintptr_t>(data);
+  const std::uintptr_t first = (begin + kHugePage - 1) / kHugePage * kHugePage;
+  if (i < wholeHugePages(data, bytes))
+    madvise(reinterpret_cast<void*>(first + i * kHugePage), kHugePage, MADV_POPULATE_WRITE);
+#else
+  (void)data;
+  (void)bytes;
+  (void)i;
+#endif
+}
 #else
 void* detail::mapLargeBlock(std::size_t bytes) {
   void* p = std::aligned_alloc(kHugePage, roundUp(bytes));
@@ -55,6 +68,15 @@ void detail::unmapLargeBlock(void* p, std::size_t) noexcept {
 }
 
 void adviseHugePages(const void*, std::size_t) noexcept {}
+
+void populateHugePage(const void*, std::size_t, std::size_t) noexcept {}
 #endif
+
+std::size_t wholeHugePages(const void* data, std::size_t bytes) noexcept {
+  const auto begin = reinterpret_cast<std::uintptr_t>(data);
+  const std::uintptr_t first = (begin + kHugePage - 1) / kHugePage * kHugePage;
+  const std::uintptr_t last = (begin + bytes) / kHugePage * kHugePage;
+  return last > first ? (last - first) / kHugePage : 0;
+}
 
 }  // namespace vfd

@@ -1,14 +1,15 @@
 #pragma once
-// Allocator for the large per-element arrays of a Mesh. Two things make
-// building a big mesh slow that have nothing to do with the arithmetic: every
-// fresh 4 KiB page costs a page fault on first touch (about 20 us each on the
-// virtualised build machine, 5 ms per MiB: more than computing the geometry),
-// and std::vector value-initialises (zeroes) arrays that are overwritten right
-// after. LargeArrayAllocator maps big blocks directly, 2 MiB aligned and
-// advised for transparent huge pages on Linux (one fault per 2 MiB, measured
-// 40x cheaper per byte), and default-initialises elements constructed without
+// Storage for the large per-element arrays of meshes, fields and images. Two
+// things make filling a big fresh array slow that have nothing to do with the
+// arithmetic: every fresh 4 KiB page costs a page fault on its first touch
+// (serial in the kernel, and for a big mesh or a 4K painting more than the
+// work done in it), and std::vector value-initialises (zeroes) arrays that are
+// overwritten right after. LargeArrayAllocator maps big blocks directly, 2 MiB
+// aligned and advised for transparent huge pages on Linux (one fault per
+// 2 MiB instead of 512), and default-initialises elements constructed without
 // arguments (so `LargeArray<double> a(n)` leaves the values indeterminate,
-// like `new double[n]`). Small blocks use operator new.
+// like `new double[n]`). Small blocks use operator new. The hints change
+// nothing but speed.
 #include <cstddef>
 #include <new>
 #include <type_traits>
@@ -37,6 +38,35 @@ void reserveHuge(Vector& v, std::size_t n) {
   v.reserve(n);
   if (n * sizeof(typename Vector::value_type) >= detail::kLargeBlockBytes)
     adviseHugePages(v.data(), n * sizeof(typename Vector::value_type));
+}
+
+/// Number of whole 2 MiB pages inside [data, data + bytes).
+std::size_t wholeHugePages(const void* data, std::size_t bytes) noexcept;
+
+/// Faults in the i-th whole 2 MiB page inside [data, data + bytes) for
+/// writing (Linux 5.14+; elsewhere, or on an older kernel, nothing happens and
+/// the first write faults it in).
+void populateHugePage(const void* data, std::size_t bytes, std::size_t i) noexcept;
+
+/// A std::vector of n zeros for storage that must stay a plain std::vector
+/// (an image's pixels): its storage is advised for huge pages before the first
+/// write, and its whole huge pages are faulted in by
+/// `parallel_for(count, task)`, task(i) for page i, before the serial zero
+/// fill, so that the faults run on every worker.
+template <class T, class ParallelFor>
+std::vector<T> largeZeroVector(std::size_t n, ParallelFor&& parallel_for) {
+  std::vector<T> v;
+  v.reserve(n);
+  const std::size_t bytes = n * sizeof(T);
+  adviseHugePages(v.data(), bytes);
+  const void* data = v.data();
+  const std::size_t pages = wholeHugePages(data, bytes);
+  if (pages > 0)
+    parallel_for(static_cast<int>(pages), [data, bytes](int i) {
+      populateHugePage(data, bytes, static_cast<std::size_t>(i));
+    });
+  v.resize(n, T{});
+  return v;
 }
 
 template <class T>
