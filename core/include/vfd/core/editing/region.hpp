@@ -54,7 +54,7 @@ class FaceRegion {
 
  private:
   // Set bits of x, inline: without -mpopcnt std::popcount is a library call,
-  // which made indexOf the hot spot of the region loops.
+  // and indexOf sits in the inner loops over a region's faces.
   static int popcount(uint64_t x) {
     x -= (x >> 1) & 0x5555555555555555u;
     x = (x & 0x3333333333333333u) + ((x >> 2) & 0x3333333333333333u);

@@ -9,8 +9,8 @@ namespace vfd {
 /// their own mmap, and up to 256 MB of free heap top stays mapped. Editing and
 /// analysis allocate many mesh-sized arrays per operation (face masks, field
 /// copies); with glibc's defaults each of them is a fresh mapping whose pages
-/// fault on first touch, which took a third of a singularity movement's time
-/// on a 256 x 256 plane. Call once at program start. No-op without glibc.
+/// fault on first touch, a cost that grows with the mesh and has nothing to
+/// do with the work done. Call once at program start. No-op without glibc.
 void keepFreedMemoryForReuse();
 
 }  // namespace vfd
