@@ -29,7 +29,7 @@ namespace vfd::cli {
 
 namespace fs = std::filesystem;
 
-/// Exit codes (DESIGN.md §6).
+/// Exit codes (docs/design.md §6).
 inline constexpr int kExitOk = 0;
 /// Failure at run time (SolverError, EditError, out of memory, ...).
 inline constexpr int kExitFailure = 1;

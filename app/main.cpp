@@ -1,4 +1,4 @@
-// The `vfd` command line (DESIGN.md §6). Subcommands register themselves from
+// The `vfd` command line (docs/design.md §6). Subcommands register themselves from
 // their own files (cmd_*.cpp); see cli_common.hpp.
 #include "cli_common.hpp"
 #include "vfd/core/utilities/process_memory.hpp"

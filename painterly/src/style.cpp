@@ -16,7 +16,7 @@ const std::vector<std::string>& styleNames() {
 }
 
 PaintStyle preset(const std::string& name) {
-  // Hertzmann 1998, §4 and his implementation's defaults (DESIGN.md appendix).
+  // Hertzmann 1998, §4 and his implementation's defaults (docs/design.md, appendix).
   PaintStyle s;  // impressionist
   if (name == "impressionist") return s;
   if (name == "expressionist") {

@@ -5,7 +5,7 @@
 //
 // with d_e the element's own decay, else the document's decay, else the
 // default 16 / D^2 (D = the domain's diagonal), i.e. the same Gaussian falloff
-// with which each element contributes to the designed field (DESIGN.md §4).
+// with which each element contributes to the designed field (docs/design.md §4).
 // w = 1 at an element and falls to 1/e where its influence does; strokes follow
 // the designed field where the user placed elements and the photo's gradient
 // normal far from them. A design without elements gives w = 0 everywhere.

@@ -1,5 +1,5 @@
 #pragma once
-// A design document put over a photo (DESIGN.md §6): `vfd paint PHOTO
+// A design document put over a photo (docs/design.md §6): `vfd paint PHOTO
 // --design D.json` needs the designed field on the photo's pixels.
 #include <filesystem>
 

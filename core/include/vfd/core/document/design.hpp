@@ -1,5 +1,5 @@
 #pragma once
-// The design document (DESIGN.md §4) as plain data. Parsing, validation and
+// The design document (docs/design.md §4) as plain data. Parsing, validation and
 // saving live in design_io.hpp; building the field in design_field.hpp.
 // Positions on plane/image domains are document pixel coordinates (x right,
 // y down, z = 0); on mesh domains 3D points.
@@ -57,7 +57,7 @@ struct Design {
   int version = 1;
   Domain domain;
   /// Document-wide decay; when absent, 16 / D^2 with D the domain's bounding
-  /// box diagonal (DESIGN.md §4).
+  /// box diagonal (docs/design.md §4).
   std::optional<double> decay;
   std::vector<Element> elements;
   std::vector<Edit> edits;

@@ -1,5 +1,5 @@
 #pragma once
-// Reading, validating and writing the design document (DESIGN.md §4, schema in
+// Reading, validating and writing the design document (docs/design.md §4, schema in
 // docs/schema/design.schema.json).
 //
 // Validation rejects everything the schema rejects (unknown keys, wrong types,

@@ -1,5 +1,5 @@
 #pragma once
-// Running a design document's `edits` list (DESIGN.md §4) on its field, in
+// Running a design document's `edits` list (docs/design.md §4) on its field, in
 // order, each edit on the field the previous ones left. Every edit yields an
 // EditRecord for the report (document/report.hpp); a failed edit leaves the field
 // exactly as it was and says why, and the next edit still runs.

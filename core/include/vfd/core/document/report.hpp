@@ -1,5 +1,5 @@
 #pragma once
-// The analysis report (DESIGN.md §5) as plain data; JSON in report_io.hpp.
+// The analysis report (docs/design.md §5) as plain data; JSON in report_io.hpp.
 #include <optional>
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// The analysis report as JSON (DESIGN.md §5, schema in docs/schema/report.schema.json).
+// The analysis report as JSON (docs/design.md §5, schema in docs/schema/report.schema.json).
 //
 // Plane and image domains are written in document coordinates (x right, y down):
 // positions and polylines as (x, y, 0), Jacobians converted from face-frame

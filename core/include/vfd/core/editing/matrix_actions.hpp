@@ -20,7 +20,7 @@ namespace vfd {
 
 /// The paper's flow reflector F_theta = [[cos, -sin], [-sin, -cos]]. It
 /// mirrors across the line at angle -theta/2 (F_0 = diag(1, -1) mirrors across
-/// the x-axis); see DESIGN.md §4.
+/// the x-axis); see docs/design.md §4.
 Mat2 paperReflectionMatrix(double theta);
 
 /// Mirror across the line through the origin at angle `axis` (radians,

@@ -116,7 +116,7 @@ class Mesh {
   /// Total vertex angle theta(v) (Definition 6.4).
   double totalAngle(int v) const { return total_angles_[v]; }
   /// r = theta / 2pi for interior vertices, exactly 1 for Euclidean (within
-  /// tolerance) and boundary vertices (DESIGN.md §4).
+  /// tolerance) and boundary vertices (docs/design.md §4).
   double angleScale(int v) const { return angle_scale_[v]; }
   bool isEuclidean(int v) const { return angle_scale_[v] == 1.0; }
   /// Gaussian curvature 2pi - theta(v) (0 on the boundary: geodesic curvature
