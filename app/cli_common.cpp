@@ -2,11 +2,14 @@
 
 #include <unistd.h>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <deque>
 #include <iostream>
 #include <new>
+#include <numbers>
 #include <set>
+#include <sstream>
 
 #include "vfd/core/utilities/atomic_file.hpp"
 
@@ -200,6 +203,30 @@ int run(int argc, char** argv) {
     }
   }
   return kExitOk;
+}
+
+CameraOptions parseView(const std::string& text) {
+  std::vector<double> v;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    try {
+      size_t used = 0;
+      v.push_back(std::stod(item, &used));
+      if (used != item.size() || !std::isfinite(v.back())) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw InvalidInputError("--view: \"" + text + "\" is not azimuth,elevation[,distance]");
+    }
+  }
+  if (v.size() < 2 || v.size() > 3 || !(std::abs(v[1]) < 90.0) || (v.size() == 3 && v[2] < 0))
+    throw InvalidInputError("--view: \"" + text +
+                            "\" needs azimuth,elevation[,distance] with |elevation| < 90 "
+                            "degrees and distance >= 0");
+  CameraOptions camera;
+  camera.azimuth = v[0] * std::numbers::pi / 180.0;
+  camera.elevation = v[1] * std::numbers::pi / 180.0;
+  if (v.size() == 3) camera.distance_diagonals = v[2];
+  return camera;
 }
 
 }  // namespace vfd::cli

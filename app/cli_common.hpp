@@ -24,6 +24,7 @@
 
 #include "vfd/core/utilities/errors.hpp"
 #include "vfd/core/utilities/progress.hpp"
+#include "vfd/render/rasterizer.hpp"
 
 namespace vfd::cli {
 
@@ -100,6 +101,17 @@ auto withFile(const fs::path& file, const std::vector<fs::path>& named, F&& f) -
     throw EditError(inFile(file, e.what(), named));
   }
 }
+
+/// Parses --view "azimuth,elevation[,distance]": degrees (azimuth about +y
+/// from +z towards +x, elevation above the xz-plane, |elevation| < 90) and the
+/// eye's distance from the mesh's centre in bounding-box diagonals (0 or
+/// absent: fit the mesh). Throws InvalidInputError naming --view.
+CameraOptions parseView(const std::string& text);
+
+/// Help text of --view (the same on every command that draws a mesh).
+inline constexpr const char* kViewHelp =
+    "Mesh domains: the view as azimuth,elevation[,distance] (degrees about +y from +z, above "
+    "the xz-plane; distance in bounding-box diagonals, default: fit the mesh)";
 
 /// Checks an input file exists and is a regular file: IoError "<file>: ..." otherwise.
 void requireInputFile(const fs::path& file);

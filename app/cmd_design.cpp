@@ -2,8 +2,6 @@
 #include <cstdint>
 #include <iostream>
 #include <map>
-#include <numbers>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -18,32 +16,6 @@ struct DesignArgs {
   DesignOutputs outputs;
   std::string view;  // --view "az,el[,dist]", degrees and mesh units
 };
-
-/// Parses --view "azimuth,elevation[,distance]" (degrees; distance in mesh
-/// units, 0 or absent = fit the mesh). Throws InvalidInputError.
-CameraOptions parseView(const std::string& text) {
-  std::vector<double> v;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    try {
-      size_t used = 0;
-      v.push_back(std::stod(item, &used));
-      if (used != item.size()) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      throw InvalidInputError("--view: \"" + text + "\" is not azimuth,elevation[,distance]");
-    }
-  }
-  if (v.size() < 2 || v.size() > 3 || !(std::abs(v[1]) < 90.0) || (v.size() == 3 && v[2] < 0))
-    throw InvalidInputError("--view: \"" + text +
-                            "\" needs azimuth,elevation[,distance] with |elevation| < 90 "
-                            "degrees and distance >= 0");
-  CameraOptions camera;
-  camera.azimuth = v[0] * std::numbers::pi / 180.0;
-  camera.elevation = v[1] * std::numbers::pi / 180.0;
-  if (v.size() == 3) camera.distance = v[2];
-  return camera;
-}
 
 Action setupDesign(CLI::App& sub, const CommonOptions& common) {
   auto args = std::make_shared<DesignArgs>();
@@ -67,9 +39,7 @@ Action setupDesign(CLI::App& sub, const CommonOptions& common) {
   sub.add_flag("--show-regions", args->outputs.show_regions,
                "Outline on the picture the region each applied edit changed (one colour per "
                "edit: orange, pink, violet, lime, white, brown, then again)");
-  sub.add_option("--view", args->view,
-                 "Mesh domains: the picture's view as azimuth,elevation[,distance] (degrees about "
-                 "+y from +z, above the xz-plane; distance in mesh units, default: fit)");
+  sub.add_option("--view", args->view, kViewHelp);
   sub.footer(
       "Validates the design document, builds its domain and field, applies its edits and\n"
       "analyses the result. Without outputs it prints a one-line summary.");

@@ -112,7 +112,7 @@ DesignRun runDesign(const Design& design, const fs::path& file, const DesignRunO
     }
     run.report.domain = summarize(*run.designed.mesh);
     run.report.planar_document = design.domain.kind != Domain::Kind::Mesh;
-    if (!domain_only) {  // the zero field has nothing to analyse
+    if (!domain_only && options.analyze) {  // the zero field has nothing to analyse
       AnalysisOptions analysis;
       analysis.threads = options.threads;
       analysis.progress = stage(options.progress, 0.3, 1.0);
@@ -198,6 +198,7 @@ void writeDesignOutputs(const DesignRun& run, const DesignOutputs& outputs) {
     PictureOptions options = outputs.picture_options;
     options.threads = run.threads;
     MeshPictureOptions mesh_options = outputs.mesh_picture;
+    mesh_options.threads = run.threads;
     if (outputs.show_regions) {
       const Mesh& mesh = *run.designed.mesh;
       for (size_t i = 0; i < run.edit_regions.size(); ++i) {

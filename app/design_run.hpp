@@ -42,6 +42,9 @@ struct DesignRunOptions {
   int threads = 0;
   /// Progress over the whole run.
   ProgressFn progress;
+  /// Analyse the edited field (the report's topology); commands that only
+  /// consume the field (vfd hatch) skip it.
+  bool analyze = true;
 };
 
 struct DesignRun {

@@ -66,7 +66,7 @@ Image meshFieldPicture(const VectorField& field, const FieldTopology& topology,
                        const MeshPictureOptions& o) {
   const Mesh& m = field.mesh();
   const Camera cam = makeCamera(m, o.width, o.height, o.camera);
-  const GBuffer g = rasterize(m, cam);
+  const GBuffer g = rasterize(field, cam, o.threads);
   const int W = o.width, H = o.height;
   const size_t n = static_cast<size_t>(W) * H;
 
@@ -75,9 +75,7 @@ Image meshFieldPicture(const VectorField& field, const FieldTopology& topology,
   std::vector<float> noise(n, 0.5f);
   for (size_t k = 0; k < n; ++k) {
     if (g.face[k] < 0) continue;
-    const SurfacePoint sp{g.face[k], g.bary[k]};
-    const Vec3 p = sp.position(m);
-    const Vec2 v = cam.projectVector(p, field.evaluateWorld(sp));
+    const Vec2& v = g.field[k];
     const double len = v.norm();
     if (len > 0) dir[k] = v / len;
     noise[k] =

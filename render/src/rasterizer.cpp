@@ -8,6 +8,7 @@
 #include <string>
 
 #include "vfd/core/utilities/errors.hpp"
+#include "vfd/core/utilities/parallel.hpp"
 
 namespace vfd {
 
@@ -32,6 +33,8 @@ Camera makeCamera(const Mesh& mesh, int width, int height, const CameraOptions& 
   if (!(std::abs(o.elevation) < 0.5 * std::numbers::pi))
     throw InvalidInputError("camera: elevation " + std::to_string(o.elevation) +
                             " must lie in (-pi/2, pi/2)");
+  if (!(o.distance >= 0 && o.distance_diagonals >= 0))
+    throw InvalidInputError("camera: distance must not be negative");
   if (!(o.fov_y > 0 && o.fov_y < std::numbers::pi))
     throw InvalidInputError("camera: field of view " + std::to_string(o.fov_y) +
                             " must lie in (0, pi)");
@@ -44,7 +47,9 @@ Camera makeCamera(const Mesh& mesh, int width, int height, const CameraOptions& 
   const double aspect = static_cast<double>(width) / height;
   const double half = 0.5 * o.fov_y;
   const double fit = std::min(std::tan(half), std::tan(half) * aspect);
-  const double dist = o.distance > 0 ? o.distance : 1.08 * radius / std::sin(std::atan(fit));
+  const double dist = o.distance > 0             ? o.distance
+                      : o.distance_diagonals > 0 ? o.distance_diagonals * mesh.bboxDiagonal()
+                                                 : 1.08 * radius / std::sin(std::atan(fit));
   const Vec3 dir(std::cos(o.elevation) * std::sin(o.azimuth), std::sin(o.elevation),
                  std::cos(o.elevation) * std::cos(o.azimuth));
   cam.eye = target + dist * dir;
@@ -111,6 +116,21 @@ GBuffer rasterize(const Mesh& mesh, const Camera& cam) {
         }
       }
   }
+  return g;
+}
+
+GBuffer rasterize(const VectorField& field, const Camera& cam, int threads) {
+  const Mesh& m = field.mesh();
+  GBuffer g = rasterize(m, cam);
+  g.field.assign(g.face.size(), Vec2::Zero());
+  parallelChunks(static_cast<long long>(g.face.size()), threads,
+                 [&](long long b, long long e, int) {
+                   for (long long k = b; k < e; ++k) {
+                     if (g.face[k] < 0) continue;
+                     const SurfacePoint sp{g.face[k], g.bary[k]};
+                     g.field[k] = cam.projectVector(sp.position(m), field.evaluateWorld(sp));
+                   }
+                 });
   return g;
 }
 

@@ -1,7 +1,9 @@
 // The CLI's shared pieces, in process: progress bar, error prefixes, output checks.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string>
 
 #include "cli_common.hpp"
@@ -16,6 +18,22 @@ std::string contents(std::FILE* f) {
   std::string s;
   for (int c; (c = std::fgetc(f)) != EOF;) s += static_cast<char>(c);
   return s;
+}
+
+// --view: degrees, and the distance in bounding-box diagonals; the camera is
+// then that many diagonals from the mesh's centre.
+TEST(ParseView, DegreesAndDiagonals) {
+  const CameraOptions c = parseView("90,-30,2.5");
+  EXPECT_NEAR(c.azimuth, std::numbers::pi / 2, 1e-12);
+  EXPECT_NEAR(c.elevation, -std::numbers::pi / 6, 1e-12);
+  EXPECT_EQ(c.distance, 0.0);
+  EXPECT_EQ(c.distance_diagonals, 2.5);
+  const Mesh box({{0, 0, 0}, {3, 0, 0}, {0, 4, 0}, {0, 0, 12}}, {{0, 1, 2}, {0, 2, 3}});
+  const Camera cam = makeCamera(box, 10, 10, c);
+  EXPECT_NEAR((cam.eye - Vec3(1.5, 2, 6)).norm(), 2.5 * 13.0, 1e-9);
+  EXPECT_EQ(parseView("10,20").distance_diagonals, 0.0);
+  for (const char* bad : {"10", "10,90", "1,2,3,4", "a,b", "1,2,-1", "nan,1"})
+    EXPECT_THROW(parseView(bad), InvalidInputError) << bad;
 }
 
 TEST(ProgressBar, DrawsFractionAndStageAndErasesItself) {

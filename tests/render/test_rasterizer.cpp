@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -49,6 +50,56 @@ TEST(Rasterizer, SphereCoverageDepthAndBarycentrics) {
     }
   const double expected = std::numbers::pi * r_px * r_px;
   EXPECT_NEAR(covered, expected, 0.03 * expected);
+}
+
+// The G-buffer's field is the derivative of the projection along the field
+// at the visible point: on a plane seen head-on a uniform field keeps its
+// direction (y flips: the image's y is down), and on a sphere it matches a
+// finite difference of Camera::project; the thread count changes nothing.
+TEST(Rasterizer, GBufferFieldIsTheProjectedSurfaceField) {
+  auto plane = std::make_shared<const Mesh>(makePlaneGrid(2.0, 2.0, 8, 8));
+  CameraOptions head_on;
+  head_on.azimuth = 0;
+  head_on.elevation = 0;
+  const Camera cam = makeCamera(*plane, 64, 64, head_on);
+  const VectorField uniform(plane, std::vector<Vec2>(plane->numVertices(), Vec2(0.6, 0.8)));
+  const GBuffer g = rasterize(uniform, cam, 1);
+  ASSERT_EQ(g.field.size(), g.face.size());
+  // The camera looks down -z with +y up: world (x, y) shows as (x, -y).
+  const Vec3 world = uniform.valueWorld(0).normalized();
+  int covered = 0;
+  for (size_t k = 0; k < g.face.size(); ++k) {
+    if (g.face[k] < 0) {
+      EXPECT_EQ(g.field[k], Vec2::Zero());
+      continue;
+    }
+    ++covered;
+    const Vec2 d = g.field[k].normalized();
+    EXPECT_NEAR(d.x(), world.x(), 1e-9);
+    EXPECT_NEAR(d.y(), -world.y(), 1e-9);
+  }
+  EXPECT_NEAR(std::abs(world.y()), 0.8, 1e-12);
+  EXPECT_GT(covered, 1000);
+
+  auto sphere = std::make_shared<const Mesh>(makeIcosphere(1.0, 3));
+  std::vector<Vec2> values(sphere->numVertices());
+  for (int v = 0; v < sphere->numVertices(); ++v)
+    values[v] = sphere->vertexFrame(v).toLocal(Vec3::UnitY().cross(sphere->position(v)));
+  const VectorField swirl(sphere, values);
+  const Camera scam = makeCamera(*sphere, 96, 80);
+  const GBuffer a = rasterize(swirl, scam, 1), b = rasterize(swirl, scam, 2);
+  EXPECT_EQ(a.field, b.field);
+  int checked = 0;
+  for (size_t k = 0; k < a.face.size(); ++k) {
+    if (a.face[k] < 0) continue;
+    const SurfacePoint sp{a.face[k], a.bary[k]};
+    const Vec3 p = sp.position(*sphere), v = swirl.evaluateWorld(sp);
+    const double eps = 1e-6;
+    const Vec2 fd = (scam.project(p + eps * v) - scam.project(p - eps * v)) / (2 * eps);
+    ASSERT_NEAR((fd - a.field[k]).norm(), 0.0, 1e-4 * (1 + fd.norm()));
+    ++checked;
+  }
+  EXPECT_GT(checked, 1000);
 }
 
 // The nearer of two overlapping triangles wins, whatever the drawing order.

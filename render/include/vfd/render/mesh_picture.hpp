@@ -40,6 +40,9 @@ struct MeshPictureOptions {
   bool draw_periodic_orbits = true;
   /// Region outlines drawn on the surface under the topology, where visible.
   std::vector<RegionOutline> regions;
+  /// Worker threads for the G-buffer's field (0 = all cores); the picture
+  /// does not depend on it.
+  int threads = 0;
 };
 
 /// RGB picture (sRGB, [0, 1]) of a field on its mesh and its topology.

@@ -2,9 +2,12 @@
 // Headless, deterministic CPU rasteriser for triangle meshes: a perspective
 // camera placed by azimuth, elevation and distance around the mesh, and a
 // G-buffer per pixel (depth, face id, perspective-correct barycentric
-// coordinates, normal). Used by mesh field pictures and the NPR applications.
+// coordinates, normal and, when rasterised with a field, the screen-space
+// projection of the surface field). Used by mesh field pictures and the NPR
+// applications (hatching, texture synthesis).
 #include <vector>
 
+#include "vfd/core/field/vector_field.hpp"
 #include "vfd/core/mesh/mesh.hpp"
 
 namespace vfd {
@@ -20,6 +23,9 @@ struct CameraOptions {
   /// Eye distance from the target in mesh units; 0 = fit the mesh's bounding
   /// sphere about the target into the view with a small margin.
   double distance = 0.0;
+  /// Eye distance in diagonals of the mesh's bounding box, used when
+  /// `distance` is 0 and this is positive (the command line's --view unit).
+  double distance_diagonals = 0.0;
   /// Vertical field of view, radians.
   double fov_y = 0.6;
 };
@@ -54,6 +60,10 @@ struct GBuffer {
   std::vector<Vec3> bary;
   /// Unit normal (the face normal) of the visible point.
   std::vector<Vec3> normal;
+  /// Screen-space image of the surface field at the visible point (pixels per
+  /// unit of the field vector, x right, y down; Camera::projectVector), zero
+  /// where no surface. Empty unless rasterised with a field.
+  std::vector<Vec2> field;
   bool covered(int x, int y) const { return face[static_cast<size_t>(y) * width + x] >= 0; }
 };
 
@@ -61,5 +71,10 @@ struct GBuffer {
 /// face, ties to the lower face id), single-threaded and therefore bit-for-bit
 /// deterministic.
 GBuffer rasterize(const Mesh& mesh, const Camera& camera);
+
+/// rasterize(field.mesh(), camera) plus GBuffer::field: the field evaluated
+/// at each visible point (Eq. 10) and projected into the image. Per pixel
+/// independent, so the result does not depend on `threads` (0 = all cores).
+GBuffer rasterize(const VectorField& field, const Camera& camera, int threads = 0);
 
 }  // namespace vfd
