@@ -4,6 +4,7 @@
 #
 #   scripts/fuzz.sh [BUILD_DIR] [SECONDS]      (defaults: build-fuzz, 60 per target)
 #   VFD_FUZZ_TARGETS="mesh_obj design"         only these targets
+#   VFD_FUZZ_JOBS                              parallel build jobs (default: nproc)
 #
 # Seeds: fuzz/corpus/<target> and the matching files of the bad-input corpus (tests/data/bad);
 # what a run adds to the corpus stays in BUILD_DIR/corpus/<target> (reused by the next run there).
@@ -26,7 +27,7 @@ cmake -S . -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCMAKE_MODULE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DVFD_BUILD_TESTS=OFF -DVFD_BUILD_BENCH=OFF -DVFD_BUILD_STUDIO=OFF -DVFD_BUILD_FUZZ=ON > /dev/null
-cmake --build "$build" -j"$(nproc)" --target "${targets[@]/#/vfd_fuzz_}" > "$build/build.log" 2>&1 ||
+cmake --build "$build" -j"${VFD_FUZZ_JOBS:-$(nproc)}" --target "${targets[@]/#/vfd_fuzz_}" > "$build/build.log" 2>&1 ||
   { tail -40 "$build/build.log"; echo "fuzz: BUILD FAILED"; exit 1; }
 echo "fuzz: built in $(($(date +%s) - start)) s"
 
