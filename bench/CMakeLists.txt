@@ -27,6 +27,12 @@ endif()
 vfd_benchmark(vfd_bench_editing bench_editing.cpp)
 target_link_libraries(vfd_bench_editing PRIVATE vfd_core)
 target_link_libraries(vfd_bench_editing PRIVATE vfd_core_internal)  # numerical/multifrontal_cholesky.hpp
+# CHOLMOD's supernodal factorisation beside ours (core/CMakeLists.txt finds it).
+if(VFD_CHOLMOD_INCLUDE_DIR AND VFD_CHOLMOD_LIBRARY)
+  target_include_directories(vfd_bench_editing SYSTEM PRIVATE ${VFD_CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(vfd_bench_editing PRIVATE ${VFD_CHOLMOD_LIBRARY})
+  target_compile_definitions(vfd_bench_editing PRIVATE VFD_HAVE_CHOLMOD)
+endif()
 
 # Painterly rendering (issue 6).
 if(TARGET vfd_painterly)

@@ -5,6 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 mode="${1:-demo}"
 
+# libopenblas-dev: the BLAS of CHOLMOD's supernodal factorisation, which bench_editing
+# compares with the multifrontal Cholesky of region smoothing.
 # openimageio-tools: Debian 12's OpenImageIO CMake package (libopenimageio-dev)
 # lists its command-line tools (iconvert, oiiotool, ...) as imported targets and
 # find_package(OpenImageIO) fails when they are absent, yet libopenimageio-dev
@@ -12,7 +14,8 @@ mode="${1:-demo}"
 packages=(build-essential cmake pkg-config libeigen3-dev nlohmann-json3-dev libcli11-dev
           libopencv-dev libopenimageio-dev openimageio-tools libpng-dev libjpeg-dev
           libgtest-dev libgmock-dev libbenchmark-dev libglfw3-dev libimgui-dev libgl-dev
-          xvfb xauth python3 python3-jsonschema libsuitesparse-dev clang-format clang-tidy)
+          xvfb xauth python3 python3-jsonschema libsuitesparse-dev clang-format clang-tidy
+          libopenblas-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
