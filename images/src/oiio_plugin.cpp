@@ -113,6 +113,6 @@ const Api kApi = {openFile, writeFile};
 }  // namespace vfd::oiio_plugin
 
 extern "C" __attribute__((visibility("default"))) const vfd::oiio_plugin::Api*
-vfd_images_oiio_api() {
+vfd_images_oiio_api() {  // NOLINT(readability-identifier-naming): see oiio_plugin.hpp
   return &vfd::oiio_plugin::kApi;
 }

@@ -57,5 +57,7 @@ struct Api {
 
 }  // namespace vfd::oiio_plugin
 
-/// The plugin's one exported symbol.
+/// The plugin's one exported symbol (image_io.cpp looks it up by name, with C
+/// linkage: the name is the plugin interface, hence not camelBack).
+// NOLINTNEXTLINE(readability-identifier-naming)
 extern "C" const vfd::oiio_plugin::Api* vfd_images_oiio_api();

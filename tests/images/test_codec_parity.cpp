@@ -49,16 +49,16 @@ void expectSameAsOpenImageIO(const fs::path& file) {
 
 struct PngLayout {
   std::string name;
-  int colorType;  // PNG_COLOR_TYPE_*
-  int bitDepth;
+  int color_type;  // PNG_COLOR_TYPE_*
+  int bit_depth;
   bool interlaced = false;
-  bool transparencyKey = false;  // tRNS chunk
-  double gamma = 0;              // gAMA chunk when > 0
-  bool srgb = false;             // sRGB chunk
+  bool transparency_key = false;  // tRNS chunk
+  double gamma = 0;               // gAMA chunk when > 0
+  bool srgb = false;              // sRGB chunk
 };
 
-int channelsOf(int colorType) {
-  switch (colorType) {
+int channelsOf(int color_type) {
+  switch (color_type) {
     case PNG_COLOR_TYPE_GRAY:
     case PNG_COLOR_TYPE_PALETTE:
       return 1;
@@ -77,11 +77,11 @@ void writePng(const fs::path& file, const PngLayout& l, int width, int height) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png_create_info_struct(png);
   png_init_io(png, out);
-  png_set_IHDR(png, info, width, height, l.bitDepth, l.colorType,
+  png_set_IHDR(png, info, width, height, l.bit_depth, l.color_type,
                l.interlaced ? PNG_INTERLACE_ADAM7 : PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  const int levels = 1 << l.bitDepth;
-  if (l.colorType == PNG_COLOR_TYPE_PALETTE) {
+  const int levels = 1 << l.bit_depth;
+  if (l.color_type == PNG_COLOR_TYPE_PALETTE) {
     std::vector<png_color> palette(levels);
     std::vector<png_byte> alpha(levels);
     for (int i = 0; i < levels; ++i) {
@@ -90,8 +90,8 @@ void writePng(const fs::path& file, const PngLayout& l, int width, int height) {
       alpha[i] = static_cast<png_byte>(i * 53);
     }
     png_set_PLTE(png, info, palette.data(), levels);
-    if (l.transparencyKey) png_set_tRNS(png, info, alpha.data(), levels / 2, nullptr);
-  } else if (l.transparencyKey) {
+    if (l.transparency_key) png_set_tRNS(png, info, alpha.data(), levels / 2, nullptr);
+  } else if (l.transparency_key) {
     png_color_16 key{};
     key.gray = static_cast<png_uint_16>(levels / 3);
     key.red = 7;
@@ -102,21 +102,21 @@ void writePng(const fs::path& file, const PngLayout& l, int width, int height) {
   if (l.gamma > 0) png_set_gAMA(png, info, l.gamma);
   if (l.srgb) png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
   png_write_info(png, info);
-  if (l.bitDepth < 8) png_set_packing(png);
-  if (l.bitDepth == 16) png_set_swap(png);
-  const int channels = channelsOf(l.colorType);
-  const int bytes = l.bitDepth == 16 ? 2 : 1;
+  if (l.bit_depth < 8) png_set_packing(png);
+  if (l.bit_depth == 16) png_set_swap(png);
+  const int channels = channelsOf(l.color_type);
+  const int bytes = l.bit_depth == 16 ? 2 : 1;
   std::vector<png_byte> image(static_cast<size_t>(width) * height * channels * bytes);
-  test::Xorshift rng(static_cast<uint32_t>(l.colorType * 131 + l.bitDepth));
+  test::Xorshift rng(static_cast<uint32_t>(l.color_type * 131 + l.bit_depth));
   for (size_t i = 0; i < image.size(); i += bytes) {
-    const uint32_t v = rng.below(l.bitDepth == 16 ? 65536 : (l.bitDepth < 8 ? levels : 256));
+    const uint32_t v = rng.below(l.bit_depth == 16 ? 65536 : (l.bit_depth < 8 ? levels : 256));
     // A few samples hit the transparency key exactly.
-    const uint32_t sample = (i / bytes) % 7 == 0 && l.transparencyKey ? levels / 3 : v;
+    const uint32_t sample = (i / bytes) % 7 == 0 && l.transparency_key ? levels / 3 : v;
     if (bytes == 2) {
       image[i] = static_cast<png_byte>(sample & 0xff);
       image[i + 1] = static_cast<png_byte>(sample >> 8);
     } else {
-      image[i] = static_cast<png_byte>(sample % (l.bitDepth < 8 ? levels : 256));
+      image[i] = static_cast<png_byte>(sample % (l.bit_depth < 8 ? levels : 256));
     }
   }
   std::vector<png_bytep> rows(height);
@@ -165,8 +165,8 @@ struct JpegLayout {
   int components;        // 1 grey, 3 RGB, 4 CMYK
   J_COLOR_SPACE stored;  // colour space in the file
   bool progressive = false;
-  int restartRows = 0;
-  int hSampling = 2, vSampling = 2;  // luma sampling factors
+  int restart_rows = 0;
+  int h_sampling = 2, v_sampling = 2;  // luma sampling factors
 };
 
 void writeJpeg(const fs::path& file, const JpegLayout& l, int width, int height) {
@@ -185,11 +185,11 @@ void writeJpeg(const fs::path& file, const JpegLayout& l, int width, int height)
   jpeg_set_colorspace(&c, l.stored);
   jpeg_set_quality(&c, 80, TRUE);
   if (l.components >= 3) {
-    c.comp_info[0].h_samp_factor = l.hSampling;
-    c.comp_info[0].v_samp_factor = l.vSampling;
+    c.comp_info[0].h_samp_factor = l.h_sampling;
+    c.comp_info[0].v_samp_factor = l.v_sampling;
   }
   if (l.progressive) jpeg_simple_progression(&c);
-  c.restart_in_rows = l.restartRows;
+  c.restart_in_rows = l.restart_rows;
   jpeg_start_compress(&c, TRUE);
   std::vector<JSAMPLE> row(static_cast<size_t>(width) * l.components);
   for (int y = 0; y < height; ++y) {
