@@ -59,6 +59,13 @@ if(TARGET vfd_painterly)
   list(APPEND demo_libs vfd_paint_run)
 endif()
 
+# vfd texsynth (texture synthesis oriented by the field, issue 13).
+if(TARGET vfd_texsynth)
+  vfd_command(texsynth ORDER 30
+    SUMMARY "Synthesise a texture oriented by the designed field (Wei-Levoy, Turk 2001)"
+    SOURCES cmd_texsynth.cpp LIBS vfd_texsynth)
+endif()
+
 vfd_command(demo ORDER 90
   SUMMARY "Run the main job on the bundled samples and write a gallery"
   SOURCES ${demo_sources} LIBS ${demo_libs})

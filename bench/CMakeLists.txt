@@ -67,3 +67,11 @@ if(TARGET vfd AND TARGET vfd_images)
                                                    VFD_BENCH_SPAWN="$<TARGET_FILE:vfd_bench_spawn>")
   add_dependencies(vfd_bench_cli vfd vfd_bench_spawn)
 endif()
+
+# Texture synthesis (issue 13): planar 512 x 512 from 128 x 128, in and whole process.
+if(TARGET vfd_texsynth AND TARGET vfd)
+  vfd_benchmark(vfd_bench_texsynth bench_texsynth.cpp)
+  target_link_libraries(vfd_bench_texsynth PRIVATE vfd_texsynth)
+  target_compile_definitions(vfd_bench_texsynth PRIVATE VFD_CLI_PATH="$<TARGET_FILE:vfd>")
+  add_dependencies(vfd_bench_texsynth vfd)
+endif()

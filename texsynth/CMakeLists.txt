@@ -1,0 +1,10 @@
+# vfd_texsynth: texture synthesis oriented by the designed field (issue 13):
+# the planar mode (pixel synthesis over a Gaussian pyramid, each neighbourhood
+# read in the field's frame).
+add_library(vfd_texsynth
+  src/planar_synthesis.cpp
+  src/stripe_exemplar.cpp
+)
+target_include_directories(vfd_texsynth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(vfd_texsynth PUBLIC vfd_core vfd_images vfd_render)
+vfd_warnings(vfd_texsynth)

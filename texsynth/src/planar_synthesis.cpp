@@ -1,0 +1,407 @@
+#include "vfd/texsynth/planar_synthesis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "vfd/core/utilities/errors.hpp"
+#include "vfd/core/utilities/parallel.hpp"
+
+namespace vfd::texsynth {
+
+namespace {
+
+/// One level of the exemplar pyramid.
+struct Level {
+  int w = 0, h = 0, c = 0;
+  std::vector<float> px;  // w * h * c
+  const float* at(int x, int y) const { return &px[(static_cast<size_t>(y) * w + x) * c]; }
+};
+
+/// [1 2 1]/4 blur (edges clamped) then every other pixel: the next Gaussian level.
+Level downsample(const Level& in) {
+  Level out;
+  out.w = std::max(1, in.w / 2);
+  out.h = std::max(1, in.h / 2);
+  out.c = in.c;
+  out.px.assign(static_cast<size_t>(out.w) * out.h * out.c, 0.f);
+  const auto tap = [&](int x, int y, int k) {
+    x = std::clamp(x, 0, in.w - 1);
+    y = std::clamp(y, 0, in.h - 1);
+    return in.at(x, y)[k];
+  };
+  static const float wts[4] = {0.125f, 0.375f, 0.375f, 0.125f};
+  for (int y = 0; y < out.h; ++y)
+    for (int x = 0; x < out.w; ++x)
+      for (int k = 0; k < out.c; ++k) {
+        float s = 0;
+        for (int j = 0; j < 4; ++j)
+          for (int i = 0; i < 4; ++i) s += wts[i] * wts[j] * tap(2 * x - 1 + i, 2 * y - 1 + j, k);
+        out.px[(static_cast<size_t>(y) * out.w + x) * out.c + k] = s;
+      }
+  return out;
+}
+
+std::uint64_t mix(std::uint64_t z) {
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+/// Deterministic random number for (seed, level, pass, pixel, draw).
+std::uint64_t hashOf(std::uint64_t seed, int level, int pass, long long pixel, int draw) {
+  std::uint64_t h = mix(seed);
+  h = mix(h ^ static_cast<std::uint64_t>(level));
+  h = mix(h ^ static_cast<std::uint64_t>(pass));
+  h = mix(h ^ static_cast<std::uint64_t>(pixel));
+  return mix(h ^ static_cast<std::uint64_t>(draw));
+}
+
+struct Frame {
+  float cs = 1, sn = 0;  // the field's direction at the pixel (unit)
+};
+
+/// The field's direction at the output pixel centres of a level (scale 2^l).
+std::vector<Frame> levelFrames(const FieldGrid& field, int w, int h, int scale) {
+  std::vector<Frame> out(static_cast<size_t>(w) * h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const float fx = (x + 0.5f) * scale - 0.5f, fy = (y + 0.5f) * scale - 0.5f;
+      const Eigen::Vector2f v = field.bilinear(fx, fy);
+      const int ix = std::clamp(static_cast<int>(std::lround(fx)), 0, field.width - 1);
+      const int iy = std::clamp(static_cast<int>(std::lround(fy)), 0, field.height - 1);
+      const float n = v.norm();
+      Frame f;
+      if (n > 1e-12f && field.valid[static_cast<size_t>(iy) * field.width + ix]) {
+        f.cs = v.x() / n;
+        f.sn = v.y() / n;
+      }
+      out[static_cast<size_t>(y) * w + x] = f;
+    }
+  return out;
+}
+
+class LevelSolver {
+ public:
+  /// parent: the coarser exemplar level and the coarser output's colours
+  /// (pw x ph, parent->c channels), or null at the coarsest level.
+  LevelSolver(const Level& ex, int w, int h, const std::vector<Frame>& frames,
+              const PlanarSynthesisOptions& o, int level, const Level* parent = nullptr,
+              std::vector<float> parent_colour = {}, int pw = 0, int ph = 0)
+      : ex_(ex),
+        w_(w),
+        h_(h),
+        frames_(frames),
+        o_(o),
+        level_(level),
+        r_(o.neighborhood / 2),
+        parent_(parent),
+        parent_colour_(std::move(parent_colour)),
+        pw_(pw),
+        ph_(ph) {
+    lo_x_ = r_;
+    hi_x_ = ex.w - 1 - r_;
+    lo_y_ = r_;
+    hi_y_ = ex.h - 1 - r_;
+    colour_.assign(static_cast<size_t>(w) * h * ex.c, 0.f);
+  }
+
+  ExemplarCoord clampCoord(int x, int y) const {
+    return {std::clamp(x, lo_x_, hi_x_), std::clamp(y, lo_y_, hi_y_)};
+  }
+
+  void randomInit(std::vector<ExemplarCoord>& s) const {
+    s.resize(static_cast<size_t>(w_) * h_);
+    for (long long i = 0; i < static_cast<long long>(s.size()); ++i) {
+      const std::uint64_t r = hashOf(o_.seed, level_, -1, i, 0);
+      s[i] = {lo_x_ + static_cast<int>(r % static_cast<unsigned>(hi_x_ - lo_x_ + 1)),
+              lo_y_ + static_cast<int>((r >> 32) % static_cast<unsigned>(hi_y_ - lo_y_ + 1))};
+    }
+  }
+
+  void refreshColour(const std::vector<ExemplarCoord>& s) {
+    const int c = ex_.c;
+    for (size_t i = 0; i < s.size(); ++i) {
+      const float* e = ex_.at(s[i].x, s[i].y);
+      std::copy(e, e + c, &colour_[i * c]);
+    }
+  }
+
+  /// The output neighbourhood of pixel (x, y) read in its frame (bilinear,
+  /// edges clamped), K*K*c values.
+  void gather(int x, int y, float* out) const {
+    const Frame& f = frames_[static_cast<size_t>(y) * w_ + x];
+    const int c = ex_.c;
+    for (int dy = -r_; dy <= r_; ++dy)
+      for (int dx = -r_; dx <= r_; ++dx) {
+        const float px = x + f.cs * dx - f.sn * dy, py = y + f.sn * dx + f.cs * dy;
+        const float cx = std::clamp(px, 0.f, static_cast<float>(w_ - 1));
+        const float cy = std::clamp(py, 0.f, static_cast<float>(h_ - 1));
+        const int x0 = std::min(static_cast<int>(cx), w_ - 1),
+                  y0 = std::min(static_cast<int>(cy), h_ - 1);
+        const int x1 = std::min(x0 + 1, w_ - 1), y1 = std::min(y0 + 1, h_ - 1);
+        const float tx = cx - x0, ty = cy - y0;
+        const float* a = &colour_[(static_cast<size_t>(y0) * w_ + x0) * c];
+        const float* b = &colour_[(static_cast<size_t>(y0) * w_ + x1) * c];
+        const float* d = &colour_[(static_cast<size_t>(y1) * w_ + x0) * c];
+        const float* e = &colour_[(static_cast<size_t>(y1) * w_ + x1) * c];
+        for (int k = 0; k < c; ++k)
+          *out++ = (1 - ty) * ((1 - tx) * a[k] + tx * b[k]) + ty * ((1 - tx) * d[k] + tx * e[k]);
+      }
+    if (!parent_) return;
+    // Wei and Levoy's two-level neighbourhood: 3 x 3 samples of the coarser
+    // output around this pixel's parent position, in the same frame.
+    const float bx = (x + 0.5f) / 2 - 0.5f, by = (y + 0.5f) / 2 - 0.5f;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const float px = bx + f.cs * dx - f.sn * dy, py = by + f.sn * dx + f.cs * dy;
+        const int ix = std::clamp(static_cast<int>(std::lround(px)), 0, pw_ - 1);
+        const int iy = std::clamp(static_cast<int>(std::lround(py)), 0, ph_ - 1);
+        const float* a = &parent_colour_[(static_cast<size_t>(iy) * pw_ + ix) * c];
+        for (int k = 0; k < c; ++k) *out++ = a[k];
+      }
+  }
+
+  /// Values gather() writes per pixel.
+  int neighbourhoodSize() const {
+    return ((2 * r_ + 1) * (2 * r_ + 1) + (parent_ ? 9 : 0)) * ex_.c;
+  }
+
+  /// Squared distance between a gathered neighbourhood and the exemplar's at q,
+  /// stopping once it exceeds `bound`.
+  float distance(const float* n, ExemplarCoord q, float bound) const {
+    const int c = ex_.c, row = (2 * r_ + 1) * c;
+    float s = 0;
+    for (int dy = -r_; dy <= r_; ++dy) {
+      const float* e = ex_.at(q.x - r_, q.y + dy);
+      for (int k = 0; k < row; ++k) {
+        const float t = n[k] - e[k];
+        s += t * t;
+      }
+      n += row;
+      if (s > bound) return s;
+    }
+    if (!parent_) return s;
+    // The parent's exemplar neighbourhood (q / 2, edges clamped).
+    const int px = q.x / 2, py = q.y / 2;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const float* e = parent_->at(std::clamp(px + dx, 0, parent_->w - 1),
+                                     std::clamp(py + dy, 0, parent_->h - 1));
+        for (int k = 0; k < c; ++k) {
+          const float t = *n++ - e[k];
+          s += t * t;
+        }
+      }
+    return s;
+  }
+
+  /// One correction pass (four parity sub-passes) over coordinates s.
+  void correct(std::vector<ExemplarCoord>& s, int pass) {
+    const int k2c = neighbourhoodSize();
+    for (int sub = 0; sub < 4; ++sub) {
+      refreshColour(s);
+      const std::vector<ExemplarCoord> old = s;
+      const int ox = sub & 1, oy = sub >> 1;
+      const int rows = (h_ - oy + 1) / 2;
+      parallelChunks(
+          rows, o_.threads,
+          [&](long long r0, long long r1, int) {
+            std::vector<float> n(k2c);
+            std::vector<ExemplarCoord> cand;
+            for (long long rr = r0; rr < r1; ++rr) {
+              const int y = static_cast<int>(2 * rr + oy);
+              for (int x = ox; x < w_; x += 2) {
+                const long long i = static_cast<long long>(y) * w_ + x;
+                gather(x, y, n.data());
+                ExemplarCoord best = old[i];
+                float bestD = distance(n.data(), best, std::numeric_limits<float>::max());
+                const auto tryq = [&](ExemplarCoord q) {
+                  const float d = distance(n.data(), q, bestD);
+                  if (d < bestD ||
+                      (d == bestD && (q.y < best.y || (q.y == best.y && q.x < best.x)))) {
+                    bestD = d;
+                    best = q;
+                  }
+                };
+                if (o_.exact) {
+                  for (int qy = lo_y_; qy <= hi_y_; ++qy)
+                    for (int qx = lo_x_; qx <= hi_x_; ++qx) tryq({qx, qy});
+                } else {
+                  const Frame& f = frames_[i];
+                  for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx) {
+                      if (dx == 0 && dy == 0) continue;
+                      const int nx = x + dx, ny = y + dy;
+                      if (nx < 0 || ny < 0 || nx >= w_ || ny >= h_) continue;
+                      const ExemplarCoord sn = old[static_cast<size_t>(ny) * w_ + nx];
+                      // The neighbour sits at exemplar offset R(-theta)(dx, dy) from us.
+                      const float ex = f.cs * dx + f.sn * dy, ey = -f.sn * dx + f.cs * dy;
+                      // Off the exemplar's interior: no coherent candidate (Ashikhmin
+                      // 2001); clamping would copy the border into runs.
+                      const int qx = sn.x - static_cast<int>(std::lround(ex));
+                      const int qy = sn.y - static_cast<int>(std::lround(ey));
+                      if (qx >= lo_x_ && qx <= hi_x_ && qy >= lo_y_ && qy <= hi_y_) tryq({qx, qy});
+                    }
+                  for (int k = 0; k < o_.random_candidates; ++k) {
+                    const std::uint64_t h = hashOf(o_.seed, level_, pass * 4 + sub, i, k + 1);
+                    tryq({lo_x_ + static_cast<int>(h % static_cast<unsigned>(hi_x_ - lo_x_ + 1)),
+                          lo_y_ + static_cast<int>((h >> 32) %
+                                                   static_cast<unsigned>(hi_y_ - lo_y_ + 1))});
+                  }
+                }
+                s[i] = best;
+              }
+            }
+          },
+          o_.exact ? 1 : 8);
+    }
+  }
+
+  double meanError(const std::vector<ExemplarCoord>& s) {
+    refreshColour(s);
+    const int k2c = neighbourhoodSize();
+    std::vector<float> n(k2c);
+    double total = 0;
+    for (int y = 0; y < h_; ++y)
+      for (int x = 0; x < w_; ++x) {
+        gather(x, y, n.data());
+        total += distance(n.data(), s[static_cast<size_t>(y) * w_ + x],
+                          std::numeric_limits<float>::max());
+      }
+    return total / (static_cast<double>(w_) * h_ * k2c);
+  }
+
+ private:
+  const Level& ex_;
+  int w_, h_;
+  const std::vector<Frame>& frames_;
+  const PlanarSynthesisOptions& o_;
+  int level_, r_;
+  const Level* parent_;
+  std::vector<float> parent_colour_;
+  int pw_, ph_;
+  int lo_x_ = 0, hi_x_ = 0, lo_y_ = 0, hi_y_ = 0;
+  std::vector<float> colour_;
+};
+
+}  // namespace
+
+PlanarSynthesis synthesizePlanar(const Image& exemplar, const FieldGrid& field,
+                                 const PlanarSynthesisOptions& o) {
+  const int K = o.neighborhood;
+  if (K < 3 || K > 15 || K % 2 == 0)
+    throw InvalidInputError("--neighborhood must be odd, 3 to 15 (got " + std::to_string(K) + ")");
+  if (o.passes < 1 || o.passes > 16) throw InvalidInputError("passes must be 1 to 16");
+  if (o.random_candidates < 0 || o.random_candidates > 64)
+    throw InvalidInputError("random candidates must be 0 to 64");
+  if (exemplar.channels < 1 || exemplar.channels > 4)
+    throw InvalidInputError("exemplar has " + std::to_string(exemplar.channels) +
+                            " channels (1 to 4 are supported)");
+  if (exemplar.width < 2 * K || exemplar.height < 2 * K)
+    throw InvalidInputError(
+        "exemplar is " + std::to_string(exemplar.width) + "x" + std::to_string(exemplar.height) +
+        ", too small for a " + std::to_string(K) + "x" + std::to_string(K) +
+        " neighbourhood (needs at least " + std::to_string(2 * K) + " pixels a side)");
+  if (field.width < 1 || field.height < 1) throw InvalidInputError("output size must be positive");
+  if (o.levels < 0 || o.levels > 8) throw InvalidInputError("--levels must be 0 (auto) to 8");
+
+  // Exemplar pyramid: stop before the short side drops below 4K (auto) or 2K.
+  std::vector<Level> ex(1);
+  ex[0].w = exemplar.width;
+  ex[0].h = exemplar.height;
+  ex[0].c = exemplar.channels;
+  ex[0].px = exemplar.pixels;
+  const int wanted = o.levels > 0 ? o.levels : 5;
+  const int minSide = 2 * K + 2;
+  while (static_cast<int>(ex.size()) < wanted) {
+    const Level& last = ex.back();
+    if (std::min(last.w, last.h) / 2 < minSide) break;
+    if (std::max(1, field.width >> ex.size()) < 2 || std::max(1, field.height >> ex.size()) < 2)
+      break;
+    ex.push_back(downsample(last));
+  }
+  if (o.levels > 0 && static_cast<int>(ex.size()) < o.levels)
+    throw InvalidInputError("--levels " + std::to_string(o.levels) + ": the exemplar allows " +
+                            std::to_string(ex.size()) + " with a " + std::to_string(K) + "x" +
+                            std::to_string(K) + " neighbourhood");
+  const int L = static_cast<int>(ex.size());
+
+  std::vector<ExemplarCoord> s, parent;
+  int pw = 0, ph = 0;
+  PlanarSynthesis out;
+  out.levels = L;
+  for (int l = L - 1; l >= 0; --l) {
+    const int scale = 1 << l;
+    const int w = (field.width + scale - 1) / scale, h = (field.height + scale - 1) / scale;
+    const std::vector<Frame> frames = levelFrames(field, w, h, scale);
+    std::vector<float> parent_colour;
+    if (l < L - 1) {
+      const Level& pe = ex[l + 1];
+      parent_colour.resize(parent.size() * pe.c);
+      for (size_t i = 0; i < parent.size(); ++i) {
+        const float* e = pe.at(parent[i].x, parent[i].y);
+        std::copy(e, e + pe.c, &parent_colour[i * pe.c]);
+      }
+    }
+    LevelSolver solver(ex[l], w, h, frames, o, l, l < L - 1 ? &ex[l + 1] : nullptr,
+                       std::move(parent_colour), pw, ph);
+    if (l == L - 1) {
+      solver.randomInit(s);
+    } else {
+      // Upsampling: child = 2 * parent + its offset from the parent's centre
+      // (+-0.5 output pixels) taken into the exemplar frame.
+      s.assign(static_cast<size_t>(w) * h, {});
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          const ExemplarCoord q =
+              parent[static_cast<size_t>(std::min(y / 2, ph - 1)) * pw + std::min(x / 2, pw - 1)];
+          const Frame& f = frames[static_cast<size_t>(y) * w + x];
+          const float ox = (x & 1) ? 0.5f : -0.5f, oy = (y & 1) ? 0.5f : -0.5f;
+          const float ex2 = f.cs * ox + f.sn * oy, ey2 = -f.sn * ox + f.cs * oy;
+          s[static_cast<size_t>(y) * w + x] =
+              solver.clampCoord(static_cast<int>(std::floor(2 * q.x + 0.5f + ex2)),
+                                static_cast<int>(std::floor(2 * q.y + 0.5f + ey2)));
+        }
+    }
+    // The coarsest level starts from noise: more passes (they are cheap there).
+    const int passes = l == L - 1 ? 4 * o.passes + 2 : o.passes;
+    for (int p = 0; p < passes; ++p) {
+      solver.correct(s, p);
+      report(o.progress, (L - 1 - l + (p + 1.0) / passes) / L,
+             "level " + std::to_string(L - 1 - l + 1) + "/" + std::to_string(L));
+    }
+    if (l == 0) out.mean_error = solver.meanError(s);
+    parent = s;
+    pw = w;
+    ph = h;
+  }
+
+  out.coords = std::move(s);
+  out.image = Image(field.width, field.height, exemplar.channels, exemplar.encoding);
+  const int c = exemplar.channels;
+  for (size_t i = 0; i < out.coords.size(); ++i) {
+    const float* e = ex[0].at(out.coords[i].x, out.coords[i].y);
+    std::copy(e, e + c, &out.image.pixels[i * c]);
+  }
+  return out;
+}
+
+Image transferMap(const Image& map, const std::vector<ExemplarCoord>& coords, int width, int height,
+                  int exemplar_width, int exemplar_height) {
+  if (map.width != exemplar_width || map.height != exemplar_height)
+    throw InvalidInputError("map is " + std::to_string(map.width) + "x" +
+                            std::to_string(map.height) + ", the exemplar " +
+                            std::to_string(exemplar_width) + "x" + std::to_string(exemplar_height));
+  if (coords.size() != static_cast<size_t>(width) * height)
+    throw InvalidInputError("coordinate map does not match the output size");
+  Image out(width, height, map.channels, map.encoding);
+  for (size_t i = 0; i < coords.size(); ++i)
+    for (int k = 0; k < map.channels; ++k)
+      out.pixels[i * map.channels + k] = map.at(coords[i].x, coords[i].y, k);
+  return out;
+}
+
+}  // namespace vfd::texsynth
