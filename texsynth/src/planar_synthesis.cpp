@@ -260,17 +260,28 @@ class LevelSolver {
     }
   }
 
+  /// Per-row sums added in row order: the same figure for any thread count.
   double meanError(const std::vector<ExemplarCoord>& s) {
     refreshColour(s);
     const int k2c = neighbourhoodSize();
-    std::vector<float> n(k2c);
+    std::vector<double> rows(h_, 0.0);
+    parallelChunks(
+        h_, o_.threads,
+        [&](long long y0, long long y1, int) {
+          std::vector<float> n(k2c);
+          for (long long y = y0; y < y1; ++y) {
+            double row = 0;
+            for (int x = 0; x < w_; ++x) {
+              gather(x, static_cast<int>(y), n.data());
+              row += distance(n.data(), s[static_cast<size_t>(y) * w_ + x],
+                              std::numeric_limits<float>::max());
+            }
+            rows[y] = row;
+          }
+        },
+        8);
     double total = 0;
-    for (int y = 0; y < h_; ++y)
-      for (int x = 0; x < w_; ++x) {
-        gather(x, y, n.data());
-        total += distance(n.data(), s[static_cast<size_t>(y) * w_ + x],
-                          std::numeric_limits<float>::max());
-      }
+    for (double r : rows) total += r;
     return total / (static_cast<double>(w_) * h_ * k2c);
   }
 
