@@ -27,6 +27,12 @@ endif()
 vfd_benchmark(vfd_bench_editing bench_editing.cpp)
 target_link_libraries(vfd_bench_editing PRIVATE vfd_core)
 target_link_libraries(vfd_bench_editing PRIVATE vfd_core_internal)  # numerical/multifrontal_cholesky.hpp
+# CHOLMOD's supernodal factorisation beside ours (core/CMakeLists.txt finds it).
+if(VFD_CHOLMOD_INCLUDE_DIR AND VFD_CHOLMOD_LIBRARY)
+  target_include_directories(vfd_bench_editing SYSTEM PRIVATE ${VFD_CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(vfd_bench_editing PRIVATE ${VFD_CHOLMOD_LIBRARY})
+  target_compile_definitions(vfd_bench_editing PRIVATE VFD_HAVE_CHOLMOD)
+endif()
 
 # Painterly rendering (issue 6).
 if(TARGET vfd_painterly)
@@ -60,4 +66,12 @@ if(TARGET vfd AND TARGET vfd_images)
   target_compile_definitions(vfd_bench_cli PRIVATE VFD_CLI_PATH="$<TARGET_FILE:vfd>"
                                                    VFD_BENCH_SPAWN="$<TARGET_FILE:vfd_bench_spawn>")
   add_dependencies(vfd_bench_cli vfd vfd_bench_spawn)
+endif()
+
+# Texture synthesis (issue 13): planar 512 x 512 from 128 x 128, in and whole process.
+if(TARGET vfd_texsynth AND TARGET vfd)
+  vfd_benchmark(vfd_bench_texsynth bench_texsynth.cpp)
+  target_link_libraries(vfd_bench_texsynth PRIVATE vfd_texsynth)
+  target_compile_definitions(vfd_bench_texsynth PRIVATE VFD_CLI_PATH="$<TARGET_FILE:vfd>")
+  add_dependencies(vfd_bench_texsynth vfd)
 endif()
