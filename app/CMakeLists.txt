@@ -59,6 +59,16 @@ if(TARGET vfd_painterly)
   list(APPEND demo_libs vfd_paint_run)
 endif()
 
+# vfd hatch (pencil hatching, issue 12).
+if(TARGET vfd_hatching)
+  add_library(vfd_hatch_run STATIC hatch_run.cpp)
+  target_link_libraries(vfd_hatch_run PUBLIC vfd_cli vfd_hatching)
+  vfd_warnings(vfd_hatch_run)
+  vfd_command(hatch ORDER 30
+    SUMMARY "Hatch a mesh in pencil, ink or charcoal along the designed field (IBFV)"
+    SOURCES cmd_hatch.cpp LIBS vfd_hatch_run)
+endif()
+
 vfd_command(demo ORDER 90
   SUMMARY "Run the main job on the bundled samples and write a gallery"
   SOURCES ${demo_sources} LIBS ${demo_libs})

@@ -41,6 +41,12 @@ if(TARGET vfd_painterly)
   vfd_warnings(vfd_paint_bench_tool)
 endif()
 
+# Hatching (issue 12): IBFV steps, the scalar warp-and-blend peer, the still.
+if(TARGET vfd_hatching)
+  vfd_benchmark(vfd_bench_hatching bench_hatching.cpp)
+  target_link_libraries(vfd_bench_hatching PRIVATE vfd_hatching)
+endif()
+
 # Image I/O, sRGB conversion and resizing (issue 2, images).
 if(TARGET vfd_images)
   vfd_benchmark(vfd_bench_images bench_images.cpp)

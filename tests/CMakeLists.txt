@@ -115,6 +115,20 @@ if(TARGET vfd_render)
   target_link_libraries(vfd_render_tests PRIVATE vfd_render)
 endif()
 
+if(TARGET vfd_hatching)
+  vfd_test_executable(vfd_hatching_tests
+    hatching/test_hatching.cpp
+    hatching/test_ibfv.cpp
+  )
+  target_link_libraries(vfd_hatching_tests PRIVATE vfd_hatching)
+  # `vfd hatch` end to end, when the CLI is built.
+  if(TARGET vfd)
+    target_sources(vfd_hatching_tests PRIVATE hatching/test_cmd_hatch.cpp app/cli_runner.cpp)
+    target_compile_definitions(vfd_hatching_tests PRIVATE VFD_CLI_PATH="$<TARGET_FILE:vfd>")
+    add_dependencies(vfd_hatching_tests vfd)
+  endif()
+endif()
+
 if(TARGET vfd_painterly)
   vfd_test_executable(vfd_painterly_tests
     painterly/test_paint.cpp

@@ -119,18 +119,24 @@ GBuffer rasterize(const Mesh& mesh, const Camera& cam) {
   return g;
 }
 
-GBuffer rasterize(const VectorField& field, const Camera& cam, int threads) {
+std::vector<Vec2> projectField(const VectorField& field, const Camera& cam, const GBuffer& g,
+                               int threads) {
   const Mesh& m = field.mesh();
-  GBuffer g = rasterize(m, cam);
-  g.field.assign(g.face.size(), Vec2::Zero());
+  std::vector<Vec2> out(g.face.size(), Vec2::Zero());
   parallelChunks(static_cast<long long>(g.face.size()), threads,
                  [&](long long b, long long e, int) {
                    for (long long k = b; k < e; ++k) {
                      if (g.face[k] < 0) continue;
                      const SurfacePoint sp{g.face[k], g.bary[k]};
-                     g.field[k] = cam.projectVector(sp.position(m), field.evaluateWorld(sp));
+                     out[k] = cam.projectVector(sp.position(m), field.evaluateWorld(sp));
                    }
                  });
+  return out;
+}
+
+GBuffer rasterize(const VectorField& field, const Camera& cam, int threads) {
+  GBuffer g = rasterize(field.mesh(), cam);
+  g.field = projectField(field, cam, g, threads);
   return g;
 }
 

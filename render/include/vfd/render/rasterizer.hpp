@@ -77,4 +77,10 @@ GBuffer rasterize(const Mesh& mesh, const Camera& camera);
 /// independent, so the result does not depend on `threads` (0 = all cores).
 GBuffer rasterize(const VectorField& field, const Camera& camera, int threads = 0);
 
+/// The screen-space image of a field at each covered pixel of `g` (as
+/// GBuffer::field; `field` lives on the mesh `g` was rasterised from), e.g. a
+/// second field over the same G-buffer. Independent of `threads`.
+std::vector<Vec2> projectField(const VectorField& field, const Camera& camera, const GBuffer& g,
+                               int threads = 0);
+
 }  // namespace vfd

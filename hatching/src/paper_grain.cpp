@@ -1,0 +1,47 @@
+#include "vfd/hatching/paper_grain.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "lowbias_hash.hpp"
+
+namespace vfd {
+
+namespace {
+
+using hatching_detail::lowbiasHash;
+
+double lattice(std::int64_t x, std::int64_t y, std::uint32_t seed) {
+  const std::uint32_t h =
+      lowbiasHash(lowbiasHash(static_cast<std::uint32_t>(x) * 0x9E3779B1U ^ seed) ^
+                  static_cast<std::uint32_t>(y) * 0x85EBCA77U);
+  return (h >> 8) / 16777216.0;
+}
+
+/// Smoothly interpolated value noise at (x, y) in lattice units.
+double valueNoise(double x, double y, std::uint32_t seed) {
+  const double fx = std::floor(x), fy = std::floor(y);
+  const auto ix = static_cast<std::int64_t>(fx), iy = static_cast<std::int64_t>(fy);
+  const double u = x - fx, v = y - fy;
+  const double su = u * u * (3 - 2 * u), sv = v * v * (3 - 2 * v);
+  const double a = lattice(ix, iy, seed), b = lattice(ix + 1, iy, seed);
+  const double c = lattice(ix, iy + 1, seed), d = lattice(ix + 1, iy + 1, seed);
+  return (a + (b - a) * su) * (1 - sv) + (c + (d - c) * su) * sv;
+}
+
+}  // namespace
+
+std::vector<float> paperGrain(int width, int height, const PaperGrainOptions& o) {
+  std::vector<float> out(static_cast<size_t>(std::max(0, width)) * std::max(0, height));
+  const double s = std::max(o.scale, 0.5);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const double g = 0.5 * valueNoise(x / s, y / s, o.seed) +
+                       0.3 * valueNoise(x / (0.5 * s), y / (0.5 * s), o.seed + 1) +
+                       0.2 * valueNoise(x / 1.5, y / 1.5, o.seed + 2);
+      out[static_cast<size_t>(y) * width + x] = static_cast<float>(std::clamp(g, 0.0, 1.0));
+    }
+  return out;
+}
+
+}  // namespace vfd
