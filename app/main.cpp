@@ -1,4 +1,4 @@
-// The `vfd` command line (DESIGN.md §6): this program only parses the command
+// The `vfd` command line (docs/design.md §6): this program only parses the command
 // name and prints the version and the list of commands; each command is a
 // module (app/CMakeLists.txt, vfd_command) loaded once its name is read, so
 // `vfd --version` and `vfd --help` load no image, solver or GUI library.

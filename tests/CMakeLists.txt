@@ -19,6 +19,7 @@ endfunction()
 # Core tests mirror core's folders (tests/core/<folder>/test_*.cpp); shared
 # fixtures are tests/core/*.hpp, included as "core/<name>.hpp".
 vfd_test_executable(vfd_core_tests
+  core/analysis/test_polyline_simplification.cpp
   core/analysis/test_separatrices.cpp
   core/analysis/test_singularities.cpp
   core/analysis/test_surface_analysis.cpp
@@ -48,7 +49,9 @@ vfd_test_executable(vfd_core_tests
   core/mesh/test_mesh.cpp
   core/mesh/test_subdivision.cpp
   core/numerical/test_multifrontal_cholesky.cpp
+  core/test_design_citations.cpp
   core/test_include_direction.cpp
+  core/utilities/test_large_array.cpp
 )
 # Internal headers (solvers, editing helpers) through the one documented
 # internal include folder, core/src (vfd_core_internal).
@@ -104,6 +107,10 @@ if(TARGET vfd)
                      --vfd $<TARGET_FILE:vfd> --source ${CMAKE_SOURCE_DIR}
                      --work ${CMAKE_CURRENT_BINARY_DIR}/schema_validation)
     set_tests_properties(vfd_schema_validation PROPERTIES TIMEOUT 300)
+    # README.md documents every command and flag `vfd --help` names (issue 18).
+    add_test(NAME vfd_readme_documents_every_command
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/check_readme.py
+                     --vfd $<TARGET_FILE:vfd> --readme ${CMAKE_SOURCE_DIR}/README.md)
   endif()
 endif()
 
