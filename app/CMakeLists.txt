@@ -67,6 +67,8 @@ if(TARGET vfd_hatching)
   vfd_command(hatch ORDER 30
     SUMMARY "Hatch a mesh in pencil, ink or charcoal along the designed field (IBFV)"
     SOURCES cmd_hatch.cpp LIBS vfd_hatch_run)
+  list(APPEND demo_sources hatch_demo.cpp)
+  list(APPEND demo_libs vfd_hatch_run)
 endif()
 
 vfd_command(demo ORDER 90

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cli_common.hpp"
+#include "vfd/images/image.hpp"
 
 namespace vfd::cli {
 
@@ -38,6 +39,9 @@ struct DemoStep {
   int order = 100;
   std::function<std::vector<GalleryItem>(const DemoContext&)> run;
 };
+
+/// Two pictures next to each other with a white gutter (the channels both have).
+Image sideBySide(const Image& a, const Image& b, int gutter);
 
 /// Adds a step to the demo. Returns true (for namespace-scope initialisers).
 bool registerDemoStep(DemoStep step);

@@ -14,21 +14,6 @@ namespace vfd::cli {
 
 namespace {
 
-/// The two paintings next to each other with a white gutter.
-Image sideBySide(const Image& a, const Image& b, int gutter) {
-  const int c = std::min(a.channels, b.channels);
-  Image out(a.width + gutter + b.width, std::max(a.height, b.height), c, a.encoding);
-  std::fill(out.pixels.begin(), out.pixels.end(), 1.0f);
-  const auto blit = [&](const Image& s, int x0) {
-    for (int y = 0; y < s.height; ++y)
-      for (int x = 0; x < s.width; ++x)
-        for (int k = 0; k < c; ++k) out.at(x0 + x, y, k) = s.at(x, y, k);
-  };
-  blit(a, 0);
-  blit(b, a.width + gutter);
-  return out;
-}
-
 long long strokeCount(const PaintSummary& s) {
   long long n = 0;
   for (const auto& l : s.layers) n += l.strokes;

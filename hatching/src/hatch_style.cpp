@@ -13,7 +13,7 @@ HatchStyle hatchStyle(HatchPreset preset) {
       s.alpha = 0.04;
       s.noise_cell = 2.5;
       s.softness = 0.08;
-      s.tone = {0.0, 0.9, 1.8};
+      s.tone = {0.15, 1.0, 1.3};
       s.medium = {0.04f, 0.04f, 0.06f};
       s.paper = {1.0f, 1.0f, 1.0f};
       s.grain = 0.0;
