@@ -95,11 +95,11 @@ std::vector<GalleryItem> hatchStep(const DemoContext& ctx) {
   std::ostringstream e;
   e << "The cow in ink, cross-hatched in the darkest tones (--preset ink --cross): " << sc.line
     << ".";
-  return {
-      {"Hatching along a designed field",
-       d.str(),
-       {both.filename().string(), field_doc.filename().string(), turned_doc.filename().string()}},
-      {"Ink", e.str(), {c.filename().string(), cow_doc.filename().string()}}};
+  return {{"Hatching along a designed field",
+           d.str(),
+           {both.filename().string(), a.filename().string(), b.filename().string(),
+            field_doc.filename().string(), turned_doc.filename().string()}},
+          {"Ink", e.str(), {c.filename().string(), cow_doc.filename().string()}}};
 }
 
 [[maybe_unused]] const bool demo_registered = registerDemoStep({"hatch", 30, hatchStep});
