@@ -64,6 +64,8 @@ if(TARGET vfd_texsynth)
   vfd_command(texsynth ORDER 30
     SUMMARY "Synthesise a texture oriented by the designed field (Wei-Levoy, Turk 2001)"
     SOURCES cmd_texsynth.cpp LIBS vfd_texsynth)
+  list(APPEND demo_sources texsynth_demo.cpp)
+  list(APPEND demo_libs vfd_texsynth)
 endif()
 
 vfd_command(demo ORDER 90
