@@ -59,11 +59,25 @@ if(TARGET vfd_painterly)
   list(APPEND demo_libs vfd_paint_run)
 endif()
 
+# vfd hatch (pencil hatching, issue 12).
+if(TARGET vfd_hatching)
+  add_library(vfd_hatch_run STATIC hatch_run.cpp)
+  target_link_libraries(vfd_hatch_run PUBLIC vfd_cli vfd_hatching)
+  vfd_warnings(vfd_hatch_run)
+  vfd_command(hatch ORDER 30
+    SUMMARY "Hatch a mesh in pencil, ink or charcoal along the designed field (IBFV)"
+    SOURCES cmd_hatch.cpp LIBS vfd_hatch_run)
+  list(APPEND demo_sources hatch_demo.cpp)
+  list(APPEND demo_libs vfd_hatch_run)
+endif()
+
 # vfd texsynth (texture synthesis oriented by the field, issue 13).
 if(TARGET vfd_texsynth)
   vfd_command(texsynth ORDER 30
     SUMMARY "Synthesise a texture oriented by the designed field (Wei-Levoy, Turk 2001)"
     SOURCES cmd_texsynth.cpp LIBS vfd_texsynth)
+  list(APPEND demo_sources texsynth_demo.cpp)
+  list(APPEND demo_libs vfd_texsynth)
 endif()
 
 vfd_command(demo ORDER 90
