@@ -44,26 +44,43 @@ seeds_of() {  # the bad-input corpus files that suit a target
 export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/scripts/sanitizers/lsan.supp"
-status=0
-for t in "${targets[@]}"; do
-  corpus="$build/corpus/$t" findings="$build/findings/$t"
+# One target: fuzz it for $seconds, then write its one-line summary (and the first lines of any
+# finding) to $build/fuzz-$t.summary; exit non-zero on a finding.
+fuzz_one() {
+  local t="$1" corpus="$build/corpus/$1" findings="$build/findings/$1" log="$build/fuzz-$1.log"
+  local rc=0 runs cov found
   mkdir -p "$corpus" "$findings"
   cp -n fuzz/corpus/"$t"/* "$corpus"/ 2> /dev/null || true
   seeds_of "$t" | while read -r f; do cp -n "$f" "$corpus/seed_$(basename "$f")"; done
-  log="$build/fuzz-$t.log"
-  rc=0
   "$build/fuzz/vfd_fuzz_$t" "$corpus" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
     -malloc_limit_mb=2048 -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings/" \
     > "$log" 2>&1 || rc=$?
   runs=$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$' || echo "?")
   cov=$(grep -oE 'cov: [0-9]+' "$log" | tail -1 | grep -oE '[0-9]+' || echo "?")
   found=$(find "$findings" -type f | wc -l)
-  echo "fuzz: $t: ${seconds} s, $runs inputs, coverage $cov edges, corpus $(ls "$corpus" | wc -l) files, findings $found (exit $rc)"
-  if [ "$rc" != 0 ] || [ "$found" != 0 ]; then
-    grep -E 'ERROR: |SUMMARY: |runtime error: |==[0-9]+==.*(Sanitizer|deadly|out-of-memory|timeout)' "$log" | head -5
-    echo "fuzz: $t: findings in $findings/, log $log"
-    status=1
-  fi
+  {
+    echo "fuzz: $t: ${seconds} s, $runs inputs, coverage $cov edges, corpus $(ls "$corpus" | wc -l) files, findings $found (exit $rc)"
+    if [ "$rc" != 0 ] || [ "$found" != 0 ]; then
+      grep -E 'ERROR: |SUMMARY: |runtime error: |==[0-9]+==.*(Sanitizer|deadly|out-of-memory|timeout)' "$log" | head -5
+      echo "fuzz: $t: findings in $findings/, log $log"
+    fi
+  } > "$build/fuzz-$t.summary"
+  [ "$rc" = 0 ] && [ "$found" = 0 ]
+}
+
+# Each target is one process (libFuzzer runs single-threaded), so as many run at once as there
+# are cores (VFD_FUZZ_PARALLEL): every target still gets its full time, in 1/cores of the wall.
+parallel="${VFD_FUZZ_PARALLEL:-$(nproc)}"
+pids=()
+for t in "${targets[@]}"; do
+  while (($(jobs -rp | wc -l) >= parallel)); do wait -n || true; done
+  fuzz_one "$t" &
+  pids+=($!)
+done
+status=0
+for i in "${!targets[@]}"; do
+  wait "${pids[$i]}" || status=1
+  cat "$build/fuzz-${targets[$i]}.summary"
 done
 echo "fuzz: $([ $status = 0 ] && echo ok || echo FINDINGS) ($(($(date +%s) - start)) s in all)"
 exit $status

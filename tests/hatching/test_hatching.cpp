@@ -171,7 +171,10 @@ TEST(Hatching, NoStreaksCrossTheSilhouette) {
     h.still();
     return std::make_pair(h.texture(), h.gbuffer());
   };
-  const auto [base, g] = textureOf(scene.field(Vec3::UnitY(), Vec3::UnitX()));
+  // Not a structured binding: clang 14 (the style check's parser) cannot capture one in a lambda.
+  const auto base_and_gbuffer = textureOf(scene.field(Vec3::UnitY(), Vec3::UnitX()));
+  const auto& base = base_and_gbuffer.first;
+  const auto& g = base_and_gbuffer.second;
   const auto other_sphere = textureOf(scene.field(Vec3::UnitX(), Vec3::UnitX())).first;
   const auto other_plane = textureOf(scene.field(Vec3::UnitY(), Vec3(1, 1, 0))).first;
   auto onSphere = [&](int k) { return g.face[k] >= scene.plane_faces; };
