@@ -152,8 +152,38 @@ int writeAll(WriteState* s, std::FILE* out, const Header* h, png_bytep row, RowS
 
 }  // namespace
 
+namespace {
+
+/// Throws when a chunk other than IDAT declares more bytes than the file has left. libpng
+/// allocates an ancillary chunk's declared length before reading it, and Debian's libpng sets
+/// no limit on that (png_set_chunk_malloc_max does not reach tEXt), so a 10 KB file declaring a
+/// 1.8 GB tEXt chunk made it allocate 1.8 GB (a fuzzing finding, now
+/// tests/data/bad/images/huge_text_chunk.png). IDAT is streamed, and a short one is libpng's
+/// usual "truncated" error, so the walk stops there when it is cut off.
+void checkChunkLengths(const std::uint8_t* data, std::size_t size) {
+  std::size_t pos = 8;  // after the signature
+  while (size - pos >= 12) {
+    const std::uint32_t length = (std::uint32_t{data[pos]} << 24) |
+                                 (std::uint32_t{data[pos + 1]} << 16) |
+                                 (std::uint32_t{data[pos + 2]} << 8) | data[pos + 3];
+    const bool idat = std::memcmp(data + pos + 4, "IDAT", 4) == 0;
+    if (length > size - pos - 12) {
+      if (idat) return;
+      throw DecodeError(true, "a " + std::string(reinterpret_cast<const char*>(data + pos + 4), 4) +
+                                  " chunk declares " + std::to_string(length) +
+                                  " bytes, the file has " + std::to_string(size - pos - 12) +
+                                  " left");
+    }
+    if (std::memcmp(data + pos + 4, "IEND", 4) == 0) return;
+    pos += 12 + std::size_t{length};
+  }
+}
+
+}  // namespace
+
 Header decodePng(const std::uint8_t* data, std::size_t size, const DecodeLimits& limits,
                  RowSink sink, void* context) {
+  if (size > 8) checkChunkLengths(data, size);
   ReadState s;
   s.data = data;
   s.size = size;

@@ -31,7 +31,9 @@ struct BadImage {
 //   text_file.*: a few words of ASCII; random_bytes.png: 2 KiB of noise;
 //   corrupt_scan.jpg: 60 bytes of entropy-coded data scrambled;
 //   bmp_named.png: a valid BMP named .png; unsupported_format.gif: a valid GIF;
-//   unknown_extension.xyz / no_extension: a valid PNG under a wrong name.
+//   unknown_extension.xyz / no_extension: a valid PNG under a wrong name;
+//   huge_text_chunk.png: found by scripts/fuzz.sh (image target): a 64x64 PNG whose second
+//   tEXt chunk declares 1.8 GB in a 10 KB file (libpng allocated it before reading).
 const BadImage kCorpus[] = {
     {"zero_byte.png", Kind::InvalidInput, "empty file (0 bytes)", false},
     {"text_file.png", Kind::InvalidInput, "not a valid PNG file", false},
@@ -39,6 +41,7 @@ const BadImage kCorpus[] = {
     {"truncated_header.png", Kind::InvalidInput, "not a valid PNG file", false},
     {"zero_width.png", Kind::InvalidInput, "not a valid PNG file", false},
     {"truncated_data.png", Kind::Io, "truncated or damaged", true},
+    {"huge_text_chunk.png", Kind::InvalidInput, "a tEXt chunk declares 1845493760 bytes", false},
     {"corrupt_data.png", Kind::Io, "CRC error", true},
     {"bmp_named.png", Kind::InvalidInput, "not a valid PNG file (its content is bmp)", false},
     {"text_file.jpg", Kind::InvalidInput, "not a valid JPEG file", false},
