@@ -6,15 +6,13 @@
 #include <string>
 #include <thread>
 
-#include "lowbias_hash.hpp"
 #include "vfd/core/utilities/errors.hpp"
+#include "vfd/core/utilities/hash.hpp"
 #include "vfd/core/utilities/parallel.hpp"
 
 namespace vfd {
 
 namespace {
-
-using hatching_detail::lowbiasHash;
 
 void checkOptions(const IbfvOptions& o) {
   auto bad = [](const std::string& what) { throw InvalidInputError("ibfv: " + what); };

@@ -3,13 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "lowbias_hash.hpp"
+#include "vfd/core/utilities/hash.hpp"
 
 namespace vfd {
 
 namespace {
-
-using hatching_detail::lowbiasHash;
 
 double lattice(std::int64_t x, std::int64_t y, std::uint32_t seed) {
   const std::uint32_t h =

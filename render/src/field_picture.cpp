@@ -5,16 +5,14 @@
 #include <string>
 #include <vector>
 
-#include "noise_hash.hpp"
 #include "vfd/core/field/sample_grid.hpp"
 #include "vfd/core/utilities/errors.hpp"
+#include "vfd/core/utilities/hash.hpp"
 #include "vfd/core/utilities/parallel.hpp"
 
 namespace vfd {
 
 namespace {
-
-using render_detail::noiseHash;
 
 struct DirGrid {
   int w = 0, h = 0;
@@ -270,13 +268,13 @@ Image fieldPicture(const VectorField& field, const FieldTopology& topology,
 
   // Noise: one value per noise cell, hashed from the seed and cell index.
   const double cell = std::max(options.noise_size, 1e-3);
-  const std::uint32_t seed_hash = noiseHash(options.seed);
+  const std::uint32_t seed_hash = lowbiasHash(options.seed);
   auto noiseAt = [&](float x, float y) {
     const auto cx =
         static_cast<std::uint32_t>(static_cast<std::int64_t>(std::floor(x / cell)) & 0xffff);
     const auto cy =
         static_cast<std::uint32_t>(static_cast<std::int64_t>(std::floor(y / cell)) & 0xffff);
-    const std::uint32_t h = noiseHash((cx | (cy << 16)) ^ seed_hash);
+    const std::uint32_t h = lowbiasHash((cx | (cy << 16)) ^ seed_hash);
     return static_cast<float>(h >> 8) * (1.0f / 16777216.0f);
   };
 

@@ -4,14 +4,13 @@
 #include <cmath>
 #include <string>
 
-#include "noise_hash.hpp"
 #include "vfd/core/utilities/errors.hpp"
+#include "vfd/core/utilities/hash.hpp"
 #include "vfd/render/field_picture.hpp"
 
 namespace vfd {
 
 namespace {
-using render_detail::noiseHash;
 
 struct Canvas {
   Image& img;
@@ -79,7 +78,7 @@ Image meshFieldPicture(const VectorField& field, const FieldTopology& topology,
     const double len = v.norm();
     if (len > 0) dir[k] = v / len;
     noise[k] =
-        static_cast<float>(noiseHash(static_cast<std::uint32_t>(k) * 2654435761U ^ o.seed) >> 8) /
+        static_cast<float>(lowbiasHash(static_cast<std::uint32_t>(k) * 2654435761U ^ o.seed) >> 8) /
         16777216.0f;
   }
   // Line integral convolution along the projected field (box kernel, forward
