@@ -138,17 +138,19 @@ Hatcher::Hatcher(const VectorField& field, const HatchOptions& o) : s_(std::make
     s.cross_forward = advectionMap(g2, 1.0, cross);
     s.cross_backward = advectionMap(g2, -1.0, cross);
   }
-  s.unlit = unlitAmount(field.mesh(), s.camera, s.g);
+  s.unlit = unlitAmount(field.mesh(), s.camera, s.g, o.threads);
   s.tone.resize(s.unlit.size());
   for (size_t k = 0; k < s.unlit.size(); ++k)
     s.tone[k] = s.g.face[k] >= 0 ? static_cast<float>(toneOf(s.unlit[k], s.style.tone)) : 0.0f;
   FeatureLineOptions lines;
   lines.radius = s.style.line_radius;
+  lines.threads = o.threads;
   s.lines = featureLines(s.g, lines);
   PaperGrainOptions grain;
   grain.scale = s.style.grain_scale;
   grain.seed = o.seed * 2654435761U + 7;
-  s.grain = paperGrain(o.width, o.height, grain);
+  grain.threads = o.threads;
+  s.grain = paperGrain(s.g, grain);  // read on covered pixels only
 }
 
 Hatcher::~Hatcher() = default;

@@ -223,12 +223,34 @@ std::vector<float> IbfvTexture::texture() const {
 
 std::vector<float> ibfvStill(const AdvectionMap& forward, const AdvectionMap& backward, int steps,
                              const IbfvOptions& options) {
-  IbfvTexture f(forward, options), b(backward, options);
-  f.advance(steps);
-  b.advance(steps);
-  std::vector<float> out = f.texture();
-  const std::vector<float> back = b.texture();
-  for (size_t k = 0; k < out.size(); ++k) out[k] = 0.5f * (out[k] + back[k]);
+  // The two directions are independent: with two or more workers each runs
+  // on its own half of them (no barrier between the two), and each texture
+  // is the same for any thread count.
+  const int workers = resolveThreads(options.threads);
+  IbfvOptions half = options;
+  half.threads = std::max(1, workers / 2);
+  IbfvTexture f(forward, half), b(backward, half);
+  if (workers >= 2) {
+    std::thread other([&] { b.advance(steps); });
+    f.advance(steps);
+    other.join();
+  } else {
+    f.advance(steps);
+    b.advance(steps);
+  }
+  if (forward.width != backward.width || forward.height != backward.height)
+    throw InvalidInputError("ibfv: the two maps are of different pictures");
+  // Off the surface both textures hold 0 (their border and uncovered pixels
+  // are never written), so the mean is taken over every pixel.
+  const int W = forward.width, H = forward.height, Wp = W + 2;
+  std::vector<float> out(static_cast<size_t>(W) * H);
+  const std::vector<float>& fa = f.values();
+  const std::vector<float>& ba = b.values();
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const size_t p = static_cast<size_t>(y + 1) * Wp + x + 1;
+      out[static_cast<size_t>(y) * W + x] = 0.5f * (fa[p] + ba[p]);
+    }
   return out;
 }
 

@@ -12,7 +12,10 @@
 
 #include "hatching/hatch_test_util.hpp"
 #include "vfd/core/utilities/errors.hpp"
+#include "vfd/hatching/feature_lines.hpp"
 #include "vfd/hatching/hatching.hpp"
+#include "vfd/hatching/paper_grain.hpp"
+#include "vfd/hatching/tone.hpp"
 
 namespace vfd {
 namespace {
@@ -255,6 +258,37 @@ TEST(Hatching, SameSeedSameBytesForAnyThreads) {
   }
   o.seed = 2;
   EXPECT_NE(hatch(field, o).pixels, a.pixels);
+}
+
+// The preparation's parts run in parallel and grain is made only where
+// graphite can land: the same values as the serial, whole-picture versions.
+TEST(Hatching, PreparationIsTheSameForAnyThreads) {
+  auto sphere = std::make_shared<const Mesh>(makeIcosphere(1.0, 3));
+  const GBuffer g = rasterize(*sphere, makeCamera(*sphere, 170, 150), 1);
+  PaperGrainOptions grain;
+  grain.seed = 9;
+  const std::vector<float> whole = paperGrain(g.width, g.height, grain);
+  FeatureLineOptions lines;
+  lines.radius = 1.5;
+  const std::vector<float> lines1 = featureLines(g, lines);
+  const std::vector<float> unlit1 = unlitAmount(*sphere, makeCamera(*sphere, 170, 150), g, 1);
+  int covered = 0, on_lines = 0;
+  for (int threads : {1, 2, 3}) {
+    grain.threads = threads;
+    lines.threads = threads;
+    const std::vector<float> on = paperGrain(g, grain);
+    for (size_t k = 0; k < on.size(); ++k) {
+      ASSERT_EQ(on[k], g.face[k] >= 0 ? whole[k] : 0.0f) << k;
+      covered += g.face[k] >= 0;
+    }
+    EXPECT_EQ(paperGrain(g.width, g.height, grain), whole);
+    const std::vector<float> l = featureLines(g, lines);
+    EXPECT_EQ(l, lines1);
+    for (float v : l) on_lines += v > 0;
+    EXPECT_EQ(unlitAmount(*sphere, makeCamera(*sphere, 170, 150), g, threads), unlit1);
+  }
+  EXPECT_GT(covered, 3 * 5000);
+  EXPECT_GT(on_lines, 3 * 300);  // the outline, about two pixels wide
 }
 
 /// Share of covered pixels whose darkness is between 15% and 85% of the medium.

@@ -102,6 +102,47 @@ TEST(Rasterizer, GBufferFieldIsTheProjectedSurfaceField) {
   EXPECT_GT(checked, 1000);
 }
 
+// Rasterising by bands of rows on several threads gives the serial scan's
+// G-buffer bit for bit (faces crossing band borders, ties to the lower id),
+// and the per-pixel field is exactly the projected Eq. 10 value, on meshes
+// with linear faces (plane) and without (sphere).
+TEST(Rasterizer, SameGBufferForAnyThreadCount) {
+  auto sphere = std::make_shared<const Mesh>(subdivide(makeIcosphere(1.0, 3), 1).mesh);
+  auto plane = std::make_shared<const Mesh>(makePlaneGrid(2.0, 2.0, 40, 40));
+  for (const auto& mesh : {sphere, plane}) {
+    std::vector<Vec2> values(mesh->numVertices());
+    for (int v = 0; v < mesh->numVertices(); ++v)
+      values[v] = mesh->vertexFrame(v).toLocal(Vec3(0.3, 1.0, 0.2).cross(mesh->position(v)) +
+                                               Vec3(0.5, 0, 0));
+    const VectorField field(mesh, values);
+    CameraOptions o;
+    o.azimuth = 0.3;
+    o.elevation = 0.2;
+    const Camera cam = makeCamera(*mesh, 203, 157, o);
+    const GBuffer a = rasterize(field, cam, 1);
+    for (int threads : {2, 3}) {
+      const GBuffer b = rasterize(field, cam, threads);
+      EXPECT_EQ(a.face, b.face);
+      EXPECT_EQ(a.depth, b.depth);
+      EXPECT_EQ(a.bary, b.bary);
+      EXPECT_EQ(a.normal, b.normal);
+      EXPECT_EQ(a.field, b.field);
+    }
+    int covered = 0;
+    for (size_t k = 0; k < a.face.size(); ++k) {
+      if (a.face[k] < 0) {
+        EXPECT_EQ(a.field[k], Vec2::Zero());
+        EXPECT_EQ(a.bary[k], Vec3::Zero());
+        continue;
+      }
+      ++covered;
+      const SurfacePoint sp{a.face[k], a.bary[k]};
+      ASSERT_EQ(a.field[k], cam.projectVector(sp.position(*mesh), field.evaluateWorld(sp)));
+    }
+    EXPECT_GT(covered, 5000);
+  }
+}
+
 // The nearer of two overlapping triangles wins, whatever the drawing order.
 TEST(Rasterizer, NearerFaceWinsAndViewDirectionsFollowAzimuth) {
   std::vector<Vec3> p = {{-1, -1, 0},   {1, -1, 0},   {0, 1, 0},

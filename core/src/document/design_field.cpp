@@ -198,7 +198,9 @@ DesignedField buildMeshDesignField(const Design& design, std::shared_ptr<const M
     se.vector = b.vector;
     elements.push_back(se);
   }
-  PolarMapper mapper(mesh, options.polar_map);
+  PolarMapOptions polar = options.polar_map;
+  if (polar.threads == 0) polar.threads = options.threads;  // the caller's budget
+  PolarMapper mapper(mesh, polar);
   out.mesh = mesh;
   out.field = surfaceDesignField(mapper, elements);
   out.frame = Frame{};

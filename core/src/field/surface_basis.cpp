@@ -1,9 +1,13 @@
 #include "vfd/core/field/surface_basis.hpp"
 
 #include <Eigen/Geometry>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <mutex>
 #include <string>
+#include <thread>
 
 #include "vfd/core/utilities/errors.hpp"
 #include "vfd/core/utilities/parallel.hpp"
@@ -38,18 +42,49 @@ VectorField surfaceDesignField(const PolarMapper& mapper,
                                const std::vector<SurfaceElement>& elements,
                                const ProgressFn& progress) {
   const Mesh& m = mapper.mesh();
-  std::vector<Vec2> sum(m.numVertices(), Vec2::Zero());
-  for (size_t i = 0; i < elements.size(); ++i) {
-    const SurfaceElement& e = elements[i];
-    if (e.at.face < 0 || e.at.face >= m.numFaces())
+  for (size_t i = 0; i < elements.size(); ++i)
+    if (elements[i].at.face < 0 || elements[i].at.face >= m.numFaces())
       throw InvalidInputError("surface design: element " + std::to_string(i) + " has face " +
-                              std::to_string(e.at.face) + " outside [0, " +
+                              std::to_string(elements[i].at.face) + " outside [0, " +
                               std::to_string(m.numFaces()) + ")");
-    const std::vector<Vec2> w =
-        surfaceBasisField(mapper.compute(e.at), e, mapper.options().threads);
-    for (int v = 0; v < m.numVertices(); ++v) sum[v] += w[v];
-    report(progress, static_cast<double>(i + 1) / elements.size(), "basis fields");
+  // The elements' polar maps are independent (the mapper is read-only): with
+  // several workers each takes whole elements, one inner thread apiece, and
+  // the basis fields are summed in element order afterwards, so the sum does
+  // not depend on the thread count.
+  const int threads = mapper.options().threads;
+  const int workers = std::min(resolveThreads(threads), static_cast<int>(elements.size()));
+  std::vector<std::vector<Vec2>> fields(elements.size());
+  std::mutex reporting;
+  size_t finished = 0;
+  std::exception_ptr failure;
+  std::atomic<size_t> next{0};
+  auto work = [&](int inner) {
+    for (size_t i; (i = next.fetch_add(1)) < elements.size();) {
+      try {
+        const SurfaceElement& e = elements[i];
+        fields[i] = surfaceBasisField(mapper.compute(e.at), e, inner);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(reporting);
+        if (!failure) failure = std::current_exception();
+        return;
+      }
+      const std::lock_guard<std::mutex> lock(reporting);
+      ++finished;
+      report(progress, static_cast<double>(finished) / elements.size(), "basis fields");
+    }
+  };
+  if (workers <= 1) {
+    work(threads);
+  } else {
+    std::vector<std::thread> pool;
+    for (int w = 1; w < workers; ++w) pool.emplace_back(work, 1);
+    work(1);
+    for (auto& t : pool) t.join();
   }
+  if (failure) std::rethrow_exception(failure);
+  std::vector<Vec2> sum(m.numVertices(), Vec2::Zero());
+  for (const std::vector<Vec2>& w : fields)
+    for (int v = 0; v < m.numVertices(); ++v) sum[v] += w[v];
   return VectorField(mapper.meshPtr(), std::move(sum));
 }
 

@@ -177,6 +177,39 @@ TEST(SurfaceField, ThreeRegularElementsOnTorusAreSingularityFree) {
   EXPECT_TRUE(idx.singular_faces.empty()) << idx.singular_faces.size() << " singular faces";
 }
 
+// The elements' polar maps run concurrently when there are workers to spare;
+// the summed field is bit-for-bit the same for any thread count (a source, a
+// centre and two regular elements: maps of both kinds).
+TEST(SurfaceField, SameFieldForAnyThreadCount) {
+  auto mesh = std::make_shared<Mesh>(makeTorus(1.0, 0.35, 48, 24));
+  std::vector<SurfaceElement> els;
+  for (int k = 0; k < 2; ++k) {
+    const double a = 2 * kPi * k / 3;
+    els.push_back(regular(*mesh, Vec3(1.35 * std::cos(a), 1.35 * std::sin(a), 0),
+                          Vec3(-std::sin(a), std::cos(a), 0), 1.0));
+  }
+  els.push_back(singular(*mesh, ElementType::Source, Vec3(-1.35, 0, 0), 2.0));
+  els.push_back(singular(*mesh, ElementType::CwCenter, Vec3(0, -1.35, 0), 2.0));
+  std::vector<std::vector<Vec2>> results;
+  for (int threads : {1, 2, 3}) {
+    PolarMapOptions o;
+    o.threads = threads;
+    const PolarMapper mapper(mesh, o);
+    results.push_back(surfaceDesignField(mapper, els).values());
+  }
+  ASSERT_EQ(results[0].size(), static_cast<size_t>(mesh->numVertices()));
+  EXPECT_EQ(results[0], results[1]);
+  EXPECT_EQ(results[0], results[2]);
+  // And it is the sum of the elements' basis fields taken one at a time.
+  const PolarMapper serial(mesh);
+  std::vector<Vec2> sum(mesh->numVertices(), Vec2::Zero());
+  for (const SurfaceElement& e : els) {
+    const std::vector<Vec2> w = surfaceBasisField(serial.compute(e.at), e, 1);
+    for (int v = 0; v < mesh->numVertices(); ++v) sum[v] += w[v];
+  }
+  EXPECT_EQ(results[0], sum);
+}
+
 // Fig. 14 right: a clockwise and a counter-clockwise center on the (4-fold
 // subdivided) torus: both appear at their elements with their rotation sense,
 // with two saddles between them; the index sum is 0.

@@ -18,6 +18,8 @@ struct FeatureLineOptions {
   double crease_angle = 1.05;
   /// Line half-width in pixels (0.5 = one pixel wide).
   double radius = 0.5;
+  /// Worker threads (0 = all cores); the lines do not depend on it.
+  int threads = 1;
 };
 
 /// Line coverage per pixel in [0, 1], width x height row-major, 0 off the surface.

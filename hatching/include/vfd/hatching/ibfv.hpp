@@ -91,6 +91,8 @@ class IbfvTexture {
   int time() const { return time_; }
   /// The texture, width x height row-major, values in [0, 1], 0 off the surface.
   std::vector<float> texture() const;
+  /// The texture with its zero border, (width + 2) x (height + 2) row-major.
+  const std::vector<float>& values() const { return a_; }
 
  private:
   const AdvectionMap* map_;

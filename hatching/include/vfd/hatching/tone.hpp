@@ -24,8 +24,9 @@ struct ToneOptions {
 Vec3 keyLight(const Camera& camera);
 
 /// Per pixel 1 - N.L in [0, 2] (N interpolated, facing the camera), 0 where
-/// no surface.
-std::vector<float> unlitAmount(const Mesh& mesh, const Camera& camera, const GBuffer& g);
+/// no surface. Independent of `threads` (0 = all cores).
+std::vector<float> unlitAmount(const Mesh& mesh, const Camera& camera, const GBuffer& g,
+                               int threads = 1);
 
 /// Tone in [0, 1] of 1 - N.L (`unlit`): lightest + (darkest - lightest) *
 /// S(unlit / 2) with S(u) = u^c / (u^c + (1 - u)^c), c = contrast; strictly

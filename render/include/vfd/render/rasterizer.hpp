@@ -68,9 +68,10 @@ struct GBuffer {
 };
 
 /// Rasterises every face (pixel centres sampled; a pixel takes the nearest
-/// face, ties to the lower face id), single-threaded and therefore bit-for-bit
-/// deterministic.
-GBuffer rasterize(const Mesh& mesh, const Camera& camera);
+/// face, ties to the lower face id). Parallel over bands of rows, each pixel
+/// seeing its faces in increasing id, so the result is bit-for-bit the same
+/// for any `threads` (0 = all cores).
+GBuffer rasterize(const Mesh& mesh, const Camera& camera, int threads = 1);
 
 /// rasterize(field.mesh(), camera) plus GBuffer::field: the field evaluated
 /// at each visible point (Eq. 10) and projected into the image. Per pixel
