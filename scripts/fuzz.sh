@@ -5,6 +5,8 @@
 #   scripts/fuzz.sh [BUILD_DIR] [SECONDS]      (defaults: build-fuzz, 60 per target)
 #   VFD_FUZZ_TARGETS="mesh_obj design"         only these targets
 #   VFD_FUZZ_JOBS                              parallel build jobs (default: nproc)
+#   VFD_FUZZ_SEED                              libFuzzer's seed (default 1: a CI finding
+#                                              reproduces with the same seed and time)
 #
 # Seeds: fuzz/corpus/<target> and the matching files of the bad-input corpus (tests/data/bad);
 # what a run adds to the corpus stays in BUILD_DIR/corpus/<target> (reused by the next run there).
@@ -53,7 +55,7 @@ fuzz_one() {
   cp -n fuzz/corpus/"$t"/* "$corpus"/ 2> /dev/null || true
   seeds_of "$t" | while read -r f; do cp -n "$f" "$corpus/seed_$(basename "$f")"; done
   "$build/fuzz/vfd_fuzz_$t" "$corpus" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-    -malloc_limit_mb=2048 -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings/" \
+    -malloc_limit_mb=2048 -max_len=65536 -seed="${VFD_FUZZ_SEED:-1}" -print_final_stats=1 -artifact_prefix="$findings/" \
     > "$log" 2>&1 || rc=$?
   runs=$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$' || echo "?")
   cov=$(grep -oE 'cov: [0-9]+' "$log" | tail -1 | grep -oE '[0-9]+' || echo "?")

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <fstream>
 #include <initializer_list>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -339,6 +340,7 @@ Image readForeign(const fs::path& path, Format expected) {
 struct FloatRows {
   Image* image;
   std::size_t row_samples;
+  std::size_t total_samples;  // the whole image's, from the header
   int bits;
   float table[256];
 };
@@ -346,7 +348,12 @@ struct FloatRows {
 void toFloatRow(void* context, int y, const void* row) {
   auto* s = static_cast<FloatRows*>(context);
   std::vector<float>& pixels = s->image->pixels;
-  pixels.resize((std::size_t(y) + 1) * s->row_samples);  // within capacity: cannot throw
+  const std::size_t end = (std::size_t(y) + 1) * s->row_samples;
+  // Growth past the initial reserve doubles, and stops exactly at the whole
+  // image, so a complete image never holds more than it needs.
+  if (end > pixels.capacity())
+    pixels.reserve(std::min(s->total_samples, std::max(end, 2 * pixels.capacity())));
+  pixels.resize(end);
   float* out = pixels.data() + std::size_t(y) * s->row_samples;
   if (s->bits == 8) {
     const auto* in = static_cast<const std::uint8_t*>(row);
@@ -381,8 +388,10 @@ codec::Header decodeBuiltin(Format format, Format expected, const std::uint8_t* 
   image->height = header.height;
   image->channels = header.channels;
   image->encoding = header.encoding;
-  image->pixels.reserve(std::size_t(header.width) * header.height * header.channels);
-  FloatRows rows{image, std::size_t(header.width) * header.channels, header.bits, {}};
+  const std::size_t total = std::size_t(header.width) * header.height * header.channels;
+  // A PNG's size was checked against what zlib can expand (decodePng).
+  image->pixels.reserve(format == Format::PNG ? total : images_detail::initialReserve(total, size));
+  FloatRows rows{image, std::size_t(header.width) * header.channels, total, header.bits, {}};
   for (int v = 0; v < 256; ++v) rows.table[v] = v / 255.0f;
   try {
     decode(toFloatRow, &rows);
@@ -394,7 +403,7 @@ codec::Header decodeBuiltin(Format format, Format expected, const std::uint8_t* 
                   ": cannot read the pixel data, the file is truncated or damaged (" +
                   detail(e.what(), path) + ")");
   }
-  if (image->pixels.size() != image->pixels.capacity())
+  if (image->pixels.size() != total)
     throw IoError(path.string() + ": cannot read the pixel data (rows missing)");
   return header;
 }
@@ -506,6 +515,16 @@ const char* toString(BitDepth depth) {
 }
 
 namespace images_detail {
+
+std::size_t initialReserve(std::size_t totalSamples, std::size_t fileBytes) {
+  constexpr std::size_t kSamplesPerByte = 256;
+  constexpr std::size_t kSmallImage = std::size_t(4) << 20;  // 4M samples, 16 MB
+  const std::size_t plausible =
+      fileBytes > (std::numeric_limits<std::size_t>::max() - kSmallImage) / kSamplesPerByte
+          ? totalSamples
+          : fileBytes * kSamplesPerByte + kSmallImage;
+  return std::min(totalSamples, plausible);
+}
 
 Image decodeImage(const std::uint8_t* data, std::size_t size, const fs::path& name,
                   const codec::DecodeLimits& limits) {

@@ -33,7 +33,9 @@ struct BadImage {
 //   bmp_named.png: a valid BMP named .png; unsupported_format.gif: a valid GIF;
 //   unknown_extension.xyz / no_extension: a valid PNG under a wrong name;
 //   huge_text_chunk.png: found by scripts/fuzz.sh (image target): a 64x64 PNG whose second
-//   tEXt chunk declares 1.8 GB in a 10 KB file (libpng allocated it before reading).
+//   tEXt chunk declares 1.8 GB in a 10 KB file (libpng allocated it before reading);
+//   huge_dimensions.jpg: found by scripts/fuzz.sh: a 16x12 JPEG whose header claims
+//   14300x14300 (the whole 2.4 GB float image was reserved before the first row failed).
 const BadImage kCorpus[] = {
     {"zero_byte.png", Kind::InvalidInput, "empty file (0 bytes)", false},
     {"text_file.png", Kind::InvalidInput, "not a valid PNG file", false},
@@ -48,6 +50,7 @@ const BadImage kCorpus[] = {
     {"corrupt_scan.jpg", Kind::Io, "Corrupt JPEG data", true},
     {"truncated_header.jpg", Kind::InvalidInput, "not a valid JPEG file", false},
     {"truncated_data.jpg", Kind::Io, "Premature end of JPEG file", true},
+    {"huge_dimensions.jpg", Kind::Io, "truncated or damaged", true},
     {"text_file.tif", Kind::InvalidInput, "not a valid TIFF file", false},
     {"truncated_data.tif", Kind::Io, "truncated or damaged", true},
     {"text_file.exr", Kind::InvalidInput, "not a valid OpenEXR file", false},

@@ -167,6 +167,8 @@ struct JpegLayout {
   bool progressive = false;
   int restart_rows = 0;
   int h_sampling = 2, v_sampling = 2;  // luma sampling factors
+  bool arithmetic = false;             // arithmetic coding instead of Huffman
+  bool flat = false;                   // every sample 128 instead of a pattern
 };
 
 void writeJpeg(const fs::path& file, const JpegLayout& l, int width, int height) {
@@ -189,6 +191,7 @@ void writeJpeg(const fs::path& file, const JpegLayout& l, int width, int height)
     c.comp_info[0].v_samp_factor = l.v_sampling;
   }
   if (l.progressive) jpeg_simple_progression(&c);
+  c.arith_code = l.arithmetic ? TRUE : FALSE;
   c.restart_in_rows = l.restart_rows;
   jpeg_start_compress(&c, TRUE);
   std::vector<JSAMPLE> row(static_cast<size_t>(width) * l.components);
@@ -196,7 +199,8 @@ void writeJpeg(const fs::path& file, const JpegLayout& l, int width, int height)
     for (int x = 0; x < width; ++x)
       for (int k = 0; k < l.components; ++k)
         row[x * l.components + k] =
-            static_cast<JSAMPLE>((x * (3 + k) + y * (5 - k) + ((x ^ y) & 15) * 9) & 0xff);
+            l.flat ? JSAMPLE(128)
+                   : static_cast<JSAMPLE>((x * (3 + k) + y * (5 - k) + ((x ^ y) & 15) * 9) & 0xff);
     JSAMPROW r = row.data();
     jpeg_write_scanlines(&c, &r, 1);
   }
@@ -215,6 +219,7 @@ TEST(CodecParity, JpegInEveryLayoutDecodesAsOpenImageIODecodesIt) {
       {"rgb_stored", 3, JCS_RGB, false, 0, 1, 1},
       {"cmyk", 4, JCS_CMYK, false, 0, 1, 1},
       {"ycck_progressive", 4, JCS_YCCK, true, 0, 2, 2},
+      {"ycc420_arithmetic", 3, JCS_YCbCr, false, 0, 2, 2, true},
   };
   test::TempDir dir;
   for (const JpegLayout& layout : layouts) {
@@ -256,6 +261,41 @@ TEST(CodecParity, DamagedFilesWhoseHeaderReadsFailAsBefore) {
   }
 }
 
+TEST(CodecParity, ASmallJpegClaimingAHugeImageReservesLittleBeforeItsRows) {
+  // huge_dimensions.jpg: a 16 x 12 JPEG's header rewritten to 14300 x 14300
+  // (613M samples, under the 2^30 limit; 2.4 GB as floats). Found by
+  // scripts/fuzz.sh (image target) as an out-of-memory before the first row.
+  constexpr std::size_t kHuge = std::size_t(14300) * 14300 * 3;
+  EXPECT_EQ(images_detail::initialReserve(kHuge, 862), 862u * 256 + (std::size_t(4) << 20));
+  // A photograph's file holds far more than 1 byte per 256 samples: all of it
+  // is reserved at once (1280 x 850 RGB in 150 KB; 4K in 2 MB).
+  EXPECT_EQ(images_detail::initialReserve(1280 * 850 * 3, 150000), 1280u * 850 * 3);
+  EXPECT_EQ(images_detail::initialReserve(3840 * 2160 * 3, 2000000), 3840u * 2160 * 3);
+  // Tiny images are reserved whole whatever their file's size.
+  EXPECT_EQ(images_detail::initialReserve(64 * 64 * 3, 10), 64u * 64 * 3);
+  EXPECT_EQ(images_detail::initialReserve(kHuge, std::size_t(-1)), kHuge);  // no overflow
+  const fs::path file = test::testData() / "bad" / "images" / "huge_dimensions.jpg";
+  EXPECT_THROW(readImage(file), IoError);
+}
+
+TEST(CodecParity, AJpegThatGrowsPastItsReserveDecodesWhole) {
+  // A flat grey JPEG, arithmetic-coded, holds far more than 256 samples per
+  // byte, so its buffer grows row by row past the initial reserve: every row
+  // must still arrive, and exactly the image's samples be held.
+  test::TempDir dir;
+  JpegLayout layout{"flat", 1, JCS_GRAYSCALE};
+  layout.arithmetic = true;
+  layout.flat = true;
+  writeJpeg(dir / "flat.jpg", layout, 3072, 3072);
+  const std::size_t samples = std::size_t(3072) * 3072;
+  const std::size_t bytes = fs::file_size(dir / "flat.jpg");
+  ASSERT_LT(images_detail::initialReserve(samples, bytes), samples) << bytes << " bytes";
+  const Image back = readImage(dir / "flat.jpg");
+  EXPECT_EQ(back.width, 3072);
+  EXPECT_EQ(back.pixels.size(), samples);
+  EXPECT_EQ(back.pixels.capacity(), samples);
+  EXPECT_EQ(back.pixels, std::vector<float>(samples, 128.0f / 255.0f));
+}
 TEST(CodecParity, WhatWeWriteOpenImageIOReadsTheSame) {
   test::TempDir dir;
   for (int channels = 1; channels <= 4; ++channels)
