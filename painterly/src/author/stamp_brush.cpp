@@ -125,28 +125,32 @@ StampRows buildStampRows(std::vector<Stamp>& stamps, std::vector<Stamp>& scratch
       for (; k > 0 && a[k - 1].x > v.x; --k) a[k] = a[k - 1];
       a[k] = v;
     }
-    const size_t rowRuns = runs.size();
-    table[i].first = static_cast<std::int32_t>(rowRuns - runBase);
+    table[i].first = static_cast<std::int32_t>(runs.size() - runBase);
     table[i].x0 = StampRow::kEmptyX0;
     table[i].x1 = StampRow::kEmptyX1;
+    if (n == 0) continue;
+    // The row's runs; only a row of two or more keeps them (one run is the hull).
+    const size_t rowRuns = runs.size();
+    int x0 = a[0].x, x1 = a[0].x;
     for (int j = 0; j < n;) {
-      int x1 = a[j].x;
+      int e = a[j].x;
       int k = j + 1;
-      while (k < n && a[k].x <= x1 + 1) x1 = std::max(x1, a[k++].x);
-      if (runs.size() > rowRuns && a[j].x - runs.back().x1 > 2 * radius) r.simple = false;
-      runs.push_back({a[j].y, a[j].x, x1});
+      while (k < n && a[k].x <= e + 1) e = std::max(e, a[k++].x);
+      if (j > 0) {
+        if (a[j].x - x1 > 2 * radius) r.simple = false;
+        if (runs.size() == rowRuns) runs.push_back({x0, x1});  // the first run, deferred
+        runs.push_back({a[j].x, e});
+      }
+      x1 = e;
       j = k;
     }
-    if (runs.size() > rowRuns) {
-      const int x0 = runs[rowRuns].x0, x1 = runs.back().x1;
-      table[i].x0 = x0;
-      table[i].x1 = x1;
-      r.x_min = std::min(r.x_min, x0);
-      r.x_max = std::max(r.x_max, x1);
-      // Consecutive rows' squares must meet too.
-      if (havePrev && (x0 > prevX1 + 2 * radius || prevX0 > x1 + 2 * radius)) r.simple = false;
-      prevX0 = x0, prevX1 = x1, havePrev = true;
-    }
+    table[i].x0 = x0;
+    table[i].x1 = x1;
+    r.x_min = std::min(r.x_min, x0);
+    r.x_max = std::max(r.x_max, x1);
+    // Consecutive rows' squares must meet too.
+    if (havePrev && (x0 > prevX1 + 2 * radius || prevX0 > x1 + 2 * radius)) r.simple = false;
+    prevX0 = x0, prevX1 = x1, havePrev = true;
   }
   table[rows].first = static_cast<std::int32_t>(runs.size() - runBase);
   return r;
@@ -182,7 +186,7 @@ int smallestKey(const StampStrokeView& s, int radius, int x, int y, int limit, i
     const StampRow& h = s.row[row - y_min];
     if (h.x0 > h.x1) return;
     const int count = s.row[row - y_min + 1].first - h.first;
-    if (count == 1) {
+    if (count == 0) {  // one run: the hull
       const int a = x - std::clamp(x, h.x0, h.x1);
       if (a >= 1 - radius && a <= radius - 1) best = std::min(best, a * (a - 1) + rowTerm);
       return;
@@ -222,9 +226,18 @@ void claimIntervals(const StampStrokeView& s, int radius, int y, int c0, int c1,
     return;
   }
   scratch.clear();
-  for (int i = s.row[r0 - s.rows.y_min].first; i < s.row[r1 - s.rows.y_min + 1].first; ++i) {
-    const int a = std::max(c0, s.runs[i].x0 - radius), b = std::min(c1, s.runs[i].x1 + radius - 1);
+  const auto add = [&](int x0, int x1) {
+    const int a = std::max(c0, x0 - radius), b = std::min(c1, x1 + radius - 1);
     if (a <= b) scratch.emplace_back(a, b);
+  };
+  for (int q = r0; q <= r1; ++q) {
+    const StampRow& h = s.row[q - s.rows.y_min];
+    const int end = s.row[q - s.rows.y_min + 1].first;
+    if (end == h.first) {
+      if (h.x0 <= h.x1) add(h.x0, h.x1);
+    } else {
+      for (int i = h.first; i < end; ++i) add(s.runs[i].x0, s.runs[i].x1);
+    }
   }
   if (scratch.empty()) return;
   // Insertion sort: the runs of a stroke come nearly sorted.

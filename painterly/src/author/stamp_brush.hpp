@@ -28,9 +28,9 @@ struct Stamp {
   int x = 0, y = 0;
 };
 
-/// Stamps x0..x1 of one row y (a stroke's stamps merged per row).
+/// Stamps x0..x1 of one row (a stroke's stamps merged per row).
 struct StampRun {
-  int y = 0, x0 = 0, x1 = 0;
+  int x0 = 0, x1 = 0;
 };
 
 /// The author's limit curve of control points P[0..n): repeated cubic B-spline
@@ -45,9 +45,11 @@ void authorLimitCurve(const Eigen::Vector2d* P, int n, std::vector<Eigen::Vector
 /// Appends the stamp points of a limit curve (consecutive duplicates dropped).
 void appendStamps(const Eigen::Vector2d* limit, int n, std::vector<Stamp>& out);
 
-/// One stamp row of a stroke: its runs are runs[first, next row's first);
-/// [x0, x1] is their hull (kEmptyX0, kEmptyX1 for a row without stamps, so
-/// that it leaves minima and maxima of hulls alone).
+/// One stamp row of a stroke: [x0, x1] is the hull of its runs (kEmptyX0,
+/// kEmptyX1 for a row without stamps, so that it leaves minima and maxima of
+/// hulls alone). A row of one run keeps none (the run is the hull; most rows
+/// are so, and the storage is most of a layer's memory); a row of several
+/// keeps them all, in order, in runs[first, next row's first).
 struct StampRow {
   static constexpr std::int32_t kEmptyX0 = 1 << 29, kEmptyX1 = -(1 << 29);
   std::int32_t first = 0, x0 = kEmptyX0, x1 = kEmptyX1;

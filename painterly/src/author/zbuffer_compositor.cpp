@@ -34,7 +34,9 @@ struct ZState {
   std::vector<std::uint64_t> claim_bits;      // one pixel row's claim
   int words = 0, final_pixels = 0;
 };
-thread_local ZState z;
+// Reached through a local reference in each member: every access to a
+// thread_local of a position-independent library is a call.
+thread_local ZState tls_state;
 
 /// Sets bits [a, b] of a row of words.
 inline void setBits(std::uint64_t* row, int a, int b) {
@@ -71,6 +73,7 @@ ZBufferCompositor::ZBufferCompositor(const CanvasView& canvas, const PixelBox& b
       x1_(box.col_end),
       cols_(box.col_end - box.col_begin),
       tiles_x_((cols_ + kTile - 1) / kTile) {
+  ZState& z = tls_state;
   const int rows = y1_ - y0_;
   const size_t n = static_cast<size_t>(rows) * cols_;
   z.bound.assign(n, std::numeric_limits<std::int32_t>::max());
@@ -91,6 +94,7 @@ ZBufferCompositor::ZBufferCompositor(const CanvasView& canvas, const PixelBox& b
 }
 
 bool ZBufferCompositor::tilesFinal(int xa, int xb, int ya, int yb) const {
+  const ZState& z = tls_state;
   for (int ty = (ya - y0_) / kTile; ty <= (yb - y0_) / kTile; ++ty)
     for (int tx = (xa - x0_) / kTile; tx <= (xb - x0_) / kTile; ++tx) {
       const size_t t = static_cast<size_t>(ty) * tiles_x_ + tx;
@@ -100,10 +104,11 @@ bool ZBufferCompositor::tilesFinal(int xa, int xb, int ya, int yb) const {
 }
 
 bool ZBufferCompositor::done() const {
-  return z.final_pixels == (y1_ - y0_) * cols_;
+  return tls_state.final_pixels == (y1_ - y0_) * cols_;
 }
 
 void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
+  ZState& z = tls_state;
   const int ya = std::max(y0_, s.box.row_begin), yb = std::min(y1_, s.box.row_end);
   const int xa = std::max(x0_, s.box.col_begin), xb = std::min(x1_, s.box.col_end);
   if (ya >= yb || xa >= xb || tilesFinal(xa, xb - 1, ya, yb - 1)) return;
@@ -185,11 +190,15 @@ void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
     const StampRow& h = s.stamps.row[q - sr.y_min];
     if (h.x0 > h.x1) continue;
     std::uint64_t* row = rm + static_cast<size_t>(q - base) * nw;
-    const int end = s.stamps.row[q - sr.y_min + 1].first;
-    for (int i = h.first; i < end; ++i) {
-      const int a = std::max(xa, s.stamps.runs[i].x0 - R),
-                b = std::min(xb - 1, s.stamps.runs[i].x1 + R - 1);
+    const auto add = [&](int x0, int x1) {
+      const int a = std::max(xa, x0 - R), b = std::min(xb - 1, x1 + R - 1);
       if (a <= b) setBits(row, a - x0_ - 64 * wa, b - x0_ - 64 * wa);
+    };
+    const int end = s.stamps.row[q - sr.y_min + 1].first;
+    if (end == h.first) {
+      add(h.x0, h.x1);  // one run: the hull
+    } else {
+      for (int i = h.first; i < end; ++i) add(s.stamps.runs[i].x0, s.stamps.runs[i].x1);
     }
   }
   for (int t = 0, phase = 0; t < T; ++t, phase = phase + 1 == L ? 0 : phase + 1) {
@@ -215,6 +224,7 @@ void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
 }
 
 void ZBufferCompositor::finish() {
+  const ZState& z = tls_state;
   const int R = mask_.radius();
   const int keyLimit = R * R;
   for (int y = y0_; y < y1_; ++y) {
