@@ -751,7 +751,17 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
         const int nb = binStart[b + 1] - binStart[b];
         if (zbufferCompositing) {
           detail::ZBufferCompositor block(view, box, zMask);
-          for (int k = nb - 1; k >= 0 && !block.done(); --k) block.add(sequence[bin[k]], bin[k]);
+          for (int k = nb - 1; k >= 0 && !block.done(); --k) {
+            // As below: the stroke 2*kPrefetch ahead, the row table of the one
+            // kPrefetch ahead (strokes come in z order, scattered in memory).
+            if (k >= 2 * kPrefetch) {
+              const char* ahead = reinterpret_cast<const char*>(&sequence[bin[k - 2 * kPrefetch]]);
+              __builtin_prefetch(ahead);
+              __builtin_prefetch(ahead + sizeof(detail::SequenceStroke) - 1);
+            }
+            if (k >= kPrefetch) __builtin_prefetch(sequence[bin[k - kPrefetch]].stamps.row);
+            block.add(sequence[bin[k]], bin[k]);
+          }
           block.finish();
           const std::lock_guard<std::mutex> lock(progressMutex);
           ++blocksDone;

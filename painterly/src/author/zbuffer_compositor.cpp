@@ -32,6 +32,7 @@ struct ZState {
   std::vector<std::uint64_t> final_bits;
   std::vector<std::uint64_t> stamp_row_bits;  // per stamp row: its squares' columns
   std::vector<std::uint64_t> claim_bits;      // one pixel row's claim
+  std::vector<int> hull;                      // sliding hulls of stamp rows
   int words = 0, final_pixels = 0;
 };
 // Reached through a local reference in each member: every access to a
@@ -152,16 +153,54 @@ void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
   };
   if (sr.simple) {
     // One interval per row: the stamp rows [y - R + 1, y + R] reach row y
-    // and their squares meet, so their hulls, widened, give the claim.
+    // and their squares meet, so their hulls, widened, give the claim. The
+    // hull of those 2R rows is a sliding minimum and maximum: for wide brushes
+    // van Herk / Gil-Werman (prefix and suffix extremes within blocks of 2R
+    // rows), over padded index t = q - (ya - R + 1).
+    const int L = 2 * R, rows = yb - ya, T = rows + L - 1, base = ya - R + 1;
+    const bool sliding = R >= 3;
+    int *preLo = nullptr, *preHi = nullptr, *sufLo = nullptr, *sufHi = nullptr;
+    if (sliding) {
+      z.hull.resize(static_cast<size_t>(4) * T);
+      preLo = z.hull.data(), preHi = preLo + T, sufLo = preHi + T, sufHi = sufLo + T;
+      const auto rowAt = [&](int t, int& lo, int& hi) {
+        const int q = base + t;
+        if (q < r0 || q > r1) {
+          lo = StampRow::kEmptyX0, hi = StampRow::kEmptyX1;
+          return;
+        }
+        const StampRow& h = s.stamps.row[q - sr.y_min];
+        lo = h.x0, hi = h.x1;
+      };
+      for (int t = 0; t < T; ++t) {
+        int lo, hi;
+        rowAt(t, lo, hi);
+        if (t % L != 0) lo = std::min(lo, preLo[t - 1]), hi = std::max(hi, preHi[t - 1]);
+        preLo[t] = lo, preHi[t] = hi;
+      }
+      for (int t = T - 1; t >= 0; --t) {
+        int lo, hi;
+        rowAt(t, lo, hi);
+        if ((t + 1) % L != 0 && t + 1 < T)
+          lo = std::min(lo, sufLo[t + 1]), hi = std::max(hi, sufHi[t + 1]);
+        sufLo[t] = lo, sufHi[t] = hi;
+      }
+    }
     for (int y = ya; y < yb; ++y) {
       const int ry = y - y0_;
       const std::uint64_t* bits = z.final_bits.data() + static_cast<size_t>(ry) * words;
       if (allFinal(bits, xa - x0_, xb - 1 - x0_)) continue;
       int lo = std::numeric_limits<int>::max(), hi = std::numeric_limits<int>::min();
-      for (int q = std::max(r0, y - R + 1); q <= std::min(r1, y + R); ++q) {
-        const StampRow& h = s.stamps.row[q - sr.y_min];
-        lo = std::min(lo, h.x0);  // an empty row has x0 > x1: no effect on the hull
-        hi = std::max(hi, h.x1);
+      if (sliding) {
+        const int t = y - ya;  // the window is t .. t + L - 1
+        lo = std::min(sufLo[t], preLo[t + L - 1]);
+        hi = std::max(sufHi[t], preHi[t + L - 1]);
+      } else {
+        for (int q = std::max(r0, y - R + 1); q <= std::min(r1, y + R); ++q) {
+          const StampRow& h = s.stamps.row[q - sr.y_min];
+          lo = std::min(lo, h.x0);  // an empty row has x0 > x1: no effect on the hull
+          hi = std::max(hi, h.x1);
+        }
       }
       lo = std::max(xa, lo - R) - x0_;
       hi = std::min(xb - 1, hi + R - 1) - x0_;
