@@ -22,23 +22,6 @@ struct Found {
 };
 constexpr int kFull = -1;
 
-/// Per-thread state of the block being composited (indices relative to the
-/// block's corner).
-struct ZState {
-  std::vector<std::int32_t> bound;  // smallest rank seen per pixel
-  std::vector<std::int32_t> head;   // last stroke found per pixel (-1: none)
-  std::vector<Found> found;
-  std::vector<int> tile_final, tile_size;
-  std::vector<std::uint64_t> final_bits;
-  std::vector<std::uint64_t> stamp_row_bits;  // per stamp row: its squares' columns
-  std::vector<std::uint64_t> claim_bits;      // one pixel row's claim
-  std::vector<int> hull;                      // sliding hulls of stamp rows
-  int words = 0, final_pixels = 0;
-};
-// Reached through a local reference in each member: every access to a
-// thread_local of a position-independent library is a call.
-thread_local ZState tls_state;
-
 /// Sets bits [a, b] of a row of words.
 inline void setBits(std::uint64_t* row, int a, int b) {
   const int wa = a >> 6, wb = b >> 6;
@@ -64,17 +47,38 @@ inline bool allFinal(const std::uint64_t* bits, int x0, int x1) {
 
 }  // namespace
 
+/// Per-thread state of the block being composited (indices relative to the
+/// block's corner).
+struct ZBufferCompositor::State {
+  std::vector<std::int32_t> bound;  // smallest rank seen per pixel
+  std::vector<std::int32_t> head;   // last stroke found per pixel (-1: none)
+  std::vector<Found> found;
+  std::vector<int> tile_final, tile_size;
+  std::vector<std::uint64_t> final_bits;
+  std::vector<std::uint64_t> stamp_row_bits;  // per stamp row: its squares' columns
+  std::vector<std::uint64_t> claim_bits;      // one pixel row's claim
+  std::vector<int> hull;                      // sliding hulls of stamp rows
+  int words = 0, final_pixels = 0;
+};
+ZBufferCompositor::State& ZBufferCompositor::threadState() {
+  // Reached once per compositor (z_): every access to a thread_local of a
+  // position-independent library is a call.
+  thread_local State state;
+  return state;
+}
+
 ZBufferCompositor::ZBufferCompositor(const CanvasView& canvas, const PixelBox& box,
                                      const StampMask& mask)
     : canvas_(canvas),
       mask_(mask),
+      z_(threadState()),
       y0_(box.row_begin),
       y1_(box.row_end),
       x0_(box.col_begin),
       x1_(box.col_end),
       cols_(box.col_end - box.col_begin),
       tiles_x_((cols_ + kTile - 1) / kTile) {
-  ZState& z = tls_state;
+  State& z = z_;
   const int rows = y1_ - y0_;
   const size_t n = static_cast<size_t>(rows) * cols_;
   z.bound.assign(n, std::numeric_limits<std::int32_t>::max());
@@ -95,7 +99,7 @@ ZBufferCompositor::ZBufferCompositor(const CanvasView& canvas, const PixelBox& b
 }
 
 bool ZBufferCompositor::tilesFinal(int xa, int xb, int ya, int yb) const {
-  const ZState& z = tls_state;
+  const State& z = z_;
   for (int ty = (ya - y0_) / kTile; ty <= (yb - y0_) / kTile; ++ty)
     for (int tx = (xa - x0_) / kTile; tx <= (xb - x0_) / kTile; ++tx) {
       const size_t t = static_cast<size_t>(ty) * tiles_x_ + tx;
@@ -105,11 +109,11 @@ bool ZBufferCompositor::tilesFinal(int xa, int xb, int ya, int yb) const {
 }
 
 bool ZBufferCompositor::done() const {
-  return tls_state.final_pixels == (y1_ - y0_) * cols_;
+  return z_.final_pixels == (y1_ - y0_) * cols_;
 }
 
 void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
-  ZState& z = tls_state;
+  State& z = z_;
   const int ya = std::max(y0_, s.box.row_begin), yb = std::min(y1_, s.box.row_end);
   const int xa = std::max(x0_, s.box.col_begin), xb = std::min(x1_, s.box.col_end);
   if (ya >= yb || xa >= xb || tilesFinal(xa, xb - 1, ya, yb - 1)) return;
@@ -172,16 +176,18 @@ void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
         const StampRow& h = s.stamps.row[q - sr.y_min];
         lo = h.x0, hi = h.x1;
       };
-      for (int t = 0; t < T; ++t) {
+      // phase: t mod L, counted (a division per row cost more than the hull).
+      for (int t = 0, phase = 0; t < T; ++t, phase = phase + 1 == L ? 0 : phase + 1) {
         int lo, hi;
         rowAt(t, lo, hi);
-        if (t % L != 0) lo = std::min(lo, preLo[t - 1]), hi = std::max(hi, preHi[t - 1]);
+        if (phase != 0) lo = std::min(lo, preLo[t - 1]), hi = std::max(hi, preHi[t - 1]);
         preLo[t] = lo, preHi[t] = hi;
       }
-      for (int t = T - 1; t >= 0; --t) {
+      for (int t = T - 1, phase = (T - 1) % L; t >= 0;
+           --t, phase = phase == 0 ? L - 1 : phase - 1) {
         int lo, hi;
         rowAt(t, lo, hi);
-        if ((t + 1) % L != 0 && t + 1 < T)
+        if (phase != L - 1 && t + 1 < T)
           lo = std::min(lo, sufLo[t + 1]), hi = std::max(hi, sufHi[t + 1]);
         sufLo[t] = lo, sufHi[t] = hi;
       }
@@ -263,7 +269,7 @@ void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
 }
 
 void ZBufferCompositor::finish() {
-  const ZState& z = tls_state;
+  const State& z = z_;
   const int R = mask_.radius();
   const int keyLimit = R * R;
   for (int y = y0_; y < y1_; ++y) {

@@ -40,9 +40,12 @@ class ZBufferCompositor {
   void finish();
 
  private:
+  struct State;  // per thread, reused from block to block
+  static State& threadState();
   bool tilesFinal(int xa, int xb, int ya, int yb) const;
   CanvasView canvas_;
   const StampMask& mask_;
+  State& z_;
   int y0_, y1_, x0_, x1_, cols_, tiles_x_;
 };
 
