@@ -173,13 +173,13 @@ struct ChunkStrokes {
   // Reference rules: the column-major cell index of each stroke (its z), and
   // the stamps of each stroke (stamped brush).
   LargeArray<std::int32_t> z_index;
-  LargeArray<detail::StampRows> stamp_rows;
-  LargeArray<int> run_begin, row_begin;
-  LargeArray<detail::StampRun> runs;
-  LargeArray<detail::StampRow> stamp_row_table;
+  LargeArray<detail::StampStrokeView> stamp_views;  // into the layer's arenas
+  detail::SlabArena<detail::StampRun>::Writer* run_writer = nullptr;
+  detail::SlabArena<detail::StampRow>::Writer* row_writer = nullptr;
   // Scratch.
   std::vector<Eigen::Vector2d> author_points, limit, limit_scratch;
-  std::vector<detail::Stamp> stamps, stamp_scratch;
+  std::vector<detail::Stamp> stamps;
+  detail::StampScratch stamp_scratch;
   // The author filter's memory (carried from stroke to stroke).
   Vec2f memory_f = Vec2f::Zero();
   Eigen::Vector2d memory_d = Eigen::Vector2d::Zero();
@@ -189,11 +189,7 @@ struct ChunkStrokes {
     points.clear();
     segments.clear();
     z_index.clear();
-    stamp_rows.clear();
-    run_begin.clear();
-    row_begin.clear();
-    runs.clear();
-    stamp_row_table.clear();
+    stamp_views.clear();
     memory_f = Vec2f::Zero();
     memory_d = Eigen::Vector2d::Zero();
   }
@@ -270,11 +266,9 @@ void makeStroke(const LayerContext& L, int x0, int y0, std::uint64_t cellId, std
                              out.limit, out.limit_scratch);
     out.stamps.clear();
     detail::appendStamps(out.limit.data(), static_cast<int>(out.limit.size()), out.stamps);
-    out.run_begin.push_back(static_cast<int>(out.runs.size()));
-    out.row_begin.push_back(static_cast<int>(out.stamp_row_table.size()));
-    out.stamp_rows.push_back(detail::buildStampRows(
+    out.stamp_views.push_back(detail::buildStampRows(
         out.stamps, out.stamp_scratch, std::max(1, static_cast<int>(std::lround(L.radius))),
-        out.runs, out.stamp_row_table));
+        *out.run_writer, *out.row_writer));
   }
   out.z_index.push_back(z_index);
   out.strokes.push_back(s);
@@ -466,6 +460,9 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
   const CanvasView view{canvas.data(), flags.data(), W, H, textured ? relief.data() : nullptr};
   // Stroke storage, per chunk of cells, reused from layer to layer.
   std::vector<ChunkStrokes> chunks(kChunks);
+  // The author brush's stamp tables of the layer's strokes (all chunks).
+  detail::SlabArena<detail::StampRun> stampRuns;
+  detail::SlabArena<detail::StampRow> stampRowTables;
   LuminanceGradient luminanceGradient;    // Gradient and Blend, the paper's rule
   detail::AuthorGradient authorGradient;  // Gradient and Blend, the author's rule
   // Per block, the strokes touching it in painting order:
@@ -551,9 +548,15 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
     const bool columnMajor = rules.order;
     const int units = columnMajor ? ncx : ncy;
     const int nChunks = rules.filter && style.curvature < 1 ? 1 : kChunks;
+    stampRuns.clear();
+    stampRowTables.clear();
     parallelFor(nChunks, [&](int c) {
       ChunkStrokes& r = chunks[c];
       r.clear();
+      detail::SlabArena<detail::StampRun>::Writer runWriter(stampRuns);
+      detail::SlabArena<detail::StampRow>::Writer rowWriter(stampRowTables);
+      r.run_writer = &runWriter;
+      r.row_writer = &rowWriter;
       const int u0 = static_cast<int>(static_cast<long long>(c) * units / nChunks);
       const int u1 = static_cast<int>(static_cast<long long>(c + 1) * units / nChunks);
       for (int u = u0; u < u1; ++u) {
@@ -577,7 +580,7 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
       } else {
         const int Ri = std::max(1, static_cast<int>(std::lround(R)));
         for (size_t i = 0; i < r.strokes.size(); ++i) {
-          const detail::StampRows& sr = r.stamp_rows[i];
+          const detail::StampRows& sr = r.stamp_views[i].rows;
           RasterStroke& s = r.strokes[i];
           s.row_begin = std::max(0, sr.y_min - Ri);
           s.row_end = std::max(s.row_begin, std::min(H, sr.y_max + Ri));
@@ -585,6 +588,8 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
           s.col_end = std::max(s.col_begin, std::min(W, sr.x_max + Ri));
         }
       }
+      r.run_writer = nullptr;  // the writers end here; their spans stay
+      r.row_writer = nullptr;
     });
     for (int c = nChunks; c < kChunks; ++c) chunks[c].clear();
     // The layer's strokes in cell order: one cache line each, a copy of the
@@ -655,9 +660,7 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
           q.box = {s.row_begin, s.row_end, s.col_begin, s.col_end};
           q.height = textured ? &heights[chunkStart[c] + i] : nullptr;
           if (rules.brush) {
-            q.stamps.runs = r.runs.data() + r.run_begin[i];
-            q.stamps.row = r.stamp_row_table.data() + r.row_begin[i];
-            q.stamps.rows = r.stamp_rows[i];
+            q.stamps = r.stamp_views[i];
           } else {
             q.segments = r.segments.data();
             q.seg_begin = s.seg_begin;

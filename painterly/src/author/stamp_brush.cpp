@@ -84,12 +84,16 @@ void appendStamps(const V* limit, int n, std::vector<Stamp>& out) {
   }
 }
 
-StampRows buildStampRows(std::vector<Stamp>& stamps, std::vector<Stamp>& scratch, int radius,
-                         LargeArray<StampRun>& runs, LargeArray<StampRow>& rowTable) {
-  StampRows r;
+StampStrokeView buildStampRows(std::vector<Stamp>& stamps, StampScratch& scratch, int radius,
+                               SlabArena<StampRun>::Writer& runArena,
+                               SlabArena<StampRow>::Writer& rowArena) {
+  StampStrokeView view;
+  StampRows& r = view.rows;
   if (stamps.empty()) {
-    rowTable.push_back({0, StampRow::kEmptyX0, StampRow::kEmptyX1});
-    return r;
+    StampRow* table = rowArena.take(1);
+    table[0] = {0, StampRow::kEmptyX0, StampRow::kEmptyX1};
+    view.row = table;
+    return view;
   }
   r.y_min = r.y_max = stamps.front().y;
   for (const Stamp& s : stamps) r.y_min = std::min(r.y_min, s.y), r.y_max = std::max(r.y_max, s.y);
@@ -97,19 +101,20 @@ StampRows buildStampRows(std::vector<Stamp>& stamps, std::vector<Stamp>& scratch
   // (a path's stamps come nearly sorted there). The row table holds the counts
   // first.
   const int rows = r.y_max - r.y_min + 1;
-  const size_t base = rowTable.size();
-  rowTable.resize(base + rows + 1);
-  StampRow* table = rowTable.data() + base;
+  StampRow* table = rowArena.take(static_cast<std::size_t>(rows) + 1);
+  view.row = table;
   for (int i = 0; i <= rows; ++i) table[i] = {0, StampRow::kEmptyX0, StampRow::kEmptyX1};
   for (const Stamp& s : stamps) ++table[s.y - r.y_min + 1].first;
   for (int i = 0; i < rows; ++i) table[i + 1].first += table[i].first;
-  scratch.resize(stamps.size());
+  std::vector<Stamp>& sorted = scratch.stamps;
+  sorted.resize(stamps.size());
   {
     // table[i].first is row i's start; advance a copy while scattering.
     for (int i = 0; i < rows; ++i) table[i].x1 = table[i].first;  // cursor
-    for (const Stamp& s : stamps) scratch[table[s.y - r.y_min].x1++] = s;
+    for (const Stamp& s : stamps) sorted[table[s.y - r.y_min].x1++] = s;
   }
-  const size_t runBase = runs.size();
+  std::vector<StampRun>& runs = scratch.runs;
+  runs.clear();
   r.x_min = stamps.front().x;
   r.x_max = stamps.front().x;
   r.simple = true;
@@ -117,7 +122,7 @@ StampRows buildStampRows(std::vector<Stamp>& stamps, std::vector<Stamp>& scratch
   bool havePrev = false;
   for (int i = 0; i < rows; ++i) {
     const int begin = table[i].first, end = table[i + 1].first;
-    Stamp* a = scratch.data() + begin;
+    Stamp* a = sorted.data() + begin;
     const int n = end - begin;
     for (int j = 1; j < n; ++j) {  // insertion sort by column
       const Stamp v = a[j];
@@ -125,7 +130,7 @@ StampRows buildStampRows(std::vector<Stamp>& stamps, std::vector<Stamp>& scratch
       for (; k > 0 && a[k - 1].x > v.x; --k) a[k] = a[k - 1];
       a[k] = v;
     }
-    table[i].first = static_cast<std::int32_t>(runs.size() - runBase);
+    table[i].first = static_cast<std::int32_t>(runs.size());
     table[i].x0 = StampRow::kEmptyX0;
     table[i].x1 = StampRow::kEmptyX1;
     if (n == 0) continue;
@@ -152,8 +157,13 @@ StampRows buildStampRows(std::vector<Stamp>& stamps, std::vector<Stamp>& scratch
     if (havePrev && (x0 > prevX1 + 2 * radius || prevX0 > x1 + 2 * radius)) r.simple = false;
     prevX0 = x0, prevX1 = x1, havePrev = true;
   }
-  table[rows].first = static_cast<std::int32_t>(runs.size() - runBase);
-  return r;
+  table[rows].first = static_cast<std::int32_t>(runs.size());
+  if (!runs.empty()) {
+    StampRun* out = runArena.take(runs.size());
+    std::copy(runs.begin(), runs.end(), out);
+    view.runs = out;
+  }
+  return view;
 }
 
 StampMask::StampMask(int radius, double opacity) : radius_(radius), opacity_(opacity) {

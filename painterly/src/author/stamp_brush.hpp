@@ -20,7 +20,7 @@
 
 #include <Eigen/Core>
 
-#include "vfd/core/utilities/large_array.hpp"
+#include "../slab_arena.hpp"
 
 namespace vfd::painterly::detail {
 
@@ -65,13 +65,6 @@ struct StampRows {
   /// rows that reach it.
   bool simple = false;
 };
-/// Sorts and merges `stamps` (reordered in place; `scratch` is reused
-/// storage) into runs appended to `runs`, and appends y_max - y_min + 2 rows
-/// (run indices relative to the first run appended) to `rows`. `radius` is
-/// the brush radius (for StampRows::simple).
-StampRows buildStampRows(std::vector<Stamp>& stamps, std::vector<Stamp>& scratch, int radius,
-                         LargeArray<StampRun>& runs, LargeArray<StampRow>& rows);
-
 /// The author's brush mask for radius R (an integer >= 1) and opacity alpha.
 class StampMask {
  public:
@@ -94,6 +87,20 @@ struct StampStrokeView {
   const StampRow* row = nullptr;  // row[y - rows.y_min]
   StampRows rows;
 };
+
+/// Reused storage of buildStampRows.
+struct StampScratch {
+  std::vector<Stamp> stamps;
+  std::vector<StampRun> runs;
+};
+
+/// Sorts and merges `stamps` (reordered in place) into the stroke's row table
+/// (y_max - y_min + 2 rows, run indices relative to its first run) and runs,
+/// taken from `rows` and `runs`. `radius` is the brush radius (for
+/// StampRows::simple).
+StampStrokeView buildStampRows(std::vector<Stamp>& stamps, StampScratch& scratch, int radius,
+                               SlabArena<StampRun>::Writer& runs,
+                               SlabArena<StampRow>::Writer& rows);
 
 /// The smallest key of the stamps whose square holds pixel (x, y), restricted
 /// to keys of offsets a, b in [1 - R, R - 1] (the mask is 0 elsewhere); a value
