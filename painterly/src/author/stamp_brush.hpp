@@ -20,7 +20,7 @@
 
 #include <Eigen/Core>
 
-#include "vfd/core/utilities/large_array.hpp"
+#include "../slab_arena.hpp"
 
 namespace vfd::painterly::detail {
 
@@ -28,9 +28,9 @@ struct Stamp {
   int x = 0, y = 0;
 };
 
-/// Stamps x0..x1 of one row y (a stroke's stamps merged per row).
+/// Stamps x0..x1 of one row (a stroke's stamps merged per row).
 struct StampRun {
-  int y = 0, x0 = 0, x1 = 0;
+  int x0 = 0, x1 = 0;
 };
 
 /// The author's limit curve of control points P[0..n): repeated cubic B-spline
@@ -45,9 +45,11 @@ void authorLimitCurve(const Eigen::Vector2d* P, int n, std::vector<Eigen::Vector
 /// Appends the stamp points of a limit curve (consecutive duplicates dropped).
 void appendStamps(const Eigen::Vector2d* limit, int n, std::vector<Stamp>& out);
 
-/// One stamp row of a stroke: its runs are runs[first, next row's first);
-/// [x0, x1] is their hull (kEmptyX0, kEmptyX1 for a row without stamps, so
-/// that it leaves minima and maxima of hulls alone).
+/// One stamp row of a stroke: [x0, x1] is the hull of its runs (kEmptyX0,
+/// kEmptyX1 for a row without stamps, so that it leaves minima and maxima of
+/// hulls alone). A row of one run keeps none (the run is the hull; most rows
+/// are so, and the storage is most of a layer's memory); a row of several
+/// keeps them all, in order, in runs[first, next row's first).
 struct StampRow {
   static constexpr std::int32_t kEmptyX0 = 1 << 29, kEmptyX1 = -(1 << 29);
   std::int32_t first = 0, x0 = kEmptyX0, x1 = kEmptyX1;
@@ -63,13 +65,6 @@ struct StampRows {
   /// rows that reach it.
   bool simple = false;
 };
-/// Sorts and merges `stamps` (reordered in place; `scratch` is reused
-/// storage) into runs appended to `runs`, and appends y_max - y_min + 2 rows
-/// (run indices relative to the first run appended) to `rows`. `radius` is
-/// the brush radius (for StampRows::simple).
-StampRows buildStampRows(std::vector<Stamp>& stamps, std::vector<Stamp>& scratch, int radius,
-                         LargeArray<StampRun>& runs, LargeArray<StampRow>& rows);
-
 /// The author's brush mask for radius R (an integer >= 1) and opacity alpha.
 class StampMask {
  public:
@@ -92,6 +87,20 @@ struct StampStrokeView {
   const StampRow* row = nullptr;  // row[y - rows.y_min]
   StampRows rows;
 };
+
+/// Reused storage of buildStampRows.
+struct StampScratch {
+  std::vector<Stamp> stamps;
+  std::vector<StampRun> runs;
+};
+
+/// Sorts and merges `stamps` (reordered in place) into the stroke's row table
+/// (y_max - y_min + 2 rows, run indices relative to its first run) and runs,
+/// taken from `rows` and `runs`. `radius` is the brush radius (for
+/// StampRows::simple).
+StampStrokeView buildStampRows(std::vector<Stamp>& stamps, StampScratch& scratch, int radius,
+                               SlabArena<StampRun>::Writer& runs,
+                               SlabArena<StampRow>::Writer& rows);
 
 /// The smallest key of the stamps whose square holds pixel (x, y), restricted
 /// to keys of offsets a, b in [1 - R, R - 1] (the mask is 0 elsewhere); a value

@@ -22,20 +22,6 @@ struct Found {
 };
 constexpr int kFull = -1;
 
-/// Per-thread state of the block being composited (indices relative to the
-/// block's corner).
-struct ZState {
-  std::vector<std::int32_t> bound;  // smallest rank seen per pixel
-  std::vector<std::int32_t> head;   // last stroke found per pixel (-1: none)
-  std::vector<Found> found;
-  std::vector<int> tile_final, tile_size;
-  std::vector<std::uint64_t> final_bits;
-  std::vector<std::uint64_t> stamp_row_bits;  // per stamp row: its squares' columns
-  std::vector<std::uint64_t> claim_bits;      // one pixel row's claim
-  int words = 0, final_pixels = 0;
-};
-thread_local ZState z;
-
 /// Sets bits [a, b] of a row of words.
 inline void setBits(std::uint64_t* row, int a, int b) {
   const int wa = a >> 6, wb = b >> 6;
@@ -61,16 +47,38 @@ inline bool allFinal(const std::uint64_t* bits, int x0, int x1) {
 
 }  // namespace
 
+/// Per-thread state of the block being composited (indices relative to the
+/// block's corner).
+struct ZBufferCompositor::State {
+  std::vector<std::int32_t> bound;  // smallest rank seen per pixel
+  std::vector<std::int32_t> head;   // last stroke found per pixel (-1: none)
+  std::vector<Found> found;
+  std::vector<int> tile_final, tile_size;
+  std::vector<std::uint64_t> final_bits;
+  std::vector<std::uint64_t> stamp_row_bits;  // per stamp row: its squares' columns
+  std::vector<std::uint64_t> claim_bits;      // one pixel row's claim
+  std::vector<int> hull;                      // sliding hulls of stamp rows
+  int words = 0, final_pixels = 0;
+};
+ZBufferCompositor::State& ZBufferCompositor::threadState() {
+  // Reached once per compositor (z_): every access to a thread_local of a
+  // position-independent library is a call.
+  thread_local State state;
+  return state;
+}
+
 ZBufferCompositor::ZBufferCompositor(const CanvasView& canvas, const PixelBox& box,
                                      const StampMask& mask)
     : canvas_(canvas),
       mask_(mask),
+      z_(threadState()),
       y0_(box.row_begin),
       y1_(box.row_end),
       x0_(box.col_begin),
       x1_(box.col_end),
       cols_(box.col_end - box.col_begin),
       tiles_x_((cols_ + kTile - 1) / kTile) {
+  State& z = z_;
   const int rows = y1_ - y0_;
   const size_t n = static_cast<size_t>(rows) * cols_;
   z.bound.assign(n, std::numeric_limits<std::int32_t>::max());
@@ -91,6 +99,7 @@ ZBufferCompositor::ZBufferCompositor(const CanvasView& canvas, const PixelBox& b
 }
 
 bool ZBufferCompositor::tilesFinal(int xa, int xb, int ya, int yb) const {
+  const State& z = z_;
   for (int ty = (ya - y0_) / kTile; ty <= (yb - y0_) / kTile; ++ty)
     for (int tx = (xa - x0_) / kTile; tx <= (xb - x0_) / kTile; ++tx) {
       const size_t t = static_cast<size_t>(ty) * tiles_x_ + tx;
@@ -100,10 +109,11 @@ bool ZBufferCompositor::tilesFinal(int xa, int xb, int ya, int yb) const {
 }
 
 bool ZBufferCompositor::done() const {
-  return z.final_pixels == (y1_ - y0_) * cols_;
+  return z_.final_pixels == (y1_ - y0_) * cols_;
 }
 
 void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
+  State& z = z_;
   const int ya = std::max(y0_, s.box.row_begin), yb = std::min(y1_, s.box.row_end);
   const int xa = std::max(x0_, s.box.col_begin), xb = std::min(x1_, s.box.col_end);
   if (ya >= yb || xa >= xb || tilesFinal(xa, xb - 1, ya, yb - 1)) return;
@@ -147,16 +157,56 @@ void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
   };
   if (sr.simple) {
     // One interval per row: the stamp rows [y - R + 1, y + R] reach row y
-    // and their squares meet, so their hulls, widened, give the claim.
+    // and their squares meet, so their hulls, widened, give the claim. The
+    // hull of those 2R rows is a sliding minimum and maximum: for wide brushes
+    // van Herk / Gil-Werman (prefix and suffix extremes within blocks of 2R
+    // rows), over padded index t = q - (ya - R + 1).
+    const int L = 2 * R, rows = yb - ya, T = rows + L - 1, base = ya - R + 1;
+    const bool sliding = R >= 3;
+    int *preLo = nullptr, *preHi = nullptr, *sufLo = nullptr, *sufHi = nullptr;
+    if (sliding) {
+      z.hull.resize(static_cast<size_t>(4) * T);
+      preLo = z.hull.data(), preHi = preLo + T, sufLo = preHi + T, sufHi = sufLo + T;
+      const auto rowAt = [&](int t, int& lo, int& hi) {
+        const int q = base + t;
+        if (q < r0 || q > r1) {
+          lo = StampRow::kEmptyX0, hi = StampRow::kEmptyX1;
+          return;
+        }
+        const StampRow& h = s.stamps.row[q - sr.y_min];
+        lo = h.x0, hi = h.x1;
+      };
+      // phase: t mod L, counted (a division per row cost more than the hull).
+      for (int t = 0, phase = 0; t < T; ++t, phase = phase + 1 == L ? 0 : phase + 1) {
+        int lo, hi;
+        rowAt(t, lo, hi);
+        if (phase != 0) lo = std::min(lo, preLo[t - 1]), hi = std::max(hi, preHi[t - 1]);
+        preLo[t] = lo, preHi[t] = hi;
+      }
+      for (int t = T - 1, phase = (T - 1) % L; t >= 0;
+           --t, phase = phase == 0 ? L - 1 : phase - 1) {
+        int lo, hi;
+        rowAt(t, lo, hi);
+        if (phase != L - 1 && t + 1 < T)
+          lo = std::min(lo, sufLo[t + 1]), hi = std::max(hi, sufHi[t + 1]);
+        sufLo[t] = lo, sufHi[t] = hi;
+      }
+    }
     for (int y = ya; y < yb; ++y) {
       const int ry = y - y0_;
       const std::uint64_t* bits = z.final_bits.data() + static_cast<size_t>(ry) * words;
       if (allFinal(bits, xa - x0_, xb - 1 - x0_)) continue;
       int lo = std::numeric_limits<int>::max(), hi = std::numeric_limits<int>::min();
-      for (int q = std::max(r0, y - R + 1); q <= std::min(r1, y + R); ++q) {
-        const StampRow& h = s.stamps.row[q - sr.y_min];
-        lo = std::min(lo, h.x0);  // an empty row has x0 > x1: no effect on the hull
-        hi = std::max(hi, h.x1);
+      if (sliding) {
+        const int t = y - ya;  // the window is t .. t + L - 1
+        lo = std::min(sufLo[t], preLo[t + L - 1]);
+        hi = std::max(sufHi[t], preHi[t + L - 1]);
+      } else {
+        for (int q = std::max(r0, y - R + 1); q <= std::min(r1, y + R); ++q) {
+          const StampRow& h = s.stamps.row[q - sr.y_min];
+          lo = std::min(lo, h.x0);  // an empty row has x0 > x1: no effect on the hull
+          hi = std::max(hi, h.x1);
+        }
       }
       lo = std::max(xa, lo - R) - x0_;
       hi = std::min(xb - 1, hi + R - 1) - x0_;
@@ -185,11 +235,15 @@ void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
     const StampRow& h = s.stamps.row[q - sr.y_min];
     if (h.x0 > h.x1) continue;
     std::uint64_t* row = rm + static_cast<size_t>(q - base) * nw;
-    const int end = s.stamps.row[q - sr.y_min + 1].first;
-    for (int i = h.first; i < end; ++i) {
-      const int a = std::max(xa, s.stamps.runs[i].x0 - R),
-                b = std::min(xb - 1, s.stamps.runs[i].x1 + R - 1);
+    const auto add = [&](int x0, int x1) {
+      const int a = std::max(xa, x0 - R), b = std::min(xb - 1, x1 + R - 1);
       if (a <= b) setBits(row, a - x0_ - 64 * wa, b - x0_ - 64 * wa);
+    };
+    const int end = s.stamps.row[q - sr.y_min + 1].first;
+    if (end == h.first) {
+      add(h.x0, h.x1);  // one run: the hull
+    } else {
+      for (int i = h.first; i < end; ++i) add(s.stamps.runs[i].x0, s.stamps.runs[i].x1);
     }
   }
   for (int t = 0, phase = 0; t < T; ++t, phase = phase + 1 == L ? 0 : phase + 1) {
@@ -215,6 +269,7 @@ void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
 }
 
 void ZBufferCompositor::finish() {
+  const State& z = z_;
   const int R = mask_.radius();
   const int keyLimit = R * R;
   for (int y = y0_; y < y1_; ++y) {
