@@ -106,6 +106,53 @@ void BM_ScalarWarpBlend(benchmark::State& state) {
 }
 BENCHMARK(BM_ScalarWarpBlend)->Arg(512)->Arg(1024)->Unit(benchmark::kMicrosecond);
 
+/// The whole-process benchmark's torus (bench/hatch_process.sh): 500 x 100
+/// cells, exactly 100,000 faces, seen head-on, with a field along the ring.
+VectorField torusField() {
+  auto torus = std::make_shared<const Mesh>(makeTorus(1.0, 0.25, 500, 100));
+  std::vector<Vec2> values(torus->numVertices());
+  for (int v = 0; v < torus->numVertices(); ++v) {
+    const Vec3 p = torus->position(v);
+    values[v] = torus->vertexFrame(v).toLocal(Vec3(-p.y(), p.x(), 0));
+  }
+  return VectorField(torus, values);
+}
+
+// The G-buffer of the 100K-face torus at 1024^2 with the projected field
+// (rasterising by bands of rows, then the field per pixel), 1 and 2 threads.
+void BM_RasterizeTorus100K(benchmark::State& state) {
+  static const VectorField field = torusField();
+  CameraOptions o;
+  o.azimuth = 0;
+  o.elevation = 0;
+  const Camera cam = makeCamera(field.mesh(), 1024, 1024, o);
+  const int threads = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    const GBuffer g = rasterize(field, cam, threads);
+    benchmark::DoNotOptimize(g.field.data());
+  }
+  state.counters["faces"] = field.mesh().numFaces();
+}
+BENCHMARK(BM_RasterizeTorus100K)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+// Everything vfd hatch does after the field design on the same torus: the
+// G-buffer, both advection maps, tone, lines and grain, 64 steps each way and
+// the composition, 1 and 2 threads.
+void BM_HatchTorus100K(benchmark::State& state) {
+  static const VectorField field = torusField();
+  HatchOptions o;
+  o.width = o.height = 1024;
+  o.steps = 64;
+  o.camera.azimuth = 0;
+  o.camera.elevation = 0;
+  o.threads = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    const Image img = hatch(field, o);
+    benchmark::DoNotOptimize(img.pixels.data());
+  }
+}
+BENCHMARK(BM_HatchTorus100K)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
 /// The bundled bunny with a one-source field (as the demo).
 VectorField bunnyField() {
   Design d;

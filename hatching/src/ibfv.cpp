@@ -166,6 +166,8 @@ void IbfvTexture::advance(int steps) {
   const int patterns = options_.patterns;
   const int workers = chunkWorkers(n, options_.threads, 16384);
   std::barrier sync(workers);
+  const AdvectionMap::Entry* entries = map.entries.data();
+  const std::uint8_t* phase = phase_.data();
   auto work = [&](std::int64_t begin, std::int64_t end) {
     // First run touching [begin, end).
     auto first =
@@ -183,10 +185,9 @@ void IbfvTexture::advance(int steps) {
         const std::int64_t hi = std::min<std::int64_t>(end, it->first + (it->x1 - it->x0));
         const std::int64_t row = static_cast<std::int64_t>(it->y + 1) * Wp + 1 + it->x0 - it->first;
         for (std::int64_t i = lo; i < hi; ++i) {
-          const AdvectionMap::Entry e = map.entries[static_cast<size_t>(i)];
+          const AdvectionMap::Entry& e = entries[i];
           const std::int64_t at = row + i;
-          const float noise =
-              static_cast<float>(((phase_[static_cast<size_t>(i)] + shift) >> 7) & 1U);
+          const float noise = static_cast<float>(((phase[i] + shift) >> 7) & 1U);
           const std::int64_t q = at + e.dx + static_cast<std::int64_t>(e.dy) * Wp;
           const float gathered = static_cast<float>(e.w[0]) * src[q] +
                                  static_cast<float>(e.w[1]) * src[q + 1] +
