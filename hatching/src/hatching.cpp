@@ -140,8 +140,12 @@ Hatcher::Hatcher(const VectorField& field, const HatchOptions& o) : s_(std::make
   }
   s.unlit = unlitAmount(field.mesh(), s.camera, s.g, o.threads);
   s.tone.resize(s.unlit.size());
-  for (size_t k = 0; k < s.unlit.size(); ++k)
-    s.tone[k] = s.g.face[k] >= 0 ? static_cast<float>(toneOf(s.unlit[k], s.style.tone)) : 0.0f;
+  parallelChunks(
+      static_cast<long long>(s.unlit.size()), o.threads, [&](long long b, long long e, int) {
+        for (long long k = b; k < e; ++k)
+          s.tone[k] =
+              s.g.face[k] >= 0 ? static_cast<float>(toneOf(s.unlit[k], s.style.tone)) : 0.0f;
+      });
   FeatureLineOptions lines;
   lines.radius = s.style.line_radius;
   lines.threads = o.threads;
