@@ -62,7 +62,7 @@ PaintSummary runPaint(const PaintRequest& req) {
   const ImageFileSpec spec = withFile(req.photo, {}, [&] { return readImageSpec(req.photo); });
   ReadOptions ro;
   ro.encoding = Encoding::SRGB;  // Hertzmann's thresholds are on the sRGB 0-255 scale
-  const Image photo = withFile(req.photo, {}, [&] { return readImage(req.photo, ro); });
+  Image photo = withFile(req.photo, {}, [&] { return readImage(req.photo, ro); });
   const int W = photo.width, H = photo.height;
   const std::string ext = lowerExtension(req.output);
   const bool alpha = photo.channels == 2 || photo.channels == 4;
@@ -100,7 +100,7 @@ PaintSummary runPaint(const PaintRequest& req) {
   options.record_strokes = !req.strokes.empty();
   ProgressBar bar(req.quiet);
   options.progress = bar.callback();
-  const Painting painting = paint(photo, guide, options);
+  const Painting painting = paint(std::move(photo), guide, options);  // its storage reused
   bar.finish();
 
   WriteOptions wo;

@@ -378,9 +378,11 @@ constexpr int kChunks = 16;
 /// Rows of the bands the sequence compositor paints in parallel.
 constexpr int kSequenceBandRows = 16;
 
-}  // namespace
-
-Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions& options) {
+/// paint(); `storage`, when given, holds the photo's own pixels (RGB, the
+/// same size as the output) and becomes the output's storage, the photo
+/// converted in place.
+Painting paintInto(const Image& photo, std::vector<float>* storage, const StrokeGuide& guide,
+                   const PaintOptions& options) {
   using Clock = std::chrono::steady_clock;
   if (photo.empty() || photo.width <= 0 || photo.height <= 0)
     throw InvalidInputError("paint: the photo is empty (" + std::to_string(photo.width) + "x" +
@@ -426,8 +428,12 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
   result.image.height = H;
   result.image.channels = outC;
   result.image.encoding = photo.encoding;
-  result.image.pixels =
-      largeZeroVector<float>(N * outC, [](int n, auto&& body) { parallelFor(n, body); });
+  const float* const photoData = photo.pixels.data();  // stays valid when moved below
+  if (storage)
+    result.image.pixels = std::move(*storage);
+  else
+    result.image.pixels =
+        largeZeroVector<float>(N * outC, [](int n, auto&& body) { parallelFor(n, body); });
   float* const srcData = result.image.pixels.data();
   LargeArray<float> canvas(3 * N);
   LargeArray<std::uint8_t> flags(N);
@@ -444,7 +450,7 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
   parallelFor(H, [&](int y) {
     const size_t row = static_cast<size_t>(y) * W;
     for (int x = 0; x < W; ++x) {
-      const float* s = photo.pixels.data() + (row + x) * C;
+      const float* s = photoData + (row + x) * C;  // is d when converted in place
       float* d = srcData + 3 * (row + x);
       float* c = canvas.data() + 3 * (row + x);
       for (int k = 0; k < 3; ++k) {
@@ -895,10 +901,22 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
       const size_t i = row + x;
       float* d = srcData + i * outC;
       for (int k = 0; k < 3; ++k) d[k] = std::clamp(canvas[3 * i + k] / 255.0f, 0.0f, 1.0f);
-      if (hasAlpha) d[3] = photo.pixels[i * C + C - 1];
+      if (hasAlpha) d[3] = photoData[i * C + C - 1];  // (never in place)
     }
   });
   return result;
+}
+
+}  // namespace
+
+Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions& options) {
+  return paintInto(photo, nullptr, guide, options);
+}
+
+Painting paint(Image&& photo, const StrokeGuide& guide, const PaintOptions& options) {
+  const bool inPlace = photo.channels == 3 && photo.width > 0 && photo.height > 0 &&
+                       photo.pixels.size() == static_cast<size_t>(photo.width) * photo.height * 3;
+  return paintInto(photo, inPlace ? &photo.pixels : nullptr, guide, options);
 }
 
 }  // namespace vfd::painterly

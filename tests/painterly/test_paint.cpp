@@ -2,10 +2,12 @@
 
 #include <cmath>
 #include <numeric>
+#include <utility>
 
 #include "painterly_test_util.hpp"
 #include "vfd/core/utilities/errors.hpp"
 #include "vfd/painterly/paint.hpp"
+#include "vfd/painterly/reference.hpp"
 
 using namespace vfd;
 using namespace vfd::painterly;
@@ -276,6 +278,34 @@ TEST(Paint, SeedDeterminesTheBytesThreadsDoNot) {
     const Painting c = paint(photo, g, o);
     EXPECT_NE(a.image.pixels, c.image.pixels) << style;
   }
+}
+
+TEST(Paint, AMovedPhotoPaintsTheSameBytesInItsOwnStorage) {
+  const int W = 150, H = 100;
+  const StrokeGuide g = fieldGuide(centerField(W, H, 70, 45));
+  for (const int channels : {3, 1, 4})
+    for (const Reference ref : {Reference::Author, Reference::Paper}) {
+      const Image photo = blobsPhoto(W, H, 10, 9, std::max(channels, 3));
+      Image source = photo;
+      if (channels == 1) {  // grey: the first channel
+        source = Image(W, H, 1);
+        for (int y = 0; y < H; ++y)
+          for (int x = 0; x < W; ++x) source.at(x, y, 0) = photo.at(x, y, 0);
+      }
+      PaintOptions o = optionsFor("impressionist", 5);
+      o.rules = rulesOf(ref);
+      const Painting a = paint(source, g, o);
+      Image moved = source;
+      const float* storage = moved.pixels.data();
+      const Painting b = paint(std::move(moved), g, o);
+      EXPECT_EQ(a.image.pixels, b.image.pixels) << channels << " channels";
+      EXPECT_EQ(a.image.channels, b.image.channels);
+      ASSERT_EQ(a.layers.size(), b.layers.size());
+      for (size_t l = 0; l < a.layers.size(); ++l)
+        EXPECT_EQ(a.layers[l].strokes, b.layers[l].strokes);
+      // An RGB photo's storage is the painting's; others need their own.
+      EXPECT_EQ(b.image.pixels.data() == storage, channels == 3) << channels << " channels";
+    }
 }
 
 TEST(Paint, KeepsAlphaAndPaintsGrey) {

@@ -117,5 +117,9 @@ struct Painting {
 /// Throws InvalidInputError when the photo is empty, the style is invalid, or
 /// the guide does not match the photo (field size, weight size).
 Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions& options);
+/// The same painting, byte for byte; an RGB photo's pixel storage becomes the
+/// painting's (one image-sized buffer less to fault in: 13 MB at 1280x850,
+/// 100 MB at 3840x2160). The photo is left valid but unspecified.
+Painting paint(Image&& photo, const StrokeGuide& guide, const PaintOptions& options);
 
 }  // namespace vfd::painterly
