@@ -174,8 +174,7 @@ struct ChunkStrokes {
   // the stamps of each stroke (stamped brush).
   LargeArray<std::int32_t> z_index;
   LargeArray<detail::StampStrokeView> stamp_views;  // into the layer's arenas
-  detail::SlabArena<detail::StampRun>::Writer* run_writer = nullptr;
-  detail::SlabArena<detail::StampRow>::Writer* row_writer = nullptr;
+  detail::StampWriters stamp_writers;               // set while the chunk makes strokes
   // Scratch.
   std::vector<Eigen::Vector2d> author_points, limit, limit_scratch;
   std::vector<detail::Stamp> stamps;
@@ -268,7 +267,7 @@ void makeStroke(const LayerContext& L, int x0, int y0, std::uint64_t cellId, std
     detail::appendStamps(out.limit.data(), static_cast<int>(out.limit.size()), out.stamps);
     out.stamp_views.push_back(detail::buildStampRows(
         out.stamps, out.stamp_scratch, std::max(1, static_cast<int>(std::lround(L.radius))),
-        *out.run_writer, *out.row_writer));
+        out.stamp_writers));
   }
   out.z_index.push_back(z_index);
   out.strokes.push_back(s);
@@ -467,8 +466,9 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
   // Stroke storage, per chunk of cells, reused from layer to layer.
   std::vector<ChunkStrokes> chunks(kChunks);
   // The author brush's stamp tables of the layer's strokes (all chunks).
-  detail::SlabArena<detail::StampRun> stampRuns;
   detail::SlabArena<detail::StampRow> stampRowTables;
+  detail::SlabArena<std::int32_t> stampRunStarts;
+  detail::SlabArena<detail::StampRun> stampRuns;
   LuminanceGradient luminanceGradient;    // Gradient and Blend, the paper's rule
   detail::AuthorGradient authorGradient;  // Gradient and Blend, the author's rule
   // Per block, the strokes touching it in painting order:
@@ -554,15 +554,16 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
     const bool columnMajor = rules.order;
     const int units = columnMajor ? ncx : ncy;
     const int nChunks = rules.filter && style.curvature < 1 ? 1 : kChunks;
-    stampRuns.clear();
     stampRowTables.clear();
+    stampRunStarts.clear();
+    stampRuns.clear();
     parallelFor(nChunks, [&](int c) {
       ChunkStrokes& r = chunks[c];
       r.clear();
-      detail::SlabArena<detail::StampRun>::Writer runWriter(stampRuns);
       detail::SlabArena<detail::StampRow>::Writer rowWriter(stampRowTables);
-      r.run_writer = &runWriter;
-      r.row_writer = &rowWriter;
+      detail::SlabArena<std::int32_t>::Writer firstWriter(stampRunStarts);
+      detail::SlabArena<detail::StampRun>::Writer runWriter(stampRuns);
+      r.stamp_writers = {&rowWriter, &firstWriter, &runWriter};
       const int u0 = static_cast<int>(static_cast<long long>(c) * units / nChunks);
       const int u1 = static_cast<int>(static_cast<long long>(c + 1) * units / nChunks);
       for (int u = u0; u < u1; ++u) {
@@ -594,8 +595,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
           s.col_end = std::max(s.col_begin, std::min(W, sr.x_max + Ri));
         }
       }
-      r.run_writer = nullptr;  // the writers end here; their spans stay
-      r.row_writer = nullptr;
+      r.stamp_writers = {};  // the writers end here; their spans stay
     });
     for (int c = nChunks; c < kChunks; ++c) chunks[c].clear();
     // The layer's strokes in cell order: one cache line each, a copy of the

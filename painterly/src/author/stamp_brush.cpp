@@ -85,43 +85,39 @@ void appendStamps(const V* limit, int n, std::vector<Stamp>& out) {
 }
 
 StampStrokeView buildStampRows(std::vector<Stamp>& stamps, StampScratch& scratch, int radius,
-                               SlabArena<StampRun>::Writer& runArena,
-                               SlabArena<StampRow>::Writer& rowArena) {
+                               const StampWriters& out) {
   StampStrokeView view;
   StampRows& r = view.rows;
-  if (stamps.empty()) {
-    StampRow* table = rowArena.take(1);
-    table[0] = {0, StampRow::kEmptyX0, StampRow::kEmptyX1};
-    view.row = table;
-    return view;
-  }
+  if (stamps.empty()) return view;  // no rows: y_max < y_min
   r.y_min = r.y_max = stamps.front().y;
   for (const Stamp& s : stamps) r.y_min = std::min(r.y_min, s.y), r.y_max = std::max(r.y_max, s.y);
   // Counting sort by row (rows span a few radii), then by column within a row
-  // (a path's stamps come nearly sorted there). The row table holds the counts
-  // first.
+  // (a path's stamps come nearly sorted there).
   const int rows = r.y_max - r.y_min + 1;
-  StampRow* table = rowArena.take(static_cast<std::size_t>(rows) + 1);
-  view.row = table;
-  for (int i = 0; i <= rows; ++i) table[i] = {0, StampRow::kEmptyX0, StampRow::kEmptyX1};
-  for (const Stamp& s : stamps) ++table[s.y - r.y_min + 1].first;
-  for (int i = 0; i < rows; ++i) table[i + 1].first += table[i].first;
+  std::vector<std::int32_t>& start = scratch.counts;
+  start.assign(static_cast<size_t>(rows) + 1, 0);
+  for (const Stamp& s : stamps) ++start[s.y - r.y_min + 1];
+  for (int i = 0; i < rows; ++i) start[i + 1] += start[i];
   std::vector<Stamp>& sorted = scratch.stamps;
   sorted.resize(stamps.size());
   {
-    // table[i].first is row i's start; advance a copy while scattering.
-    for (int i = 0; i < rows; ++i) table[i].x1 = table[i].first;  // cursor
-    for (const Stamp& s : stamps) sorted[table[s.y - r.y_min].x1++] = s;
+    std::vector<std::int32_t>& cursor = scratch.first;  // borrowed until the runs
+    cursor.assign(start.begin(), start.end());
+    for (const Stamp& s : stamps) sorted[cursor[s.y - r.y_min]++] = s;
   }
+  StampRow* table = out.rows->take(static_cast<size_t>(rows));
+  view.row = table;
   std::vector<StampRun>& runs = scratch.runs;
+  std::vector<std::int32_t>& first = scratch.first;
   runs.clear();
+  first.resize(static_cast<size_t>(rows) + 1);
   r.x_min = stamps.front().x;
   r.x_max = stamps.front().x;
   r.simple = true;
   int prevX0 = 0, prevX1 = 0;
   bool havePrev = false;
   for (int i = 0; i < rows; ++i) {
-    const int begin = table[i].first, end = table[i + 1].first;
+    const int begin = start[i], end = start[i + 1];
     Stamp* a = sorted.data() + begin;
     const int n = end - begin;
     for (int j = 1; j < n; ++j) {  // insertion sort by column
@@ -130,9 +126,8 @@ StampStrokeView buildStampRows(std::vector<Stamp>& stamps, StampScratch& scratch
       for (; k > 0 && a[k - 1].x > v.x; --k) a[k] = a[k - 1];
       a[k] = v;
     }
-    table[i].first = static_cast<std::int32_t>(runs.size());
-    table[i].x0 = StampRow::kEmptyX0;
-    table[i].x1 = StampRow::kEmptyX1;
+    first[i] = static_cast<std::int32_t>(runs.size());
+    table[i] = {StampRow::kEmptyX0, StampRow::kEmptyX1};
     if (n == 0) continue;
     // The row's runs; only a row of two or more keeps them (one run is the hull).
     const size_t rowRuns = runs.size();
@@ -149,19 +144,21 @@ StampStrokeView buildStampRows(std::vector<Stamp>& stamps, StampScratch& scratch
       x1 = e;
       j = k;
     }
-    table[i].x0 = x0;
-    table[i].x1 = x1;
+    table[i] = {x0, x1};
     r.x_min = std::min(r.x_min, x0);
     r.x_max = std::max(r.x_max, x1);
     // Consecutive rows' squares must meet too.
     if (havePrev && (x0 > prevX1 + 2 * radius || prevX0 > x1 + 2 * radius)) r.simple = false;
     prevX0 = x0, prevX1 = x1, havePrev = true;
   }
-  table[rows].first = static_cast<std::int32_t>(runs.size());
+  first[rows] = static_cast<std::int32_t>(runs.size());
   if (!runs.empty()) {
-    StampRun* out = runArena.take(runs.size());
-    std::copy(runs.begin(), runs.end(), out);
-    view.runs = out;
+    StampRun* keptRuns = out.runs->take(runs.size());
+    std::copy(runs.begin(), runs.end(), keptRuns);
+    std::int32_t* keptFirst = out.first->take(first.size());
+    std::copy(first.begin(), first.end(), keptFirst);
+    view.runs = keptRuns;
+    view.first = keptFirst;
   }
   return view;
 }
@@ -195,13 +192,13 @@ int smallestKey(const StampStrokeView& s, int radius, int x, int y, int limit, i
     if (row < y_min || row > y_max) return;
     const StampRow& h = s.row[row - y_min];
     if (h.x0 > h.x1) return;
-    const int count = s.row[row - y_min + 1].first - h.first;
+    const int count = s.keptRuns(row - y_min);
     if (count == 0) {  // one run: the hull
       const int a = x - std::clamp(x, h.x0, h.x1);
       if (a >= 1 - radius && a <= radius - 1) best = std::min(best, a * (a - 1) + rowTerm);
       return;
     }
-    for (int i = h.first; i < h.first + count; ++i) {
+    for (int i = s.first[row - y_min]; i < s.first[row - y_min + 1]; ++i) {
       const int a = x - std::clamp(x, s.runs[i].x0, s.runs[i].x1);
       if (a >= 1 - radius && a <= radius - 1) best = std::min(best, a * (a - 1) + rowTerm);
     }
@@ -242,11 +239,11 @@ void claimIntervals(const StampStrokeView& s, int radius, int y, int c0, int c1,
   };
   for (int q = r0; q <= r1; ++q) {
     const StampRow& h = s.row[q - s.rows.y_min];
-    const int end = s.row[q - s.rows.y_min + 1].first;
-    if (end == h.first) {
+    const int i = q - s.rows.y_min;
+    if (s.keptRuns(i) == 0) {
       if (h.x0 <= h.x1) add(h.x0, h.x1);
     } else {
-      for (int i = h.first; i < end; ++i) add(s.runs[i].x0, s.runs[i].x1);
+      for (int k = s.first[i]; k < s.first[i + 1]; ++k) add(s.runs[k].x0, s.runs[k].x1);
     }
   }
   if (scratch.empty()) return;

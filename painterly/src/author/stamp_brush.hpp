@@ -47,16 +47,16 @@ void appendStamps(const Eigen::Vector2d* limit, int n, std::vector<Stamp>& out);
 
 /// One stamp row of a stroke: [x0, x1] is the hull of its runs (kEmptyX0,
 /// kEmptyX1 for a row without stamps, so that it leaves minima and maxima of
-/// hulls alone). A row of one run keeps none (the run is the hull; most rows
-/// are so, and the storage is most of a layer's memory); a row of several
-/// keeps them all, in order, in runs[first, next row's first).
+/// hulls alone). The table of a layer's rows is most of its memory, so a row
+/// is its hull only: one run is the hull (most rows are so), and the runs of
+/// a row of several are kept beside (StampStrokeView).
 struct StampRow {
   static constexpr std::int32_t kEmptyX0 = 1 << 29, kEmptyX1 = -(1 << 29);
-  std::int32_t first = 0, x0 = kEmptyX0, x1 = kEmptyX1;
+  std::int32_t x0 = kEmptyX0, x1 = kEmptyX1;
 };
 
 /// The stamps of one stroke as rows of runs: rows[y - y_min] for y in
-/// [y_min, y_max], and one more entry whose `first` ends the last row.
+/// [y_min, y_max].
 struct StampRows {
   int y_min = 0, y_max = -1, x_min = 0, x_max = -1;
   /// The squares of each row's stamps meet (no gap between its runs exceeds
@@ -83,24 +83,36 @@ class StampMask {
 
 /// One stroke's stamps as the compositor reads them.
 struct StampStrokeView {
-  const StampRun* runs = nullptr;
   const StampRow* row = nullptr;  // row[y - rows.y_min]
+  /// Null when no row has more than one run; else row y's runs are
+  /// runs[first[i], first[i + 1]) with i = y - rows.y_min, none for a row of
+  /// one run.
+  const std::int32_t* first = nullptr;
+  const StampRun* runs = nullptr;
   StampRows rows;
+  /// The number of runs kept for row index i (0: the row is its hull).
+  int keptRuns(int i) const { return first ? first[i + 1] - first[i] : 0; }
 };
 
 /// Reused storage of buildStampRows.
 struct StampScratch {
   std::vector<Stamp> stamps;
   std::vector<StampRun> runs;
+  std::vector<std::int32_t> counts, first;
+};
+
+/// Where buildStampRows puts a stroke's tables.
+struct StampWriters {
+  SlabArena<StampRow>::Writer* rows = nullptr;
+  SlabArena<std::int32_t>::Writer* first = nullptr;
+  SlabArena<StampRun>::Writer* runs = nullptr;
 };
 
 /// Sorts and merges `stamps` (reordered in place) into the stroke's row table
-/// (y_max - y_min + 2 rows, run indices relative to its first run) and runs,
-/// taken from `rows` and `runs`. `radius` is the brush radius (for
+/// and runs, taken from `out`. `radius` is the brush radius (for
 /// StampRows::simple).
 StampStrokeView buildStampRows(std::vector<Stamp>& stamps, StampScratch& scratch, int radius,
-                               SlabArena<StampRun>::Writer& runs,
-                               SlabArena<StampRow>::Writer& rows);
+                               const StampWriters& out);
 
 /// The smallest key of the stamps whose square holds pixel (x, y), restricted
 /// to keys of offsets a, b in [1 - R, R - 1] (the mask is 0 elsewhere); a value

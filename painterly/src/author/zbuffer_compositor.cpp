@@ -239,11 +239,12 @@ void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
       const int a = std::max(xa, x0 - R), b = std::min(xb - 1, x1 + R - 1);
       if (a <= b) setBits(row, a - x0_ - 64 * wa, b - x0_ - 64 * wa);
     };
-    const int end = s.stamps.row[q - sr.y_min + 1].first;
-    if (end == h.first) {
+    const int i = q - sr.y_min;
+    if (s.stamps.keptRuns(i) == 0) {
       add(h.x0, h.x1);  // one run: the hull
     } else {
-      for (int i = h.first; i < end; ++i) add(s.stamps.runs[i].x0, s.stamps.runs[i].x1);
+      for (int k = s.stamps.first[i]; k < s.stamps.first[i + 1]; ++k)
+        add(s.stamps.runs[k].x0, s.stamps.runs[k].x1);
     }
   }
   for (int t = 0, phase = 0; t < T; ++t, phase = phase + 1 == L ? 0 : phase + 1) {
