@@ -15,6 +15,7 @@
 // K = a(a-1) + b(b-1) (the squared distance to the mask centre minus 1/2), so
 // a stroke's coverage is the mask of its smallest key over the stamps whose
 // square holds the pixel.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -117,7 +118,36 @@ StampStrokeView buildStampRows(std::vector<Stamp>& stamps, StampScratch& scratch
 /// The smallest key of the stamps whose square holds pixel (x, y), restricted
 /// to keys of offsets a, b in [1 - R, R - 1] (the mask is 0 elsewhere); a value
 /// above `limit` when there is none. Stops early once the key is <= `stopAt`.
-int smallestKey(const StampStrokeView& s, int radius, int x, int y, int limit, int stopAt);
+// Inline: called per pixel from the compositors.
+inline int smallestKey(const StampStrokeView& s, int radius, int x, int y, int limit, int stopAt) {
+  int best = limit + 1;
+  const int y_min = s.rows.y_min, y_max = s.rows.y_max;
+  // Key of the best stamp of row `row` (b = y - row, rowTerm = b(b-1)).
+  const auto visit = [&](int row, int rowTerm) {
+    if (row < y_min || row > y_max) return;
+    const StampRow& h = s.row[row - y_min];
+    if (h.x0 > h.x1) return;
+    const int count = s.keptRuns(row - y_min);
+    if (count == 0) {  // one run: the hull
+      const int a = x - std::clamp(x, h.x0, h.x1);
+      if (a >= 1 - radius && a <= radius - 1) best = std::min(best, a * (a - 1) + rowTerm);
+      return;
+    }
+    for (int i = s.first[row - y_min]; i < s.first[row - y_min + 1]; ++i) {
+      const int a = x - std::clamp(x, s.runs[i].x0, s.runs[i].x1);
+      if (a >= 1 - radius && a <= radius - 1) best = std::min(best, a * (a - 1) + rowTerm);
+    }
+  };
+  // Rows in order of their term b(b-1): b = -j and b = j + 1 share j(j + 1).
+  for (int j = 0; j < radius; ++j) {
+    const int rowTerm = j * (j + 1);
+    if (rowTerm >= best) break;
+    visit(y + j, rowTerm);
+    if (j + 1 <= radius - 1) visit(y - j - 1, rowTerm);
+    if (best <= stopAt) return best;
+  }
+  return best;
+}
 
 /// Appends to `out` the pixel intervals [x0, x1] of row y covered by the
 /// squares of the stroke's stamps, merged and sorted, clipped to [c0, c1].
