@@ -174,8 +174,7 @@ struct ChunkStrokes {
   // the stamps of each stroke (stamped brush).
   LargeArray<std::int32_t> z_index;
   LargeArray<detail::StampStrokeView> stamp_views;  // into the layer's arenas
-  detail::SlabArena<detail::StampRun>::Writer* run_writer = nullptr;
-  detail::SlabArena<detail::StampRow>::Writer* row_writer = nullptr;
+  detail::StampWriters stamp_writers;               // set while the chunk makes strokes
   // Scratch.
   std::vector<Eigen::Vector2d> author_points, limit, limit_scratch;
   std::vector<detail::Stamp> stamps;
@@ -268,7 +267,7 @@ void makeStroke(const LayerContext& L, int x0, int y0, std::uint64_t cellId, std
     detail::appendStamps(out.limit.data(), static_cast<int>(out.limit.size()), out.stamps);
     out.stamp_views.push_back(detail::buildStampRows(
         out.stamps, out.stamp_scratch, std::max(1, static_cast<int>(std::lround(L.radius))),
-        *out.run_writer, *out.row_writer));
+        out.stamp_writers));
   }
   out.z_index.push_back(z_index);
   out.strokes.push_back(s);
@@ -378,9 +377,11 @@ constexpr int kChunks = 16;
 /// Rows of the bands the sequence compositor paints in parallel.
 constexpr int kSequenceBandRows = 16;
 
-}  // namespace
-
-Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions& options) {
+/// paint(); `storage`, when given, holds the photo's own pixels (RGB, the
+/// same size as the output) and becomes the output's storage, the photo
+/// converted in place.
+Painting paintInto(const Image& photo, std::vector<float>* storage, const StrokeGuide& guide,
+                   const PaintOptions& options) {
   using Clock = std::chrono::steady_clock;
   if (photo.empty() || photo.width <= 0 || photo.height <= 0)
     throw InvalidInputError("paint: the photo is empty (" + std::to_string(photo.width) + "x" +
@@ -426,8 +427,12 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
   result.image.height = H;
   result.image.channels = outC;
   result.image.encoding = photo.encoding;
-  result.image.pixels =
-      largeZeroVector<float>(N * outC, [](int n, auto&& body) { parallelFor(n, body); });
+  const float* const photoData = photo.pixels.data();  // stays valid when moved below
+  if (storage)
+    result.image.pixels = std::move(*storage);
+  else
+    result.image.pixels =
+        largeZeroVector<float>(N * outC, [](int n, auto&& body) { parallelFor(n, body); });
   float* const srcData = result.image.pixels.data();
   LargeArray<float> canvas(3 * N);
   LargeArray<std::uint8_t> flags(N);
@@ -444,7 +449,7 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
   parallelFor(H, [&](int y) {
     const size_t row = static_cast<size_t>(y) * W;
     for (int x = 0; x < W; ++x) {
-      const float* s = photo.pixels.data() + (row + x) * C;
+      const float* s = photoData + (row + x) * C;  // is d when converted in place
       float* d = srcData + 3 * (row + x);
       float* c = canvas.data() + 3 * (row + x);
       for (int k = 0; k < 3; ++k) {
@@ -461,8 +466,9 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
   // Stroke storage, per chunk of cells, reused from layer to layer.
   std::vector<ChunkStrokes> chunks(kChunks);
   // The author brush's stamp tables of the layer's strokes (all chunks).
-  detail::SlabArena<detail::StampRun> stampRuns;
   detail::SlabArena<detail::StampRow> stampRowTables;
+  detail::SlabArena<std::int32_t> stampRunStarts;
+  detail::SlabArena<detail::StampRun> stampRuns;
   LuminanceGradient luminanceGradient;    // Gradient and Blend, the paper's rule
   detail::AuthorGradient authorGradient;  // Gradient and Blend, the author's rule
   // Per block, the strokes touching it in painting order:
@@ -548,15 +554,16 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
     const bool columnMajor = rules.order;
     const int units = columnMajor ? ncx : ncy;
     const int nChunks = rules.filter && style.curvature < 1 ? 1 : kChunks;
-    stampRuns.clear();
     stampRowTables.clear();
+    stampRunStarts.clear();
+    stampRuns.clear();
     parallelFor(nChunks, [&](int c) {
       ChunkStrokes& r = chunks[c];
       r.clear();
-      detail::SlabArena<detail::StampRun>::Writer runWriter(stampRuns);
       detail::SlabArena<detail::StampRow>::Writer rowWriter(stampRowTables);
-      r.run_writer = &runWriter;
-      r.row_writer = &rowWriter;
+      detail::SlabArena<std::int32_t>::Writer firstWriter(stampRunStarts);
+      detail::SlabArena<detail::StampRun>::Writer runWriter(stampRuns);
+      r.stamp_writers = {&rowWriter, &firstWriter, &runWriter};
       const int u0 = static_cast<int>(static_cast<long long>(c) * units / nChunks);
       const int u1 = static_cast<int>(static_cast<long long>(c + 1) * units / nChunks);
       for (int u = u0; u < u1; ++u) {
@@ -588,8 +595,7 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
           s.col_end = std::max(s.col_begin, std::min(W, sr.x_max + Ri));
         }
       }
-      r.run_writer = nullptr;  // the writers end here; their spans stay
-      r.row_writer = nullptr;
+      r.stamp_writers = {};  // the writers end here; their spans stay
     });
     for (int c = nChunks; c < kChunks; ++c) chunks[c].clear();
     // The layer's strokes in cell order: one cache line each, a copy of the
@@ -895,10 +901,22 @@ Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions&
       const size_t i = row + x;
       float* d = srcData + i * outC;
       for (int k = 0; k < 3; ++k) d[k] = std::clamp(canvas[3 * i + k] / 255.0f, 0.0f, 1.0f);
-      if (hasAlpha) d[3] = photo.pixels[i * C + C - 1];
+      if (hasAlpha) d[3] = photoData[i * C + C - 1];  // (never in place)
     }
   });
   return result;
+}
+
+}  // namespace
+
+Painting paint(const Image& photo, const StrokeGuide& guide, const PaintOptions& options) {
+  return paintInto(photo, nullptr, guide, options);
+}
+
+Painting paint(Image&& photo, const StrokeGuide& guide, const PaintOptions& options) {
+  const bool inPlace = photo.channels == 3 && photo.width > 0 && photo.height > 0 &&
+                       photo.pixels.size() == static_cast<size_t>(photo.width) * photo.height * 3;
+  return paintInto(photo, inPlace ? &photo.pixels : nullptr, guide, options);
 }
 
 }  // namespace vfd::painterly

@@ -15,6 +15,7 @@
 // K = a(a-1) + b(b-1) (the squared distance to the mask centre minus 1/2), so
 // a stroke's coverage is the mask of its smallest key over the stamps whose
 // square holds the pixel.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -47,16 +48,16 @@ void appendStamps(const Eigen::Vector2d* limit, int n, std::vector<Stamp>& out);
 
 /// One stamp row of a stroke: [x0, x1] is the hull of its runs (kEmptyX0,
 /// kEmptyX1 for a row without stamps, so that it leaves minima and maxima of
-/// hulls alone). A row of one run keeps none (the run is the hull; most rows
-/// are so, and the storage is most of a layer's memory); a row of several
-/// keeps them all, in order, in runs[first, next row's first).
+/// hulls alone). The table of a layer's rows is most of its memory, so a row
+/// is its hull only: one run is the hull (most rows are so), and the runs of
+/// a row of several are kept beside (StampStrokeView).
 struct StampRow {
   static constexpr std::int32_t kEmptyX0 = 1 << 29, kEmptyX1 = -(1 << 29);
-  std::int32_t first = 0, x0 = kEmptyX0, x1 = kEmptyX1;
+  std::int32_t x0 = kEmptyX0, x1 = kEmptyX1;
 };
 
 /// The stamps of one stroke as rows of runs: rows[y - y_min] for y in
-/// [y_min, y_max], and one more entry whose `first` ends the last row.
+/// [y_min, y_max].
 struct StampRows {
   int y_min = 0, y_max = -1, x_min = 0, x_max = -1;
   /// The squares of each row's stamps meet (no gap between its runs exceeds
@@ -83,29 +84,70 @@ class StampMask {
 
 /// One stroke's stamps as the compositor reads them.
 struct StampStrokeView {
-  const StampRun* runs = nullptr;
   const StampRow* row = nullptr;  // row[y - rows.y_min]
+  /// Null when no row has more than one run; else row y's runs are
+  /// runs[first[i], first[i + 1]) with i = y - rows.y_min, none for a row of
+  /// one run.
+  const std::int32_t* first = nullptr;
+  const StampRun* runs = nullptr;
   StampRows rows;
+  /// The number of runs kept for row index i (0: the row is its hull).
+  int keptRuns(int i) const { return first ? first[i + 1] - first[i] : 0; }
 };
 
 /// Reused storage of buildStampRows.
 struct StampScratch {
   std::vector<Stamp> stamps;
   std::vector<StampRun> runs;
+  std::vector<std::int32_t> counts, first;
+};
+
+/// Where buildStampRows puts a stroke's tables.
+struct StampWriters {
+  SlabArena<StampRow>::Writer* rows = nullptr;
+  SlabArena<std::int32_t>::Writer* first = nullptr;
+  SlabArena<StampRun>::Writer* runs = nullptr;
 };
 
 /// Sorts and merges `stamps` (reordered in place) into the stroke's row table
-/// (y_max - y_min + 2 rows, run indices relative to its first run) and runs,
-/// taken from `rows` and `runs`. `radius` is the brush radius (for
+/// and runs, taken from `out`. `radius` is the brush radius (for
 /// StampRows::simple).
 StampStrokeView buildStampRows(std::vector<Stamp>& stamps, StampScratch& scratch, int radius,
-                               SlabArena<StampRun>::Writer& runs,
-                               SlabArena<StampRow>::Writer& rows);
+                               const StampWriters& out);
 
 /// The smallest key of the stamps whose square holds pixel (x, y), restricted
 /// to keys of offsets a, b in [1 - R, R - 1] (the mask is 0 elsewhere); a value
 /// above `limit` when there is none. Stops early once the key is <= `stopAt`.
-int smallestKey(const StampStrokeView& s, int radius, int x, int y, int limit, int stopAt);
+// Inline: called per pixel from the compositors.
+inline int smallestKey(const StampStrokeView& s, int radius, int x, int y, int limit, int stopAt) {
+  int best = limit + 1;
+  const int y_min = s.rows.y_min, y_max = s.rows.y_max;
+  // Key of the best stamp of row `row` (b = y - row, rowTerm = b(b-1)).
+  const auto visit = [&](int row, int rowTerm) {
+    if (row < y_min || row > y_max) return;
+    const StampRow& h = s.row[row - y_min];
+    if (h.x0 > h.x1) return;
+    const int count = s.keptRuns(row - y_min);
+    if (count == 0) {  // one run: the hull
+      const int a = x - std::clamp(x, h.x0, h.x1);
+      if (a >= 1 - radius && a <= radius - 1) best = std::min(best, a * (a - 1) + rowTerm);
+      return;
+    }
+    for (int i = s.first[row - y_min]; i < s.first[row - y_min + 1]; ++i) {
+      const int a = x - std::clamp(x, s.runs[i].x0, s.runs[i].x1);
+      if (a >= 1 - radius && a <= radius - 1) best = std::min(best, a * (a - 1) + rowTerm);
+    }
+  };
+  // Rows in order of their term b(b-1): b = -j and b = j + 1 share j(j + 1).
+  for (int j = 0; j < radius; ++j) {
+    const int rowTerm = j * (j + 1);
+    if (rowTerm >= best) break;
+    visit(y + j, rowTerm);
+    if (j + 1 <= radius - 1) visit(y - j - 1, rowTerm);
+    if (best <= stopAt) return best;
+  }
+  return best;
+}
 
 /// Appends to `out` the pixel intervals [x0, x1] of row y covered by the
 /// squares of the stroke's stamps, merged and sorted, clipped to [c0, c1].
