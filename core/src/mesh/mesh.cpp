@@ -5,9 +5,12 @@
 #include <climits>
 #include <cmath>
 #include <cstring>
+#include <iterator>
 #include <numbers>
 #include <numeric>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "vfd/core/utilities/errors.hpp"
 #include "vfd/core/utilities/parallel.hpp"
@@ -157,19 +160,48 @@ void Mesh::buildAdjacency(int threads) {
         out_head[k] = faces_[f][(c + 1) % 3];
       }
   }
+  // A vertex of high valence (a fan of thousands of triangles: real files have them, and the
+  // fuzzer builds them) also gets its list sorted by (head, half-edge), so a lookup there costs
+  // log d instead of d and the mesh d log d instead of d^2; the usual short list is scanned.
+  constexpr int kScanDegree = 32;
+  std::vector<int> sorted_of;  // per vertex: where its list starts in by_head, or -1
+  std::vector<std::pair<int, int>> by_head;
+  for (int v = 0; v < n; ++v) {
+    if (fan_start_[v + 1] - fan_start_[v] <= kScanDegree) continue;
+    if (sorted_of.empty()) sorted_of.assign(n, -1);
+    sorted_of[v] = static_cast<int>(by_head.size());
+    for (int k = fan_start_[v]; k < fan_start_[v + 1]; ++k)
+      by_head.emplace_back(out_head[k], fan_[k]);
+    std::sort(by_head.begin() + sorted_of[v], by_head.end());
+  }
+  // The half-edges of v's list with head `head`, in increasing order.
+  auto withHead = [&](int v, int head) {
+    const auto first = by_head.begin() + sorted_of[v];
+    const auto last = first + (fan_start_[v + 1] - fan_start_[v]);
+    return std::equal_range(first, last, std::pair{head, -1},
+                            [](const auto& x, const auto& y) { return x.first < y.first; });
+  };
   twin_.resize(nh);
   FirstFailure repeated(chunkWorkers(nh, threads));
   forChunks(nh, threads, [&](long long begin, long long end, int w) {
     for (int h = static_cast<int>(begin); h < end; ++h) {
       const int a = tail(h), b = head(h);
-      for (int k = fan_start_[a]; k < fan_start_[a + 1] && fan_[k] < h; ++k)
-        if (out_head[k] == b) {
-          repeated.note(w, h);
-          break;
-        }
+      if (fan_start_[a + 1] - fan_start_[a] <= kScanDegree) {
+        for (int k = fan_start_[a]; k < fan_start_[a + 1] && fan_[k] < h; ++k)
+          if (out_head[k] == b) {
+            repeated.note(w, h);
+            break;
+          }
+      } else if (const auto [lo, hi] = withHead(a, b); lo != hi && lo->second < h) {
+        repeated.note(w, h);
+      }
       int t = -1;
-      for (int k = fan_start_[b]; k < fan_start_[b + 1]; ++k)
-        if (out_head[k] == a) t = fan_[k];
+      if (fan_start_[b + 1] - fan_start_[b] <= kScanDegree) {
+        for (int k = fan_start_[b]; k < fan_start_[b + 1]; ++k)
+          if (out_head[k] == a) t = fan_[k];
+      } else if (const auto [lo, hi] = withHead(b, a); lo != hi) {
+        t = std::prev(hi)->second;
+      }
       twin_[h] = t;
     }
   });

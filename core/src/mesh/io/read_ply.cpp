@@ -270,6 +270,7 @@ RawMesh readPly(std::string_view data) {
   if (format == Format::Ascii) {
     std::string_view rest = data.substr(body);
     for (const auto& el : elements) {
+      if (el.props.empty()) continue;  // its rows hold nothing, however many it declares
       RowSink sink(raw, el, vl, face_list);
       for (std::int64_t row = 0; row < el.count; ++row) {
         auto truncated = [&] {
@@ -311,6 +312,7 @@ RawMesh readPly(std::string_view data) {
   const bool swap = (format == Format::BinaryBig) != (std::endian::native == std::endian::big);
   std::size_t pos = body;
   for (const auto& el : elements) {
+    if (el.props.empty()) continue;  // its rows take no bytes, however many it declares
     RowSink sink(raw, el, vl, face_list);
     for (std::int64_t row = 0; row < el.count; ++row) {
       auto need = [&](std::size_t bytes) {

@@ -143,7 +143,15 @@ void reportWelds(const Soup& s, const std::vector<int>& rep, const std::vector<c
 // simple polygon: a fan when it is convex, else ear clipping in the plane of
 // its Newell normal; a fan again when the polygon is not simple enough for
 // ears (self-intersecting, or degenerate).
-std::vector<std::array<int, 3>> triangulatePolygon(const std::vector<Vec3>& pts) {
+//
+// Cost: an ear is tested against a list of the reflex corners only (for a simple polygon a
+// corner inside a candidate ear implies a reflex one inside it), and the search resumes where
+// the last ear was cut, so a polygon costs about k x reflex corner tests. `budget` is the number
+// of corner tests the whole file may still spend: a file of many huge non-convex polygons
+// (the fuzzer builds them) must load in well under a second, so once it is spent the rest
+// of each polygon is fanned, as for a polygon with no ear.
+std::vector<std::array<int, 3>> triangulatePolygon(const std::vector<Vec3>& pts,
+                                                   std::int64_t& budget) {
   const int k = static_cast<int>(pts.size());
   std::vector<std::array<int, 3>> tris;
   auto fan = [&](const std::vector<int>& idx) {
@@ -160,37 +168,65 @@ std::vector<std::array<int, 3>> triangulatePolygon(const std::vector<Vec3>& pts)
   const Frame frame = frameFromNormal(normal.normalized());
   std::vector<Vec2> q(k);
   for (int i = 0; i < k; ++i) q[i] = frame.toLocal(pts[i]);
-  auto turn = [&](int a, int b, int c) {
-    const Vec2 u = q[b] - q[a], w = q[c] - q[b];
-    return u.x() * w.y() - u.y() * w.x();
+  auto turn = [&](int a, int b, int c) {  // plain doubles: the hot loop of a big polygon
+    const double ux = q[b].x() - q[a].x(), uy = q[b].y() - q[a].y();
+    const double wx = q[c].x() - q[b].x(), wy = q[c].y() - q[b].y();
+    return ux * wy - uy * wx;
   };
-  bool convex = true;
-  for (int i = 0; i < k; ++i) convex = convex && turn(i, (i + 1) % k, (i + 2) % k) > 0;
-  if (convex) {
+  // Corners that are collinear up to the rounding of the projection count as not turning:
+  // an ear over them would be a zero-area sliver.
+  double extent = 0;
+  for (int i = 0; i < k; ++i) extent = std::max(extent, (q[i] - q[0]).squaredNorm());
+  const double flat = 1e-12 * extent;
+  auto left = [&](int a, int b, int c) { return turn(a, b, c) > flat; };
+  // The reflex corners (those not turning left between their current neighbours; collinear
+  // counts), as a list an ear is tested against and, per corner, its place in it or -1.
+  std::vector<int> reflex, place(k, -1);
+  auto setReflex = [&](int c, bool is_reflex) {
+    if (is_reflex == (place[c] >= 0)) return;
+    if (is_reflex) {
+      place[c] = static_cast<int>(reflex.size());
+      reflex.push_back(c);
+    } else {
+      place[reflex.back()] = place[c];
+      reflex[place[c]] = reflex.back();
+      reflex.pop_back();
+      place[c] = -1;
+    }
+  };
+  for (int i = 0; i < k; ++i) setReflex((i + 1) % k, !left(i, (i + 1) % k, (i + 2) % k));
+  if (reflex.empty()) {
     fan(remaining);
     return tris;
   }
   auto inside = [&](int p, int a, int b, int c) {  // closed triangle a, b, c (counter-clockwise)
     return turn(a, b, p) >= 0 && turn(b, c, p) >= 0 && turn(c, a, p) >= 0;
   };
-  while (remaining.size() > 3) {
+  int cursor = 0, failures = 0;
+  while (remaining.size() > 3 && budget > 0) {
     const int r = static_cast<int>(remaining.size());
-    bool clipped = false;
-    for (int i = 0; i < r && !clipped; ++i) {
-      const int a = remaining[(i + r - 1) % r], b = remaining[i], c = remaining[(i + 1) % r];
-      if (!(turn(a, b, c) > 0)) continue;
-      bool ear = true;
-      for (int j : remaining)
-        if (j != a && j != b && j != c && inside(j, a, b, c) && q[j] != q[a] && q[j] != q[c]) {
-          ear = false;
-          break;
-        }
-      if (!ear) continue;
-      tris.push_back({a, b, c});
-      remaining.erase(remaining.begin() + i);
-      clipped = true;
+    if (failures >= r) break;  // a whole turn without an ear: not simple enough
+    const int i = cursor % r;
+    const int a = remaining[(i + r - 1) % r], b = remaining[i], c = remaining[(i + 1) % r];
+    bool ear = place[b] < 0;
+    for (std::size_t n = 0; ear && n < reflex.size(); ++n) {
+      const int j = reflex[n];
+      if (j != a && j != c && inside(j, a, b, c) && q[j] != q[a] && q[j] != q[c]) ear = false;
     }
-    if (!clipped) break;
+    budget -= 1 + (place[b] < 0 ? static_cast<std::int64_t>(reflex.size()) : 0);
+    if (!ear) {
+      cursor = i + 1;
+      ++failures;
+      continue;
+    }
+    tris.push_back({a, b, c});
+    remaining.erase(remaining.begin() + i);
+    const int m = r - 1;  // a and c are now neighbours: their turns change
+    const int ia = (i + m - 1) % m, ic = i % m;
+    setReflex(a, !left(remaining[(ia + m - 1) % m], a, c));
+    setReflex(c, !left(a, c, remaining[(ic + 1) % m]));
+    cursor = i;  // the corner after the cut ear now sits at i
+    failures = 0;
   }
   fan(remaining);
   return tris;
@@ -208,6 +244,7 @@ Soup triangulate(const RawMesh& raw, const std::vector<int>& rep, const MeshLoad
   int repeated = 0, first_repeated = -1, zero = 0, first_zero = -1;
   std::vector<int> poly, file_poly, sorted;
   std::vector<Vec3> corners;
+  std::int64_t ear_budget = 1'000'000 + 16 * static_cast<std::int64_t>(raw.indices.size());
   for (int p = 0; p < raw.numPolygons(); ++p) {
     poly.clear();
     file_poly.clear();
@@ -241,7 +278,7 @@ Soup triangulate(const RawMesh& raw, const std::vector<int>& rep, const MeshLoad
     }
     corners.clear();
     for (int v : poly) corners.push_back(s.positions[v]);
-    for (const auto& [i, j, k] : triangulatePolygon(corners)) emit(i, j, k);
+    for (const auto& [i, j, k] : triangulatePolygon(corners, ear_budget)) emit(i, j, k);
   }
   if (repeated > 0)
     warnings.push_back({MeshWarningKind::RepeatedVertexFace,
@@ -261,21 +298,28 @@ void dropDuplicates(Soup& s, std::vector<MeshWarning>& warnings) {
     std::sort(k.begin(), k.end());
     return k;
   };
-  // A later triangle over the same three vertices as an earlier one is dropped.
+  // A later triangle over the same three vertices as an earlier one is dropped. Each bucket
+  // (triangles with the same lowest vertex) is sorted by its key, so a vertex of high valence
+  // (a fan of many thousand triangles) costs d log d, not d^2.
   const Buckets by_min =
       bucketBy(static_cast<int>(s.positions.size()), m, [&](int t) { return sorted(t)[0]; });
   std::vector<char> drop(m, 0);
   std::vector<int> dup_of(m, -1);
-  for (std::size_t v = 0; v + 1 < by_min.start.size(); ++v)
+  std::vector<std::pair<std::array<int, 3>, int>> group;
+  for (std::size_t v = 0; v + 1 < by_min.start.size(); ++v) {
+    if (by_min.start[v + 1] - by_min.start[v] < 2) continue;
+    group.clear();
     for (int i = by_min.start[v]; i < by_min.start[v + 1]; ++i)
-      for (int j = by_min.start[v]; j < i; ++j) {
-        const int t = by_min.list[i], u = by_min.list[j];
-        if (!drop[u] && sorted(t) == sorted(u)) {
-          drop[t] = 1;
-          dup_of[t] = u;
-          break;
-        }
+      group.emplace_back(sorted(by_min.list[i]), by_min.list[i]);
+    std::sort(group.begin(), group.end());  // by key, then by triangle: the first one is kept
+    for (std::size_t i = 1; i < group.size(); ++i)
+      if (group[i].first == group[i - 1].first) {
+        const int kept =
+            dup_of[group[i - 1].second] < 0 ? group[i - 1].second : dup_of[group[i - 1].second];
+        drop[group[i].second] = 1;
+        dup_of[group[i].second] = kept;
       }
+  }
   int dropped = 0, first = -1, first_of = -1;
   std::size_t out = 0;
   for (int t = 0; t < m; ++t) {
@@ -314,21 +358,26 @@ std::vector<EdgeUse> collectEdges(const Soup& s) {
       bucketBy(static_cast<int>(s.positions.size()), corners, [&](int k) { return ends(k).first; });
   std::vector<EdgeUse> edges;
   edges.reserve(corners / 2 + 16);
+  // slot[hi]: the edge (v, hi) of the bucket at hand, or -1; reset after each bucket, so a
+  // vertex of high valence costs its degree, not its degree squared.
+  std::vector<int> slot(s.positions.size(), -1);
   for (std::size_t v = 0; v + 1 < by_low.start.size(); ++v) {
     const std::size_t first_edge = edges.size();
     for (int i = by_low.start[v]; i < by_low.start[v + 1]; ++i) {
       const int k = by_low.list[i];
       const auto [lo, hi] = ends(k);
-      std::size_t e = first_edge;
-      while (e < edges.size() && edges[e].b != hi) ++e;
-      if (e == edges.size()) edges.push_back({lo, hi});
-      EdgeUse& use = edges[e];
+      if (slot[hi] < 0) {
+        slot[hi] = static_cast<int>(edges.size());
+        edges.push_back({lo, hi});
+      }
+      EdgeUse& use = edges[slot[hi]];
       if (use.count == 0)
         use.t0 = k / 3, use.c0 = k % 3;
       else if (use.count == 1)
         use.t1 = k / 3, use.c1 = k % 3;
       ++use.count;
     }
+    for (std::size_t e = first_edge; e < edges.size(); ++e) slot[edges[e].b] = -1;
   }
   return edges;
 }
@@ -468,7 +517,9 @@ std::vector<int> splitNonManifoldVertices(Soup& s, std::vector<char>& unwelded,
   std::iota(origin.begin(), origin.end(), 0);
   int split = 0, first = -1, first_fans = 0;
   std::vector<int> parent, fan_of, fan_file, fan_of_root;
-  std::vector<std::pair<int, int>> other_seen;  // (neighbour vertex, corner) around v
+  // seen_at[w]: the first corner around v whose triangle has neighbour w, or -1 (reset after
+  // each v from `seen`), so a vertex of high valence costs its degree, not its square.
+  std::vector<int> seen_at(n, -1), seen;
   for (int v = 0; v < n; ++v) {
     const int b = start[v], e = start[v + 1];
     if (e - b <= 1) continue;
@@ -479,18 +530,21 @@ std::vector<int> splitNonManifoldVertices(Soup& s, std::vector<char>& unwelded,
       return x;
     };
     // Two corners at v are in the same fan when their triangles share an edge at v.
-    other_seen.clear();
     for (int k = b; k < e; ++k) {
       const int t = corner[k] / 3, c = corner[k] % 3;
       for (int w : {s.tris[t][(c + 1) % 3], s.tris[t][(c + 2) % 3]}) {
-        auto it = std::find_if(other_seen.begin(), other_seen.end(),
-                               [w](const auto& o) { return o.first == w; });
-        if (it == other_seen.end())
-          other_seen.emplace_back(w, k - b);
-        else
-          parent[root(k - b)] = root(it->second);
+        // (w may be a vertex split off an earlier v, numbered from n up)
+        if (static_cast<std::size_t>(w) >= seen_at.size()) seen_at.resize(w + 1, -1);
+        if (seen_at[w] < 0) {
+          seen_at[w] = k - b;
+          seen.push_back(w);
+        } else {
+          parent[root(k - b)] = root(seen_at[w]);
+        }
       }
     }
+    for (int w : seen) seen_at[w] = -1;
+    seen.clear();
     fan_of_root.assign(e - b, -1);
     fan_of.assign(e - b, 0);
     int fans = 0;

@@ -4,9 +4,11 @@
 
 #include <unistd.h>
 #include <bit>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <numbers>
 #include <random>
 
 #include "core/mesh_checks.hpp"
@@ -85,7 +87,7 @@ f -5 -1 -2 -6
 f 4 1 5 8
 )");
   const MeshLoadResult r = loadMesh(p);
-  EXPECT_TRUE(r.warnings.empty()) << r.warnings[0].message;
+  for (const auto& w : r.warnings) ADD_FAILURE() << w.message;
   EXPECT_EQ(r.mesh.numVertices(), 8);
   EXPECT_EQ(r.mesh.numFaces(), 12);
   EXPECT_EQ(r.mesh.eulerCharacteristic(), 2);
@@ -125,6 +127,142 @@ f 13 14 7 8 9 10 11 12
   EXPECT_NEAR(area_l, 3.0, 1e-12);
   EXPECT_NEAR(area_u, 5.0, 1e-12);
   for (const auto& loop : m.boundaryLoops()) EXPECT_TRUE(loop.size() == 6 || loop.size() == 8);
+}
+
+// ---- inputs that once took the fuzzer's whole timeout (issue 18): each now costs about its
+// size. (Speed itself is not timed here; these pin what the fast paths must still produce.)
+
+// The comb: `teeth` spikes of height 10 along x over a flat back, counter-clockwise in z = z0,
+// as OBJ lines; its area by the shoelace formula.
+struct Comb {
+  std::string obj;
+  double area = 0;
+};
+Comb combObj(int teeth, double z0, int first_index) {
+  std::vector<Vec2> p;
+  for (int i = 0; i < 2 * teeth; ++i) p.emplace_back(i, i % 2 == 0 ? 1.0 : 10.0);
+  p.emplace_back(2 * teeth - 1, -1.0);
+  p.emplace_back(0, -1.0);
+  std::reverse(p.begin(), p.end());  // counter-clockwise
+  Comb c;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec2 &a = p[i], &b = p[(i + 1) % p.size()];
+    c.area += 0.5 * (a.x() * b.y() - b.x() * a.y());
+    c.obj += "v " + std::to_string(a.x()) + " " + std::to_string(a.y()) + " " + std::to_string(z0) +
+             "\n";
+  }
+  // Start the face at a tooth tip, far from the ears near the back.
+  c.obj += "f";
+  for (std::size_t i = 0; i < p.size(); ++i)
+    c.obj += " " + std::to_string(first_index + (i + teeth) % p.size());
+  c.obj += "\n";
+  return c;
+}
+
+TEST_F(MeshIo, AHugeNonConvexPolygonIsEarClipped) {
+  const Comb comb = combObj(511, 0.0, 1);  // 1024 corners, 511 of them reflex
+  const MeshLoadResult r = loadMesh(write("comb.obj", comb.obj));
+  for (const auto& w : r.warnings) ADD_FAILURE() << w.message;
+  const Mesh& m = r.mesh;
+  ASSERT_EQ(m.numFaces(), 1022);
+  double area = 0;
+  for (int f = 0; f < m.numFaces(); ++f) {
+    ASSERT_NEAR(m.faceNormal(f).z(), 1.0, 1e-12) << "face " << f << " folds over";
+    area += m.faceArea(f);
+  }
+  EXPECT_NEAR(area, comb.area, 1e-9 * comb.area);
+  ASSERT_EQ(m.boundaryLoops().size(), 1u);
+  EXPECT_EQ(m.boundaryLoops()[0].size(), 1024u);
+}
+
+TEST_F(MeshIo, EarClippingHasAFileWideBudgetThenFans) {
+  // 40 combs of 1024 corners, one per plane: the budget (1M corner tests + 16 per index)
+  // ear-clips the first ones; later ones are fanned from their first corner, so they fold.
+  std::string obj;
+  for (int p = 0; p < 40; ++p) obj += combObj(511, p, 1 + 1024 * p).obj;
+  const MeshLoadResult r = loadMesh(write("combs.obj", obj));
+  const Mesh& m = r.mesh;
+  std::vector<int> faces(40, 0), folded(40, 0);
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const int plane = static_cast<int>(m.position(m.face(f)[0]).z());
+    ++faces[plane];
+    if (m.faceNormal(f).z() < 0) ++folded[plane];
+  }
+  for (int p : {0, 1}) {
+    EXPECT_EQ(faces[p], 1022) << "comb " << p;
+    EXPECT_EQ(folded[p], 0) << "comb " << p;
+  }
+  EXPECT_GT(folded[39], 0);
+}
+
+// A disc fanned from its centre: n triangles at one vertex.
+std::string fanObj(int n, double z_rim = 0.0, int center = 1, int first_rim = 2) {
+  std::string obj;
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * std::numbers::pi * i / n;
+    obj += "v " + std::to_string(std::cos(t)) + " " + std::to_string(std::sin(t)) + " " +
+           std::to_string(z_rim) + "\n";
+  }
+  for (int i = 0; i < n; ++i)
+    obj += "f " + std::to_string(center) + " " + std::to_string(first_rim + i) + " " +
+           std::to_string(first_rim + (i + 1) % n) + "\n";
+  return obj;
+}
+
+TEST_F(MeshIo, AVertexOfHighValenceLoads) {
+  const int n = 20000;
+  // Every triangle of the fan, then its first three again (duplicates).
+  std::string obj = "v 0 0 0\n" + fanObj(n);
+  obj += "f 1 3 4\nf 3 4 1\nf 4 1 5\n";
+  const MeshLoadResult r = loadMesh(write("fan.obj", obj));
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_EQ(r.warnings[0].message, "dropped 3 duplicate faces (first: face 20001 repeats face 2)");
+  const Mesh& m = r.mesh;
+  EXPECT_EQ(m.numVertices(), n + 1);
+  EXPECT_EQ(m.numFaces(), n);
+  EXPECT_EQ(m.outgoing(0).size(), static_cast<std::size_t>(n));
+  EXPECT_EQ(m.eulerCharacteristic(), 1);
+  ASSERT_EQ(m.boundaryLoops().size(), 1u);
+  EXPECT_EQ(m.boundaryLoops()[0].size(), static_cast<std::size_t>(n));
+  expectConsistentAdjacency(m);
+}
+
+TEST_F(MeshIo, AHighValenceVertexOfTwoFansIsSplit) {
+  // A flat disc and a cone over another rim, both fanned from vertex 1.
+  const int n = 5000;
+  const std::string obj = "v 0 0 0\n" + fanObj(n) + fanObj(n, 1.0, 1, 2 + n);
+  const MeshLoadResult r = loadMesh(write("fans.obj", obj));
+  ASSERT_EQ(r.warnings.size(), 2u);
+  EXPECT_EQ(r.warnings[0].kind, MeshWarningKind::NonManifoldVertex);
+  EXPECT_NE(r.warnings[0].message.find("first: vertex 1 with 2 fans"), std::string::npos)
+      << r.warnings[0].message;
+  EXPECT_EQ(r.warnings[1].kind, MeshWarningKind::MultipleComponents);
+  EXPECT_EQ(r.mesh.numVertices(), 2 * n + 2);
+  EXPECT_EQ(r.mesh.numComponents(), 2);
+  expectConsistentAdjacency(r.mesh);
+}
+
+TEST_F(MeshIo, PlyElementsWithoutPropertiesHoldNoBytesHoweverManyTheyDeclare) {
+  const std::string header =
+      " 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+      "element junk 999999999999999\nelement face 4\nproperty list uchar int vertex_indices\n"
+      "element more_junk 999999999999999\nend_header\n";
+  std::string ascii = "ply\nformat ascii" + header;
+  for (const Vec3& p : kTetra)
+    ascii +=
+        std::to_string(p.x()) + " " + std::to_string(p.y()) + " " + std::to_string(p.z()) + "\n";
+  for (const auto& t : kTetraFaces)
+    ascii += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) +
+             "\n";
+  expectTetra(loadMesh(write("a.ply", ascii)).mesh);
+  std::string binary = "ply\nformat binary_little_endian" + header;
+  for (const Vec3& p : kTetra)
+    for (int k = 0; k < 3; ++k) put(binary, static_cast<float>(p[k]), false);
+  for (const auto& t : kTetraFaces) {
+    put(binary, std::uint8_t{3}, false);
+    for (int k = 0; k < 3; ++k) put(binary, std::int32_t{t[k]}, false);
+  }
+  expectTetra(loadMesh(write("b.ply", binary)).mesh);
 }
 
 TEST_F(MeshIo, ObjCrlfAndPlusSigns) {
@@ -515,7 +653,7 @@ struct RealMesh {
 void expectRealMesh(const fs::path& p, const RealMesh& e) {
   SCOPED_TRACE(p.string());
   const MeshLoadResult r = loadMesh(p);
-  EXPECT_TRUE(r.warnings.empty()) << r.warnings[0].message;
+  for (const auto& w : r.warnings) ADD_FAILURE() << w.message;
   const Mesh& m = r.mesh;
   EXPECT_EQ(m.eulerCharacteristic(), e.chi);
   EXPECT_EQ(static_cast<int>(m.boundaryLoops().size()), e.loops);
