@@ -525,6 +525,14 @@ TEST(MeshBadCorpus, EveryFileHasItsExactCategory) {
       continue;
     }
     const MeshLoadResult r = loadMesh(p);
+    if (c.outcome == "ok") {
+      for (const auto& w : r.warnings) ADD_FAILURE() << w.message;
+      EXPECT_EQ(std::to_string(r.mesh.numVertices()) + " vertices, " +
+                    std::to_string(r.mesh.numFaces()) + " faces",
+                c.mentions);
+      expectConsistentAdjacency(r.mesh);
+      continue;
+    }
     std::string kinds;
     for (const auto& w : r.warnings)
       kinds += std::string(kinds.empty() ? "" : ",") + toString(w.kind);
