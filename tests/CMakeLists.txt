@@ -32,6 +32,7 @@ vfd_test_executable(vfd_core_tests
   core/editing/test_edit_checks.cpp
   core/editing/test_matrix_actions.cpp
   core/editing/test_movement.cpp
+  core/editing/test_movement_conley.cpp
   core/editing/test_polar_extension.cpp
   core/editing/test_region.cpp
   core/editing/test_region_growing.cpp

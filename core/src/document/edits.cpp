@@ -49,6 +49,7 @@ std::pair<VectorField, FaceRegion> runEdit(const VectorField& field, const Edit&
       TopologicalEditResult e;
       if (edit.op == Edit::Op::Move) {
         e = moveSingularity(field, sings, a, edit.to, o.move);
+        if (e.ok) res.arrived_as = e.arrived_as;
       } else if (edit.singularities.size() == 1) {
         e = cancelWithPartner(field, sings, a, o.cancel);
         if (e.ok) res.partner = sings[e.partner].position;
@@ -86,6 +87,7 @@ AppliedEdits applyEdit(const VectorField& field, const Edit& edit, int index,
   } catch (const Error& e) {
     res.ok = false;
     res.partner.reset();
+    res.arrived_as.reset();
     std::string msg = e.what();
     const std::string op = std::string(toString(edit.op)) + ": ";
     if (msg.rfind(op, 0) == 0) msg = msg.substr(op.size());

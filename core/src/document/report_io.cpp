@@ -67,6 +67,13 @@ Mat2 readMat2(const json& v, const std::string& path) {
 
 constexpr int kMaxInt = std::numeric_limits<int>::max();
 
+SingularityType singularityType(const json& v, const std::string& path) {
+  const std::string type = string(v, path);
+  for (int t = 0; t <= static_cast<int>(SingularityType::Degenerate); ++t)
+    if (type == toString(static_cast<SingularityType>(t))) return static_cast<SingularityType>(t);
+  fail(path, "unknown singularity type \"" + type + "\"");
+}
+
 }  // namespace
 
 json reportToJson(const Report& report) {
@@ -140,6 +147,7 @@ json reportToJson(const Report& report) {
     je["ok"] = e.ok;
     je["message"] = e.message;
     if (e.partner) je["partner"] = vec3(*e.partner, child(path, "partner"));
+    if (e.arrived_as) je["arrived_as"] = toString(*e.arrived_as);
     je["region_faces"] = e.region_faces;
     je["changed_vertices"] = e.changed_vertices;
     je["milliseconds"] = finite(e.milliseconds, child(path, "milliseconds"));
@@ -175,13 +183,7 @@ Report reportFromJson(const json& doc) {
     requireObject(js, path);
     Singularity s;
     s.id = integer(required(js, path, "id", "integer"), child(path, "id"), 0, kMaxInt);
-    const std::string type =
-        string(required(js, path, "type", "singularity type"), child(path, "type"));
-    bool known = false;
-    for (int t = 0; t <= static_cast<int>(SingularityType::Degenerate); ++t)
-      if (type == toString(static_cast<SingularityType>(t)))
-        s.type = static_cast<SingularityType>(t), known = true;
-    if (!known) fail(child(path, "type"), "unknown singularity type \"" + type + "\"");
+    s.type = singularityType(required(js, path, "type", "singularity type"), child(path, "type"));
     s.index =
         integer(required(js, path, "index", "integer"), child(path, "index"), -kMaxInt, kMaxInt);
     s.position = readVec3(required(js, path, "position", "[x, y, z]"), child(path, "position"));
@@ -277,6 +279,8 @@ Report reportFromJson(const json& doc) {
     e.ok = ok.get<bool>();
     if (const json* m = member(je, "message")) e.message = string(*m, child(path, "message"));
     if (const json* p = member(je, "partner")) e.partner = readVec3(*p, child(path, "partner"));
+    if (const json* a = member(je, "arrived_as"))
+      e.arrived_as = singularityType(*a, child(path, "arrived_as"));
     if (const json* n = member(je, "region_faces"))
       e.region_faces = integer(*n, child(path, "region_faces"), 0, kMaxInt);
     if (const json* n = member(je, "changed_vertices"))

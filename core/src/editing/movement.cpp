@@ -4,10 +4,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <numbers>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "editing/topological_editing.hpp"
 #include "vfd/core/editing/matrix_actions.hpp"
@@ -67,6 +69,113 @@ struct Working {
     return t * at(m.face(f)[0]).inverse() * t.transpose();
   }
 };
+
+// Goals of the same-type path (see movement.hpp): the eigenvalue ratio of a
+// node (smaller over larger magnitude) and |Im| / |Re| of a focus. Close to
+// isotropic, because the target is often near an edge of T (at least
+// target_margin inside), where the flow of a node whose eigenvalues differ
+// by 30 % already turns back into T along part of that edge; still far from
+// the node/focus boundary for rounding: a node at 0.95 has (l1 - l2)^2 =
+// 2.5e-3 l1^2, a focus at 0.02 has |Im| / |lambda| = 0.02, both far above
+// SingularityOptions::node_tolerance (1e-9).
+constexpr double kNodeRatio = 0.95;
+constexpr double kFocusRatio = 0.02;
+
+// P = D + E with D the dominant one of P's conformal part [[a, -b], [b, a]]
+// and anticonformal part [[c, d], [d, -c]]: det(D + s E) = |D|^2 - s^2 |E|^2
+// (or its negative) keeps det P's sign for s in [0, 1], and D has orthogonal
+// columns of equal length.
+std::pair<Mat2, Mat2> splitConformal(const Mat2& P) {
+  const double a = 0.5 * (P(0, 0) + P(1, 1)), b = 0.5 * (P(1, 0) - P(0, 1));
+  Mat2 C;
+  C << a, -b, b, a;
+  const Mat2 E = P - C;
+  if (C.norm() >= E.norm()) return {C, E};
+  return {E, C};
+}
+
+double logBlend(double from, double to, double t) {
+  return std::exp((1 - t) * std::log(from) + t * std::log(to));
+}
+
+// Jacobians of the same linear type as J (a source, sink or focus; any other
+// type returns nothing) for t = 0, 0.25, ..., 1: J = P(t) M(t) P(t)^-1 with
+// P(t) = D + (1 - t) E (splitConformal of J's real eigenbasis, so t = 1 has
+// an orthogonal one) and M(t) J's real normal form with its ratio moved
+// towards kNodeRatio or kFocusRatio in log space. t = 0 is J itself.
+std::vector<Mat2> sameTypePath(const Mat2& J, SingularityType type) {
+  std::vector<Mat2> out;
+  const bool node = type == SingularityType::Source || type == SingularityType::Sink;
+  const bool focus =
+      type == SingularityType::RepellingFocus || type == SingularityType::AttractingFocus;
+  if (!node && !focus) return out;
+  const auto ev = eigenvalues2(J);
+  Mat2 P = Mat2::Identity();
+  Mat2 M0 = Mat2::Zero();
+  double ratio = 1.0, goal = 1.0;
+  if (node) {
+    // Larger magnitude first.
+    double big = ev[0].real(), small = ev[1].real();
+    if (std::abs(small) > std::abs(big)) std::swap(big, small);
+    if (big == 0.0 || small == 0.0 || (big > 0) != (small > 0)) return out;
+    ratio = small / big;
+    goal = kNodeRatio;
+    // A (nearly) star node has no reliable eigenbasis: e1, e2 serve.
+    if (ratio < 1.0 - 1e-6) {
+      P.col(0) = eigenvector2(J, big);
+      P.col(1) = eigenvector2(J, small);
+      if (std::abs(P.determinant()) < 1e-12) P = Mat2::Identity();
+    }
+    M0 << big, 0.0, 0.0, big;
+  } else {
+    const double a = ev[0].real(), b = std::abs(ev[0].imag());
+    if (a == 0.0 || b == 0.0) return out;
+    // Complex eigenvector w = u + i v of lambda = a + i b: J u = a u - b v,
+    // J v = b u + a v, so J [u v] = [u v] [[a, b], [-b, a]].
+    const std::complex<double> lambda(a, b);
+    std::complex<double> w0, w1;
+    if (std::abs(J(0, 1)) >= std::abs(J(1, 0))) {
+      w0 = J(0, 1);
+      w1 = lambda - J(0, 0);
+    } else {
+      w0 = lambda - J(1, 1);
+      w1 = J(1, 0);
+    }
+    P << w0.real(), w0.imag(), w1.real(), w1.imag();
+    if (std::abs(P.determinant()) < 1e-300) return out;
+    ratio = b / std::abs(a);
+    goal = kFocusRatio;
+    M0 << a, 0.0, 0.0, a;
+  }
+  const auto [D, E] = splitConformal(P);
+  for (double t : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+    if (t == 0.0) {
+      out.push_back(J);
+      continue;
+    }
+    const Mat2 Pt = D + (1 - t) * E;
+    const double r = logBlend(ratio, goal, t);
+    Mat2 Mt = M0;
+    if (node) {
+      Mt(1, 1) = M0(0, 0) * r;
+    } else {
+      Mt(0, 1) = std::abs(M0(0, 0)) * r;
+      Mt(1, 0) = -Mt(0, 1);
+    }
+    out.push_back(Pt * Mt * Pt.inverse());
+  }
+  return out;
+}
+
+// A move may deliver `arrived` for `original`: the same type, or with
+// keep_type off the other type of a repeller's or an attractor's Conley
+// class (a center keeps its exact type: no other type shares its block).
+bool deliverable(SingularityType arrived, SingularityType original, bool keep_type) {
+  if (arrived == original) return true;
+  if (keep_type) return false;
+  const ConleyClass c = conleyClass(original);
+  return (c == ConleyClass::Repeller || c == ConleyClass::Attractor) && conleyClass(arrived) == c;
+}
 
 struct Attempt {
   TopologicalEditResult outcome;
@@ -256,33 +365,57 @@ Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& si
   // vertices stay fixed from here on): Eq. 10's extra turn at non-Euclidean
   // vertices adds a little curl, which makes an isotropic source a focus, so
   // a mildly anisotropic source is tried next.
-  auto keepsType = [&](const Mat2& J, const std::array<Vec2, 3>& w) {
-    if (planar) return classifyJacobian(Ainv * J, o.singularities) == sings[which].type;
+  const SingularityType original = sings[which].type;
+  auto arrivingType = [&](const Mat2& J, const std::array<Vec2, 3>& w) {
+    if (planar) return classifyJacobian(Ainv * J, o.singularities);
     const Vec2 z = zeroBack(w);
-    return makeSingularity(probe_back, T, z, sings[which].index, o.singularities).type ==
-           sings[which].type;
+    return makeSingularity(probe_back, T, z, sings[which].index, o.singularities).type;
   };
+  std::array<Vec2, 3> force = forced(Mat2::Identity());
+  bool typed = false;
+  // The first candidate that leaves T and arrives as another type of the
+  // original's Conley class (keep_type off).
+  std::optional<std::array<Vec2, 3>> same_class;
+  auto consider = [&](const Mat2& J, bool keep_last) {
+    const std::array<Vec2, 3> w = forced(J);
+    if (!leavesT(w)) return false;
+    if (keep_last) force = w;
+    const SingularityType t = arrivingType(J, w);
+    if (t == original) {
+      force = w;
+      return true;
+    }
+    if (!same_class && deliverable(t, original, o.keep_type)) same_class = w;
+    return false;
+  };
+  // The original Jacobian, then the same-type path, in the original field's
+  // frame of T (carried into W's).
+  if (!o.keep_type) {
+    const Mat2 A_T = Ainv.inverse();
+    for (const Mat2& J0 : sameTypePath(Ainv * Jw, original)) {
+      const Mat2 J = A_T * J0;
+      if (consider(J / std::max(J.norm(), 1e-300), false)) {
+        typed = true;
+        break;
+      }
+    }
+  }
   std::vector<Mat2> goals{Mat2::Identity() / std::sqrt(2.0)};
   if (!planar) {
     Mat2 D;
     D << 1.0, 0.0, 0.0, 0.5;
     goals.push_back(D / D.norm());
   }
-  std::array<Vec2, 3> force = forced(Mat2::Identity());
-  bool typed = false;
   for (size_t g = 0; g < goals.size() && !typed; ++g) {
     for (double t : {0.0, 0.25, 0.5, 0.75, 1.0}) {
       if (g > 0 && t == 0.0) continue;  // Jw itself was tried
-      const Mat2 J = (1 - t) * Jw + t * goals[g];
-      const std::array<Vec2, 3> w = forced(J);
-      if (!leavesT(w)) continue;
-      force = w;
-      if (keepsType(J, w)) {
+      if (consider((1 - t) * Jw + t * goals[g], true)) {
         typed = true;
         break;
       }
     }
   }
+  if (!typed && same_class) force = *same_class;
   double have = 0, want = 0;
   for (int c = 0; c < 3; ++c) {
     have += force[c].norm();
@@ -341,12 +474,13 @@ Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& si
   }
   const Singularity moved =
       makeSingularity(result, T, faceZero(result, T), sings[which].index, o.singularities);
-  if (moved.type != sings[which].type) {
+  if (!deliverable(moved.type, original, o.keep_type)) {
     out.reason = std::string("the moved singularity would become a ") + toString(moved.type);
     return out;
   }
   TopologicalEditResult& e = out.outcome;
   e.ok = true;
+  if (moved.type != original) e.arrived_as = moved.type;
   e.field = std::move(result);
   e.region = std::move(g.region);
   e.changed_vertices = std::move(changed);

@@ -70,7 +70,11 @@ Report sampleReport(bool planar) {
   move.op = Edit::Op::Move;
   move.ok = false;
   move.message = "no path to the target avoids other singularities";
-  r.edits = {cancel, move};
+  EditRecord arrived;
+  arrived.op = Edit::Op::Move;
+  arrived.ok = true;
+  arrived.arrived_as = SingularityType::RepellingFocus;
+  r.edits = {cancel, move, arrived};
   return r;
 }
 
@@ -138,6 +142,8 @@ TEST(ReportIo, SeparatrixEndsAndEdits) {
   EXPECT_FALSE(edits[1].contains("partner"));
   EXPECT_EQ(edits[1]["ok"], false);
   EXPECT_EQ(edits[1]["message"], "no path to the target avoids other singularities");
+  EXPECT_FALSE(edits[1].contains("arrived_as"));
+  EXPECT_EQ(edits[2]["arrived_as"], "repelling_focus");
 }
 
 void expectSameReport(const Report& a, const Report& b) {
@@ -181,6 +187,7 @@ void expectSameReport(const Report& a, const Report& b) {
     EXPECT_EQ(a.edits[i].ok, b.edits[i].ok);
     EXPECT_EQ(a.edits[i].message, b.edits[i].message);
     EXPECT_EQ(a.edits[i].partner, b.edits[i].partner);
+    EXPECT_EQ(a.edits[i].arrived_as, b.edits[i].arrived_as);
     EXPECT_EQ(a.edits[i].region_faces, b.edits[i].region_faces);
     EXPECT_EQ(a.edits[i].changed_vertices, b.edits[i].changed_vertices);
     EXPECT_EQ(a.edits[i].milliseconds, b.edits[i].milliseconds);

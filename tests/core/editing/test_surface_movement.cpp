@@ -63,7 +63,13 @@ void expectMovedOnSurface(const VectorField& before, const std::vector<Singulari
   for (const auto& s : sa) {
     if (s.point.face == T) {
       ++in_t;
-      EXPECT_EQ(s.type, sb[which].type);
+      // The original type, or another of its Conley class, said in arrived_as.
+      if (s.type == sb[which].type) {
+        EXPECT_FALSE(e.arrived_as.has_value());
+      } else {
+        EXPECT_EQ(conleyClass(s.type), conleyClass(sb[which].type)) << toString(s.type);
+        EXPECT_TRUE(e.arrived_as && *e.arrived_as == s.type);
+      }
       EXPECT_EQ(s.index, sb[which].index);
       // At the snapped target, or, when that is within target_margin
       // (barycentric) of T's boundary, pulled towards T's centroid just far

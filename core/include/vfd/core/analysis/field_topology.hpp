@@ -20,6 +20,15 @@ enum class SingularityType {
 };
 const char* toString(SingularityType t);
 
+/// The Conley index class of an isolated singularity (paper §5.3): a node and
+/// a focus of the same stability have the same Conley index (that of a
+/// repeller or an attractor), so editing may turn one into the other. A
+/// center is not isolated by the block of a source or a sink (its orbits are
+/// closed), so it is its own class; degenerate singularities are not classed.
+enum class ConleyClass { Repeller, Attractor, Saddle, Rotation, Degenerate };
+ConleyClass conleyClass(SingularityType t);
+const char* toString(ConleyClass c);
+
 struct Singularity {
   int id = 0;
   SingularityType type = SingularityType::Degenerate;

@@ -21,6 +21,9 @@ struct EditRecord {
   bool ok = false;
   std::string message;
   std::optional<Vec3> partner;  // cancel with one singularity: partner chosen
+  /// move: the type the singularity arrived as when it differs from its
+  /// original one (same Conley class; TopologicalEditResult::arrived_as).
+  std::optional<SingularityType> arrived_as;
   int region_faces = 0;
   int changed_vertices = 0;
   double milliseconds = 0.0;

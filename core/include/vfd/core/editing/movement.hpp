@@ -37,12 +37,24 @@
 // and T's vertices, whose incident faces all lie in R), so every singularity outside R keeps its
 // face and position exactly and the moved one keeps its index and type.
 //
+// The linear field forced on T is the singularity's own Jacobian first (so it
+// arrives as what it was), then Jacobians on a path of the same linear type
+// (a node's eigenvectors turned towards orthogonal and its eigenvalue ratio
+// towards 0.95 in log space, a focus's |Im|/|Re| towards 0.02),
+// then the isotropic blends above. A node and a focus of one stability have
+// the same Conley index (§5.3), so unless MoveOptions::keep_type is set the
+// move is also accepted when the singularity arrives as the other sub-type
+// of its Conley class (TopologicalEditResult::arrived_as says which); it is
+// refused only when no isolating block with the Conley index of a source is
+// found or smoothing cannot leave T as R's only singular face.
+//
 // Guarantee of a successful move: R's only face with a non-zero Poincaré
 // index is T, with the singularity's index, and the singularity there has
-// the original type. Its position is the target (snapped, and pulled inside
-// T by at most target_margin); on a face with a non-Euclidean vertex the
-// zero is placed there by a fixed-point correction (at most 8 steps; the
-// tests find it within 1e-9 mean edge lengths of the target).
+// the original type, or (keep_type = false, a source, sink or focus) the
+// other type of its Conley class, reported in arrived_as. Its position is the target (snapped, and
+// pulled inside T by at most target_margin); on a face with a non-Euclidean vertex the zero is
+// placed there by a fixed-point correction (at most 8 steps; the tests find it within 1e-9 mean
+// edge lengths of the target).
 #include <vector>
 
 #include "vfd/core/analysis/separatrices.hpp"
@@ -80,6 +92,10 @@ struct MoveOptions {
   /// Rotations tried besides the source-making one: this many on each side,
   /// pi/8 apart.
   int extra_rotations = 2;
+  /// Accept only the exact original type (node stays node, focus stays
+  /// focus); false accepts any type of the same Conley class (a source may
+  /// arrive as a repelling focus, a sink as an attracting focus, and back).
+  bool keep_type = false;
   /// Classification of singularities.
   SingularityOptions singularities;
   /// Trajectory tracing.

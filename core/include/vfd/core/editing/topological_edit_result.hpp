@@ -2,9 +2,11 @@
 // What a topological editing operation (pair cancellation, singularity
 // movement) returns: the edited field, the region it changed and why it failed
 // when it did. A failed operation returns the input field unchanged.
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "vfd/core/analysis/field_topology.hpp"
 #include "vfd/core/editing/region.hpp"
 #include "vfd/core/field/vector_field.hpp"
 
@@ -32,6 +34,10 @@ struct TopologicalEditResult {
   /// Cancellation with one named singularity: the partner chosen (index into
   /// the singularity list passed in), else -1.
   int partner = -1;
+  /// Movement: the type the singularity arrived as when it differs from its
+  /// original type (same Conley class, see MoveOptions::keep_type); empty
+  /// when it arrived as what it was.
+  std::optional<SingularityType> arrived_as;
 };
 
 }  // namespace vfd
