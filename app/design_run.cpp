@@ -11,6 +11,7 @@
 #include "vfd/core/document/design_io.hpp"
 #include "vfd/core/document/edits.hpp"
 #include "vfd/core/document/report_io.hpp"
+#include "vfd/core/document/singularity_roles.hpp"
 #include "vfd/core/field/sample_grid.hpp"
 #include "vfd/core/mesh/io/mesh_io.hpp"
 #include "vfd/core/mesh/subdivision.hpp"
@@ -118,6 +119,13 @@ DesignRun runDesign(const Design& design, const fs::path& file, const DesignRunO
       analysis.threads = options.threads;
       analysis.progress = stage(options.progress, 0.3, 1.0);
       run.report.topology = analyze(run.designed.field, analysis);
+      const Mesh& m = *run.designed.mesh;
+      RoleOptions roles;
+      roles.decay = run.designed.decay;
+      const double radius = defaultDesignedRadius(m, roles.decay);
+      run.report.roles = classifySingularities(
+          m, run.report.topology.singularities,
+          followEdits(placeElements(design, m), design, run.report.edits, m, radius), roles);
     }
     report(options.progress, 1.0, "done");
   });
@@ -259,6 +267,9 @@ std::string summaryLine(const DesignRun& run) {
     << run.design.elements.size() << (run.design.elements.size() == 1 ? " element" : " elements")
     << ", " << singularityCounts(run.report.topology) << ", "
     << run.report.topology.separatrices.size() << " separatrices";
+  if (const auto& r = run.report.roles)
+    s << "; " << r->designed_count << " designed, " << r->extra_count << " extra (at least "
+      << r->forced_extra << " forced by the topology)";
   int failed = 0;
   for (const auto& e : run.report.edits) failed += e.ok ? 0 : 1;
   if (!run.report.edits.empty())

@@ -34,6 +34,7 @@ add_library(vfd_core
   src/document/edits.cpp
   src/document/report.cpp
   src/document/report_io.cpp
+  src/document/singularity_roles.cpp
   src/editing/cancellation.cpp
   src/editing/conley.cpp
   src/editing/matrix_actions.cpp

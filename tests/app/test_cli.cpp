@@ -418,6 +418,24 @@ TEST(Cli, DemoWritesAGallery) {
   for (const json& s : bunny_edited["singularities"]) sources += s["type"] == "source";
   EXPECT_EQ(sources, 1);
   EXPECT_NE(index.find("<img src=\"mesh_bunny_edited.png\""), std::string::npos);
+  // What the design did not ask for (issue 14): the one source is designed,
+  // every other singularity is extra, chi = 2 forces one; the edits removed
+  // four extras and kept the designed source.
+  auto extras = [](const json& r) {
+    int n = 0;
+    for (const json& s : r["singularities"]) n += s["role"] == "extra";
+    return n;
+  };
+  EXPECT_EQ(bunny["designed_count"], 1);
+  EXPECT_EQ(bunny["forced_extra"], 1);
+  EXPECT_EQ(bunny["extra_count"].get<int>() + 1, static_cast<int>(bunny["singularities"].size()));
+  EXPECT_EQ(extras(bunny), bunny["extra_count"].get<int>());
+  EXPECT_EQ(bunny_edited["designed_count"], 1);
+  EXPECT_EQ(bunny_edited["extra_count"].get<int>() + 4, bunny["extra_count"].get<int>());
+  EXPECT_EQ(extras(bunny_edited), bunny_edited["extra_count"].get<int>());
+  EXPECT_EQ(torus["extra_count"], 0);
+  EXPECT_EQ(torus["forced_extra"], 0);
+  EXPECT_GT(torus["designed_radius"].get<double>(), 0.0);
   // The demo's design document is itself valid input.
   const CliResult again = runVfd({"design", (dir / "out/plane_design.json").string(), "--quiet"});
   EXPECT_EQ(again.exit_code, 0) << again.err;

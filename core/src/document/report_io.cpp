@@ -103,6 +103,11 @@ json reportToJson(const Report& report) {
     for (const auto& ev : s.eigenvalues)
       js["eigenvalues"].push_back(
           {finite(ev.real(), path + ".eigenvalues"), finite(ev.imag(), path + ".eigenvalues")});
+    if (report.roles && i < report.roles->element.size()) {
+      const int e = report.roles->element[i];
+      js["role"] = e >= 0 ? "designed" : "extra";
+      if (e >= 0) js["element"] = e;
+    }
     if (s.type == SingularityType::Saddle)
       js["directions"] = {{"incoming", vec3(s.incoming, child(path, "directions.incoming"))},
                           {"outgoing", vec3(s.outgoing, child(path, "directions.outgoing"))}};
@@ -110,6 +115,12 @@ json reportToJson(const Report& report) {
   }
   out["singularities"] = sings;
   out["index_sum"] = topo.index_sum;
+  if (report.roles) {
+    out["designed_radius"] = finite(report.roles->designed_radius, "designed_radius");
+    out["designed_count"] = report.roles->designed_count;
+    out["extra_count"] = report.roles->extra_count;
+    out["forced_extra"] = report.roles->forced_extra;
+  }
   const double tolerance = report.polyline_tolerance;
   if (!std::isfinite(tolerance) || tolerance < 0)
     fail("polyline_tolerance", "must be a finite number >= 0");
@@ -177,6 +188,8 @@ Report reportFromJson(const json& doc) {
 
   const json& sings = required(doc, "", "singularities", "array");
   requireArray(sings, "singularities");
+  // Reports written before roles were counted have none.
+  if (member(doc, "designed_radius")) r.roles.emplace();
   for (size_t i = 0; i < sings.size(); ++i) {
     const std::string path = item("singularities", i);
     const json& js = sings[i];
@@ -205,7 +218,26 @@ Report reportFromJson(const json& doc) {
       s.incoming = readVec3(required(*dir, dp, "incoming", "vector"), child(dp, "incoming"));
       s.outgoing = readVec3(required(*dir, dp, "outgoing", "vector"), child(dp, "outgoing"));
     }
+    if (r.roles) {
+      const std::string role =
+          string(required(js, path, "role", "designed or extra"), child(path, "role"));
+      if (role != "designed" && role != "extra")
+        fail(child(path, "role"), "unknown role \"" + role + "\" (expected designed or extra)");
+      r.roles->element.push_back(role == "designed"
+                                     ? integer(required(js, path, "element", "element index"),
+                                               child(path, "element"), 0, kMaxInt)
+                                     : -1);
+    }
     r.topology.singularities.push_back(s);
+  }
+  if (r.roles) {
+    r.roles->designed_radius = number(*member(doc, "designed_radius"), "designed_radius");
+    r.roles->designed_count =
+        integer(required(doc, "", "designed_count", "integer"), "designed_count", 0, kMaxInt);
+    r.roles->extra_count =
+        integer(required(doc, "", "extra_count", "integer"), "extra_count", 0, kMaxInt);
+    r.roles->forced_extra =
+        integer(required(doc, "", "forced_extra", "integer"), "forced_extra", 0, kMaxInt);
   }
   r.topology.index_sum =
       integer(required(doc, "", "index_sum", "integer"), "index_sum", -kMaxInt, kMaxInt);

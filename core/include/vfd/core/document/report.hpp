@@ -29,10 +29,27 @@ struct EditRecord {
   double milliseconds = 0.0;
 };
 
+/// Which singularities the design asked for (document/singularity_roles.hpp).
+struct SingularityRoles {
+  /// Per singularity of the report's topology, in order: the index of the
+  /// element (Design::elements) it was designed by, -1 for an extra one.
+  std::vector<int> element;
+  int designed_count = 0;
+  int extra_count = 0;
+  /// The least number of extra singularities the domain's topology forces
+  /// for this design (0 on domains with boundary).
+  int forced_extra = 0;
+  /// The radius used for `designed` (report coordinates).
+  double designed_radius = 0.0;
+};
+
 struct Report {
   DomainSummary domain;
   FieldTopology topology;
   std::vector<EditRecord> edits;
+  /// Designed and extra singularities; absent for a design with no
+  /// elements or when the field was not analysed.
+  std::optional<SingularityRoles> roles;
   /// Plane/image domains: positions, vectors and Jacobians are written in
   /// document coordinates (y down).
   bool planar_document = true;
