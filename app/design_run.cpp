@@ -95,6 +95,7 @@ DesignRun runDesign(const Design& design, const fs::path& file, const DesignRunO
     run.threads = options.threads;
     const bool domain_only = design.domain.kind == Domain::Kind::Mesh && design.elements.empty();
     run.designed = domain_only ? meshDomainOnly(design, run.warnings) : buildField(design, options);
+    std::optional<std::vector<Singularity>> edited_singularities;
     if (!design.edits.empty()) {
       if (domain_only) {
         run.report.edits =
@@ -108,6 +109,7 @@ DesignRun runDesign(const Design& design, const fs::path& file, const DesignRunO
         run.designed.field = std::move(edited.field);
         run.report.edits = std::move(edited.results);
         run.edit_regions = std::move(edited.regions);
+        edited_singularities = std::move(edited.singularities);
       }
     }
     run.report.domain = summarize(*run.designed.mesh);
@@ -117,6 +119,8 @@ DesignRun runDesign(const Design& design, const fs::path& file, const DesignRunO
       AnalysisOptions analysis;
       analysis.threads = options.threads;
       analysis.progress = stage(options.progress, 0.3, 1.0);
+      // The edits kept the singularities up to date with the same options.
+      if (edited_singularities) analysis.known_singularities = &*edited_singularities;
       run.report.topology = analyze(run.designed.field, analysis);
     }
     report(options.progress, 1.0, "done");

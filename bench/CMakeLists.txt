@@ -23,8 +23,8 @@ if(TARGET vfd_render)
   target_link_libraries(vfd_bench_planar PRIVATE vfd_render)
 endif()
 
-# Editing (issue 4).
-vfd_benchmark(vfd_bench_editing bench_editing.cpp)
+# Editing (issue 4; on the 150.8K-vertex bunny, issue 16).
+vfd_benchmark(vfd_bench_editing bench_editing.cpp bench_mesh_edits.cpp)
 target_link_libraries(vfd_bench_editing PRIVATE vfd_core)
 target_link_libraries(vfd_bench_editing PRIVATE vfd_core_internal)  # numerical/multifrontal_cholesky.hpp
 # CHOLMOD's supernodal factorisation beside ours (core/CMakeLists.txt finds it).

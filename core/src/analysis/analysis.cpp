@@ -43,7 +43,8 @@ FieldTopology analyze(const VectorField& field, const AnalysisOptions& options) 
   report(options.progress, 0.0, "singularities");
   SingularityOptions so = options.singularities;
   so.threads = options.threads;
-  t.singularities = findSingularities(field, so);
+  t.singularities =
+      options.known_singularities ? *options.known_singularities : findSingularities(field, so);
   for (const auto& s : t.singularities) t.index_sum += s.index;
   if (options.trace_separatrices) {
     report(options.progress, 0.5, "separatrices");

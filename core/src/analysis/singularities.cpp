@@ -2,10 +2,14 @@
 
 #include <Eigen/LU>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <string>
 
 #include "vfd/core/analysis/surface_singularity.hpp"
 #include "vfd/core/field/face_quantities.hpp"
+#include "vfd/core/utilities/errors.hpp"
 #include "vfd/core/utilities/parallel.hpp"
 
 namespace vfd {
@@ -115,6 +119,31 @@ Vec2 faceZero(const VectorField& field, int f) {
   return clampToFace(m, f, x);
 }
 
+namespace {
+
+// faceIndex(field, f), skipping linear faces whose three corner values lie
+// strictly in an open half-plane (index 0 by construction).
+int filteredFaceIndex(const VectorField& field, int f) {
+  const Mesh& m = field.mesh();
+  if (m.isLinearFace(f)) {
+    const auto& t = m.face(f);
+    const Vec2 &a0 = field.value(t[0]), &a1 = field.value(t[1]), &a2 = field.value(t[2]);
+    // Corner transports are rotations; on a planar mesh exactly zero.
+    // The half-plane test is invariant under one common rotation but
+    // not under different ones, so use the transported values.
+    const bool plain = m.cornerTransport(f, 0) == 0.0 && m.cornerTransport(f, 1) == 0.0 &&
+                       m.cornerTransport(f, 2) == 0.0;
+    const Vec2 b0 = plain ? a0 : field.transported(f, 0, 0.0);
+    const Vec2 b1 = plain ? a1 : field.transported(f, 1, 0.0);
+    const Vec2 b2 = plain ? a2 : field.transported(f, 2, 0.0);
+    const Vec2 s = b0 + b1 + b2;
+    if (s.dot(b0) > 0 && s.dot(b1) > 0 && s.dot(b2) > 0) return 0;
+  }
+  return faceIndex(field, f);
+}
+
+}  // namespace
+
 PoincareIndexResult fastPoincareIndices(const VectorField& field, int threads) {
   const Mesh& m = field.mesh();
   const int nf = m.numFaces();
@@ -127,21 +156,7 @@ PoincareIndexResult fastPoincareIndices(const VectorField& field, int threads) {
       [&](long long begin, long long end, int w) {
         for (long long fl = begin; fl < end; ++fl) {
           const int f = static_cast<int>(fl);
-          if (m.isLinearFace(f)) {
-            const auto& t = m.face(f);
-            const Vec2 &a0 = field.value(t[0]), &a1 = field.value(t[1]), &a2 = field.value(t[2]);
-            // Corner transports are rotations; on a planar mesh exactly zero.
-            // The half-plane test is invariant under one common rotation but
-            // not under different ones, so use the transported values.
-            const bool plain = m.cornerTransport(f, 0) == 0.0 && m.cornerTransport(f, 1) == 0.0 &&
-                               m.cornerTransport(f, 2) == 0.0;
-            const Vec2 b0 = plain ? a0 : field.transported(f, 0, 0.0);
-            const Vec2 b1 = plain ? a1 : field.transported(f, 1, 0.0);
-            const Vec2 b2 = plain ? a2 : field.transported(f, 2, 0.0);
-            const Vec2 s = b0 + b1 + b2;
-            if (s.dot(b0) > 0 && s.dot(b1) > 0 && s.dot(b2) > 0) continue;
-          }
-          const int idx = faceIndex(field, f);
+          const int idx = filteredFaceIndex(field, f);
           if (idx != 0) {
             res.face_index[f] = idx;
             found[w].push_back(f);
@@ -166,6 +181,68 @@ std::vector<Singularity> findSingularities(const VectorField& field,
     out.push_back(makeSingularity(field, f, faceZero(field, f), idx.face_index[f], options));
     out.back().id = static_cast<int>(out.size()) - 1;
   }
+  return out;
+}
+
+std::vector<int> changedVertices(const VectorField& before, const VectorField& after) {
+  if (before.size() != after.size())
+    throw InvalidInputError("changedVertices: the fields have different sizes");
+  std::vector<int> out;
+  for (int v = 0; v < before.size(); ++v) {
+    const Vec2 &a = before.value(v), &b = after.value(v);
+    // Bitwise: -0.0 and 0.0 may take different branches downstream.
+    if (std::memcmp(a.data(), b.data(), sizeof(double) * 2) != 0) out.push_back(v);
+  }
+  return out;
+}
+
+std::vector<Singularity> updateSingularities(const VectorField& field,
+                                             const std::vector<Singularity>& previous,
+                                             std::span<const int> changed_vertices,
+                                             const SingularityOptions& options) {
+  const Mesh& m = field.mesh();
+  if (changed_vertices.empty()) return previous;
+  // A face's singularity depends on its corner values, and at a
+  // non-Euclidean corner on that vertex's 1-ring (vertexJacobian): the faces
+  // around every vertex that shares a face with a changed vertex.
+  std::vector<char> seen(m.numVertices(), 0);
+  std::vector<int> near;
+  auto add = [&](int u) {
+    if (!seen[u]) {
+      seen[u] = 1;
+      near.push_back(u);
+    }
+  };
+  for (int v : changed_vertices) {
+    if (v < 0 || v >= m.numVertices())
+      throw InvalidInputError("updateSingularities: vertex " + std::to_string(v) +
+                              " is not on the mesh");
+    add(v);
+    for (int h : m.outgoing(v))
+      for (int u : m.face(Mesh::faceOf(h))) add(u);
+  }
+  std::vector<int> dirty;
+  for (int v : near)
+    for (int h : m.outgoing(v)) dirty.push_back(Mesh::faceOf(h));
+  std::sort(dirty.begin(), dirty.end());
+  dirty.erase(std::unique(dirty.begin(), dirty.end()), dirty.end());
+  // Merge in face order: kept singularities outside the dirty faces, fresh
+  // ones inside, numbered as findSingularities numbers them.
+  std::vector<Singularity> out;
+  out.reserve(previous.size() + 4);
+  std::size_t k = 0;
+  auto keepBefore = [&](int face) {
+    for (; k < previous.size() && previous[k].point.face < face; ++k)
+      if (!std::binary_search(dirty.begin(), dirty.end(), previous[k].point.face))
+        out.push_back(previous[k]);
+  };
+  for (int f : dirty) {
+    keepBefore(f);
+    const int idx = filteredFaceIndex(field, f);
+    if (idx != 0) out.push_back(makeSingularity(field, f, faceZero(field, f), idx, options));
+  }
+  keepBefore(m.numFaces());
+  for (std::size_t i = 0; i < out.size(); ++i) out[i].id = static_cast<int>(i);
   return out;
 }
 

@@ -1,6 +1,8 @@
 #include "vfd/core/document/edits.hpp"
 
 #include <chrono>
+#include <functional>
+#include <optional>
 #include <string>
 
 #include "vfd/core/analysis/singularities.hpp"
@@ -20,8 +22,11 @@ int countChanged(const VectorField& a, const VectorField& b) {
 
 // Carries out one edit; throws EditError (or the region/solver errors) when
 // it cannot be done. Returns the new field and the region it acted on.
-std::pair<VectorField, FaceRegion> runEdit(const VectorField& field, const Edit& edit,
-                                           const ApplyEditsOptions& o, EditRecord& res) {
+// `singularities` gives findSingularities(field, o.singularities), found at
+// most once per field.
+std::pair<VectorField, FaceRegion> runEdit(
+    const VectorField& field, const Edit& edit, const ApplyEditsOptions& o, EditRecord& res,
+    const std::function<const std::vector<Singularity>&()>& singularities) {
   const Mesh& m = field.mesh();
   switch (edit.op) {
     case Edit::Op::Rotate: {
@@ -43,7 +48,7 @@ std::pair<VectorField, FaceRegion> runEdit(const VectorField& field, const Edit&
     case Edit::Op::Cancel:
     case Edit::Op::Move: {
       if (edit.singularities.empty()) throw EditError("no singularity is named");
-      const std::vector<Singularity> sings = findSingularities(field, o.singularities);
+      const std::vector<Singularity>& sings = singularities();
       if (sings.empty()) throw EditError("the field has no singularity");
       const int a = nearestSingularity(sings, edit.singularities[0]);
       TopologicalEditResult e;
@@ -68,19 +73,32 @@ std::pair<VectorField, FaceRegion> runEdit(const VectorField& field, const Edit&
 
 }  // namespace
 
-AppliedEdits applyEdit(const VectorField& field, const Edit& edit, int index,
-                       const ApplyEditsOptions& options) {
+namespace {
+
+// applyEdit with the singularities of `field` carried in and out: `known`
+// holds findSingularities(field, options.singularities) or nothing, and on
+// return those of the edited field (updated inside the changed vertices'
+// neighbourhood only) when they were known or found.
+AppliedEdits applyOne(const VectorField& field, const Edit& edit, int index,
+                      const ApplyEditsOptions& options,
+                      std::optional<std::vector<Singularity>>& known) {
   if (!field.meshPtr()) throw InvalidInputError("applyEdits: the field has no mesh");
   AppliedEdits out;
   EditRecord res;
   res.op = edit.op;
   const auto t0 = std::chrono::steady_clock::now();
   FaceRegion region(field.mesh().numFaces());
+  auto singularities = [&]() -> const std::vector<Singularity>& {
+    if (!known) known = findSingularities(field, options.singularities);
+    return *known;
+  };
   try {
-    auto [f, r] = runEdit(field, edit, options, res);
+    auto [f, r] = runEdit(field, edit, options, res, singularities);
     res.ok = true;
     res.changed_vertices = countChanged(field, f);
     res.region_faces = r.size();
+    if (known)
+      known = updateSingularities(f, *known, changedVertices(field, f), options.singularities);
     out.field = std::move(f);
     region = std::move(r);
   } catch (const Error& e) {
@@ -99,19 +117,31 @@ AppliedEdits applyEdit(const VectorField& field, const Edit& edit, int index,
   return out;
 }
 
+}  // namespace
+
+AppliedEdits applyEdit(const VectorField& field, const Edit& edit, int index,
+                       const ApplyEditsOptions& options) {
+  std::optional<std::vector<Singularity>> known;
+  AppliedEdits out = applyOne(field, edit, index, options, known);
+  out.singularities = std::move(known);
+  return out;
+}
+
 AppliedEdits applyEdits(const VectorField& field, const Design& design,
                         const ApplyEditsOptions& options) {
   if (!field.meshPtr()) throw InvalidInputError("applyEdits: the field has no mesh");
   AppliedEdits out;
   out.field = field;
+  std::optional<std::vector<Singularity>> known;
   const int n = static_cast<int>(design.edits.size());
   for (int i = 0; i < n; ++i) {
-    AppliedEdits one = applyEdit(out.field, design.edits[i], i, options);
+    AppliedEdits one = applyOne(out.field, design.edits[i], i, options, known);
     out.field = std::move(one.field);
     out.results.push_back(std::move(one.results.front()));
     out.regions.push_back(std::move(one.regions.front()));
     report(options.progress, static_cast<double>(i + 1) / n, "edits");
   }
+  out.singularities = std::move(known);
   return out;
 }
 

@@ -17,6 +17,9 @@
 #include "vfd/core/field/face_quantities.hpp"
 #include "vfd/core/field/sample_grid.hpp"
 #include "vfd/core/mesh/generators.hpp"
+#include "vfd/core/mesh/io/mesh_io.hpp"
+#include "vfd/core/mesh/subdivision.hpp"
+#include "vfd/core/utilities/errors.hpp"
 
 namespace vfd {
 namespace {
@@ -249,6 +252,127 @@ TEST(Singularities, ThreadCountDoesNotChangeTheResult) {
     EXPECT_EQ(a[i].position, b[i].position);
     EXPECT_EQ(a[i].type, b[i].type);
   }
+}
+
+void expectSameSingularities(const std::vector<Singularity>& a, const std::vector<Singularity>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    SCOPED_TRACE(testing::Message() << "singularity " << i);
+    EXPECT_EQ(a[i].id, b[i].id);
+    EXPECT_EQ(a[i].type, b[i].type);
+    EXPECT_EQ(a[i].index, b[i].index);
+    EXPECT_EQ(a[i].point.face, b[i].point.face);
+    EXPECT_EQ(a[i].point.bary, b[i].point.bary);
+    EXPECT_EQ(a[i].position, b[i].position);
+    EXPECT_EQ(a[i].jacobian, b[i].jacobian);
+    EXPECT_EQ(a[i].eigenvalues[0], b[i].eigenvalues[0]);
+    EXPECT_EQ(a[i].eigenvalues[1], b[i].eigenvalues[1]);
+    EXPECT_EQ(a[i].incoming, b[i].incoming);
+    EXPECT_EQ(a[i].outgoing, b[i].outgoing);
+  }
+}
+
+// Random values on the vertices within `radius` of a random vertex (or, when
+// zero_at_vertex, a zero placed exactly on it): the singularities appear,
+// vanish and move there; updateSingularities must equal the full search.
+void expectUpdateEqualsFullSearch(VectorField field, unsigned seed, double radius, int rounds) {
+  const Mesh& m = field.mesh();
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> vertex(0, m.numVertices() - 1);
+  std::normal_distribution<double> g;
+  std::vector<Singularity> known = findSingularities(field);
+  int created = 0;
+  for (int round = 0; round < rounds; ++round) {
+    SCOPED_TRACE(testing::Message() << "round " << round);
+    const VectorField before = field;
+    const Vec3 c = m.position(vertex(rng));
+    for (int v = 0; v < m.numVertices(); ++v)
+      if ((m.position(v) - c).norm() <= radius) field.setValue(v, Vec2(g(rng), g(rng)));
+    if (round % 3 == 2) field.setValue(vertex(rng), Vec2(0, 0));  // a zero on a vertex
+    const std::vector<int> changed = changedVertices(before, field);
+    ASSERT_FALSE(changed.empty());
+    const std::vector<Singularity> full = findSingularities(field);
+    created += std::abs(static_cast<int>(full.size()) - static_cast<int>(known.size()));
+    known = updateSingularities(field, known, changed);
+    expectSameSingularities(known, full);
+  }
+  EXPECT_GT(created, 0);  // the rounds did change the singularities
+}
+
+TEST(Singularities, UpdateAfterALocalChangeEqualsTheFullSearchOnAPlane) {
+  auto mesh = std::make_shared<const Mesh>(makePlaneGrid(512, 512, 64, 64));
+  std::mt19937 rng(5);
+  std::normal_distribution<double> g;
+  VectorField f(mesh);
+  for (int v = 0; v < mesh->numVertices(); ++v)
+    f.setValue(v, Vec2(1.0 + 0.2 * g(rng), 0.2 * g(rng)));  // few singularities to start
+  expectUpdateEqualsFullSearch(f, 11, 30.0, 12);
+}
+
+// Curved and subdivided: non-Euclidean vertices, whose singularities take the
+// Jacobian of their whole 1-ring (a change one vertex away matters).
+TEST(Singularities, UpdateAfterALocalChangeEqualsTheFullSearchOnTheBunny) {
+  const Mesh base = loadMesh(std::string(VFD_SOURCE_DIR) + "/meshes/bunny_small.obj").mesh;
+  for (int level : {0, 1}) {
+    SCOPED_TRACE(testing::Message() << "subdivision level " << level);
+    auto mesh = std::make_shared<const Mesh>(subdivide(base, level).mesh);
+    std::mt19937 rng(9);
+    std::normal_distribution<double> g;
+    VectorField f(mesh);
+    for (int v = 0; v < mesh->numVertices(); ++v) f.setValue(v, Vec2(g(rng), g(rng)));
+    expectUpdateEqualsFullSearch(f, 13 + level, 2.5 * mesh->meanEdgeLength(), 12);
+  }
+}
+
+// A zero exactly on a non-Euclidean vertex v takes the Jacobian of v's whole
+// 1-ring: changing one neighbour of v changes that singularity even when the
+// neighbour is not a corner of the face that reports it.
+TEST(Singularities, UpdateAfterANeighbourOfAVertexSingularityChanges) {
+  auto mesh = std::make_shared<const Mesh>(
+      loadMesh(std::string(VFD_SOURCE_DIR) + "/meshes/bunny_small.obj").mesh);
+  const Mesh& m = *mesh;
+  std::mt19937 rng(21);
+  std::normal_distribution<double> g;
+  VectorField f(mesh);
+  for (int v = 0; v < m.numVertices(); ++v) f.setValue(v, Vec2(g(rng), g(rng)));
+  int tested = 0;
+  for (int v : {100, 700, 1300}) {
+    ASSERT_FALSE(m.isEuclidean(v));
+    f.setValue(v, Vec2(0, 0));
+    std::vector<Singularity> known = findSingularities(f);
+    int at_v = -1;
+    for (const Singularity& s : known)
+      for (int c = 0; c < 3; ++c)
+        if (m.face(s.point.face)[c] == v && s.point.bary[c] == 1.0) at_v = s.point.face;
+    if (at_v < 0) continue;  // index 0 at v for this field
+    for (int h : m.outgoing(v)) {
+      const int u = m.face(Mesh::faceOf(h))[(Mesh::cornerOf(h) + 1) % 3];
+      const auto& t = m.face(at_v);
+      if (t[0] == u || t[1] == u || t[2] == u) continue;
+      const VectorField before = f;
+      f.setValue(u, 1.3 * f.value(u) + Vec2(0.1, 0));
+      known = updateSingularities(f, known, changedVertices(before, f));
+      expectSameSingularities(known, findSingularities(f));
+      ++tested;
+    }
+  }
+  EXPECT_GE(tested, 3);
+}
+
+TEST(Singularities, UpdateWithNothingChangedKeepsTheList) {
+  auto mesh = std::make_shared<const Mesh>(makePlaneGrid(64, 64, 16, 16));
+  std::mt19937 rng(3);
+  std::normal_distribution<double> g;
+  VectorField f(mesh);
+  for (int v = 0; v < mesh->numVertices(); ++v) f.setValue(v, Vec2(g(rng), g(rng)));
+  const auto full = findSingularities(f);
+  ASSERT_GT(full.size(), 3u);
+  EXPECT_TRUE(changedVertices(f, f).empty());
+  expectSameSingularities(updateSingularities(f, full, {}), full);
+  VectorField other(std::make_shared<const Mesh>(makePlaneGrid(64, 64, 8, 8)));
+  EXPECT_THROW(changedVertices(f, other), InvalidInputError);
+  const int outside[] = {mesh->numVertices()};
+  EXPECT_THROW(updateSingularities(f, full, outside), InvalidInputError);
 }
 
 TEST(FaceQuantities, DivergenceAndCurlOfALinearFieldAreExact) {

@@ -1,10 +1,15 @@
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
 #include <numbers>
+#include <string>
 
+#include "vfd/core/analysis/analysis.hpp"
 #include "vfd/core/analysis/singularities.hpp"
 #include "vfd/core/document/design_field.hpp"
 #include "vfd/core/document/edits.hpp"
+#include "vfd/core/document/report_io.hpp"
+#include "vfd/core/mesh/io/mesh_io.hpp"
 
 namespace vfd {
 namespace {
@@ -104,6 +109,84 @@ TEST(Edits, RunInOrderAndReportPartners) {
   EXPECT_FALSE(out.results[4].ok);
   EXPECT_NE(out.results[4].message.find("same singularity"), std::string::npos)
       << out.results[4].message;
+}
+
+// The report `vfd design` writes (milliseconds zeroed) for a field, its
+// edits and their analysis.
+std::string reportBytes(const DesignedField& df, std::vector<EditRecord> edits,
+                        const FieldTopology& topology) {
+  Report r;
+  r.domain = summarize(*df.mesh);
+  r.topology = topology;
+  for (EditRecord& e : edits) e.milliseconds = 0;
+  r.edits = std::move(edits);
+  r.planar_document = false;
+  r.polyline_tolerance = kReportPolylineTolerance * df.mesh->bboxDiagonal();
+  return reportToJson(r).dump(1);
+}
+
+// A ten-element design on the bundled bunny (7,350 vertices after one
+// subdivision) with cancellations, movements, a rotation and a failed
+// cancellation: keeping the singularities across the edits (updated from the
+// changed vertices only) and handing them to analyze gives the same report,
+// byte for byte, as finding every singularity again before each edit and for
+// the analysis.
+TEST(Edits, SingularitiesKeptAcrossMeshEditsGiveTheSameReport) {
+  const std::string path = std::string(VFD_SOURCE_DIR) + "/meshes/bunny_small.obj";
+  const Mesh raw = loadMesh(path).mesh;
+  Design d;
+  d.domain.kind = Domain::Kind::Mesh;
+  d.domain.path = path;
+  const ElementType types[] = {ElementType::Source,   ElementType::Sink,      ElementType::Saddle,
+                               ElementType::CwCenter, ElementType::CcwCenter, ElementType::Regular};
+  for (int k = 0; k < 10; ++k) {
+    Element e;
+    e.type = types[k % 6];
+    e.at = raw.position(k * 183 + 17);
+    e.vector = Vec3(1.0, 0.3, 0.2);
+    d.elements.push_back(e);
+  }
+  const DesignedField df = buildDesignField(d);
+  ASSERT_EQ(df.mesh->numVertices(), 7350);
+  const auto s = findSingularities(df.field);
+  ASSERT_EQ(s.size(), 16u);
+  auto pair = [&](int a, int b) { return cancel({s[a].position, s[b].position}); };
+  auto move = [&](int a, const Vec3& by) {
+    Edit e;
+    e.op = Edit::Op::Move;
+    e.singularities = {s[a].position};
+    e.to = s[a].position + by;
+    return e;
+  };
+  Edit rotate;
+  rotate.op = Edit::Op::Rotate;
+  rotate.angle = 0.4;
+  rotate.region.kind = RegionSpec::Kind::Disk;
+  rotate.region.center = s[11].position;
+  rotate.region.radius = 0.6;
+  d.edits = {pair(0, 1), move(5, Vec3(0.2, 0.1, 0)),  pair(8, 3),
+             rotate,     move(14, Vec3(0.2, 0, 0.1)), pair(9, 13)};
+  const AppliedEdits kept = applyEdits(df.field, d);
+  ASSERT_TRUE(kept.singularities.has_value());
+  const std::vector<bool> ok = {true, true, true, true, true, false};
+  ASSERT_EQ(kept.results.size(), ok.size());
+  for (size_t i = 0; i < ok.size(); ++i) EXPECT_EQ(kept.results[i].ok, ok[i]) << i;
+  AnalysisOptions with_known;
+  with_known.known_singularities = &*kept.singularities;
+  const std::string incremental = reportBytes(df, kept.results, analyze(kept.field, with_known));
+
+  // Each edit alone (applyEdit finds the singularities of the field it gets).
+  VectorField field = df.field;
+  std::vector<EditRecord> records;
+  for (size_t i = 0; i < d.edits.size(); ++i) {
+    AppliedEdits one = applyEdit(field, d.edits[i], static_cast<int>(i));
+    field = std::move(one.field);
+    records.push_back(one.results.front());
+  }
+  const std::string from_scratch = reportBytes(df, records, analyze(field));
+  EXPECT_EQ(incremental, from_scratch);
+  EXPECT_GT(incremental.size(), 1000u);
+  EXPECT_LT(kept.singularities->size(), s.size());
 }
 
 }  // namespace

@@ -18,6 +18,10 @@ struct AnalysisOptions {
   /// Worker threads for every stage (0 = all hardware threads); overrides the
   /// stages' own thread counts.
   int threads = 0;
+  /// When set: the field's singularities exactly as findSingularities(field,
+  /// singularities) gives them (e.g. AppliedEdits::singularities); they are
+  /// used instead of being found again.
+  const std::vector<Singularity>* known_singularities = nullptr;
   /// Progress callback (stages "singularities", "separatrices").
   ProgressFn progress;
 };

@@ -27,6 +27,7 @@
 // lone centers up to d ~ 0.04 / h^2 are reported as centers.
 #include <array>
 #include <complex>
+#include <span>
 #include <vector>
 
 #include "vfd/core/analysis/field_topology.hpp"
@@ -80,5 +81,21 @@ PoincareIndexResult fastPoincareIndices(const VectorField& field, int threads = 
 /// All singularities, ids 0..n-1 in face order.
 std::vector<Singularity> findSingularities(const VectorField& field,
                                            const SingularityOptions& options = {});
+
+/// The vertices whose values differ bit for bit between two fields on the
+/// same mesh, ascending. Throws InvalidInputError when the sizes differ.
+std::vector<int> changedVertices(const VectorField& before, const VectorField& after);
+
+/// findSingularities(field, options), given `previous` = findSingularities of
+/// a field (same mesh, same options) that differs from `field` only at
+/// changed_vertices: only the faces whose singularity can depend on those
+/// values (the faces around each changed vertex and around its neighbours,
+/// for vertexJacobian's 1-ring) are evaluated again; the result equals the
+/// full search exactly (ids renumbered in face order). Costs O(changed
+/// region + singularities) besides a zeroed per-vertex mark array.
+std::vector<Singularity> updateSingularities(const VectorField& field,
+                                             const std::vector<Singularity>& previous,
+                                             std::span<const int> changed_vertices,
+                                             const SingularityOptions& options = {});
 
 }  // namespace vfd

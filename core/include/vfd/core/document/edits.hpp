@@ -14,8 +14,10 @@
 //   move     singularity movement to `to` (§5.3.2).
 // A singularity is named by a position: the nearest singularity of the
 // current field (document coordinates on a plane, 3D on a mesh).
+#include <optional>
 #include <vector>
 
+#include "vfd/core/analysis/field_topology.hpp"
 #include "vfd/core/document/design.hpp"
 #include "vfd/core/document/report.hpp"
 #include "vfd/core/editing/cancellation.hpp"
@@ -44,6 +46,11 @@ struct AppliedEdits {
   /// Per edit: the faces of the region it changed (empty when it failed) —
   /// what `vfd design --show-regions` outlines.
   std::vector<FaceRegion> regions;
+  /// When the edits had to find singularities (a cancel or a move): those of
+  /// `field`, exactly findSingularities(field, options.singularities), kept
+  /// up to date edit by edit from the vertices each edit changed. Hand it to
+  /// analyze (AnalysisOptions::known_singularities) to skip finding them again.
+  std::optional<std::vector<Singularity>> singularities;
 };
 
 /// Applies design.edits to field (the design's field from buildDesignField).
