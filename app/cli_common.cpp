@@ -13,6 +13,7 @@
 
 #include "cli_parse.hpp"
 #include "vfd/core/utilities/atomic_file.hpp"
+#include "vfd/core/utilities/thread_limit.hpp"
 
 namespace vfd::cli {
 
@@ -157,8 +158,11 @@ int run(int argc, char** argv) {
     actions.emplace_back(sub, c.setup(*sub, common.back()));
   }
   if (const int code = parseCommandLine(app, argc, argv); code >= 0) return code;
-  for (auto& [sub, action] : actions) {
+  for (size_t i = 0; i < actions.size(); ++i) {
+    auto& [sub, action] = actions[i];
     if (!sub->parsed()) continue;
+    // --threads N caps every thread count core resolves, the defaults too.
+    setThreadLimit(common[i].threads);
     try {
       action();
       return kExitOk;

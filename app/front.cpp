@@ -49,6 +49,27 @@ void restartWithHugePages(char** argv) {
     ::unsetenv("GLIBC_TUNABLES");
 }
 
+/// The thread pools of libraries read their size from the environment when
+/// they are loaded, so it is set here, before a command's module (and with it
+/// CHOLMOD and the BLAS) is loaded, unless the user set it: OpenBLAS starts
+/// (cores - 1) pool threads in its constructor, which later calls can only
+/// park. OpenBLAS is kept at one thread whatever --threads says: its threaded
+/// products split sums by the thread count, and `--threads 1` and
+/// `--threads 2` must give the same bytes (core's own parallel loops do).
+/// OpenMP (CHOLMOD may use it) gets --threads N when N is given.
+void limitLibraryThreads(int argc, char** argv) {
+  ::setenv("OPENBLAS_NUM_THREADS", "1", 0);
+  std::string n;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--") break;
+    if (a == "--threads" && i + 1 < argc) n = argv[i + 1];
+    if (a.rfind("--threads=", 0) == 0) n = a.substr(10);
+  }
+  if (!n.empty() && n != "0" && n.find_first_not_of("0123456789") == std::string::npos)
+    ::setenv("OMP_NUM_THREADS", n.c_str(), 0);
+}
+
 }  // namespace
 
 int dispatch(int argc, char** argv) {
@@ -67,6 +88,7 @@ int dispatch(int argc, char** argv) {
   if (const int code = parseCommandLine(app, argc, argv); code >= 0) return code;
   const std::string name = app.get_subcommands().front()->get_name();
   restartWithHugePages(argv);
+  limitLibraryThreads(argc, argv);
   using Main = int (*)(int, char**);
   Main main = nullptr;
   try {

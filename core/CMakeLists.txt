@@ -70,6 +70,7 @@ add_library(vfd_core
   src/utilities/module_loader.cpp
   src/utilities/process_memory.cpp
   src/utilities/rotation.cpp
+  src/utilities/thread_limit.cpp
 )
 target_include_directories(vfd_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -52,6 +52,7 @@ vfd_test_executable(vfd_core_tests
   core/test_design_citations.cpp
   core/test_include_direction.cpp
   core/utilities/test_large_array.cpp
+  core/utilities/test_thread_limit.cpp
 )
 # Internal headers (solvers, editing helpers) through the one documented
 # internal include folder, core/src (vfd_core_internal).
@@ -83,6 +84,7 @@ if(TARGET vfd)
     app/cli_runner.cpp
     app/test_cli.cpp
     app/test_cli_surface_move.cpp
+    app/test_cli_threads.cpp
   )
   # Links no image libraries: each test process starts fast.
   target_compile_definitions(vfd_cli_tests PRIVATE VFD_CLI_PATH="$<TARGET_FILE:vfd>")

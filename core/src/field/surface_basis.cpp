@@ -12,6 +12,7 @@
 #include "vfd/core/utilities/errors.hpp"
 #include "vfd/core/utilities/parallel.hpp"
 #include "vfd/core/utilities/rotation.hpp"
+#include "vfd/core/utilities/thread_limit.hpp"
 
 namespace vfd {
 
@@ -59,6 +60,9 @@ VectorField surfaceDesignField(const PolarMapper& mapper,
   std::exception_ptr failure;
   std::atomic<size_t> next{0};
   auto work = [&](int inner) {
+    // Each worker's polar maps and basis fields run inline: several
+    // elements at a time already use the threads.
+    const ThreadCapScope cap(workers > 1 ? 1 : 0);
     for (size_t i; (i = next.fetch_add(1)) < elements.size();) {
       try {
         const SurfaceElement& e = elements[i];

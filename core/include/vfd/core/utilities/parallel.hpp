@@ -5,14 +5,21 @@
 #include <thread>
 #include <vector>
 
+#include "vfd/core/utilities/thread_limit.hpp"
+
 namespace vfd {
 
 /// Number of worker threads for a `threads` option: 0 means all hardware
-/// threads, anything else is taken as given (at least 1).
+/// threads, anything else is taken as given (at least 1); either way at most
+/// the process's threadLimit() when one is set.
 inline int resolveThreads(int threads) {
-  if (threads > 0) return threads;
-  const unsigned hw = std::thread::hardware_concurrency();
-  return hw == 0 ? 1 : static_cast<int>(hw);
+  int n = threads;
+  if (n <= 0) {
+    const unsigned hw = std::thread::hardware_concurrency();
+    n = hw == 0 ? 1 : static_cast<int>(hw);
+  }
+  const int limit = threadLimit();
+  return limit > 0 ? std::min(n, limit) : n;
 }
 
 /// Calls fn(begin, end, worker) on contiguous chunks covering [0, n), one chunk
