@@ -7,6 +7,7 @@
 # usage: scripts/check-style.sh [--format-only | --naming-only]
 #   VFD_STYLE_JOBS   parallel clang-tidy processes (default: nproc)
 #   VFD_STYLE_BUILD  configure-only build folder (default: build-style)
+#   VFD_STYLE_ONLY   a file listing paths: name-check only those (scripts/style_units.py)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD

@@ -13,6 +13,10 @@ the check's walk over all their declarations), so the check parses only what it 
 The sources left out declare only camelBack functions and define what their headers declare,
 which the header units check.
 
+With VFD_STYLE_ONLY naming a file that lists paths (relative to ROOT, one per line), only the
+listed sources that need the parser and the header groups holding a listed header are chosen:
+the integrator's landing checks what a change touched, CI checks everything.
+
 usage: style_units.py ROOT BUILD_DIR UNITS_DIR   (writes UNITS_DIR/compile_commands.json)
 """
 import json
@@ -67,7 +71,11 @@ def main(root, build, units):
     project = [e for e in db if e['file'].startswith(root + '/')]
     headers = subprocess.run(['git', 'ls-files', '*.hpp', '*.h'], capture_output=True, text=True,
                              cwd=root, check=True).stdout.split()
-    chosen = [e for e in project if reasons(open(e['file'], errors='replace').read())]
+    only = None
+    if os.environ.get('VFD_STYLE_ONLY'):
+        only = {line.strip() for line in open(os.environ['VFD_STYLE_ONLY']) if line.strip()}
+    chosen = [e for e in project if (only is None or os.path.relpath(e['file'], root) in only)
+              and reasons(open(e['file'], errors='replace').read())]
 
     def nearest(header):
         h = os.path.join(root, header)
@@ -84,6 +92,8 @@ def main(root, build, units):
         e = nearest(header)
         first.setdefault(flags(e), e)
         groups.setdefault(flags(e), []).append(header)
+    if only is not None:
+        groups = {k: m for k, m in groups.items() if any(h in only for h in m)}
     for i, (key, members) in enumerate(sorted(groups.items())):
         e = first[key]
         unit = os.path.join(os.path.abspath(units), 'headers_%02d.cpp' % i)
