@@ -421,9 +421,9 @@ TEST(Cli, DemoWritesAGallery) {
   // What the design did not ask for (issue 14): the one source is designed,
   // every other singularity is extra, chi = 2 forces one; the edits removed
   // four extras and kept the designed source.
-  auto extras = [](const json& r) {
+  auto extras = [](const json& rep) {
     int n = 0;
-    for (const json& s : r["singularities"]) n += s["role"] == "extra";
+    for (const json& s : rep["singularities"]) n += s["role"] == "extra";
     return n;
   };
   EXPECT_EQ(bunny["designed_count"], 1);

@@ -18,6 +18,16 @@ const char* toString(Edit::Op op) {
   return "?";
 }
 
+const char* toString(Transport t) {
+  switch (t) {
+    case Transport::ShortestPath:
+      return "shortest_path";
+    case Transport::VectorHeat:
+      return "vector_heat";
+  }
+  return "?";
+}
+
 std::filesystem::path Design::resolvedPath() const {
   const std::filesystem::path p(domain.path);
   if (p.empty() || p.is_absolute()) return p;

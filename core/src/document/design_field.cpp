@@ -199,6 +199,9 @@ DesignedField buildMeshDesignField(const Design& design, std::shared_ptr<const M
     elements.push_back(se);
   }
   PolarMapOptions polar = options.polar_map;
+  if (design.transport)
+    polar.method = *design.transport == Transport::VectorHeat ? PolarMapMethod::VectorHeat
+                                                              : PolarMapMethod::TwoRegion;
   if (polar.threads == 0) polar.threads = options.threads;  // the caller's budget
   PolarMapper mapper(mesh, polar);
   out.mesh = mesh;

@@ -340,13 +340,28 @@ json regionJson(const RegionSpec& r, Domain::Kind domain, const std::string& pat
 
 Design designFromJson(const json& doc, const fs::path& base_dir) {
   requireObject(doc, "");
-  checkKeys(doc, "", {"version", "domain", "decay", "elements", "edits"}, "the document");
+  checkKeys(doc, "", {"version", "domain", "transport", "decay", "elements", "edits"},
+            "the document");
   Design d;
   d.base_dir = base_dir;
   const json& version = required(doc, "", "version", "the document format version, 1");
   if (!version.is_number() || version.get<double>() != 1.0)
     fail("version", "unsupported version " + snippet(version) + " (this program reads version 1)");
   d.domain = parseDomain(required(doc, "", "domain", "plane, image or mesh"), "domain");
+  if (const json* t = member(doc, "transport")) {
+    const std::string name = string(*t, "transport");
+    if (d.domain.kind != Domain::Kind::Mesh)
+      fail("transport", std::string("only mesh domains carry fields by a transport (this domain "
+                                    "is ") +
+                            (d.domain.kind == Domain::Kind::Plane ? "a plane" : "an image") + ")");
+    if (name == toString(Transport::ShortestPath))
+      d.transport = Transport::ShortestPath;
+    else if (name == toString(Transport::VectorHeat))
+      d.transport = Transport::VectorHeat;
+    else
+      fail("transport",
+           "unknown transport \"" + name + "\" (expected shortest_path or vector_heat)");
+  }
   if (const json* decay = member(doc, "decay")) d.decay = positive(*decay, "decay");
   if (const json* elements = member(doc, "elements")) {
     requireArray(*elements, "elements");
@@ -413,6 +428,7 @@ json designToJson(const Design& design) {
       break;
   }
   doc["domain"] = domain;
+  if (design.transport) doc["transport"] = toString(*design.transport);
   if (design.decay) doc["decay"] = numberJson(*design.decay, "decay");
   json elements = json::array();
   for (size_t i = 0; i < design.elements.size(); ++i) {

@@ -34,6 +34,7 @@ void expectSameDesign(const Design& a, const Design& b) {
   EXPECT_EQ(a.domain.path, b.domain.path);
   EXPECT_EQ(a.domain.subdivide, b.domain.subdivide);
   EXPECT_EQ(a.decay, b.decay);
+  EXPECT_EQ(a.transport, b.transport);
   ASSERT_EQ(a.elements.size(), b.elements.size());
   for (size_t i = 0; i < a.elements.size(); ++i) {
     SCOPED_TRACE("element " + std::to_string(i));
@@ -173,7 +174,14 @@ TEST(DesignIo, MeshDocumentRoundTripsExactly) {
   d.edits.push_back(smooth);
   const json doc = designToJson(d);
   EXPECT_EQ(doc["edits"][0]["region"]["disk"]["center"].size(), 3u);
+  EXPECT_FALSE(doc.contains("transport"));
   expectSameDesign(d, designFromJson(json::parse(doc.dump())));
+  for (const Transport t : {Transport::ShortestPath, Transport::VectorHeat}) {
+    d.transport = t;
+    const json with = designToJson(d);
+    EXPECT_EQ(with["transport"], toString(t));
+    EXPECT_EQ(designFromJson(json::parse(with.dump())).transport, t);
+  }
 }
 
 TEST(DesignIo, SaveAndLoadRoundTripAndRebaseRelativePaths) {
@@ -378,6 +386,12 @@ const BadCase kBadCases[] = {
     {R"({"version": 1, "decay": 1, "domain": {"kind": "plane", "size": [1, 1]}, "decay": 2})",
      "decay: duplicate key"},
     {"{\n  \"version\": 1,\n  x\n}", "line 3, column 3: syntax error"},
+    {R"({"version": 1, "domain": {"kind": "mesh", "path": "m.ply"}, "transport": "heat"})",
+     "transport: unknown transport \"heat\" (expected shortest_path or vector_heat)"},
+    {R"({"version": 1, "domain": {"kind": "mesh", "path": "m.ply"}, "transport": 1})",
+     "transport: expected a string, got a number 1"},
+    {R"({"version": 1, "domain": {"kind": "image", "path": "p.png"}, "transport": "vector_heat"})",
+     "transport: only mesh domains carry fields by a transport (this domain is an image)"},
 };
 
 INSTANTIATE_TEST_SUITE_P(BadDocuments, DesignIoErrors, testing::ValuesIn(kBadCases));

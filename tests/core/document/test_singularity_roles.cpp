@@ -202,6 +202,7 @@ struct MeshCase {
   const char* mesh;
   ElementType type;
   int singularities, designed, extra, forced;
+  Transport transport = Transport::ShortestPath;
 };
 
 // Real counts of the paper's method on the bundled meshes (subdivided once):
@@ -218,15 +219,24 @@ TEST(SingularityRoles, BundledMeshes) {
       {"torus.obj", ElementType::Source, 4, 1, 3, 1},
       {"torus.obj", ElementType::Regular, 6, 0, 6, 0},
       {"eight_genus2.obj", ElementType::Source, 10, 1, 9, 3},
+      // The vector heat method's log map and transport (the document's
+      // "transport": "vector_heat"): fewer extras on the bunny, more than
+      // twice as many on the cow (not understood yet; see the closing note
+      // of issue 14).
+      {"bunny_small.obj", ElementType::Source, 8, 1, 7, 1, Transport::VectorHeat},
+      {"bunny_small.obj", ElementType::Regular, 8, 0, 8, 2, Transport::VectorHeat},
+      {"cow.obj", ElementType::Source, 86, 1, 85, 1, Transport::VectorHeat},
+      {"cow.obj", ElementType::Regular, 70, 0, 70, 2, Transport::VectorHeat},
   };
   for (const MeshCase& c : cases) {
-    SCOPED_TRACE(std::string(c.mesh) + " " + toString(c.type));
+    SCOPED_TRACE(std::string(c.mesh) + " " + toString(c.type) + " " + toString(c.transport));
     Design d = meshDesign(c.mesh, 1);
+    d.transport = c.transport;
     d.elements = {element(c.type, inputVertex(d, 1.0 / 3.0))};
     const Counted r = count(d);
-    std::printf("[ roles ] %s, one %s: %zu singularities, %d designed, %d extra, %d forced\n",
-                c.mesh, toString(c.type), r.singularities.size(), r.roles.designed_count,
-                r.roles.extra_count, r.roles.forced_extra);
+    std::printf("[ roles ] %s, one %s, %s: %zu singularities, %d designed, %d extra, %d forced\n",
+                c.mesh, toString(c.type), toString(c.transport), r.singularities.size(),
+                r.roles.designed_count, r.roles.extra_count, r.roles.forced_extra);
     EXPECT_EQ(static_cast<int>(r.singularities.size()), c.singularities);
     EXPECT_EQ(r.roles.designed_count, c.designed);
     EXPECT_EQ(r.roles.extra_count, c.extra);

@@ -53,9 +53,22 @@ struct Domain {
   int subdivide = 1;     // Mesh: levels of 4-fold subdivision
 };
 
+/// How a mesh domain's basis fields are carried over the surface (paper §6.1):
+/// the paper's geodesic polar map with shortest-path transport (fast
+/// marching, a projection disk, traced angles), or the vector heat method's
+/// log map and parallel transport (Sharp et al. 2019), smooth away from the
+/// cut locus. Plane and image domains have none.
+enum class Transport { ShortestPath, VectorHeat };
+
+const char* toString(Transport t);
+
 struct Design {
   int version = 1;
   Domain domain;
+  /// Mesh domains: the document's "transport". When set it decides the polar
+  /// map method; when empty DesignFieldOptions::polar_map does (default: the
+  /// shortest-path transport).
+  std::optional<Transport> transport;
   /// Document-wide decay; when absent, 16 / D^2 with D the domain's bounding
   /// box diagonal (docs/design.md §4).
   std::optional<double> decay;
