@@ -41,6 +41,7 @@ vfd_test_executable(vfd_core_tests
   core/editing/test_smoothing.cpp
   core/editing/test_surface_movement.cpp
   core/field/test_elements.cpp
+  core/field/test_far_field.cpp
   core/field/test_sample_grid.cpp
   core/field/test_surface_field.cpp
   core/field/test_vector_field.cpp

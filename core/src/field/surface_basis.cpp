@@ -1,6 +1,7 @@
 #include "vfd/core/field/surface_basis.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <exception>
@@ -9,32 +10,57 @@
 #include <string>
 #include <thread>
 
+#include "vfd/core/field/elements.hpp"
 #include "vfd/core/utilities/errors.hpp"
 #include "vfd/core/utilities/parallel.hpp"
 #include "vfd/core/utilities/rotation.hpp"
 
 namespace vfd {
 
-std::vector<Vec2> surfaceBasisField(const PolarMap& map, const SurfaceElement& element,
-                                    int threads) {
+namespace {
+
+// One element's basis field at every vertex as its unweighted value (rotated
+// into the vertex frame) and its decay exponent -d rho^2 (-infinity where rho
+// is infinite): the weight exp(exponent) underflows to 0 beyond exponent
+// -745, the pair keeps the direction.
+struct BasisTerms {
+  std::vector<Vec2> value;
+  std::vector<double> exponent;
+};
+
+BasisTerms basisTerms(const PolarMap& map, const SurfaceElement& element, int threads) {
   if (!(element.decay >= 0.0))
     throw InvalidInputError("surface basis field: decay " + std::to_string(element.decay) +
                             " must be non-negative");
   const int n = static_cast<int>(map.radius.size());
-  std::vector<Vec2> out(n, Vec2::Zero());
+  BasisTerms out;
+  out.value.assign(n, Vec2::Zero());
+  out.exponent.assign(n, -std::numeric_limits<double>::infinity());
   parallelChunks(n, threads, [&](long long lo, long long hi, int) {
     for (long long v = lo; v < hi; ++v) {
       const double rho = map.radius[v];
       if (!std::isfinite(rho)) continue;
-      const double w = std::exp(-element.decay * rho * rho);
-      if (w == 0.0) continue;
+      out.exponent[v] = -element.decay * rho * rho;
       const double th = map.angle[v];
       const Vec2 local = element.regular
                              ? Vec2(element.vector)
                              : Vec2(element.matrix * Vec2(rho * std::cos(th), rho * std::sin(th)));
-      out[v] = w * Vec2(rotationMatrix(map.transport[v]) * local);
+      out.value[v] = Vec2(rotationMatrix(map.transport[v]) * local);
     }
   });
+  return out;
+}
+
+}  // namespace
+
+std::vector<Vec2> surfaceBasisField(const PolarMap& map, const SurfaceElement& element,
+                                    int threads) {
+  const BasisTerms t = basisTerms(map, element, threads);
+  std::vector<Vec2> out(t.value.size(), Vec2::Zero());
+  for (size_t v = 0; v < out.size(); ++v) {
+    const double w = std::exp(t.exponent[v]);
+    if (w != 0.0) out[v] = w * t.value[v];
+  }
   return out;
 }
 
@@ -53,7 +79,7 @@ VectorField surfaceDesignField(const PolarMapper& mapper,
   // not depend on the thread count.
   const int threads = mapper.options().threads;
   const int workers = std::min(resolveThreads(threads), static_cast<int>(elements.size()));
-  std::vector<std::vector<Vec2>> fields(elements.size());
+  std::vector<BasisTerms> fields(elements.size());
   std::mutex reporting;
   size_t finished = 0;
   std::exception_ptr failure;
@@ -62,7 +88,7 @@ VectorField surfaceDesignField(const PolarMapper& mapper,
     for (size_t i; (i = next.fetch_add(1)) < elements.size();) {
       try {
         const SurfaceElement& e = elements[i];
-        fields[i] = surfaceBasisField(mapper.compute(e.at), e, inner);
+        fields[i] = basisTerms(mapper.compute(e.at), e, inner);
       } catch (...) {
         const std::lock_guard<std::mutex> lock(reporting);
         if (!failure) failure = std::current_exception();
@@ -82,9 +108,33 @@ VectorField surfaceDesignField(const PolarMapper& mapper,
     for (auto& t : pool) t.join();
   }
   if (failure) std::rethrow_exception(failure);
+  // Where the largest weight is at least exp(-kMaxDecayExponent) the sum is
+  // the plain sum of the weighted basis fields (exactly surfaceBasisField's
+  // values added in element order). Beyond, every weight may underflow (to
+  // exact zeros past exp(-745), which the analysis would read as vertices
+  // without direction, each a source of spurious singularities): the sum is
+  // formed relative to the largest weight and held at exp(-kMaxDecayExponent)
+  // times that, as evaluateBasisFields does on planes, so every vertex keeps
+  // its true direction.
   std::vector<Vec2> sum(m.numVertices(), Vec2::Zero());
-  for (const std::vector<Vec2>& w : fields)
-    for (int v = 0; v < m.numVertices(); ++v) sum[v] += w[v];
+  parallelChunks(m.numVertices(), threads, [&](long long lo, long long hi, int) {
+    for (long long v = lo; v < hi; ++v) {
+      double top = -std::numeric_limits<double>::infinity();
+      for (const BasisTerms& t : fields) top = std::max(top, t.exponent[v]);
+      if (top == -std::numeric_limits<double>::infinity()) continue;
+      Vec2 s = Vec2::Zero();
+      if (top >= -kMaxDecayExponent) {
+        for (const BasisTerms& t : fields) {
+          const double w = std::exp(t.exponent[v]);
+          if (w != 0.0) s += w * t.value[v];
+        }
+      } else {
+        for (const BasisTerms& t : fields) s += std::exp(t.exponent[v] - top) * t.value[v];
+        s *= std::exp(-kMaxDecayExponent);
+      }
+      sum[v] = s;
+    }
+  });
   return VectorField(mapper.meshPtr(), std::move(sum));
 }
 

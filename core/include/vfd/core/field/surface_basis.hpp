@@ -33,10 +33,13 @@ struct SurfaceElement {
 std::vector<Vec2> surfaceBasisField(const PolarMap& map, const SurfaceElement& element,
                                     int threads = 0);
 
-/// Sum of the elements' basis fields (one polar map each). An empty list
-/// gives the zero field. progress (optional) is called after each element.
-/// Throws InvalidInputError for an element outside the mesh or a negative
-/// decay.
+/// Sum of the elements' basis fields (one polar map each). Where the largest
+/// weight at a vertex is below exp(-kMaxDecayExponent) the sum is formed
+/// relative to it and held at exp(-kMaxDecayExponent) times that (as
+/// evaluateBasisFields on planes), so no vertex loses its direction to
+/// underflow; elsewhere it is exactly the element-order sum of
+/// surfaceBasisField. An empty list gives the zero field. progress (optional) is called after each
+/// element. Throws InvalidInputError for an element outside the mesh or a negative decay.
 VectorField surfaceDesignField(const PolarMapper& mapper,
                                const std::vector<SurfaceElement>& elements,
                                const ProgressFn& progress = {});
