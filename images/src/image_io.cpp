@@ -20,6 +20,7 @@
 #include "vfd/core/utilities/atomic_file.hpp"
 #include "vfd/core/utilities/errors.hpp"
 #include "vfd/core/utilities/module_loader.hpp"
+#include "vfd/core/utilities/thread_limit.hpp"
 #include "vfd/images/colour.hpp"
 
 namespace vfd {
@@ -186,11 +187,13 @@ std::vector<std::uint8_t> readHead(const fs::path& path) {
 
 // ---------------------------------------------------------------- TIFF and EXR
 
-/// The OpenImageIO plugin, loaded on the first TIFF or EXR file.
+/// The OpenImageIO plugin, loaded on the first TIFF or EXR file, with its libraries' pools
+/// capped by the process's thread limit (`--threads`, utilities/thread_limit.hpp).
 const oiio_plugin::Api& oiio() {
   using Entry = const oiio_plugin::Api* (*)();
   static const oiio_plugin::Api* api =
       reinterpret_cast<Entry>(moduleSymbol("libvfd_images_oiio.so", "vfd_images_oiio_api"))();
+  api->limit_threads(threadLimit());
   return *api;
 }
 
@@ -542,6 +545,12 @@ Image decodeImage(const std::uint8_t* data, std::size_t size, const fs::path& na
 Image readWithOpenImageIO(const fs::path& path) {
   checkReadableFile(path);
   return readForeign(path, formatOf(path));
+}
+
+std::pair<int, int> openImageIoThreads() {
+  std::pair<int, int> t{-2, -2};
+  oiio().thread_settings(t.first, t.second);
+  return t;
 }
 
 }  // namespace images_detail

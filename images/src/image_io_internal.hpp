@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <utility>
 
 #include "codec.hpp"
 #include "vfd/images/image.hpp"
@@ -32,5 +33,9 @@ std::size_t initialReserve(std::size_t totalSamples, std::size_t fileBytes);
 /// OpenImageIO plugin, as readImage() read every file before the built-in
 /// codecs: the reference the built-in PNG and JPEG decoders are compared to.
 Image readWithOpenImageIO(const std::filesystem::path& path);
+
+/// OpenImageIO's thread attributes ("threads", "exr_threads") after the plugin applied the
+/// process's thread limit, as the next TIFF or EXR file would use them (loads the plugin).
+std::pair<int, int> openImageIoThreads();
 
 }  // namespace vfd::images_detail

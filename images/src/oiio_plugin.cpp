@@ -4,6 +4,8 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <mutex>
+
 namespace vfd::oiio_plugin {
 
 namespace {
@@ -106,7 +108,24 @@ bool writeFile(const std::string& path, const WriteRequest& r, std::string& erro
   return false;
 }
 
-const Api kApi = {openFile, writeFile};
+void limitThreads(int n) {
+  static std::mutex mutex;
+  static int applied = -1;
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (n == applied) return;
+  applied = n;
+  OIIO::attribute("threads", n);  // 0: as many as the hardware has
+  // OpenEXR's compression pool works beside the calling thread: n - 1 workers, and -1 (no
+  // pool, the caller compresses) for n = 1; 0 is OpenImageIO's "all cores".
+  OIIO::attribute("exr_threads", n == 0 ? 0 : n == 1 ? -1 : n - 1);
+}
+
+void threadSettings(int& threads, int& exr_threads) {
+  OIIO::getattribute("threads", threads);
+  OIIO::getattribute("exr_threads", exr_threads);
+}
+
+const Api kApi = {openFile, writeFile, limitThreads, threadSettings};
 
 }  // namespace
 

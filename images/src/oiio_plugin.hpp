@@ -53,6 +53,11 @@ struct Api {
   /// Writes the file `path` in request.format; false with the error text on
   /// failure.
   bool (*write)(const std::string& path, const WriteRequest& request, std::string& error);
+  /// Caps OpenImageIO's and OpenEXR's own pools so that, with the calling thread, at most n
+  /// threads work (0: their defaults, all cores); cheap when n has not changed.
+  void (*limit_threads)(int n);
+  /// OpenImageIO's "threads" and "exr_threads" attributes as they are now.
+  void (*thread_settings)(int& threads, int& exr_threads);
 };
 
 }  // namespace vfd::oiio_plugin

@@ -5,10 +5,14 @@
 #include <cmath>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
+#include "image_io_internal.hpp"
 #include "image_test_util.hpp"
 #include "test_support.hpp"
 #include "vfd/core/utilities/errors.hpp"
+#include "vfd/core/utilities/thread_limit.hpp"
 #include "vfd/images/colour.hpp"
 #include "vfd/images/image_io.hpp"
 
@@ -81,6 +85,24 @@ TEST(ExactRoundTrip, Tiff8And16BitAndFloat) {
 }
 TEST(ExactRoundTrip, ExrHalfAndFloat) {
   expectExactRoundTrips(".exr", {BitDepth::Half, BitDepth::Float});
+}
+
+// --threads reaches OpenImageIO's and OpenEXR's own pools (issue 16): under a process thread
+// limit of n, OpenImageIO uses n threads and OpenEXR n - 1 workers beside the calling thread
+// (-1: no pool); no limit gives back their defaults (OpenImageIO reads "all cores" back as
+// the core count). The files keep their exact pixels.
+TEST(ExactRoundTrip, ExrUnderAThreadLimit) {
+  const std::vector<std::pair<int, std::pair<int, int>>> cases{
+      {1, {1, -1}}, {2, {2, 1}}, {3, {3, 2}}};
+  for (const auto& [n, expected] : cases) {
+    setThreadLimit(n);
+    EXPECT_EQ(images_detail::openImageIoThreads(), expected) << "limit " << n;
+    if (n == 1) expectExactRoundTrips(".exr", {BitDepth::Half, BitDepth::Float});
+  }
+  setThreadLimit(0);
+  const auto [threads, exr_threads] = images_detail::openImageIoThreads();
+  EXPECT_GE(threads, 1);
+  EXPECT_EQ(exr_threads, 0);
 }
 
 /// Smooth colour image: JPEG's target content.
