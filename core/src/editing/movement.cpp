@@ -645,6 +645,12 @@ TopologicalEditResult moveSingularity(const VectorField& field,
     }
     if (reason.empty()) reason = a.reason;
   }
+  // The Conley checks run on the field turned (a saddle also mirrored) so that the singularity
+  // is a source; a reason that names a source speaks of that field, which the user of a sink,
+  // center or saddle must be told.
+  if (conleyClass(s.type) != ConleyClass::Repeller && reason.find("source") != std::string::npos)
+    reason += " (in the field turned so that the " + std::string(toString(s.type)) +
+              " is a source, as the movement of section 5.3 works)";
   return detail::failure(field,
                          "move: cannot move the " + name + " to " + point(m, on) + ": " + reason);
 }

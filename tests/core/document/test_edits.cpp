@@ -78,6 +78,38 @@ TEST(Edits, CancelThenFailedMoveLeavesTheField) {
   for (int v = 0; v < out.field.size(); ++v) ASSERT_EQ(out.field.value(v), only.field.value(v));
 }
 
+// A move is checked on the field turned so that the moved singularity is a source (§5.3); a
+// refusal of a sink's move that names a source says so.
+TEST(Edits, AFailedMoveOfAnAttractorSaysTheCheckRanOnTheTurnedField) {
+  Design d;
+  d.domain.kind = Domain::Kind::Plane;
+  d.domain.size = Vec2(512, 512);
+  d.domain.resolution = 128;
+  Element snk, src, ctr;
+  snk.type = ElementType::Sink;
+  snk.at = Vec3(256, 256, 0);
+  src.type = ElementType::Source;
+  src.at = Vec3(100, 100, 0);
+  ctr.type = ElementType::CcwCenter;
+  ctr.at = Vec3(400, 150, 0);
+  d.elements = {snk, src, ctr};
+  Edit move;
+  move.op = Edit::Op::Move;
+  move.singularities = {Vec3(256, 256, 0)};
+  move.to = Vec3(330, 330, 0);
+  d.edits = {move};
+  const DesignedField df = buildDesignField(d);
+  const AppliedEdits out = applyEdits(df.field, d);
+  ASSERT_EQ(out.results.size(), 1u);
+  const EditRecord& m = out.results[0];
+  ASSERT_FALSE(m.ok);
+  EXPECT_NE(m.message.find("cannot move the attracting_focus"), std::string::npos) << m.message;
+  EXPECT_NE(m.message.find("not that of a source (in the field turned so that the "
+                           "attracting_focus is a source"),
+            std::string::npos)
+      << m.message;
+}
+
 TEST(Edits, RunInOrderAndReportPartners) {
   Design d = pairDesign();
   const DesignedField df = buildDesignField(d);
