@@ -650,7 +650,7 @@ TopologicalEditResult moveSingularity(const VectorField& field,
   // center or saddle must be told.
   if (conleyClass(s.type) != ConleyClass::Repeller && reason.find("source") != std::string::npos)
     reason += " (in the field turned so that the " + std::string(toString(s.type)) +
-              " is a source, as the movement of section 5.3 works)";
+              " is a source, as the paper's section 5.3 moves it)";
   return detail::failure(field,
                          "move: cannot move the " + name + " to " + point(m, on) + ": " + reason);
 }
