@@ -1,8 +1,9 @@
 #pragma once
 // `vfd demo` runs a list of steps, each the main job of one part of the
 // product on the bundled samples, and writes a gallery (index.html) of what
-// they made. A module adds its step from its own file:
-//   [[maybe_unused]] const bool demo_registered = vfd::cli::registerDemoStep(
+// they made. A module adds its step from its own file (a name of its own: the
+// sources of a module may be compiled as one unit):
+//   [[maybe_unused]] const bool paint_registered = vfd::cli::registerDemoStep(
 //       {"paint", 20, [](const DemoContext& ctx) { ...; return std::vector<GalleryItem>{...}; }});
 // A step writes its files into ctx.out_dir (atomically) and returns gallery
 // entries naming them relative to that folder. It throws on failure.

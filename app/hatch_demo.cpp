@@ -102,7 +102,7 @@ std::vector<GalleryItem> hatchStep(const DemoContext& ctx) {
           {"Ink", e.str(), {c.filename().string(), cow_doc.filename().string()}}};
 }
 
-[[maybe_unused]] const bool demo_registered = registerDemoStep({"hatch", 30, hatchStep});
+[[maybe_unused]] const bool hatch_registered = registerDemoStep({"hatch", 30, hatchStep});
 
 }  // namespace
 }  // namespace vfd::cli

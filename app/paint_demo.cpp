@@ -66,7 +66,7 @@ std::vector<GalleryItem> paintStep(const DemoContext& ctx) {
             gradient.output.filename().string(), field.report.filename().string()}}};
 }
 
-[[maybe_unused]] const bool demo_registered = registerDemoStep({"paint", 20, paintStep});
+[[maybe_unused]] const bool paint_registered = registerDemoStep({"paint", 20, paintStep});
 
 }  // namespace
 }  // namespace vfd::cli

@@ -76,7 +76,7 @@ std::vector<GalleryItem> texsynthStep(const DemoContext& ctx) {
            {out.filename().string(), designFile.filename().string()}}};
 }
 
-[[maybe_unused]] const bool demo_registered = registerDemoStep({"texsynth", 30, texsynthStep});
+[[maybe_unused]] const bool texsynth_registered = registerDemoStep({"texsynth", 30, texsynthStep});
 
 }  // namespace
 }  // namespace vfd::cli

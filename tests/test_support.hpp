@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace vfd::test {
@@ -21,6 +23,14 @@ inline std::filesystem::path testData() {
 /// The repository root.
 inline std::filesystem::path sourceDir() {
   return std::filesystem::path(VFD_SOURCE_DIR);
+}
+
+/// The whole file as bytes (empty when it cannot be read).
+inline std::string readText(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 }  // namespace vfd::test

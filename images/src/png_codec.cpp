@@ -97,16 +97,16 @@ int readInterlaced(ReadState* s, png_bytepp rows, int height, RowSink sink, void
   return 0;
 }
 
-class ReadGuard {
+class PngReadGuard {
  public:
-  explicit ReadGuard(ReadState& s) : s_(s) {
+  explicit PngReadGuard(ReadState& s) : s_(s) {
     s.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, s.message, onError, onWarning);
     if (s.png) s.info = png_create_info_struct(s.png);
     if (!s.png || !s.info) throw DecodeError(true, "out of memory");
   }
-  ~ReadGuard() { png_destroy_read_struct(&s_.png, s_.info ? &s_.info : nullptr, nullptr); }
-  ReadGuard(const ReadGuard&) = delete;
-  ReadGuard& operator=(const ReadGuard&) = delete;
+  ~PngReadGuard() { png_destroy_read_struct(&s_.png, s_.info ? &s_.info : nullptr, nullptr); }
+  PngReadGuard(const PngReadGuard&) = delete;
+  PngReadGuard& operator=(const PngReadGuard&) = delete;
 
  private:
   ReadState& s_;
@@ -187,7 +187,7 @@ Header decodePng(const std::uint8_t* data, std::size_t size, const DecodeLimits&
   ReadState s;
   s.data = data;
   s.size = size;
-  ReadGuard guard(s);
+  PngReadGuard guard(s);
   Header h;
   int interlace = 0;
   if (readHeader(&s, &h, &interlace) != 0) throw DecodeError(true, s.message);

@@ -12,7 +12,7 @@ namespace vfd {
 
 namespace {
 
-struct Canvas {
+struct DepthCanvas {
   Image& img;
   const GBuffer& g;
   const Camera& cam;
@@ -145,7 +145,7 @@ Image meshFieldPicture(const VectorField& field, const FieldTopology& topology,
     px[1] = static_cast<float>(0.96 * v);
     px[2] = static_cast<float>(0.9 * v);
   }
-  Canvas canvas{img, g, cam};
+  DepthCanvas canvas{img, g, cam};
   for (const RegionOutline& outline : o.regions)
     for (const std::vector<Vec3>& loop : outline.loops)
       for (size_t i = 0; i < loop.size(); ++i)

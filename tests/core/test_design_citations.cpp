@@ -12,16 +12,13 @@
 #include <string>
 #include <vector>
 
+#include "test_support.hpp"
+
+using vfd::test::readText;
+
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Section numbers of the "## N. Title" headings, and "appendix" when there is
 // a "## Appendix" heading.

@@ -14,16 +14,13 @@
 #include <string>
 #include <vector>
 
+#include "test_support.hpp"
+
+using vfd::test::readText;
+
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // The folders of the "# include-direction:" block, in order: a line
 // "#   <folder>   <description>" (the folder three spaces after the '#';

@@ -82,6 +82,13 @@ inline FieldGrid centerField(int w, int h, double cx, double cy) {
   return f;
 }
 
+/// A guide that turns strokes along the photo's gradient (Hertzmann's rule).
+inline painterly::StrokeGuide gradientGuide() {
+  painterly::StrokeGuide g;
+  g.direction = painterly::Direction::Gradient;
+  return g;
+}
+
 inline painterly::StrokeGuide fieldGuide(FieldGrid f) {
   painterly::StrokeGuide g;
   g.direction = painterly::Direction::Field;

@@ -6,6 +6,7 @@
 
 #include "painterly_test_util.hpp"
 #include "vfd/core/utilities/errors.hpp"
+#include "vfd/core/utilities/rotation.hpp"
 #include "vfd/painterly/paint.hpp"
 #include "vfd/painterly/reference.hpp"
 
@@ -17,8 +18,6 @@ using vfd::test::fieldGuide;
 using vfd::test::uniformField;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 PaintOptions optionsFor(const std::string& style, std::uint64_t seed = 1) {
   PaintOptions o;

@@ -17,17 +17,12 @@
 using namespace vfd;
 using namespace vfd::painterly;
 using vfd::test::discAndGradient;
+using vfd::test::gradientGuide;
 using vfd::test::kDiscBackground;
 
 namespace {
 
 namespace fs = std::filesystem;
-
-StrokeGuide gradientGuide() {
-  StrokeGuide g;
-  g.direction = Direction::Gradient;
-  return g;
-}
 
 PaintOptions referenceOptions(const PaintStyle& style, Reference r, int threads = 2) {
   PaintOptions o;

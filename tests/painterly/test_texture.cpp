@@ -15,14 +15,9 @@ using namespace vfd;
 using namespace vfd::painterly;
 using vfd::test::blobsPhoto;
 using vfd::test::discAndGradient;
+using vfd::test::gradientGuide;
 
 namespace {
-
-StrokeGuide gradientGuide() {
-  StrokeGuide g;
-  g.direction = Direction::Gradient;
-  return g;
-}
 
 double luminance(const std::vector<float>& rgb) {
   double s = 0;

@@ -1,4 +1,5 @@
 #include "vfd/core/analysis/poincare_index.hpp"
+#include "vfd/core/utilities/rotation.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -6,7 +7,6 @@
 namespace vfd {
 
 namespace {
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 // Direction used for an exactly-zero vertex value: the symbolic perturbation
 // W = eps * e1 of the vertex frame.

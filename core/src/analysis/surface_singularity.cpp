@@ -8,11 +8,11 @@
 #include <numbers>
 
 #include "vfd/core/field/face_quantities.hpp"
+#include "vfd/core/utilities/rotation.hpp"
 
 namespace vfd {
 
 namespace {
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 double cross2(const Vec2& a, const Vec2& b) {
   return a.x() * b.y() - a.y() * b.x();

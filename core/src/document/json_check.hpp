@@ -136,7 +136,7 @@ inline std::string string(const json& v, const std::string& path) {
 
 // ---------------------------------------------------------------- writing
 
-namespace detail {
+namespace writing {
 
 /// Rank of a key in written objects: the document's natural reading order,
 /// then alphabetical.
@@ -268,13 +268,13 @@ inline void pretty(const json& v, int indent, std::string& out) {
   out += std::string(indent, ' ') + "}";
 }
 
-}  // namespace detail
+}  // namespace writing
 
 /// Human-friendly JSON text: objects one key per line in reading order, short
 /// objects and number arrays (points, matrices) on one line; trailing newline.
 inline std::string prettyJson(const json& v) {
   std::string out;
-  detail::pretty(v, 0, out);
+  writing::pretty(v, 0, out);
   return out + "\n";
 }
 

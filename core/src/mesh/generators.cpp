@@ -8,6 +8,7 @@
 
 #include "vfd/core/mesh/subdivision.hpp"
 #include "vfd/core/utilities/errors.hpp"
+#include "vfd/core/utilities/rotation.hpp"
 
 namespace vfd {
 
@@ -44,8 +45,6 @@ Eigen::Vector2i planeCells(double width, double height, int resolution) {
 namespace vfd {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 std::string num(double v) {
   std::string s = std::to_string(v);

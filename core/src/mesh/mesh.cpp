@@ -14,11 +14,11 @@
 
 #include "vfd/core/utilities/errors.hpp"
 #include "vfd/core/utilities/parallel.hpp"
+#include "vfd/core/utilities/rotation.hpp"
 
 namespace vfd {
 
 namespace {
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 double wrapAngle(double a) {
   // To (-pi, pi]; exact for values already in range.

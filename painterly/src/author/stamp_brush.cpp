@@ -1,4 +1,5 @@
 #include "stamp_brush.hpp"
+#include "vfd/core/utilities/rotation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,8 +10,6 @@ namespace vfd::painterly::detail {
 namespace {
 
 using V = Eigen::Vector2d;
-
-constexpr double kPi = 3.14159265358979323846;
 
 /// The author's stopping test of the subdivision (see authorLimitCurve).
 bool limitDone(const std::vector<V>& l) {

@@ -8,18 +8,20 @@
 
 namespace vfd::painterly::detail {
 
-namespace {
-
-constexpr int kTile = 16;
-
 /// A stroke found at a pixel: its colour and its mask key there (kFull: mask
 /// 1, the pixel is final), linked to the one found before it (a later cell).
-struct Found {
+/// Outside the unnamed namespace: ZBufferCompositor::State, which has linkage,
+/// holds it.
+struct ZBufferCompositor::Found {
   float color[3];
   int key;
   int next;
   const StrokeHeight* height;  // with a height field
 };
+
+namespace {
+
+constexpr int kTile = 16;
 constexpr int kFull = -1;
 
 /// Sets bits [a, b] of a row of words.

@@ -40,6 +40,7 @@ class ZBufferCompositor {
   void finish();
 
  private:
+  struct Found;  // a stroke found at a pixel
   struct State;  // per thread, reused from block to block
   static State& threadState();
   bool tilesFinal(int xa, int xb, int ya, int yb) const;

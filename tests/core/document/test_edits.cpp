@@ -10,11 +10,10 @@
 #include "vfd/core/document/edits.hpp"
 #include "vfd/core/document/report_io.hpp"
 #include "vfd/core/mesh/io/mesh_io.hpp"
+#include "vfd/core/utilities/rotation.hpp"
 
 namespace vfd {
 namespace {
-
-constexpr double kPi = std::numbers::pi;
 
 // A plane design: a source feeding a saddle (turned so its incoming axis is
 // horizontal) and a sink further away.

@@ -16,11 +16,10 @@
 #include "vfd/core/geodesics/polar_map.hpp"
 #include "vfd/core/mesh/generators.hpp"
 #include "vfd/core/utilities/errors.hpp"
+#include "vfd/core/utilities/rotation.hpp"
 
 namespace vfd {
 namespace {
-
-constexpr double kPi = std::numbers::pi;
 
 // The guarantees of a successful cancellation of singularities a and b.
 void expectCancelled(const VectorField& before, const std::vector<Singularity>& sb, int a, int b,

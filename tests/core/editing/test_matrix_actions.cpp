@@ -14,12 +14,12 @@
 #include "vfd/core/geodesics/polar_map.hpp"
 #include "vfd/core/mesh/generators.hpp"
 #include "vfd/core/utilities/errors.hpp"
+#include "vfd/core/utilities/rotation.hpp"
 
 namespace vfd {
 namespace {
 
 using test::LinearElement;
-constexpr double kPi = std::numbers::pi;
 
 VectorField busyField(std::shared_ptr<const Mesh> mesh) {
   return test::elementField(mesh,

@@ -20,11 +20,10 @@
 #include "vfd/core/mesh/io/mesh_io.hpp"
 #include "vfd/core/mesh/subdivision.hpp"
 #include "vfd/core/utilities/errors.hpp"
+#include "vfd/core/utilities/rotation.hpp"
 
 namespace vfd {
 namespace {
-
-constexpr double kPi = std::numbers::pi;
 
 SurfaceElement singular(const Mesh& m, ElementType type, const Vec3& at, double decay,
                         double strength = 1.0) {
