@@ -31,10 +31,14 @@ vfd_warnings(vfd)
 # module_main.cpp, SOURCES (cmd_<name>.cpp registers the command with the same
 # name, summary and order) and vfd_cli + LIBS, and its line in `vfd --help`
 # (ORDER sorts the list). Building `vfd` builds every command's module.
+# module_main.cpp is compiled once (it parses CLI11: ~10 s) and linked into every module.
+add_library(vfd_module_main OBJECT module_main.cpp)
+target_link_libraries(vfd_module_main PRIVATE vfd_cli)
+vfd_warnings(vfd_module_main)
 set_property(GLOBAL PROPERTY VFD_COMMAND_TABLE "")
 function(vfd_command name)
   cmake_parse_arguments(PARSE_ARGV 1 C "" "ORDER;SUMMARY" "SOURCES;LIBS")
-  vfd_module(vfd_cmd_${name} module_main.cpp ${C_SOURCES})
+  vfd_module(vfd_cmd_${name} $<TARGET_OBJECTS:vfd_module_main> ${C_SOURCES})
   target_link_libraries(vfd_cmd_${name} PRIVATE vfd_cli ${C_LIBS})
   add_dependencies(vfd vfd_cmd_${name})
   set_property(GLOBAL APPEND_STRING PROPERTY VFD_COMMAND_TABLE
