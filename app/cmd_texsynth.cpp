@@ -1,8 +1,11 @@
-// vfd texsynth --design PLANE.json --exemplar T.png -o OUT.png [--size WxH]:
-// texture synthesis whose pattern turns with the designed field (paper §7.3,
-// planar mode; texsynth/planar_synthesis.hpp).
+// vfd texsynth --design PLANE.json --exemplar T.png -o OUT.png [--size WxH]
+// vfd texsynth [MESH] --design D.json --exemplar T.png -o OUT.ply [--render OUT.png]:
+// texture synthesis whose pattern turns with the designed field (paper §7.3;
+// texsynth/planar_synthesis.hpp, texsynth/surface_synthesis.hpp).
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -12,9 +15,12 @@
 #include "cli_common.hpp"
 #include "design_run.hpp"
 #include "vfd/core/field/sample_grid.hpp"
+#include "vfd/core/mesh/io/mesh_io.hpp"
 #include "vfd/core/utilities/atomic_file.hpp"
 #include "vfd/images/image_io.hpp"
+#include "vfd/render/vertex_color_picture.hpp"
 #include "vfd/texsynth/planar_synthesis.hpp"
+#include "vfd/texsynth/surface_synthesis.hpp"
 
 namespace vfd::cli {
 
@@ -23,10 +29,11 @@ namespace {
 using namespace vfd::texsynth;
 
 struct TexsynthArgs {
-  fs::path design, exemplar, output, uv, report;
+  fs::path mesh, design, exemplar, output, uv, report, render;
   std::vector<fs::path> maps;
-  std::string size;
+  std::string size, view;
   int levels = 0;
+  int points = 100000;
   int neighborhood = 7;
   int passes = 2;
   bool exact = false;
@@ -57,19 +64,10 @@ Image readInput(const fs::path& file, const char* what) {
   return img;
 }
 
-void runTexsynth(const TexsynthArgs& a, const CommonOptions& common) {
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
-  const Design design = loadDesignInput(a.design);
-  if (design.domain.kind == Domain::Kind::Mesh)
-    throw InvalidInputError(a.design.string() +
-                            ": a mesh domain needs the surface mode, which is not built yet "
-                            "(only plane and image domains are synthesised)");
-  // Inputs, then the outputs' names, before any work.
-  const Image exemplar = readInput(a.exemplar, "exemplar");
-  const ImageFileSpec spec = withFile(a.exemplar, {}, [&] { return readImageSpec(a.exemplar); });
+/// The --maps images; each must have the exemplar's size.
+std::vector<Image> readMaps(const std::vector<fs::path>& files, const Image& exemplar) {
   std::vector<Image> maps;
-  for (const fs::path& m : a.maps) {
+  for (const fs::path& m : files) {
     maps.push_back(readInput(m, "map"));
     if (maps.back().width != exemplar.width || maps.back().height != exemplar.height)
       throw InvalidInputError(m.string() + ": map is " + std::to_string(maps.back().width) + "x" +
@@ -77,6 +75,171 @@ void runTexsynth(const TexsynthArgs& a, const CommonOptions& common) {
                               std::to_string(exemplar.width) + "x" +
                               std::to_string(exemplar.height));
   }
+  return maps;
+}
+
+std::string lowerExtension(const fs::path& p) {
+  std::string e = p.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char ch) { return std::tolower(ch); });
+  return e;
+}
+
+/// One sample in [0, 1] of the given encoding -> an 8-bit sRGB value.
+std::uint8_t toByte(float v, Encoding e) {
+  double x = std::clamp(static_cast<double>(v), 0.0, 1.0);
+  if (e == Encoding::Linear) x = x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1 / 2.4) - 0.055;
+  return static_cast<std::uint8_t>(std::lround(x * 255));
+}
+
+/// Per-vertex colours (c channels each) as PLY bytes: grey is repeated, alpha dropped.
+std::vector<Rgb8> plyColours(const std::vector<float>& values, int c, Encoding e) {
+  std::vector<Rgb8> out(values.size() / c);
+  for (size_t v = 0; v < out.size(); ++v)
+    for (int k = 0; k < 3; ++k) out[v][k] = toByte(values[v * c + (c >= 3 ? k : 0)], e);
+  return out;
+}
+
+/// Surface mode: vfd texsynth MESH --design D.json --exemplar T.png -o OUT.ply.
+void runSurfaceTexsynth(const TexsynthArgs& a, const CommonOptions& common, Design design) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  if (!a.mesh.empty()) {
+    requireInputFile(a.mesh);
+    design.domain.path = fs::absolute(a.mesh).string();
+  }
+  if (lowerExtension(a.output) != ".ply")
+    throw InvalidInputError(a.output.string() +
+                            ": on a mesh -o writes per-vertex colours as a .ply file");
+  if (!a.render.empty() && lowerExtension(a.render) != ".png")
+    throw InvalidInputError(a.render.string() + ": --render writes a .png file");
+  if (!a.uv.empty())
+    throw InvalidInputError(a.uv.string() +
+                            ": on a mesh the exemplar coordinates are the PLY's u v properties "
+                            "(no --uv file)");
+  if (!a.size.empty() && a.render.empty())
+    throw InvalidInputError("--size: on a mesh it sets the --render picture's size");
+  const Image exemplar = readInput(a.exemplar, "exemplar");
+  const std::vector<Image> maps = readMaps(a.maps, exemplar);
+  std::vector<fs::path> inputs = {a.design, a.exemplar, design.resolvedPath()};
+  inputs.insert(inputs.end(), a.maps.begin(), a.maps.end());
+  std::vector<fs::path> outputs = {a.output, a.render, a.report};
+  std::vector<fs::path> map_outputs;
+  for (const fs::path& m : a.maps) {
+    map_outputs.push_back(a.output.parent_path() /
+                          (a.output.stem().string() + "_" + m.stem().string() + ".ply"));
+    outputs.push_back(map_outputs.back());
+  }
+  checkOutputs(outputs, inputs);
+
+  SurfaceSynthesisOptions o;
+  o.levels = a.levels > 0 ? a.levels : 3;
+  o.points = a.points;
+  o.neighborhood = a.neighborhood;
+  o.passes = a.passes;
+  o.exact = a.exact;
+  o.seed = common.seed;
+  o.threads = common.threads;
+  if (o.neighborhood < 3 || o.neighborhood > 15 || o.neighborhood % 2 == 0)
+    throw InvalidInputError("--neighborhood must be odd, 3 to 15");
+  if (o.levels > 6) throw InvalidInputError("--levels must be 1 to 6 on a mesh");
+  if (o.points < 1 || o.points > 4000000) throw InvalidInputError("--points must be 1 to 4000000");
+  if (o.passes < 0 || o.passes > 16) throw InvalidInputError("--passes must be 0 to 16");
+  const int min_side = (2 * o.neighborhood + 2) << (o.levels - 1);
+  if (std::min(exemplar.width, exemplar.height) < min_side)
+    throw InvalidInputError(a.exemplar.string() + ": exemplar is " +
+                            std::to_string(exemplar.width) + "x" + std::to_string(exemplar.height) +
+                            ", too small for " + std::to_string(o.levels) + " levels with a " +
+                            std::to_string(o.neighborhood) + "x" + std::to_string(o.neighborhood) +
+                            " neighbourhood (needs " + std::to_string(min_side) + " a side)");
+  if (exemplar.width > 8192 || exemplar.height > 8192)
+    throw InvalidInputError(a.exemplar.string() + ": exemplar is " +
+                            std::to_string(exemplar.width) + "x" + std::to_string(exemplar.height) +
+                            ", larger than 8192 on a side");
+  VertexColorPictureOptions po;
+  if (!a.size.empty()) std::tie(po.width, po.height) = parseSize(a.size);
+  if (!a.view.empty()) po.camera = parseView(a.view);
+
+  ProgressBar bar(common.quiet);
+  const ProgressFn progress = bar.callback();
+  DesignRunOptions ro;
+  ro.threads = common.threads;
+  ro.analyze = false;
+  ro.progress = [&progress](double f, const std::string& what) {
+    if (progress) progress(0.1 * f, what);
+  };
+  const DesignRun run = runDesign(design, a.design, ro);
+  o.progress = [&progress](double f, const std::string& what) {
+    if (progress) progress(0.1 + 0.85 * f, what);
+  };
+  const SurfaceSynthesis result =
+      withFile(a.exemplar, {}, [&] { return synthesizeSurface(exemplar, run.designed.field, o); });
+  const Mesh& mesh = *result.mesh;
+  const int c = result.channels;
+  SavePlyOptions ply;
+  ply.colors = plyColours(result.colors, c, exemplar.encoding);
+  ply.uv.resize(result.coords.size());
+  for (size_t v = 0; v < result.coords.size(); ++v)
+    ply.uv[v] = Vec2((result.coords[v].x + 0.5) / exemplar.width,
+                     (result.coords[v].y + 0.5) / exemplar.height);
+  savePly(a.output, mesh, ply);
+  for (size_t m = 0; m < maps.size(); ++m) {
+    const Image carried =
+        transferMap(maps[m], result.coords, mesh.numVertices(), 1, exemplar.width, exemplar.height);
+    SavePlyOptions mp;
+    mp.colors = plyColours(carried.pixels, carried.channels, carried.encoding);
+    mp.uv = ply.uv;
+    savePly(map_outputs[m], mesh, mp);
+  }
+  if (!a.render.empty()) {
+    std::vector<Vec3> colours(ply.colors.size());
+    for (size_t v = 0; v < colours.size(); ++v)
+      colours[v] = Vec3(ply.colors[v][0], ply.colors[v][1], ply.colors[v][2]) / 255.0;
+    po.threads = common.threads;
+    writeImage(a.render, vertexColorPicture(mesh, colours, po));
+  }
+  bar.finish();
+  const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  if (!a.report.empty()) {
+    nlohmann::json r = {{"design", a.design.string()},
+                        {"mesh", design.resolvedPath().string()},
+                        {"exemplar", a.exemplar.string()},
+                        {"level_vertices", result.level_vertices},
+                        {"levels", result.levels},
+                        {"neighborhood", o.neighborhood},
+                        {"passes", o.passes},
+                        {"search", o.exact ? "exact" : "coherent"},
+                        {"seed", o.seed},
+                        {"mean_neighborhood_error", result.mean_error},
+                        {"milliseconds", ms}};
+    writeTextAtomically(a.report, r.dump(2) + "\n");
+  }
+  if (!common.quiet) {
+    std::cout << a.exemplar.filename().string() << " -> " << mesh.numVertices() << " vertices of "
+              << design.resolvedPath().filename().string() << ", " << result.levels << " levels, "
+              << (o.exact ? "exact" : "coherent") << " search: mean neighbourhood error "
+              << result.mean_error << " (" << static_cast<long long>(ms) << " ms)\n";
+    for (const auto& w : run.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  }
+}
+
+void runTexsynth(const TexsynthArgs& a, const CommonOptions& common) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const Design design = loadDesignInput(a.design);
+  if (design.domain.kind == Domain::Kind::Mesh) {
+    runSurfaceTexsynth(a, common, design);
+    return;
+  }
+  if (!a.mesh.empty())
+    throw InvalidInputError(a.mesh.string() + ": a MESH needs a design with a mesh domain");
+  if (!a.render.empty() || !a.view.empty())
+    throw InvalidInputError(
+        "--render and --view draw a mesh: the design's domain is a " +
+        std::string(design.domain.kind == Domain::Kind::Image ? "photo" : "plane"));
+  // Inputs, then the outputs' names, before any work.
+  const Image exemplar = readInput(a.exemplar, "exemplar");
+  const ImageFileSpec spec = withFile(a.exemplar, {}, [&] { return readImageSpec(a.exemplar); });
+  const std::vector<Image> maps = readMaps(a.maps, exemplar);
   std::vector<fs::path> inputs = {a.design, a.exemplar};
   if (design.domain.kind == Domain::Kind::Image) inputs.push_back(design.resolvedPath());
   inputs.insert(inputs.end(), a.maps.begin(), a.maps.end());
@@ -84,9 +247,7 @@ void runTexsynth(const TexsynthArgs& a, const CommonOptions& common) {
   for (const fs::path& m : a.maps) outputs.push_back(mapOutput(a.output, m));
   checkOutputs(outputs, inputs);
   if (!a.uv.empty()) {
-    std::string e = a.uv.extension().string();
-    std::transform(e.begin(), e.end(), e.begin(),
-                   [](unsigned char ch) { return std::tolower(ch); });
+    const std::string e = lowerExtension(a.uv);
     if (e != ".exr" && e != ".tif" && e != ".tiff")
       throw InvalidInputError(a.uv.string() + ": --uv is written as float: use .exr or .tif");
   }
@@ -139,12 +300,7 @@ void runTexsynth(const TexsynthArgs& a, const CommonOptions& common) {
   bar.finish();
 
   WriteOptions wo;
-  const std::string ext = [&] {
-    std::string e = a.output.extension().string();
-    std::transform(e.begin(), e.end(), e.begin(),
-                   [](unsigned char ch) { return std::tolower(ch); });
-    return e;
-  }();
+  const std::string ext = lowerExtension(a.output);
   if (spec.depth == BitDepth::U16 && (ext == ".png" || ext == ".tif" || ext == ".tiff"))
     wo.depth = BitDepth::U16;
   writeImage(a.output, result.image, wo);
@@ -189,16 +345,31 @@ void runTexsynth(const TexsynthArgs& a, const CommonOptions& common) {
 
 Action setupTexsynth(CLI::App& sub, const CommonOptions& common) {
   auto a = std::make_shared<TexsynthArgs>();
+  sub.add_option("MESH", a->mesh, "Mesh to texture (replaces the design's domain mesh)");
   sub.add_option("--design", a->design,
-                 "Design document (plane or image domain) whose field orients the texture")
+                 "Design document whose field orients the texture (plane or image domain: an "
+                 "image; mesh domain: per-vertex colours)")
       ->required();
   sub.add_option("--exemplar", a->exemplar,
                  "Exemplar texture (PNG, JPEG, TIFF, EXR; grey, RGB or RGBA; 8/16-bit); its x "
                  "axis follows the field")
       ->required();
-  sub.add_option("-o,--output", a->output, "Image to write (.png, .tif, .exr, .jpg)")->required();
-  sub.add_option("--size", a->size, "Output size WxH (default: the domain's size)");
-  sub.add_option("--levels", a->levels, "Pyramid levels (0 = automatic)")->capture_default_str();
+  sub.add_option("-o,--output", a->output,
+                 "Image to write (.png, .tif, .exr, .jpg), or on a mesh the finest mesh with "
+                 "per-vertex colours (.ply: red green blue uchar, exemplar coordinates u v)")
+      ->required();
+  sub.add_option("--size", a->size,
+                 "Output size WxH (default: the domain's size); on a mesh the --render "
+                 "picture's (default 800x800)");
+  sub.add_option("--levels", a->levels,
+                 "Pyramid levels (0 = automatic; on a mesh 3: point levels 4x apart)")
+      ->capture_default_str();
+  sub.add_option("--points", a->points,
+                 "Mesh: points wanted on the finest level (the domain mesh is subdivided 1 -> 4 "
+                 "until it has them)")
+      ->capture_default_str();
+  sub.add_option("--render", a->render, "Mesh: also draw the textured mesh (.png)");
+  sub.add_option("--view", a->view, kViewHelp);
   sub.add_option("--neighborhood", a->neighborhood, "Neighbourhood side K (odd, 3 to 15)")
       ->capture_default_str();
   sub.add_option("--passes", a->passes, "Correction passes per level")->capture_default_str();
@@ -214,9 +385,11 @@ Action setupTexsynth(CLI::App& sub, const CommonOptions& common) {
       ->delimiter(',');
   sub.add_option("--report", a->report, "Write the run's figures (JSON)");
   sub.footer(
-      "Synthesises coarse to fine over Gaussian pyramids; each pixel's neighbourhood is read in\n"
-      "the frame of the field at that pixel, so the pattern turns with the field. The same\n"
-      "--seed gives the same bytes for any --threads.");
+      "Synthesises coarse to fine over Gaussian pyramids; each pixel's (or mesh point's)\n"
+      "neighbourhood is read in the frame of the field there, so the pattern turns with the\n"
+      "field. On a mesh the points are the vertices of the domain mesh subdivided 1 -> 4\n"
+      "(one finest edge = one exemplar pixel), visited in a sweep along the field, then\n"
+      "refined. The same --seed gives the same bytes for any --threads.");
   return [a, &common] { runTexsynth(*a, common); };
 }
 

@@ -4,6 +4,7 @@ add_library(vfd_render
   src/mesh_picture.cpp
   src/rasterizer.cpp
   src/region_outline.cpp
+  src/vertex_color_picture.cpp
 )
 target_include_directories(vfd_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vfd_render PUBLIC vfd_core)

@@ -164,10 +164,12 @@ endif()
 if(TARGET vfd_texsynth)
   vfd_test_executable(vfd_texsynth_tests
     texsynth/test_planar_synthesis.cpp
+    texsynth/test_surface_synthesis.cpp
   )
   target_link_libraries(vfd_texsynth_tests PRIVATE vfd_texsynth)
   if(TARGET vfd)
-    target_sources(vfd_texsynth_tests PRIVATE texsynth/test_cmd_texsynth.cpp app/cli_runner.cpp)
+    target_sources(vfd_texsynth_tests PRIVATE texsynth/test_cmd_texsynth.cpp
+      texsynth/test_cmd_texsynth_surface.cpp app/cli_runner.cpp)
     target_compile_definitions(vfd_texsynth_tests PRIVATE VFD_CLI_PATH="$<TARGET_FILE:vfd>")
     target_link_libraries(vfd_texsynth_tests PRIVATE nlohmann_json::nlohmann_json)
     add_dependencies(vfd_texsynth_tests vfd)

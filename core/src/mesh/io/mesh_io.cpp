@@ -167,7 +167,11 @@ void savePly(const fs::path& path, const Mesh& mesh, const SavePlyOptions& optio
   if (!options.colors.empty() && options.colors.size() != n)
     throw InvalidInputError(path.string() + ": " + std::to_string(options.colors.size()) +
                             " colours for " + std::to_string(n) + " vertices");
-  const bool vec = !options.vectors.empty(), col = !options.colors.empty();
+  if (!options.uv.empty() && options.uv.size() != n)
+    throw InvalidInputError(path.string() + ": " + std::to_string(options.uv.size()) +
+                            " texture coordinates for " + std::to_string(n) + " vertices");
+  const bool vec = !options.vectors.empty(), col = !options.colors.empty(),
+             tex = !options.uv.empty();
   std::string out;
   out += "ply\nformat ";
   out += options.binary ? "binary_little_endian" : "ascii";
@@ -175,9 +179,10 @@ void savePly(const fs::path& path, const Mesh& mesh, const SavePlyOptions& optio
          "\nproperty double x\nproperty double y\nproperty double z\n";
   if (vec) out += "property double vx\nproperty double vy\nproperty double vz\n";
   if (col) out += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  if (tex) out += "property float u\nproperty float v\n";
   out += "element face " + std::to_string(mesh.numFaces()) +
          "\nproperty list uchar int vertex_indices\nend_header\n";
-  out.reserve(out.size() + n * (24 + (vec ? 24 : 0) + (col ? 3 : 0)) +
+  out.reserve(out.size() + n * (24 + (vec ? 24 : 0) + (col ? 3 : 0) + (tex ? 8 : 0)) +
               static_cast<std::size_t>(mesh.numFaces()) * 13);
   for (std::size_t v = 0; v < n; ++v) {
     const Vec3& p = mesh.position(static_cast<int>(v));
@@ -186,6 +191,8 @@ void savePly(const fs::path& path, const Mesh& mesh, const SavePlyOptions& optio
       if (vec)
         for (int k = 0; k < 3; ++k) putLE(out, options.vectors[v][k]);
       if (col) out.append(reinterpret_cast<const char*>(options.colors[v].data()), 3);
+      if (tex)
+        for (int k = 0; k < 2; ++k) putLE(out, static_cast<float>(options.uv[v][k]));
     } else {
       for (int k = 0; k < 3; ++k) {
         if (k) out += ' ';
@@ -198,6 +205,11 @@ void savePly(const fs::path& path, const Mesh& mesh, const SavePlyOptions& optio
         }
       if (col)
         for (int k = 0; k < 3; ++k) out += ' ' + std::to_string(options.colors[v][k]);
+      if (tex)
+        for (int k = 0; k < 2; ++k) {
+          out += ' ';
+          appendDouble(out, static_cast<float>(options.uv[v][k]));
+        }
       out += '\n';
     }
   }

@@ -427,6 +427,8 @@ TEST_F(MeshIo, SavePlyRoundTripsExactly) {
     opts.colors.push_back({static_cast<std::uint8_t>(v % 256),
                            static_cast<std::uint8_t>(255 - v % 256),
                            static_cast<std::uint8_t>(v * 7 % 256)});
+    // Texture coordinates (written after the colours; the reader skips them).
+    opts.uv.push_back(Vec2(v / 128.0, 1 - v / 256.0));
   }
   for (bool binary : {true, false}) {
     opts.binary = binary;
@@ -456,6 +458,9 @@ TEST_F(MeshIo, SavePlyRejectsWrongAttributeCounts) {
   EXPECT_THROW(savePly(dir_ / "x.ply", m, opts), InvalidInputError);
   opts.vectors.clear();
   opts.colors.assign(13, Rgb8{0, 0, 0});
+  EXPECT_THROW(savePly(dir_ / "x.ply", m, opts), InvalidInputError);
+  opts.colors.clear();
+  opts.uv.assign(11, Vec2::Zero());
   EXPECT_THROW(savePly(dir_ / "x.ply", m, opts), InvalidInputError);
   EXPECT_FALSE(fs::exists(dir_ / "x.ply"));
   EXPECT_THROW(savePly(dir_ / "missing_folder" / "x.ply", m), IoError);

@@ -88,11 +88,14 @@ struct SavePlyOptions {
   std::vector<Vec3> vectors;
   /// Optional per-vertex colours written as uchar red green blue (empty: none).
   std::vector<Rgb8> colors;
+  /// Optional per-vertex texture coordinates written as float properties u v
+  /// after the colours (empty: none; otherwise one per vertex).
+  std::vector<Vec2> uv;
 };
 
 /// Writes the mesh as PLY (positions as double, faces as uchar/int lists),
 /// atomically (temporary file + rename). Throws InvalidInputError when the
-/// vectors or colours do not have one entry per vertex, IoError when the file
+/// vectors, colours or texture coordinates do not have one entry per vertex, IoError when the file
 /// cannot be written.
 void savePly(const std::filesystem::path& path, const Mesh& mesh,
              const SavePlyOptions& options = {});

@@ -1,0 +1,495 @@
+#include "vfd/texsynth/surface_synthesis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <string>
+
+#include "exemplar_pyramid.hpp"
+#include "vfd/core/utilities/errors.hpp"
+#include "vfd/core/utilities/parallel.hpp"
+#include "vfd/texsynth/surface_hierarchy.hpp"
+#include "vfd/texsynth/tangent_walk.hpp"
+
+namespace vfd::texsynth {
+
+namespace {
+
+using detail::hashOf;
+using detail::Level;
+
+/// A neighbourhood sample on the surface: a face and two barycentric weights.
+struct Sample {
+  int face = 0;
+  float b1 = 0, b2 = 0;
+};
+
+/// A 1-ring neighbour and where it sits in the point's exemplar frame (pixels).
+struct Neighbour {
+  int vertex = 0;
+  int ex = 0, ey = 0;
+};
+
+class SurfaceLevelSolver {
+ public:
+  /// coarse: the coarser exemplar level and the coarser colours upsampled to
+  /// this level's vertices (n * c), or null at the coarsest level.
+  SurfaceLevelSolver(const SurfaceLevel& level, const Level& ex, const Level* coarse,
+                     std::vector<float> coarse_colour, const SurfaceSynthesisOptions& o,
+                     int level_index, bool exhaustive)
+      : lv_(level),
+        m_(*level.mesh),
+        ex_(ex),
+        coarse_(coarse),
+        coarse_colour_(std::move(coarse_colour)),
+        o_(o),
+        level_(level_index),
+        exhaustive_(exhaustive),
+        K_(o.neighborhood),
+        r_(o.neighborhood / 2),
+        S_(o.neighborhood * o.neighborhood),
+        rc_(std::max(1, (o.neighborhood / 2 + 1) / 2)),
+        SC_(coarse ? (2 * rc_ + 1) * (2 * rc_ + 1) : 0) {
+    n_ = m_.numVertices();
+    lo_x_ = r_;
+    hi_x_ = ex.w - 1 - r_;
+    lo_y_ = r_;
+    hi_y_ = ex.h - 1 - r_;
+    buildSamples();
+    buildNeighbours();
+    colour_.assign(static_cast<size_t>(n_) * ex_.c, 0.f);
+    known_.assign(n_, 0);
+  }
+
+  int numVertices() const { return n_; }
+  int neighbourStart(int v) const { return nb_start_[v]; }
+  int neighbourEnd(int v) const { return nb_start_[v + 1]; }
+  const Neighbour& neighbour(int k) const { return nb_[k]; }
+
+  ExemplarCoord clampCoord(int x, int y) const {
+    return {std::clamp(x, lo_x_, hi_x_), std::clamp(y, lo_y_, hi_y_)};
+  }
+
+  /// Turk's sweep then Wei and Levoy's passes, starting from `coords` (the
+  /// upsampled coordinates, or anything at the coarsest level).
+  void run(std::vector<ExemplarCoord>& coords, const std::function<void(double)>& tick) {
+    coords.resize(n_);
+    sweep(coords);
+    const int passes = coarse_ ? o_.passes : o_.passes + 1;
+    tick(1.0 / (passes + 1));
+    for (int p = 0; p < passes; ++p) {
+      refine(coords, p + 1);
+      tick((p + 2.0) / (passes + 1));
+    }
+    refresh(coords);
+  }
+
+  /// Mean squared difference per sample value of the full neighbourhoods.
+  double meanError(const std::vector<ExemplarCoord>& coords) {
+    refresh(coords);
+    const int nv = neighbourhoodValues();
+    std::vector<double> part(n_, 0.0);
+    parallelChunks(
+        n_, o_.threads,
+        [&](long long b, long long e, int) {
+          std::vector<float> buf(nv);
+          std::vector<char> mask(S_ + SC_);
+          for (long long v = b; v < e; ++v) {
+            gather(static_cast<int>(v), buf.data(), mask.data());
+            part[v] =
+                distance(buf.data(), mask.data(), coords[v], std::numeric_limits<float>::max());
+          }
+        },
+        256);
+    double total = 0;
+    for (double p : part) total += p;
+    return total / (static_cast<double>(n_) * nv);
+  }
+
+  const std::vector<float>& colours() const { return colour_; }
+
+ private:
+  int neighbourhoodValues() const { return (S_ + SC_) * ex_.c; }
+
+  void buildSamples() {
+    samples_.resize(static_cast<size_t>(n_) * (S_ + SC_));
+    parallelChunks(
+        n_, o_.threads,
+        [&](long long b, long long e, int) {
+          for (long long vi = b; vi < e; ++vi) {
+            const int v = static_cast<int>(vi);
+            Sample* out = &samples_[static_cast<size_t>(v) * (S_ + SC_)];
+            const double beta = lv_.angle[v];
+            auto place = [&](int i, int j, double spacing) {
+              if (i == 0 && j == 0) {
+                const SurfacePoint p = walkFromVertex(m_, v, 0, 0);
+                return Sample{p.face, static_cast<float>(p.bary[1]), static_cast<float>(p.bary[2])};
+              }
+              const double a = beta + std::atan2(-static_cast<double>(j), i);
+              const SurfacePoint p = walkFromVertex(m_, v, a, spacing * std::hypot(i, j));
+              return Sample{p.face, static_cast<float>(p.bary[1]), static_cast<float>(p.bary[2])};
+            };
+            for (int j = -r_; j <= r_; ++j)
+              for (int i = -r_; i <= r_; ++i) *out++ = place(i, j, lv_.spacing);
+            if (SC_)
+              for (int j = -rc_; j <= rc_; ++j)
+                for (int i = -rc_; i <= rc_; ++i) *out++ = place(i, j, 2 * lv_.spacing);
+          }
+        },
+        256);
+  }
+
+  void buildNeighbours() {
+    nb_start_.assign(n_ + 1, 0);
+    for (int v = 0; v < n_; ++v)
+      nb_start_[v + 1] = nb_start_[v] + static_cast<int>(m_.outgoing(v).size());
+    nb_.resize(nb_start_[n_]);
+    parallelChunks(
+        n_, o_.threads,
+        [&](long long b, long long e, int) {
+          for (long long vi = b; vi < e; ++vi) {
+            const int v = static_cast<int>(vi);
+            int k = nb_start_[v];
+            for (int h : m_.outgoing(v)) {
+              const double psi = halfedgeFanAngle(m_, h) - lv_.angle[v];
+              const double len = (m_.position(m_.head(h)) - m_.position(v)).norm() / lv_.spacing;
+              nb_[k++] = {m_.head(h), static_cast<int>(std::lround(len * std::cos(psi))),
+                          static_cast<int>(std::lround(-len * std::sin(psi)))};
+            }
+          }
+        },
+        1024);
+  }
+
+  void refresh(const std::vector<ExemplarCoord>& coords) {
+    const int c = ex_.c;
+    for (int v = 0; v < n_; ++v) {
+      const float* e = ex_.at(coords[v].x, coords[v].y);
+      std::copy(e, e + c, &colour_[static_cast<size_t>(v) * c]);
+    }
+  }
+
+  /// The neighbourhood of v from the current colours; mask[s] = 0 where the
+  /// sample lands on points not synthesised yet.
+  void gather(int v, float* out, char* mask) const {
+    const int c = ex_.c;
+    const Sample* s = &samples_[static_cast<size_t>(v) * (S_ + SC_)];
+    for (int k = 0; k < S_; ++k, out += c) {
+      const Eigen::Vector3i& t = m_.face(s[k].face);
+      const float w[3] = {1.f - s[k].b1 - s[k].b2, s[k].b1, s[k].b2};
+      float ws = 0;
+      for (int q = 0; q < 3; ++q)
+        if (known_[t[q]]) ws += w[q];
+      mask[k] = ws >= 0.5f;
+      if (!mask[k]) continue;
+      for (int ch = 0; ch < c; ++ch) out[ch] = 0;
+      for (int q = 0; q < 3; ++q) {
+        if (!known_[t[q]]) continue;
+        const float* col = &colour_[static_cast<size_t>(t[q]) * c];
+        for (int ch = 0; ch < c; ++ch) out[ch] += w[q] / ws * col[ch];
+      }
+    }
+    for (int k = S_; k < S_ + SC_; ++k, out += c) {
+      const Eigen::Vector3i& t = m_.face(s[k].face);
+      const float w[3] = {1.f - s[k].b1 - s[k].b2, s[k].b1, s[k].b2};
+      mask[k] = 1;
+      for (int ch = 0; ch < c; ++ch) out[ch] = 0;
+      for (int q = 0; q < 3; ++q) {
+        const float* col = &coarse_colour_[static_cast<size_t>(t[q]) * c];
+        for (int ch = 0; ch < c; ++ch) out[ch] += w[q] * col[ch];
+      }
+    }
+  }
+
+  /// Sum of squared differences over the known samples against the exemplar
+  /// at q, stopping once above `bound`.
+  float distance(const float* n, const char* mask, ExemplarCoord q, float bound) const {
+    const int c = ex_.c;
+    float s = 0;
+    int k = 0;
+    for (int j = -r_; j <= r_; ++j) {
+      const float* e = ex_.at(q.x - r_, q.y + j);
+      for (int i = 0; i < K_; ++i, ++k, n += c, e += c) {
+        if (!mask[k]) continue;
+        for (int ch = 0; ch < c; ++ch) {
+          const float t = n[ch] - e[ch];
+          s += t * t;
+        }
+      }
+      if (s > bound) return s;
+    }
+    if (!coarse_) return s;
+    const int px = q.x / 2, py = q.y / 2;
+    for (int j = -rc_; j <= rc_; ++j)
+      for (int i = -rc_; i <= rc_; ++i, n += c) {
+        const float* e = coarse_->at(std::clamp(px + i, 0, coarse_->w - 1),
+                                     std::clamp(py + j, 0, coarse_->h - 1));
+        for (int ch = 0; ch < c; ++ch) {
+          const float t = n[ch] - e[ch];
+          s += t * t;
+        }
+      }
+    return s;
+  }
+
+  ExemplarCoord randomCoord(int pass, int v, int draw) const {
+    const std::uint64_t h = hashOf(o_.seed, level_, pass, v, draw);
+    return {lo_x_ + static_cast<int>(h % static_cast<unsigned>(hi_x_ - lo_x_ + 1)),
+            lo_y_ + static_cast<int>((h >> 32) % static_cast<unsigned>(hi_y_ - lo_y_ + 1))};
+  }
+
+  /// The best coordinate for v given the state in old/colour_/known_.
+  ExemplarCoord solve(int v, const std::vector<ExemplarCoord>& old, int pass, float* buf,
+                      char* mask) const {
+    gather(v, buf, mask);
+    bool any = SC_ > 0;
+    for (int k = 0; k < S_ && !any; ++k) any = mask[k] != 0;
+    if (!any) return randomCoord(pass, v, 0);
+    ExemplarCoord best = clampCoord(old[v].x, old[v].y);
+    float best_d = distance(buf, mask, best, std::numeric_limits<float>::max());
+    const auto tryq = [&](ExemplarCoord q) {
+      const float d = distance(buf, mask, q, best_d);
+      if (d < best_d || (d == best_d && (q.y < best.y || (q.y == best.y && q.x < best.x)))) {
+        best_d = d;
+        best = q;
+      }
+    };
+    if (exhaustive_) {
+      for (int qy = lo_y_; qy <= hi_y_; ++qy)
+        for (int qx = lo_x_; qx <= hi_x_; ++qx) tryq({qx, qy});
+      return best;
+    }
+    for (int k = nb_start_[v]; k < nb_start_[v + 1]; ++k) {
+      const Neighbour& nb = nb_[k];
+      const ExemplarCoord sn = old[nb.vertex];
+      const int qx = sn.x - nb.ex, qy = sn.y - nb.ey;
+      if (qx >= lo_x_ && qx <= hi_x_ && qy >= lo_y_ && qy <= hi_y_) tryq({qx, qy});
+    }
+    for (int k = 0; k < o_.random_candidates; ++k) tryq(randomCoord(pass, v, k + 1));
+    return best;
+  }
+
+  /// A scalar that grows along the field: breadth first from the lowest
+  /// vertex of each component, each vertex the mean over its visited
+  /// neighbours of their value plus the edge projected on the field.
+  std::vector<double> sweepValue() const {
+    std::vector<double> s(n_, 0.0);
+    std::vector<char> seen(n_, 0);
+    std::vector<int> queue;
+    queue.reserve(n_);
+    for (int root = 0; root < n_; ++root) {
+      if (seen[root]) continue;
+      seen[root] = 1;
+      queue.push_back(root);
+      for (size_t qi = queue.size() - 1; qi < queue.size(); ++qi) {
+        const int v = queue[qi];
+        for (int h : m_.outgoing(v)) {
+          const int w = m_.head(h);
+          if (seen[w]) continue;
+          seen[w] = 1;
+          double sum = 0;
+          int cnt = 0;
+          for (int g : m_.outgoing(w)) {
+            const int p = m_.head(g);
+            if (!seen[p] || p == w) continue;
+            const Vec3 d = lv_.direction[p] + lv_.direction[w];
+            const double dn = d.norm();
+            sum += s[p] + (dn > 0 ? (m_.position(w) - m_.position(p)).dot(d / dn) : 0.0);
+            ++cnt;
+          }
+          s[w] = cnt ? sum / cnt : s[v];
+          queue.push_back(w);
+        }
+      }
+    }
+    return s;
+  }
+
+  void sweep(std::vector<ExemplarCoord>& coords) {
+    const std::vector<double> s = sweepValue();
+    std::vector<int> order(n_);
+    for (int v = 0; v < n_; ++v) order[v] = v;
+    std::sort(order.begin(), order.end(),
+              [&](int a, int b) { return s[a] < s[b] || (s[a] == s[b] && a < b); });
+    known_.assign(n_, 0);
+    refresh(coords);
+    const int nv = neighbourhoodValues();
+    const double smin = n_ ? s[order[0]] : 0;
+    std::vector<ExemplarCoord> next = coords;
+    size_t b = 0;
+    while (b < order.size()) {
+      const long long band = static_cast<long long>(std::floor((s[order[b]] - smin) / lv_.spacing));
+      size_t e = b + 1;
+      while (e < order.size() &&
+             static_cast<long long>(std::floor((s[order[e]] - smin) / lv_.spacing)) == band)
+        ++e;
+      parallelChunks(
+          static_cast<long long>(e - b), o_.threads,
+          [&](long long i0, long long i1, int) {
+            std::vector<float> buf(nv);
+            std::vector<char> mask(S_ + SC_);
+            for (long long i = i0; i < i1; ++i) {
+              const int v = order[b + i];
+              next[v] = solve(v, coords, 0, buf.data(), mask.data());
+            }
+          },
+          exhaustive_ ? 4 : 32);
+      const int c = ex_.c;
+      for (size_t i = b; i < e; ++i) {
+        const int v = order[i];
+        coords[v] = next[v];
+        const float* px = ex_.at(coords[v].x, coords[v].y);
+        std::copy(px, px + c, &colour_[static_cast<size_t>(v) * c]);
+        known_[v] = 1;
+      }
+      b = e;
+    }
+  }
+
+  void refine(std::vector<ExemplarCoord>& coords, int pass) {
+    known_.assign(n_, 1);
+    refresh(coords);
+    const std::vector<ExemplarCoord> old = coords;
+    const int nv = neighbourhoodValues();
+    parallelChunks(
+        n_, o_.threads,
+        [&](long long b, long long e, int) {
+          std::vector<float> buf(nv);
+          std::vector<char> mask(S_ + SC_);
+          for (long long v = b; v < e; ++v)
+            coords[v] = solve(static_cast<int>(v), old, pass, buf.data(), mask.data());
+        },
+        exhaustive_ ? 4 : 64);
+  }
+
+  const SurfaceLevel& lv_;
+  const Mesh& m_;
+  const Level& ex_;
+  const Level* coarse_;
+  std::vector<float> coarse_colour_;
+  const SurfaceSynthesisOptions& o_;
+  int level_;
+  bool exhaustive_;
+  int K_, r_, S_, rc_, SC_;
+  int n_ = 0;
+  int lo_x_ = 0, hi_x_ = 0, lo_y_ = 0, hi_y_ = 0;
+  std::vector<Sample> samples_;
+  std::vector<int> nb_start_;
+  std::vector<Neighbour> nb_;
+  std::vector<float> colour_;
+  std::vector<char> known_;
+};
+
+}  // namespace
+
+SurfaceSynthesis synthesizeSurface(const Image& exemplar, const VectorField& field,
+                                   const SurfaceSynthesisOptions& o) {
+  const int K = o.neighborhood;
+  if (K < 3 || K > 15 || K % 2 == 0)
+    throw InvalidInputError("--neighborhood must be odd, 3 to 15 (got " + std::to_string(K) + ")");
+  if (o.passes < 0 || o.passes > 16) throw InvalidInputError("passes must be 0 to 16");
+  if (o.random_candidates < 0 || o.random_candidates > 64)
+    throw InvalidInputError("random candidates must be 0 to 64");
+  if (o.levels < 1 || o.levels > 6) throw InvalidInputError("--levels must be 1 to 6");
+  if (exemplar.channels < 1 || exemplar.channels > 4)
+    throw InvalidInputError("exemplar has " + std::to_string(exemplar.channels) +
+                            " channels (1 to 4 are supported)");
+  const int min_side = 2 * K + 2;
+  if (std::min(exemplar.width, exemplar.height) >> (o.levels - 1) < min_side)
+    throw InvalidInputError("exemplar is " + std::to_string(exemplar.width) + "x" +
+                            std::to_string(exemplar.height) + ", too small for " +
+                            std::to_string(o.levels) + " levels with a " + std::to_string(K) + "x" +
+                            std::to_string(K) + " neighbourhood (needs at least " +
+                            std::to_string(min_side << (o.levels - 1)) + " pixels a side)");
+
+  SurfaceHierarchyOptions ho;
+  ho.levels = o.levels;
+  ho.points = o.points;
+  ho.threads = o.threads;
+  const std::vector<SurfaceLevel> hier = buildSurfaceHierarchy(field, ho);
+  const int L = static_cast<int>(hier.size());
+  std::vector<Level> ex(1);
+  ex[0].w = exemplar.width;
+  ex[0].h = exemplar.height;
+  ex[0].c = exemplar.channels;
+  ex[0].px = exemplar.pixels;
+  while (static_cast<int>(ex.size()) < L) ex.push_back(detail::downsample(ex.back()));
+
+  SurfaceSynthesis out;
+  out.levels = L;
+  out.channels = exemplar.channels;
+  std::vector<ExemplarCoord> coords;
+  std::vector<float> coarse_colour;  // the coarser level's colours per its vertex
+  const int c = exemplar.channels;
+  for (int li = 0; li < L; ++li) {
+    const SurfaceLevel& lv = hier[li];
+    const int e = L - 1 - li;  // exemplar level
+    const Mesh& m = *lv.mesh;
+    const int n = m.numVertices();
+    out.level_vertices.push_back(n);
+    std::vector<float> up;
+    if (li > 0) {
+      // The subdivision stencil: old vertices keep their colour, an edge
+      // midpoint takes the mean of its edge's ends.
+      const Mesh& cm = *hier[li - 1].mesh;
+      const int nc = cm.numVertices();
+      up.assign(static_cast<size_t>(n) * c, 0.f);
+      for (int v = 0; v < n; ++v) {
+        if (v < nc) {
+          std::copy(&coarse_colour[static_cast<size_t>(v) * c],
+                    &coarse_colour[static_cast<size_t>(v) * c] + c,
+                    &up[static_cast<size_t>(v) * c]);
+        } else {
+          const int h = cm.edgeHalfedge(v - nc);
+          const int a = cm.tail(h), b = cm.head(h);
+          for (int k = 0; k < c; ++k)
+            up[static_cast<size_t>(v) * c + k] =
+                0.5f * (coarse_colour[static_cast<size_t>(a) * c + k] +
+                        coarse_colour[static_cast<size_t>(b) * c + k]);
+        }
+      }
+    }
+    const bool exhaustive = o.exact || li == 0;
+    SurfaceLevelSolver solver(lv, ex[e], li > 0 ? &ex[e + 1] : nullptr, std::move(up), o, li,
+                              exhaustive);
+    std::vector<ExemplarCoord> next(n);
+    if (li > 0) {
+      // Upsampled coordinates: an old vertex doubles its coordinate, an edge
+      // midpoint takes its first end's, doubled, moved by the midpoint's
+      // offset in its own exemplar frame.
+      const Mesh& cm = *hier[li - 1].mesh;
+      const int nc = cm.numVertices();
+      for (int v = 0; v < n; ++v) {
+        if (v < nc) {
+          next[v] = solver.clampCoord(2 * coords[v].x, 2 * coords[v].y);
+          continue;
+        }
+        const int a = cm.tail(cm.edgeHalfedge(v - nc));
+        ExemplarCoord q = solver.clampCoord(2 * coords[a].x, 2 * coords[a].y);
+        for (int k = solver.neighbourStart(v); k < solver.neighbourEnd(v); ++k)
+          if (solver.neighbour(k).vertex == a)
+            q = solver.clampCoord(2 * coords[a].x - solver.neighbour(k).ex,
+                                  2 * coords[a].y - solver.neighbour(k).ey);
+        next[v] = q;
+      }
+    }
+    solver.run(next, [&](double f) {
+      report(o.progress, (li + f) / L, "level " + std::to_string(li + 1) + "/" + std::to_string(L));
+    });
+    coords = std::move(next);
+    coarse_colour = solver.colours();
+    if (li == L - 1) out.mean_error = solver.meanError(coords);
+  }
+  out.mesh = hier.back().mesh;
+  out.angle = hier.back().angle;
+  out.coords = std::move(coords);
+  out.colors.resize(out.coords.size() * c);
+  for (size_t v = 0; v < out.coords.size(); ++v) {
+    const float* px = ex[0].at(out.coords[v].x, out.coords[v].y);
+    std::copy(px, px + c, &out.colors[v * c]);
+  }
+  return out;
+}
+
+}  // namespace vfd::texsynth

@@ -1,0 +1,132 @@
+#include "vfd/texsynth/tangent_walk.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "vfd/core/field/vector_field.hpp"
+
+namespace vfd::texsynth {
+
+namespace {
+
+constexpr double kTwoPi = 2 * std::numbers::pi;
+
+/// Scale from Euclidean angles in v's star to fan-frame angles (a full turn).
+double starScale(const Mesh& mesh, int v) {
+  double total = 0;
+  for (int h : mesh.outgoing(v)) total += mesh.cornerAngle(Mesh::faceOf(h), Mesh::cornerOf(h));
+  if (mesh.isBoundaryVertex(v) || total <= 0) return 1.0;
+  return kTwoPi / total;
+}
+
+Vec2 rotate(const Vec2& a, double t) {
+  const double c = std::cos(t), s = std::sin(t);
+  return {c * a.x() - s * a.y(), s * a.x() + c * a.y()};
+}
+
+double cross2(const Vec2& a, const Vec2& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+
+SurfacePoint pointAt(const Mesh& mesh, int f, const Vec2& x) {
+  Vec3 b = barycentricOf(mesh, f, x);
+  for (int k = 0; k < 3; ++k) b[k] = std::max(0.0, b[k]);
+  const double s = b.sum();
+  SurfacePoint p;
+  p.face = f;
+  p.bary = s > 0 ? Vec3(b / s) : Vec3(1.0 / 3, 1.0 / 3, 1.0 / 3);
+  return p;
+}
+
+}  // namespace
+
+double halfedgeFanAngle(const Mesh& mesh, int h) {
+  const int v = mesh.tail(h);
+  double a = 0;
+  for (int g : mesh.outgoing(v)) {
+    if (g == h) break;
+    a += mesh.cornerAngle(Mesh::faceOf(g), Mesh::cornerOf(g));
+  }
+  return a * starScale(mesh, v);
+}
+
+double fanAngle(const Mesh& mesh, int v, const Vec3& direction) {
+  const int h = mesh.outgoing(v)[0];
+  const int f = Mesh::faceOf(h), c = Mesh::cornerOf(h);
+  const Vec2 d = mesh.faceFrame(f).toLocal(direction);
+  if (d.squaredNorm() == 0) return 0;
+  const Vec2 e = mesh.cornerLocal(f, (c + 1) % 3) - mesh.cornerLocal(f, c);
+  double a = std::atan2(cross2(e, d), e.dot(d));
+  if (a < 0) a += kTwoPi;
+  return a;
+}
+
+SurfacePoint walkFromVertex(const Mesh& mesh, int v, double angle, double distance) {
+  // The wedge (fan face) holding the direction, and the Euclidean angle in it.
+  const auto fan = mesh.outgoing(v);
+  // A direction exactly along an edge would run through vertices, where the
+  // walk cannot tell which face is next; turning it by a hair avoids that.
+  double a = std::fmod(angle + 1e-7, kTwoPi);
+  if (a < 0) a += kTwoPi;
+  a /= starScale(mesh, v);
+  int h = fan[0];
+  for (size_t i = 0; i < fan.size(); ++i) {
+    h = fan[i];
+    const double ca = mesh.cornerAngle(Mesh::faceOf(h), Mesh::cornerOf(h));
+    if (a <= ca || i + 1 == fan.size()) {
+      a = std::min(a, ca);
+      break;
+    }
+    a -= ca;
+  }
+  int f = Mesh::faceOf(h);
+  const int c = Mesh::cornerOf(h);
+  Vec2 pos = mesh.cornerLocal(f, c);
+  if (distance <= 0) return pointAt(mesh, f, pos);
+  Vec2 dir = rotate((mesh.cornerLocal(f, (c + 1) % 3) - pos).normalized(), a);
+  double left = distance;
+  // Leaving the start corner only the opposite edge can be crossed.
+  int skip_a = c, skip_b = (c + 2) % 3;  // edges c -> c+1 and c+2 -> c
+  for (int step = 0; step < 256; ++step) {
+    double best_t = left;
+    int best_edge = -1;
+    for (int e = 0; e < 3; ++e) {
+      if (e == skip_a || e == skip_b) continue;
+      const Vec2 p0 = mesh.cornerLocal(f, e), p1 = mesh.cornerLocal(f, (e + 1) % 3);
+      const Vec2 s = p1 - p0;
+      const double den = cross2(dir, s);
+      if (std::abs(den) < 1e-300) continue;
+      // pos + t dir = p0 + u s
+      const double t = cross2(p0 - pos, s) / den;
+      const double u = cross2(p0 - pos, dir) / den;
+      if (t <= 1e-12 * s.norm() || u < -1e-9 || u > 1 + 1e-9) continue;
+      if (t < best_t) {
+        best_t = t;
+        best_edge = e;
+      }
+    }
+    if (best_edge < 0) return pointAt(mesh, f, pos + left * dir);
+    pos += best_t * dir;
+    left -= best_t;
+    const int he = 3 * f + best_edge;
+    const int tw = mesh.twin(he);
+    if (tw < 0) return pointAt(mesh, f, pos);
+    // Unfold into the neighbour: the rigid map taking the shared edge's ends
+    // (A -> B in f, B -> A in the neighbour) onto each other.
+    const Vec2 A = mesh.cornerLocal(f, best_edge), B = mesh.cornerLocal(f, (best_edge + 1) % 3);
+    const int g = Mesh::faceOf(tw), gc = Mesh::cornerOf(tw);
+    const Vec2 A2 = mesh.cornerLocal(g, (gc + 1) % 3), B2 = mesh.cornerLocal(g, gc);
+    const Vec2 u1 = (B - A).normalized(), w1(-u1.y(), u1.x());
+    const Vec2 u2 = (B2 - A2).normalized(), w2(-u2.y(), u2.x());
+    const Vec2 rel = pos - A;
+    pos = A2 + rel.dot(u1) * u2 + rel.dot(w1) * w2;
+    dir = dir.dot(u1) * u2 + dir.dot(w1) * w2;
+    f = g;
+    skip_a = gc;
+    skip_b = -1;
+  }
+  return pointAt(mesh, f, pos);
+}
+
+}  // namespace vfd::texsynth
