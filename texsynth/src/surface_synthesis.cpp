@@ -46,11 +46,11 @@ class SurfaceLevelSolver {
         o_(o),
         level_(level_index),
         exhaustive_(exhaustive),
-        K_(o.neighborhood),
+        side_(o.neighborhood),
         r_(o.neighborhood / 2),
-        S_(o.neighborhood * o.neighborhood),
+        fine_count_(o.neighborhood * o.neighborhood),
         rc_(std::max(1, (o.neighborhood / 2 + 1) / 2)),
-        SC_(coarse ? (2 * rc_ + 1) * (2 * rc_ + 1) : 0) {
+        coarse_count_(coarse ? (2 * rc_ + 1) * (2 * rc_ + 1) : 0) {
     n_ = m_.numVertices();
     lo_x_ = r_;
     hi_x_ = ex.w - 1 - r_;
@@ -94,7 +94,7 @@ class SurfaceLevelSolver {
         n_, o_.threads,
         [&](long long b, long long e, int) {
           std::vector<float> buf(nv);
-          std::vector<char> mask(S_ + SC_);
+          std::vector<char> mask(fine_count_ + coarse_count_);
           for (long long v = b; v < e; ++v) {
             gather(static_cast<int>(v), buf.data(), mask.data());
             part[v] =
@@ -110,16 +110,16 @@ class SurfaceLevelSolver {
   const std::vector<float>& colours() const { return colour_; }
 
  private:
-  int neighbourhoodValues() const { return (S_ + SC_) * ex_.c; }
+  int neighbourhoodValues() const { return (fine_count_ + coarse_count_) * ex_.c; }
 
   void buildSamples() {
-    samples_.resize(static_cast<size_t>(n_) * (S_ + SC_));
+    samples_.resize(static_cast<size_t>(n_) * (fine_count_ + coarse_count_));
     parallelChunks(
         n_, o_.threads,
         [&](long long b, long long e, int) {
           for (long long vi = b; vi < e; ++vi) {
             const int v = static_cast<int>(vi);
-            Sample* out = &samples_[static_cast<size_t>(v) * (S_ + SC_)];
+            Sample* out = &samples_[static_cast<size_t>(v) * (fine_count_ + coarse_count_)];
             const double beta = lv_.angle[v];
             auto place = [&](int i, int j, double spacing) {
               if (i == 0 && j == 0) {
@@ -132,7 +132,7 @@ class SurfaceLevelSolver {
             };
             for (int j = -r_; j <= r_; ++j)
               for (int i = -r_; i <= r_; ++i) *out++ = place(i, j, lv_.spacing);
-            if (SC_)
+            if (coarse_count_)
               for (int j = -rc_; j <= rc_; ++j)
                 for (int i = -rc_; i <= rc_; ++i) *out++ = place(i, j, 2 * lv_.spacing);
           }
@@ -174,8 +174,8 @@ class SurfaceLevelSolver {
   /// sample lands on points not synthesised yet.
   void gather(int v, float* out, char* mask) const {
     const int c = ex_.c;
-    const Sample* s = &samples_[static_cast<size_t>(v) * (S_ + SC_)];
-    for (int k = 0; k < S_; ++k, out += c) {
+    const Sample* s = &samples_[static_cast<size_t>(v) * (fine_count_ + coarse_count_)];
+    for (int k = 0; k < fine_count_; ++k, out += c) {
       const Eigen::Vector3i& t = m_.face(s[k].face);
       const float w[3] = {1.f - s[k].b1 - s[k].b2, s[k].b1, s[k].b2};
       float ws = 0;
@@ -190,7 +190,7 @@ class SurfaceLevelSolver {
         for (int ch = 0; ch < c; ++ch) out[ch] += w[q] / ws * col[ch];
       }
     }
-    for (int k = S_; k < S_ + SC_; ++k, out += c) {
+    for (int k = fine_count_; k < fine_count_ + coarse_count_; ++k, out += c) {
       const Eigen::Vector3i& t = m_.face(s[k].face);
       const float w[3] = {1.f - s[k].b1 - s[k].b2, s[k].b1, s[k].b2};
       mask[k] = 1;
@@ -210,7 +210,7 @@ class SurfaceLevelSolver {
     int k = 0;
     for (int j = -r_; j <= r_; ++j) {
       const float* e = ex_.at(q.x - r_, q.y + j);
-      for (int i = 0; i < K_; ++i, ++k, n += c, e += c) {
+      for (int i = 0; i < side_; ++i, ++k, n += c, e += c) {
         if (!mask[k]) continue;
         for (int ch = 0; ch < c; ++ch) {
           const float t = n[ch] - e[ch];
@@ -243,8 +243,8 @@ class SurfaceLevelSolver {
   ExemplarCoord solve(int v, const std::vector<ExemplarCoord>& old, int pass, float* buf,
                       char* mask) const {
     gather(v, buf, mask);
-    bool any = SC_ > 0;
-    for (int k = 0; k < S_ && !any; ++k) any = mask[k] != 0;
+    bool any = coarse_count_ > 0;
+    for (int k = 0; k < fine_count_ && !any; ++k) any = mask[k] != 0;
     if (!any) return randomCoord(pass, v, 0);
     ExemplarCoord best = clampCoord(old[v].x, old[v].y);
     float best_d = distance(buf, mask, best, std::numeric_limits<float>::max());
@@ -328,7 +328,7 @@ class SurfaceLevelSolver {
           static_cast<long long>(e - b), o_.threads,
           [&](long long i0, long long i1, int) {
             std::vector<float> buf(nv);
-            std::vector<char> mask(S_ + SC_);
+            std::vector<char> mask(fine_count_ + coarse_count_);
             for (long long i = i0; i < i1; ++i) {
               const int v = order[b + i];
               next[v] = solve(v, coords, 0, buf.data(), mask.data());
@@ -356,7 +356,7 @@ class SurfaceLevelSolver {
         n_, o_.threads,
         [&](long long b, long long e, int) {
           std::vector<float> buf(nv);
-          std::vector<char> mask(S_ + SC_);
+          std::vector<char> mask(fine_count_ + coarse_count_);
           for (long long v = b; v < e; ++v)
             coords[v] = solve(static_cast<int>(v), old, pass, buf.data(), mask.data());
         },
@@ -371,7 +371,7 @@ class SurfaceLevelSolver {
   const SurfaceSynthesisOptions& o_;
   int level_;
   bool exhaustive_;
-  int K_, r_, S_, rc_, SC_;
+  int side_, r_, fine_count_, rc_, coarse_count_;
   int n_ = 0;
   int lo_x_ = 0, hi_x_ = 0, lo_y_ = 0, hi_y_ = 0;
   std::vector<Sample> samples_;
