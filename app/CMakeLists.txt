@@ -80,6 +80,14 @@ if(TARGET vfd_texsynth)
   list(APPEND demo_libs vfd_texsynth)
 endif()
 
+# vfd studio (the interactive window, issue 15): the only module that links
+# GLFW and OpenGL.
+if(TARGET vfd_studio_gl)
+  vfd_command(studio ORDER 50
+    SUMMARY "Design fields interactively: live flow, topology and edits (window)"
+    SOURCES cmd_studio.cpp LIBS vfd_studio_gl)
+endif()
+
 vfd_command(demo ORDER 90
   SUMMARY "Run the main job on the bundled samples and write a gallery"
   SOURCES ${demo_sources} LIBS ${demo_libs})

@@ -15,7 +15,7 @@ packages=(build-essential cmake pkg-config libeigen3-dev nlohmann-json3-dev libc
           libopencv-dev libopenimageio-dev openimageio-tools libpng-dev libjpeg-dev
           libgtest-dev libgmock-dev libbenchmark-dev libglfw3-dev libimgui-dev libgl-dev
           xvfb xauth python3 python3-jsonschema libsuitesparse-dev clang-format clang-tidy
-          libopenblas-dev)
+          libopenblas-dev libstb-dev fonts-dejavu-core)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -173,3 +173,29 @@ if(TARGET vfd_texsynth)
     add_dependencies(vfd_texsynth_tests vfd)
   endif()
 endif()
+
+# The studio (issue 15): the headless model, and `vfd studio` under a display.
+if(TARGET vfd_studio)
+  vfd_test_executable(vfd_studio_tests
+    app/cli_runner.cpp
+    studio/test_action.cpp
+    studio/test_history.cpp
+    studio/test_recent_files.cpp
+    studio/test_session.cpp
+  )
+  target_link_libraries(vfd_studio_tests PRIVATE vfd_studio)
+  # cli_runner for its TempDir (the tests run no command).
+  target_compile_definitions(vfd_studio_tests PRIVATE VFD_CLI_PATH="")
+endif()
+if(TARGET vfd_cmd_studio)
+  vfd_test_executable(vfd_studio_cli_tests
+    app/cli_runner.cpp
+    studio/test_studio_cli.cpp
+  )
+  target_compile_definitions(vfd_studio_cli_tests PRIVATE VFD_CLI_PATH="$<TARGET_FILE:vfd>")
+  target_link_libraries(vfd_studio_cli_tests PRIVATE vfd_images vfd_render)
+  add_dependencies(vfd_studio_cli_tests vfd)
+  add_test(NAME vfd_batch_commands_need_no_gl
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/studio/check_no_gl.sh ${VFD_MODULE_DIR}
+                   $<TARGET_FILE:vfd>)
+endif()

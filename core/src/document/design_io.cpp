@@ -497,6 +497,10 @@ json designToJson(const Design& design) {
   return doc;
 }
 
+std::string designToText(const Design& design) {
+  return prettyJson(designToJson(design));
+}
+
 void saveDesign(const Design& design, const fs::path& path) {
   Design out = design;
   const fs::path p(design.domain.path);
@@ -506,7 +510,7 @@ void saveDesign(const Design& design, const fs::path& path) {
     const fs::path rel = (from / p).lexically_normal().lexically_relative(to.lexically_normal());
     if (!rel.empty()) out.domain.path = rel.generic_string();
   }
-  writeTextAtomically(path, prettyJson(designToJson(out)));
+  writeTextAtomically(path, designToText(out));
 }
 
 }  // namespace vfd

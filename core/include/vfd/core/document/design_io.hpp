@@ -46,6 +46,11 @@ Design loadDesign(const std::filesystem::path& path);
 /// document cannot represent (non-finite numbers).
 nlohmann::json designToJson(const Design& design);
 
+/// The document's text exactly as saveDesign writes it into the design's own
+/// folder (base_dir): designToJson pretty-printed, with a trailing newline. Two
+/// designs are the same document exactly when their texts are equal.
+std::string designToText(const Design& design);
+
 /// Writes the document atomically (pretty-printed, trailing newline). A
 /// relative domain path is rewritten relative to the target's folder so that
 /// it keeps naming the same file. Throws IoError or InvalidInputError.

@@ -1,0 +1,58 @@
+# The studio (issue 15): `vfd studio`, one window where design, analysis and
+# editing are one loop (paper §4).
+# - vfd_studio: the document model, actions, undo, files, autosave and the
+#   analysis worker. No GL and no GLFW: everything the UI does is tested headless.
+# - vfd_studio_gl: the window (GLFW, Dear ImGui, OpenGL 3.3 core). Only the
+#   `vfd studio` module links it, so no batch command ever calls glfwInit.
+if(NOT VFD_BUILD_STUDIO)
+  return()
+endif()
+
+add_library(vfd_studio STATIC
+  src/action.cpp
+  src/analysis_worker.cpp
+  src/autosave.cpp
+  src/document_file.cpp
+  src/history.cpp
+  src/plane_view.cpp
+  src/recent_files.cpp
+  src/session.cpp
+)
+target_include_directories(vfd_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# vfd_cli for runDesign: the studio analyses a document exactly as `vfd design` does.
+target_link_libraries(vfd_studio PUBLIC vfd_core vfd_images vfd_render vfd_cli Threads::Threads)
+vfd_warnings(vfd_studio)
+
+find_package(glfw3 3.3 QUIET)
+find_package(OpenGL QUIET COMPONENTS OpenGL)
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(IMGUI QUIET IMPORTED_TARGET imgui)
+endif()
+# Debian's libimgui-dev ships its platform backends as sources only.
+set(VFD_IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
+if(NOT (glfw3_FOUND AND OpenGL_OpenGL_FOUND AND IMGUI_FOUND
+        AND EXISTS ${VFD_IMGUI_BACKENDS}/imgui_impl_glfw.cpp))
+  message(WARNING "GLFW, OpenGL or Dear ImGui (with its backend sources) not found: "
+                  "`vfd studio` is not built (apt-get install libglfw3-dev libimgui-dev libgl-dev)")
+  return()
+endif()
+
+# Third-party code: compiled as is, without the project's warnings.
+add_library(vfd_imgui_backends STATIC ${VFD_IMGUI_BACKENDS}/imgui_impl_glfw.cpp
+                                      ${VFD_IMGUI_BACKENDS}/imgui_impl_opengl3.cpp)
+target_include_directories(vfd_imgui_backends SYSTEM PUBLIC /usr/include/imgui/backends
+                                                           ${IMGUI_INCLUDE_DIRS})
+target_link_libraries(vfd_imgui_backends PUBLIC PkgConfig::IMGUI glfw OpenGL::OpenGL
+                                                ${CMAKE_DL_LIBS})
+
+add_library(vfd_studio_gl STATIC
+  gl/flow_renderer.cpp
+  gl/gl_program.cpp
+  gl/overlay.cpp
+  gl/panels.cpp
+  gl/studio_window.cpp
+)
+target_include_directories(vfd_studio_gl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vfd_studio_gl PUBLIC vfd_studio PRIVATE vfd_imgui_backends)
+vfd_warnings(vfd_studio_gl)

@@ -1,0 +1,400 @@
+#include "vfd/studio/studio_window.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include "gl/flow_renderer.hpp"
+#include "gl/gl_api.hpp"
+#include "gl/overlay.hpp"
+#include "gl/panels.hpp"
+#include "vfd/core/utilities/errors.hpp"
+#include "vfd/images/image_io.hpp"
+
+namespace vfd::studio {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string glfw_error;  // the last GLFW error, for the message of a failed start
+
+void onGlfwError(int, const char* description) {
+  glfw_error = description;
+}
+
+/// GLFW and the window, released in reverse order whatever happens.
+class Window {
+ public:
+  Window(int width, int height, bool visible) {
+    glfwSetErrorCallback(onGlfwError);
+    if (!glfwInit())
+      throw Error("studio: cannot open a window: " + glfw_error +
+                  " (is DISPLAY set? without a display run it under xvfb-run -a -s \"-screen 0 "
+                  "1280x1024x24\")");
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_VISIBLE, visible ? GLFW_TRUE : GLFW_FALSE);
+    glfwWindowHint(GLFW_SAMPLES, 0);
+    window_ = glfwCreateWindow(width, height, "vfd studio", nullptr, nullptr);
+    if (!window_) {
+      glfwTerminate();
+      throw Error("studio: cannot create an OpenGL 3.3 core window: " + glfw_error);
+    }
+    glfwMakeContextCurrent(window_);
+  }
+  ~Window() {
+    glfwDestroyWindow(window_);
+    glfwTerminate();
+  }
+  Window(const Window&) = delete;
+  Window& operator=(const Window&) = delete;
+  GLFWwindow* get() const { return window_; }
+
+ private:
+  GLFWwindow* window_ = nullptr;
+};
+
+/// Dear ImGui's context and backends.
+class Gui {
+ public:
+  explicit Gui(GLFWwindow* window) {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // the layout is fixed; nothing to remember
+    const char* font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+    if (fs::exists(font)) io.Fonts->AddFontFromFileTTF(font, 15.0f);
+    ImGui::StyleColorsDark();
+    ImGuiStyle& style = ImGui::GetStyle();
+    style.WindowRounding = 0.0f;
+    style.FrameRounding = 3.0f;
+    style.GrabRounding = 3.0f;
+    style.WindowBorderSize = 0.0f;
+    style.ItemSpacing = ImVec2(8, 5);
+    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+  }
+  ~Gui() {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+  }
+  Gui(const Gui&) = delete;
+  Gui& operator=(const Gui&) = delete;
+};
+
+/// The frame is drawn into this colour buffer at the requested size, then
+/// shown; screenshots read it, so they have exactly that size.
+class FrameTarget {
+ public:
+  FrameTarget() { glGenFramebuffers(1, &fbo_); }
+  ~FrameTarget() {
+    glDeleteFramebuffers(1, &fbo_);
+    glDeleteRenderbuffers(1, &colour_);
+  }
+  FrameTarget(const FrameTarget&) = delete;
+  FrameTarget& operator=(const FrameTarget&) = delete;
+  void resize(int w, int h) {
+    if (w == width_ && h == height_) return;
+    width_ = w;
+    height_ = h;
+    glDeleteRenderbuffers(1, &colour_);
+    glGenRenderbuffers(1, &colour_);
+    glBindRenderbuffer(GL_RENDERBUFFER, colour_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw Error("studio: the frame buffer is incomplete");
+  }
+  void bind() const {
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glViewport(0, 0, width_, height_);
+  }
+  void show(int window_w, int window_h) const {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, window_w, window_h, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  }
+  /// The frame as an sRGB RGB image, top row first.
+  Image read() const {
+    std::vector<unsigned char> rgba(static_cast<std::size_t>(width_) * height_ * 4);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    Image image(width_, height_, 3);
+    for (int y = 0; y < height_; ++y)
+      for (int x = 0; x < width_; ++x)
+        for (int c = 0; c < 3; ++c)
+          image.at(x, y, c) =
+              rgba[(static_cast<std::size_t>(height_ - 1 - y) * width_ + x) * 4 + c] / 255.0f;
+    return image;
+  }
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+ private:
+  GLuint fbo_ = 0, colour_ = 0;
+  int width_ = 0, height_ = 0;
+};
+
+Vec2 domainSize(const Session& session, const Image& photo) {
+  const Design& d = session.design();
+  if (d.domain.kind == Domain::Kind::Image) return Vec2(photo.width, photo.height);
+  return d.domain.size;
+}
+
+/// Index of the element whose glyph is under `pixel`, or -1.
+int pickElement(const Design& d, const PlaneView& view, const Vec2& pixel) {
+  int best = -1;
+  double best_distance = kElementRadius + 4.0;
+  for (std::size_t i = 0; i < d.elements.size(); ++i) {
+    const double distance = (view.project(d.elements[i].at.head<2>()) - pixel).norm();
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = static_cast<int>(i);
+    }
+  }
+  return best;
+}
+
+std::string screenshotName(const Session& session) {
+  const std::time_t now = std::time(nullptr);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
+  const fs::path doc = session.file().path();
+  const fs::path folder = doc.empty() ? fs::current_path() : fs::absolute(doc).parent_path();
+  const std::string stem = doc.empty() ? std::string("untitled") : doc.stem().string();
+  return (folder / (stem + "-" + stamp + ".png")).string();
+}
+
+/// Mouse and keys on the view (when ImGui does not want them).
+struct ViewInput {
+  bool dragging_element = false;
+  bool panning = false;
+  Vec2 grab_offset = Vec2::Zero();  // element position minus the cursor, document units
+  Vec2 last = Vec2::Zero();
+
+  void handle(Session& session, PlaneView& view, UiState& ui) {
+    ImGuiIO& io = ImGui::GetIO();
+    const Vec2 mouse(io.MousePos.x, io.MousePos.y);
+    if (!io.WantCaptureMouse) {
+      if (io.MouseWheel != 0.0f) view.zoom(std::pow(1.15, io.MouseWheel), mouse);
+      if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+        const int hit = pickElement(session.design(), view, mouse);
+        session.selectElement(hit);
+        if (hit >= 0) {
+          dragging_element = true;
+          grab_offset = session.design().elements[static_cast<std::size_t>(hit)].at.head<2>() -
+                        view.unproject(mouse);
+          session.beginGesture();
+        }
+      }
+      if (ImGui::IsMouseClicked(ImGuiMouseButton_Right) ||
+          ImGui::IsMouseClicked(ImGuiMouseButton_Middle)) {
+        panning = true;
+        last = mouse;
+      }
+    }
+    if (dragging_element) {
+      const int sel = session.selectedElement();
+      if (sel >= 0 && (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f)) {
+        Element e = session.design().elements[static_cast<std::size_t>(sel)];
+        const Vec2 at = view.unproject(mouse) + grab_offset;
+        e.at = Vec3(at.x(), at.y(), e.at.z());
+        session.dispatch(SetElement{sel, e});  // refused outside the domain: message shown
+      }
+      if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+        dragging_element = false;
+        session.endGesture();
+      }
+    }
+    if (panning) {
+      view.pan(mouse - last);
+      last = mouse;
+      if (!ImGui::IsMouseDown(ImGuiMouseButton_Right) &&
+          !ImGui::IsMouseDown(ImGuiMouseButton_Middle))
+        panning = false;
+    }
+    if (io.WantCaptureKeyboard) return;
+    const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Z)) {
+      if (shift)
+        session.redo();
+      else
+        session.undo();
+    }
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Y)) session.redo();
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q)) ui.quit = true;
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S) && !session.file().untitled()) {
+      try {
+        session.save();
+        ui.notice = "saved " + session.file().path().string();
+      } catch (const Error& e) {
+        ui.notice = e.what();
+      }
+    }
+    if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_F)) ui.fit_view = true;
+    if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_SPACE)) ui.animate = !ui.animate;
+    if (ImGui::IsKeyPressed(GLFW_KEY_F12)) ui.screenshot = true;
+    if ((ImGui::IsKeyPressed(GLFW_KEY_DELETE) || ImGui::IsKeyPressed(GLFW_KEY_BACKSPACE)) &&
+        session.selectedElement() >= 0)
+      session.dispatch(DeleteElement{session.selectedElement()});
+  }
+};
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+}  // namespace
+
+void runStudio(Session& session, const WindowOptions& options) {
+  if (session.design().domain.kind == Domain::Kind::Mesh)
+    throw InvalidInputError(
+        "the studio draws plane and photo domains; mesh domains are not supported yet");
+  if (options.width < 64 || options.height < 64 || options.width > 8192 || options.height > 8192)
+    throw InvalidInputError("studio: the window size must lie in 64..8192 pixels");
+  Image photo;
+  if (session.design().domain.kind == Domain::Kind::Image)
+    photo = readImage(session.design().resolvedPath());
+
+  const bool scripted = !options.screenshot.empty();
+  Window window(options.width, options.height, !scripted);
+  glfwSwapInterval(scripted ? 0 : 1);
+  Gui gui(window.get());
+  FrameTarget target;
+  FlowRenderer flow;
+  flow.setPhoto(photo);
+  UiState ui;
+  ui.animate = options.flow;
+  ui.flow.seed = options.seed;
+  PlaneView view;
+  ViewInput input;
+  bool fitted = false;
+  std::uint64_t shown_revision = 0;
+  std::string title;
+  Vec2 domain = Vec2::Zero();
+  std::vector<double> frame_ms;
+  const int frames = scripted ? std::max(1, options.frames) : 0;
+  // The topology is in the first frame of a scripted run.
+  if (scripted) session.waitIdle();
+
+  for (int frame = 0;; ++frame) {
+    const auto start = std::chrono::steady_clock::now();
+    glfwPollEvents();
+    if (glfwWindowShouldClose(window.get()) || ui.quit) break;
+    int w = options.width, h = options.height;
+    if (!scripted) glfwGetFramebufferSize(window.get(), &w, &h);
+    w = std::max(w, 1);
+    h = std::max(h, 1);
+    target.resize(w, h);
+
+    const auto snapshot = session.snapshot();
+    const Vec2 size = domainSize(session, photo);
+    if (size != domain) {
+      // F gets about one texel per window pixel of the fitted domain: the
+      // streaks are as sharp as the screen, and the advection costs no more.
+      domain = size;
+      const double fit_scale = std::min((w - ui.panel_width) / size.x(), h / size.y());
+      const int texels =
+          std::clamp(static_cast<int>(0.9 * fit_scale * std::max(size.x(), size.y())), 256, 1024);
+      flow.setDomain(size, texels);
+      fitted = false;
+      shown_revision = 0;
+    }
+    if (snapshot && snapshot->revision != shown_revision && !snapshot->grid.data.empty()) {
+      flow.setField(snapshot->grid, snapshot->grid_median);
+      shown_revision = snapshot->revision;
+    }
+
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGuiIO& io = ImGui::GetIO();
+    if (scripted) {  // a hidden window: lay out for the frame's size
+      io.DisplaySize = ImVec2(static_cast<float>(w), static_cast<float>(h));
+      io.DisplayFramebufferScale = ImVec2(1, 1);
+    }
+    ImGui::NewFrame();
+    drawPanels(session, ui);
+    const Vec2 view_origin(ui.panel_width, ui.menu_height);
+    const Vec2 view_size(std::max(1.0, w - view_origin.x()),
+                         std::max(1.0, h - view_origin.y() - ui.status_height));
+    if (!fitted || ui.fit_view) {
+      view.fit(domain, view_origin, view_size);
+      fitted = true;
+      ui.fit_view = false;
+    }
+    input.handle(session, view, ui);
+    ui.overlay.selected = session.selectedElement();
+    ImDrawList& background = *ImGui::GetBackgroundDrawList();
+    background.PushClipRect(
+        ImVec2(static_cast<float>(view_origin.x()), static_cast<float>(view_origin.y())),
+        ImVec2(static_cast<float>(view_origin.x() + view_size.x()),
+               static_cast<float>(view_origin.y() + view_size.y())));
+    drawOverlay(background, view, session.design(), snapshot.get(), ui.overlay);
+    background.PopClipRect();
+    ImGui::Render();
+
+    if (ui.animate) flow.advance(frame, ui.flow);
+    target.bind();
+    glDisable(GL_SCISSOR_TEST);
+    glClearColor(0.13f, 0.14f, 0.16f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    flow.draw(view, Vec2(w, h), ui.animate, ui.flow);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+    if (ui.screenshot) {
+      ui.screenshot = false;
+      const std::string name = screenshotName(session);
+      try {
+        writeImage(name, target.read());
+        ui.notice = "screenshot: " + name;
+      } catch (const Error& e) {
+        ui.notice = e.what();
+      }
+    }
+    if (scripted && frame + 1 >= frames) {
+      writeImage(options.screenshot, target.read());
+      break;
+    }
+    if (!scripted) {
+      int ww = 0, wh = 0;
+      glfwGetFramebufferSize(window.get(), &ww, &wh);
+      target.show(ww, wh);
+      glfwSwapBuffers(window.get());
+      const std::string t = session.windowTitle();
+      if (t != title) glfwSetWindowTitle(window.get(), (title = t).c_str());
+    } else {
+      glFinish();  // frame times include the GPU's work
+    }
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    frame_ms.push_back(ms);
+    ui.frame_ms = ui.frame_ms == 0.0 ? ms : 0.9 * ui.frame_ms + 0.1 * ms;
+  }
+  if (options.stats) {
+    const double median = percentile(frame_ms, 0.5);
+    std::printf("frames %zu, median frame %.2f ms, p95 %.2f ms, %.1f fps\n", frame_ms.size(),
+                median, percentile(frame_ms, 0.95), median > 0 ? 1000.0 / median : 0.0);
+  }
+}
+
+}  // namespace vfd::studio
