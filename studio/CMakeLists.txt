@@ -45,6 +45,8 @@ target_include_directories(vfd_imgui_backends SYSTEM PUBLIC /usr/include/imgui/b
                                                            ${IMGUI_INCLUDE_DIRS})
 target_link_libraries(vfd_imgui_backends PUBLIC PkgConfig::IMGUI glfw OpenGL::OpenGL
                                                 ${CMAKE_DL_LIBS})
+# Not written to compile as one unit (the OpenGL 3 backend brings its own loader).
+set_target_properties(vfd_imgui_backends PROPERTIES UNITY_BUILD OFF)
 
 add_library(vfd_studio_gl STATIC
   gl/flow_renderer.cpp

@@ -26,7 +26,7 @@ int typeIndex(ElementType t) {
   return 0;
 }
 
-ImVec4 colourOf(const Rgb& c) {
+ImVec4 textColourOf(const Rgb& c) {
   return ImVec4(c.r, c.g, c.b, 1.0f);
 }
 
@@ -232,7 +232,7 @@ void topologySection(const Session& session) {
       ImGui::TableNextColumn();
       ImGui::Text("%d", s.id);
       ImGui::TableNextColumn();
-      ImGui::TextColored(colourOf(singularityColor(s.type)), "%s", toString(s.type));
+      ImGui::TextColored(textColourOf(singularityColor(s.type)), "%s", toString(s.type));
       ImGui::TableNextColumn();
       ImGui::Text("(%.1f, %.1f)", s.position.x(), s.position.y());
     }

@@ -17,13 +17,13 @@ using detail::downsample;
 using detail::hashOf;
 using detail::Level;
 
-struct Frame {
+struct PixelFrame {
   float cs = 1, sn = 0;  // the field's direction at the pixel (unit)
 };
 
 /// The field's direction at the output pixel centres of a level (scale 2^l).
-std::vector<Frame> levelFrames(const FieldGrid& field, int w, int h, int scale) {
-  std::vector<Frame> out(static_cast<size_t>(w) * h);
+std::vector<PixelFrame> levelFrames(const FieldGrid& field, int w, int h, int scale) {
+  std::vector<PixelFrame> out(static_cast<size_t>(w) * h);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const float fx = (x + 0.5f) * scale - 0.5f, fy = (y + 0.5f) * scale - 0.5f;
@@ -31,7 +31,7 @@ std::vector<Frame> levelFrames(const FieldGrid& field, int w, int h, int scale) 
       const int ix = std::clamp(static_cast<int>(std::lround(fx)), 0, field.width - 1);
       const int iy = std::clamp(static_cast<int>(std::lround(fy)), 0, field.height - 1);
       const float n = v.norm();
-      Frame f;
+      PixelFrame f;
       if (n > 1e-12f && field.valid[static_cast<size_t>(iy) * field.width + ix]) {
         f.cs = v.x() / n;
         f.sn = v.y() / n;
@@ -45,7 +45,7 @@ class LevelSolver {
  public:
   /// parent: the coarser exemplar level and the coarser output's colours
   /// (pw x ph, parent->c channels), or null at the coarsest level.
-  LevelSolver(const Level& ex, int w, int h, const std::vector<Frame>& frames,
+  LevelSolver(const Level& ex, int w, int h, const std::vector<PixelFrame>& frames,
               const PlanarSynthesisOptions& o, int level, const Level* parent = nullptr,
               std::vector<float> parent_colour = {}, int pw = 0, int ph = 0)
       : ex_(ex),
@@ -90,7 +90,7 @@ class LevelSolver {
   /// The output neighbourhood of pixel (x, y) read in its frame (bilinear,
   /// edges clamped), K*K*c values.
   void gather(int x, int y, float* out) const {
-    const Frame& f = frames_[static_cast<size_t>(y) * w_ + x];
+    const PixelFrame& f = frames_[static_cast<size_t>(y) * w_ + x];
     const int c = ex_.c;
     for (int dy = -r_; dy <= r_; ++dy)
       for (int dx = -r_; dx <= r_; ++dx) {
@@ -188,7 +188,7 @@ class LevelSolver {
                   for (int qy = lo_y_; qy <= hi_y_; ++qy)
                     for (int qx = lo_x_; qx <= hi_x_; ++qx) tryq({qx, qy});
                 } else {
-                  const Frame& f = frames_[i];
+                  const PixelFrame& f = frames_[i];
                   for (int dy = -1; dy <= 1; ++dy)
                     for (int dx = -1; dx <= 1; ++dx) {
                       if (dx == 0 && dy == 0) continue;
@@ -246,7 +246,7 @@ class LevelSolver {
  private:
   const Level& ex_;
   int w_, h_;
-  const std::vector<Frame>& frames_;
+  const std::vector<PixelFrame>& frames_;
   const PlanarSynthesisOptions& o_;
   int level_, r_;
   const Level* parent_;
@@ -305,7 +305,7 @@ PlanarSynthesis synthesizePlanar(const Image& exemplar, const FieldGrid& field,
   for (int l = L - 1; l >= 0; --l) {
     const int scale = 1 << l;
     const int w = (field.width + scale - 1) / scale, h = (field.height + scale - 1) / scale;
-    const std::vector<Frame> frames = levelFrames(field, w, h, scale);
+    const std::vector<PixelFrame> frames = levelFrames(field, w, h, scale);
     std::vector<float> parent_colour;
     if (l < L - 1) {
       const Level& pe = ex[l + 1];
@@ -327,7 +327,7 @@ PlanarSynthesis synthesizePlanar(const Image& exemplar, const FieldGrid& field,
         for (int x = 0; x < w; ++x) {
           const ExemplarCoord q =
               parent[static_cast<size_t>(std::min(y / 2, ph - 1)) * pw + std::min(x / 2, pw - 1)];
-          const Frame& f = frames[static_cast<size_t>(y) * w + x];
+          const PixelFrame& f = frames[static_cast<size_t>(y) * w + x];
           const float ox = (x & 1) ? 0.5f : -0.5f, oy = (y & 1) ? 0.5f : -0.5f;
           const float ex2 = f.cs * ox + f.sn * oy, ey2 = -f.sn * ox + f.cs * oy;
           s[static_cast<size_t>(y) * w + x] =
