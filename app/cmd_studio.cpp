@@ -11,6 +11,7 @@
 #include "vfd/core/document/design_io.hpp"
 #include "vfd/studio/autosave.hpp"
 #include "vfd/studio/recent_files.hpp"
+#include "vfd/studio/script.hpp"
 #include "vfd/studio/session.hpp"
 #include "vfd/studio/studio_window.hpp"
 
@@ -27,6 +28,7 @@ struct StudioArgs {
   bool no_flow = false;
   bool stats = false;
   Restore restore = Restore::Ask;
+  fs::path script;
 };
 
 /// "WxH" with both in 64..8192. Throws InvalidInputError naming --size.
@@ -60,6 +62,8 @@ Action setupStudio(CLI::App& sub, const CommonOptions& common) {
                  "the window, restore them, or discard them")
       ->transform(CLI::CheckedTransformer(restores, CLI::ignore_case))
       ->default_str("ask");
+  sub.add_option("--script", args->script,
+                 "Run these steps (JSON, README) through the tools once the window is laid out");
   sub.add_flag("--stats", args->stats,
                "Print the frame statistics on exit (frames, median and p95 frame time, fps)");
   sub.footer(
@@ -86,6 +90,10 @@ Action setupStudio(CLI::App& sub, const CommonOptions& common) {
         throw InvalidInputError(args->screenshot.string() + ": a screenshot is written as .png");
       checkOutputs({args->screenshot},
                    {args->design, args->design.empty() ? fs::path() : design.resolvedPath()});
+    }
+    if (!args->script.empty()) {
+      options.script = withFile(args->script, {}, [&] { return studio::loadScript(args->script); });
+      options.script_folder = args->script.parent_path();
     }
     studio::SessionOptions session_options;
     session_options.threads = common.threads;

@@ -16,7 +16,9 @@ add_library(vfd_studio STATIC
   src/history.cpp
   src/plane_view.cpp
   src/recent_files.cpp
+  src/script.cpp
   src/session.cpp
+  src/tools.cpp
 )
 target_include_directories(vfd_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # vfd_cli for runDesign: the studio analyses a document exactly as `vfd design` does.

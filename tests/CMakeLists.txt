@@ -182,6 +182,7 @@ if(TARGET vfd_studio)
     studio/test_history.cpp
     studio/test_recent_files.cpp
     studio/test_session.cpp
+    studio/test_tools.cpp
   )
   target_link_libraries(vfd_studio_tests PRIVATE vfd_studio)
   # cli_runner for its TempDir (the tests run no command).

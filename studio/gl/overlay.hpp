@@ -12,6 +12,7 @@
 #include "vfd/core/document/design.hpp"
 #include "vfd/studio/analysis_worker.hpp"
 #include "vfd/studio/plane_view.hpp"
+#include "vfd/studio/tools.hpp"
 
 namespace vfd::studio {
 
@@ -28,5 +29,9 @@ inline constexpr float kElementRadius = 9.0f;
 
 void drawOverlay(ImDrawList& list, const PlaneView& view, const Design& design,
                  const Snapshot* snapshot, const OverlayOptions& options);
+
+/// The tools' state: the singularities picked for a cancellation (white
+/// rings), the target of a singularity being moved, the lasso.
+void drawToolOverlay(ImDrawList& list, const PlaneView& view, const ToolController& tools);
 
 }  // namespace vfd::studio

@@ -2,13 +2,18 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <string>
+#include <system_error>
 
 #include <imgui.h>
+#include <imgui_stdlib.h>
 
 #include "vfd/core/field/elements.hpp"
 #include "vfd/core/utilities/errors.hpp"
 #include "vfd/render/field_picture.hpp"
+#include "vfd/studio/autosave.hpp"
+#include "vfd/studio/recent_files.hpp"
 
 namespace vfd::studio {
 
@@ -42,20 +47,48 @@ void elementWidget(Session& session, int index, Widget&& widget) {
   if (ImGui::IsItemDeactivated()) session.endGesture();
 }
 
+void saveNow(Session& session, UiState& ui) {
+  if (session.file().untitled()) {
+    ui.save_as_dialog = true;
+    ui.dialog_path = (std::filesystem::current_path() / "untitled.json").string();
+    return;
+  }
+  try {
+    session.save();
+    ui.notice = "saved " + session.file().path().string();
+  } catch (const Error& e) {
+    ui.notice = std::string("save failed: ") + e.what();
+  }
+}
+
 void menuBar(Session& session, UiState& ui) {
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("Save", "Ctrl+S", false, !session.file().untitled())) {
-      try {
-        session.save();
-        ui.notice = "saved " + session.file().path().string();
-      } catch (const Error& e) {
-        ui.notice = e.what();
-      }
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) {
+      ui.open_dialog = true;
+      ui.dialog_path = session.file().untitled() ? std::filesystem::current_path().string() + "/"
+                                                 : session.file().path().string();
     }
+    const RecentFiles recent;
+    if (ImGui::BeginMenu("Open Recent", !recent.entries().empty())) {
+      for (const auto& p : recent.entries()) {
+        const bool exists = std::filesystem::exists(p);
+        if (ImGui::MenuItem(p.string().c_str(), nullptr, false, exists))
+          ui.pending_open = p.string();
+      }
+      ImGui::EndMenu();
+    }
+    if (ImGui::MenuItem("Save", "Ctrl+S")) saveNow(session, ui);
+    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) {
+      ui.save_as_dialog = true;
+      ui.dialog_path = session.file().untitled()
+                           ? (std::filesystem::current_path() / "untitled.json").string()
+                           : session.file().path().string();
+    }
+    ImGui::Separator();
     if (ImGui::MenuItem("Screenshot", "F12")) ui.screenshot = true;
     ImGui::Separator();
-    if (ImGui::MenuItem("Quit", "Ctrl+Q")) ui.quit = true;
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) ui.quit_requested = true;
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
@@ -240,7 +273,65 @@ void topologySection(const Session& session) {
   }
 }
 
-void designPanel(Session& session, UiState& ui) {
+void toolsSection(Session& session, ToolController& tools, UiState& ui) {
+  constexpr Tool kTools[] = {Tool::Select, Tool::Add,    Tool::Rotate,          Tool::Scale,
+                             Tool::Delete, Tool::Cancel, Tool::MoveSingularity, Tool::Lasso};
+  for (int k = 0; k < 8; ++k) {
+    if (k % 2 == 1) ImGui::SameLine(ui.panel_width / 2);
+    if (ImGui::RadioButton(toString(kTools[k]), tools.tool() == kTools[k]))
+      tools.setTool(kTools[k]);
+  }
+  switch (tools.tool()) {
+    case Tool::Select:
+      ImGui::TextDisabled("click an element to select it, drag to move it");
+      break;
+    case Tool::Add:
+      ImGui::SetNextItemWidth(140);
+      if (ImGui::Combo("type", &ui.add_type, kTypeNames, 6)) tools.setAddType(kTypes[ui.add_type]);
+      ImGui::TextDisabled("click in the view to add one");
+      break;
+    case Tool::Rotate:
+      ImGui::TextDisabled("drag around an element to turn it");
+      break;
+    case Tool::Scale:
+      ImGui::TextDisabled("drag away from an element to grow it");
+      break;
+    case Tool::Delete:
+      ImGui::TextDisabled("click an element to delete it");
+      break;
+    case Tool::Cancel:
+      if (tools.picked().empty()) {
+        ImGui::TextDisabled("click two singularities to cancel the pair");
+      } else {
+        ImGui::TextDisabled("click its partner, or");
+        ImGui::SameLine();
+        if (ImGui::SmallButton("let the core choose")) tools.cancelWithPartner();
+      }
+      break;
+    case Tool::MoveSingularity:
+      ImGui::TextDisabled("drag a singularity to where it should be");
+      break;
+    case Tool::Lasso:
+      ImGui::TextDisabled(tools.lassoClosed() ? "edits apply inside the lasso"
+                                              : "draw a closed region; without one the\n"
+                                                "rotation and reflection apply everywhere");
+      if (ImGui::Button("Smooth") && !tools.smoothRegion() && session.message().empty())
+        ui.notice = "draw a lasso first";
+      ImGui::SameLine();
+      if (ImGui::Button("Clear lasso")) tools.clearLasso();
+      ImGui::SetNextItemWidth(150);
+      ImGui::SliderAngle("##angle", &ui.rotate_angle, -180.0f, 180.0f);
+      ImGui::SameLine();
+      if (ImGui::Button("Rotate")) tools.rotateRegion(ui.rotate_angle);
+      ImGui::SetNextItemWidth(150);
+      ImGui::SliderAngle("##axis", &ui.reflect_axis, -90.0f, 90.0f);
+      ImGui::SameLine();
+      if (ImGui::Button("Reflect")) tools.reflectRegion(ui.reflect_axis);
+      break;
+  }
+}
+
+void designPanel(Session& session, ToolController& tools, UiState& ui) {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(ImVec2(vp->Pos.x, vp->Pos.y + ui.menu_height));
   ImGui::SetNextWindowSize(ImVec2(ui.panel_width, vp->Size.y - ui.menu_height - ui.status_height));
@@ -249,6 +340,8 @@ void designPanel(Session& session, UiState& ui) {
                    ImGuiWindowFlags_NoSavedSettings);
   ImGui::PushItemWidth(-90);
   if (ImGui::CollapsingHeader("Domain", ImGuiTreeNodeFlags_DefaultOpen)) domainSection(session);
+  if (ImGui::CollapsingHeader("Tools", ImGuiTreeNodeFlags_DefaultOpen))
+    toolsSection(session, tools, ui);
   if (ImGui::CollapsingHeader("Elements", ImGuiTreeNodeFlags_DefaultOpen))
     elementsSection(session, ui);
   if (ImGui::CollapsingHeader("Edits", ImGuiTreeNodeFlags_DefaultOpen)) editsSection(session);
@@ -317,11 +410,99 @@ void restoreModal(Session& session) {
 
 }  // namespace
 
-void drawPanels(Session& session, UiState& ui) {
+/// A path typed into a field, with the folder's design documents to click.
+bool pathDialog(const char* title, const char* verb, bool& open, std::string& path,
+                bool must_exist) {
+  if (open) ImGui::OpenPopup(title);
+  open = false;
+  bool chosen = false;
+  ImGui::SetNextWindowSize(ImVec2(560, 0));
+  if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_NoSavedSettings)) return false;
+  ImGui::SetNextItemWidth(-1);
+  const bool enter = ImGui::InputText("##path", &path, ImGuiInputTextFlags_EnterReturnsTrue);
+  std::filesystem::path folder(path);
+  if (!std::filesystem::is_directory(folder)) folder = folder.parent_path();
+  if (folder.empty()) folder = ".";
+  if (ImGui::BeginListBox("##files", ImVec2(-1, 10 * ImGui::GetTextLineHeightWithSpacing()))) {
+    if (ImGui::Selectable(".."))
+      path = (std::filesystem::absolute(folder).parent_path()).string() + "/";
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
+      const auto name = entry.path().filename().string();
+      if (name.empty() || name[0] == '.') continue;
+      const bool dir = entry.is_directory(ec);
+      if (!dir && entry.path().extension() != ".json") continue;
+      if (ImGui::Selectable((name + (dir ? "/" : "")).c_str()))
+        path = (entry.path()).string() + (dir ? "/" : "");
+    }
+    ImGui::EndListBox();
+  }
+  const bool ok = !path.empty() && !std::filesystem::is_directory(path) &&
+                  (!must_exist || std::filesystem::exists(path));
+  ImGui::BeginDisabled(!ok);
+  if (ImGui::Button(verb) || (enter && ok)) {
+    chosen = true;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
+  return chosen;
+}
+
+void fileDialogs(Session& session, UiState& ui) {
+  if (pathDialog("Open a design", "Open", ui.open_dialog, ui.dialog_path, true))
+    ui.pending_open = ui.dialog_path;
+  if (pathDialog("Save the design as", "Save", ui.save_as_dialog, ui.dialog_path, false)) {
+    try {
+      session.saveAs(ui.dialog_path);
+      RecentFiles().add(ui.dialog_path);
+      ui.notice = "saved " + ui.dialog_path;
+    } catch (const Error& e) {
+      ui.notice = std::string("save failed: ") + e.what();
+    }
+  }
+}
+
+/// Opening another document or quitting with unsaved changes asks first.
+void confirmations(const Session& session, UiState& ui) {
+  if (!ui.pending_open.empty() && !session.dirty()) {
+    ui.open_now = ui.pending_open;
+    ui.pending_open.clear();
+  }
+  if (ui.quit_requested && !session.dirty()) ui.quit = true;
+  const bool asking = !ui.pending_open.empty() || (ui.quit_requested && !ui.quit);
+  if (asking) ImGui::OpenPopup("Unsaved changes");
+  if (!ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize))
+    return;
+  ImGui::TextUnformatted("The document has changes that are not saved.");
+  if (ImGui::Button("Discard them")) {
+    discardAutosave(session.file().path());
+    if (!ui.pending_open.empty()) {
+      ui.open_now = ui.pending_open;
+      ui.pending_open.clear();
+    } else {
+      ui.quit = true;
+    }
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel")) {
+    ui.pending_open.clear();
+    ui.quit_requested = false;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
+void drawPanels(Session& session, ToolController& tools, UiState& ui) {
   restoreModal(session);
+  confirmations(session, ui);
+  fileDialogs(session, ui);
   menuBar(session, ui);
   statusBar(session, ui);
-  designPanel(session, ui);
+  designPanel(session, tools, ui);
 }
 
 }  // namespace vfd::studio

@@ -8,6 +8,7 @@
 #include "gl/flow_renderer.hpp"
 #include "gl/overlay.hpp"
 #include "vfd/studio/session.hpp"
+#include "vfd/studio/tools.hpp"
 
 namespace vfd::studio {
 
@@ -16,8 +17,22 @@ struct UiState {
   bool animate = true;
   OverlayOptions overlay;
   FlowSettings flow;
-  /// Element type the "Add" button places.
+  /// Element type the "Add" button and the Add tool place.
   int add_type = 0;
+  /// Region edits' sliders (radians).
+  float rotate_angle = 0.5f;
+  float reflect_axis = 0.0f;
+  /// File dialogs: the path being typed.
+  std::string dialog_path;
+  bool open_dialog = false;
+  bool save_as_dialog = false;
+  /// A document to open once the user has answered about unsaved changes,
+  /// and the one to open now (the window opens it).
+  std::string pending_open;
+  std::string open_now;
+  /// Quit asked for (the window's close button, the menu, Ctrl+Q); `quit`
+  /// once the user has answered about unsaved changes.
+  bool quit_requested = false;
   /// Set by the panels, handled by the window.
   bool fit_view = false;
   bool quit = false;
@@ -33,6 +48,6 @@ struct UiState {
 };
 
 /// Draws the panels for this frame and applies what the user did.
-void drawPanels(Session& session, UiState& ui);
+void drawPanels(Session& session, ToolController& tools, UiState& ui);
 
 }  // namespace vfd::studio

@@ -7,6 +7,7 @@
 #include <ctime>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <imgui.h>
@@ -19,6 +20,9 @@
 #include "gl/panels.hpp"
 #include "vfd/core/utilities/errors.hpp"
 #include "vfd/images/image_io.hpp"
+#include "vfd/studio/recent_files.hpp"
+#include "vfd/studio/script.hpp"
+#include "vfd/studio/tools.hpp"
 
 namespace vfd::studio {
 
@@ -158,20 +162,6 @@ Vec2 domainSize(const Session& session, const Image& photo) {
   return d.domain.size;
 }
 
-/// Index of the element whose glyph is under `pixel`, or -1.
-int pickElement(const Design& d, const PlaneView& view, const Vec2& pixel) {
-  int best = -1;
-  double best_distance = kElementRadius + 4.0;
-  for (std::size_t i = 0; i < d.elements.size(); ++i) {
-    const double distance = (view.project(d.elements[i].at.head<2>()) - pixel).norm();
-    if (distance < best_distance) {
-      best_distance = distance;
-      best = static_cast<int>(i);
-    }
-  }
-  return best;
-}
-
 std::string screenshotName(const Session& session) {
   const std::time_t now = std::time(nullptr);
   char stamp[32];
@@ -182,27 +172,21 @@ std::string screenshotName(const Session& session) {
   return (folder / (stem + "-" + stamp + ".png")).string();
 }
 
-/// Mouse and keys on the view (when ImGui does not want them).
+/// Mouse and keys on the view (when ImGui does not want them). The left
+/// button belongs to the tools: each GLFW event becomes one ToolController call.
 struct ViewInput {
-  bool dragging_element = false;
+  bool tool_down = false;
   bool panning = false;
-  Vec2 grab_offset = Vec2::Zero();  // element position minus the cursor, document units
   Vec2 last = Vec2::Zero();
 
-  void handle(Session& session, PlaneView& view, UiState& ui) {
+  void handle(Session& session, ToolController& tools, PlaneView& view, UiState& ui) {
     ImGuiIO& io = ImGui::GetIO();
     const Vec2 mouse(io.MousePos.x, io.MousePos.y);
     if (!io.WantCaptureMouse) {
       if (io.MouseWheel != 0.0f) view.zoom(std::pow(1.15, io.MouseWheel), mouse);
       if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-        const int hit = pickElement(session.design(), view, mouse);
-        session.selectElement(hit);
-        if (hit >= 0) {
-          dragging_element = true;
-          grab_offset = session.design().elements[static_cast<std::size_t>(hit)].at.head<2>() -
-                        view.unproject(mouse);
-          session.beginGesture();
-        }
+        tool_down = true;
+        tools.pointerDown(mouse, view);
       }
       if (ImGui::IsMouseClicked(ImGuiMouseButton_Right) ||
           ImGui::IsMouseClicked(ImGuiMouseButton_Middle)) {
@@ -210,17 +194,11 @@ struct ViewInput {
         last = mouse;
       }
     }
-    if (dragging_element) {
-      const int sel = session.selectedElement();
-      if (sel >= 0 && (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f)) {
-        Element e = session.design().elements[static_cast<std::size_t>(sel)];
-        const Vec2 at = view.unproject(mouse) + grab_offset;
-        e.at = Vec3(at.x(), at.y(), e.at.z());
-        session.dispatch(SetElement{sel, e});  // refused outside the domain: message shown
-      }
+    if (tool_down) {
+      if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) tools.pointerMove(mouse, view);
       if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
-        dragging_element = false;
-        session.endGesture();
+        tool_down = false;
+        tools.pointerUp(mouse, view);
       }
     }
     if (panning) {
@@ -239,18 +217,34 @@ struct ViewInput {
         session.undo();
     }
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Y)) session.redo();
-    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q)) ui.quit = true;
-    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S) && !session.file().untitled()) {
-      try {
-        session.save();
-        ui.notice = "saved " + session.file().path().string();
-      } catch (const Error& e) {
-        ui.notice = e.what();
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q)) ui.quit_requested = true;
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S)) {
+      if (shift || session.file().untitled()) {
+        ui.save_as_dialog = true;
+        ui.dialog_path = session.file().untitled() ? (fs::current_path() / "untitled.json").string()
+                                                   : session.file().path().string();
+      } else {
+        try {
+          session.save();
+          ui.notice = "saved " + session.file().path().string();
+        } catch (const Error& e) {
+          ui.notice = std::string("save failed: ") + e.what();
+        }
       }
+    }
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_O)) {
+      ui.open_dialog = true;
+      ui.dialog_path = session.file().untitled() ? fs::current_path().string() + "/"
+                                                 : session.file().path().string();
     }
     if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_F)) ui.fit_view = true;
     if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_SPACE)) ui.animate = !ui.animate;
     if (ImGui::IsKeyPressed(GLFW_KEY_F12)) ui.screenshot = true;
+    if (ImGui::IsKeyPressed(GLFW_KEY_ENTER)) tools.cancelWithPartner();
+    if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
+      tools.setTool(tools.tool());  // drops the picked singularities
+      tools.clearLasso();
+    }
     if ((ImGui::IsKeyPressed(GLFW_KEY_DELETE) || ImGui::IsKeyPressed(GLFW_KEY_BACKSPACE)) &&
         session.selectedElement() >= 0)
       session.dispatch(DeleteElement{session.selectedElement()});
@@ -267,6 +261,7 @@ double percentile(std::vector<double> v, double q) {
 }  // namespace
 
 void runStudio(Session& session, const WindowOptions& options) {
+  ToolController tools(session);
   if (session.design().domain.kind == Domain::Kind::Mesh)
     throw InvalidInputError(
         "the studio draws plane and photo domains; mesh domains are not supported yet");
@@ -300,7 +295,32 @@ void runStudio(Session& session, const WindowOptions& options) {
   for (int frame = 0;; ++frame) {
     const auto start = std::chrono::steady_clock::now();
     glfwPollEvents();
-    if (glfwWindowShouldClose(window.get()) || ui.quit) break;
+    if (glfwWindowShouldClose(window.get())) {
+      glfwSetWindowShouldClose(window.get(), GLFW_FALSE);
+      ui.quit_requested = true;  // asks first when there are unsaved changes
+    }
+    if (ui.quit) break;
+    if (!ui.open_now.empty()) {
+      const std::string path = std::exchange(ui.open_now, {});
+      try {
+        Session opened = Session::open(path, session.options());
+        Image opened_photo;
+        if (opened.design().domain.kind == Domain::Kind::Mesh)
+          throw InvalidInputError(path + ": the studio draws plane and photo domains only");
+        if (opened.design().domain.kind == Domain::Kind::Image)
+          opened_photo = readImage(opened.design().resolvedPath());
+        session = std::move(opened);
+        photo = std::move(opened_photo);
+        flow.setPhoto(photo);
+        domain = Vec2::Zero();  // refit, new flow texture
+        tools.setTool(Tool::Select);
+        tools.clearLasso();
+        RecentFiles().add(path);
+        ui.notice = "opened " + path;
+      } catch (const Error& e) {
+        ui.notice = std::string("cannot open: ") + e.what();
+      }
+    }
     int w = options.width, h = options.height;
     if (!scripted) glfwGetFramebufferSize(window.get(), &w, &h);
     w = std::max(w, 1);
@@ -333,7 +353,7 @@ void runStudio(Session& session, const WindowOptions& options) {
       io.DisplayFramebufferScale = ImVec2(1, 1);
     }
     ImGui::NewFrame();
-    drawPanels(session, ui);
+    drawPanels(session, tools, ui);
     const Vec2 view_origin(ui.panel_width, ui.menu_height);
     const Vec2 view_size(std::max(1.0, w - view_origin.x()),
                          std::max(1.0, h - view_origin.y() - ui.status_height));
@@ -342,7 +362,11 @@ void runStudio(Session& session, const WindowOptions& options) {
       fitted = true;
       ui.fit_view = false;
     }
-    input.handle(session, view, ui);
+    if (frame == 1 && !options.script.is_null()) {  // the view is fitted: run the script
+      runScript(options.script, session, tools, view, options.script_folder);
+      session.waitIdle();
+    }
+    input.handle(session, tools, view, ui);
     ui.overlay.selected = session.selectedElement();
     ImDrawList& background = *ImGui::GetBackgroundDrawList();
     background.PushClipRect(
@@ -350,6 +374,7 @@ void runStudio(Session& session, const WindowOptions& options) {
         ImVec2(static_cast<float>(view_origin.x() + view_size.x()),
                static_cast<float>(view_origin.y() + view_size.y())));
     drawOverlay(background, view, session.design(), snapshot.get(), ui.overlay);
+    drawToolOverlay(background, view, tools);
     background.PopClipRect();
     ImGui::Render();
 

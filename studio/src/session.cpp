@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "vfd/core/document/design_io.hpp"
+#include "vfd/core/document/edits.hpp"
 #include "vfd/core/utilities/errors.hpp"
 #include "vfd/studio/autosave.hpp"
 
@@ -38,6 +39,27 @@ bool Session::dispatch(const Action& action) {
     message_ = e.what();
     return false;
   }
+}
+
+bool Session::propose(const Edit& edit) {
+  worker_->waitIdle();
+  const auto snapshot = worker_->latest();
+  if (!snapshot || snapshot->revision != revision_ || !snapshot->run) {
+    message_ = "cannot edit: the field of the document is not built" +
+               (snapshot && !snapshot->error.empty() ? " (" + snapshot->error + ")" : "");
+    return false;
+  }
+  // The options runDesign replays the document's edits with, so the edit
+  // that succeeds here succeeds there.
+  ApplyEditsOptions options;
+  options.singularities.threads = options_.threads;
+  const AppliedEdits tried = applyEdit(snapshot->run->designed.field, edit,
+                                       static_cast<int>(design_.edits.size()), options);
+  if (tried.results.empty() || !tried.results[0].ok) {
+    message_ = tried.results.empty() ? "the edit was not applied" : tried.results[0].message;
+    return false;
+  }
+  return dispatch(AddEdit{edit});
 }
 
 void Session::changed(const std::string& text, const std::string& label) {

@@ -4,6 +4,11 @@
 // command fails with one line instead of hanging; bad input is refused before
 // a window opens.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdlib>
@@ -12,6 +17,9 @@
 
 #include "app/cli_runner.hpp"
 #include "studio_fixtures.hpp"
+#include "vfd/core/document/design_io.hpp"
+#include "vfd/core/document/report_io.hpp"
+#include "vfd/core/utilities/errors.hpp"
 #include "vfd/images/image_io.hpp"
 #include "vfd/render/field_picture.hpp"
 
@@ -167,6 +175,157 @@ TEST(StudioCli, BadInputIsRefusedBeforeAWindowOpens) {
   r = runVfd({"studio", (dir / "d.json").string(), "--size", "20x3000"});
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("--size"), std::string::npos) << r.err;
+}
+
+/// Pixels whose whole 3 x 3 neighbourhood has `colour`: the cores of the
+/// filled singularity dots (element boxes and lines are too thin to have any).
+std::vector<Vec2> dotCores(const Image& im, const Rgb& colour) {
+  const float c[3] = {colour.r, colour.g, colour.b};
+  auto same = [&](int x, int y) {
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(im.at(x, y, k) - c[k]) > 10.0f / 255) return false;
+    return true;
+  };
+  std::vector<Vec2> found;
+  for (int y = 1; y + 1 < im.height; ++y)
+    for (int x = 1; x + 1 < im.width; ++x) {
+      bool all = true;
+      for (int dy = -1; dy <= 1 && all; ++dy)
+        for (int dx = -1; dx <= 1 && all; ++dx) all = same(x + dx, y + dy);
+      if (all) found.emplace_back(x, y);
+    }
+  return found;
+}
+
+/// Where the window's 1280 x 800 layout draws document point p of a 512 x 512
+/// plane (the view right of the 330-pixel panel, between the menu and status
+/// bars, 5% margins), within a few pixels.
+Vec2 onScreen(const Vec2& p) {
+  const double top = 21, bottom = 800 - 27;
+  const double scale = 0.9 * (bottom - top) / 512;
+  return Vec2(330 + 0.5 * (950 - scale * 512), top + 0.05 * (bottom - top)) + scale * p;
+}
+
+TEST(StudioCli, AScriptedCancelIsSavedAndShown) {
+  VFD_REQUIRE_DISPLAY();
+  test::TempDir dir("studio_cancel");
+  fs::copy_file(test::studioDesign("plane_topology.json"), dir / "d.json");
+  // Where `vfd design` finds the saddle and the sink.
+  auto r =
+      runVfd({"design", (dir / "d.json").string(), "--report", (dir / "r.json").string(), "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Report report = reportFromJson(nlohmann::json::parse(test::readFile(dir / "r.json")));
+  Vec3 saddle = Vec3::Zero(), sink = Vec3::Zero();
+  for (const Singularity& s : report.topology.singularities) {
+    if (s.type == SingularityType::Saddle) saddle = s.position;
+    if (s.type == SingularityType::Sink) sink = s.position;
+  }
+  // The clicks land a little off the dots, as a hand's would.
+  test::writeFile(dir / "cancel.json",
+                  "[{\"tool\": \"cancel\"}, {\"click\": [" + std::to_string(saddle.x() + 1.5) +
+                      ", " + std::to_string(saddle.y() - 1) + "]}, {\"click\": [" +
+                      std::to_string(sink.x() - 1) + ", " + std::to_string(sink.y() + 1.5) +
+                      "]}, {\"wait\": true}, {\"save_as\": \"out.json\"}]");
+  r = runVfd({"studio", (dir / "d.json").string(), "--script", (dir / "cancel.json").string(),
+              "--screenshot", (dir / "s.png").string(), "--frames", "5", "--no-flow"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The saved document is the original plus the cancel edit naming the two
+  // singularities where the analysis found them.
+  Design expected = loadDesign(dir / "d.json");
+  Edit cancel;
+  cancel.op = Edit::Op::Cancel;
+  cancel.singularities = {saddle, sink};
+  expected.edits.push_back(cancel);
+  const Design saved = loadDesign(dir / "out.json");
+  ASSERT_EQ(saved.edits.size(), 1u);
+  ASSERT_EQ(saved.edits[0].singularities.size(), 2u);
+  // Positions through the report's JSON (17 significant digits) and back.
+  EXPECT_LT((saved.edits[0].singularities[0] - saddle).norm(), 1e-9);
+  EXPECT_LT((saved.edits[0].singularities[1] - sink).norm(), 1e-9);
+  expected.edits[0].singularities = saved.edits[0].singularities;
+  EXPECT_EQ(test::readFile(dir / "out.json"), designToText(expected));
+  // The picture shows the topology after the cancellation: no saddle or sink
+  // dot, the source's and the focus's green dots where they were.
+  const Image shot = readImage(dir / "s.png");
+  ASSERT_EQ(shot.width, 1280);
+  EXPECT_TRUE(dotCores(shot, singularityColor(SingularityType::Saddle)).empty());
+  EXPECT_TRUE(dotCores(shot, singularityColor(SingularityType::Sink)).empty());
+  int near_source = 0, near_focus = 0;
+  for (const Vec2& p : dotCores(shot, singularityColor(SingularityType::Source)))
+    if ((p - onScreen(Vec2(167.2, 247.7))).norm() < 12) ++near_source;
+  // The focus's dot is a green ring round a white core: no 3 x 3 core, so
+  // its green pixels are counted (no green separatrix is left to add any).
+  for (const Vec2& p : pixelsOf(shot, singularityColor(SingularityType::RepellingFocus)))
+    if ((p - onScreen(Vec2(255.1, 420.0))).norm() < 12) ++near_focus;
+  EXPECT_GE(near_source, 9);
+  EXPECT_GE(near_focus, 20);
+}
+
+TEST(StudioCli, AnAutosaveOutlivesAKilledProcess) {
+  VFD_REQUIRE_DISPLAY();
+  test::TempDir dir("studio_kill");
+  fs::copy_file(test::studioDesign("plane_topology.json"), dir / "d.json");
+  const std::string original = test::readFile(dir / "d.json");
+  test::writeFile(dir / "add.json",
+                  R"([{"tool": "add"}, {"type": "source"}, {"click": [100, 100]}])");
+  const fs::path side = dir / ".d.json.autosave.json";
+  // A session that never ends by itself, killed once its change is autosaved.
+  const std::string vfd = VFD_CLI_PATH;
+  std::vector<std::string> args = {vfd,
+                                   "studio",
+                                   (dir / "d.json").string(),
+                                   "--script",
+                                   (dir / "add.json").string(),
+                                   "--screenshot",
+                                   (dir / "never.png").string(),
+                                   "--frames",
+                                   "100000"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, vfd.c_str(), nullptr, nullptr, argv.data(), environ), 0);
+  bool saved = false;
+  for (int k = 0; k < 400 && !saved; ++k) {
+    usleep(50000);
+    std::error_code ec;
+    if (fs::exists(side, ec)) {
+      try {
+        saved = loadDesign(side).elements.size() == 6;
+      } catch (const Error&) {  // (written atomically: never half a file)
+      }
+    }
+  }
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(saved) << "no autosave with the added source within 20 s";
+  EXPECT_EQ(test::readFile(dir / "d.json"), original);  // the document itself is untouched
+  // The next session restores it; saving writes it to the document.
+  test::writeFile(dir / "save.json", R"([{"save": true}])");
+  auto r = runVfd({"studio", (dir / "d.json").string(), "--restore-autosave", "yes", "--script",
+                   (dir / "save.json").string(), "--screenshot", (dir / "s.png").string(),
+                   "--frames", "2"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  Design expected = loadDesign(test::studioDesign("plane_topology.json"));
+  Element source;
+  source.type = ElementType::Source;
+  const Design restored = loadDesign(dir / "d.json");
+  ASSERT_EQ(restored.elements.size(), 6u);
+  // The click went through the view's projection: (100, 100) within 1e-9.
+  EXPECT_LT((restored.elements[5].at - Vec3(100, 100, 0)).norm(), 1e-9);
+  source.at = restored.elements[5].at;
+  expected.elements.push_back(source);
+  EXPECT_EQ(test::readFile(dir / "d.json"), designToText(expected));
+  EXPECT_FALSE(fs::exists(side));
+  // --restore-autosave no discards a leftover autosave and keeps the document.
+  const std::string kept = test::readFile(dir / "d.json");
+  test::writeFile(side, original);
+  r = runVfd({"studio", (dir / "d.json").string(), "--restore-autosave", "no", "--screenshot",
+              (dir / "s.png").string(), "--frames", "2"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(test::readFile(dir / "d.json"), kept);
+  EXPECT_FALSE(fs::exists(side));
 }
 
 }  // namespace

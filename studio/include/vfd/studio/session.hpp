@@ -39,6 +39,11 @@ class Session {
   /// A drag or slider movement: the dispatches between begin and end are one
   /// undo step.
   void beginGesture() { history_.beginGesture(); }
+  /// A topological edit (paper §5): tried on the analysed field of the
+  /// current document first (waiting for that analysis), and appended to the
+  /// document only when it succeeds. Returns false when it fails; message()
+  /// then holds the core's reason ("edits[2] (cancel): ...") and nothing changed.
+  bool propose(const Edit& edit);
   void endGesture() { history_.endGesture(); }
 
   bool canUndo() const { return history_.canUndo(); }
@@ -66,6 +71,7 @@ class Session {
   void saveAs(const std::filesystem::path& file);
 
   const Design& design() const { return design_; }
+  const SessionOptions& options() const { return options_; }
   /// The canonical text of the current document (designToText).
   const std::string& text() const { return history_.current(); }
   const History& history() const { return history_; }

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include "vfd/studio/session.hpp"
 
 namespace vfd::studio {
@@ -25,6 +27,10 @@ struct WindowOptions {
   /// Print the frame statistics on stdout when the window closes:
   /// "frames N, median frame X ms, p95 Y ms, Z fps".
   bool stats = false;
+  /// Steps to run once the view is laid out (script.hpp; null: none), and
+  /// the folder their relative paths resolve against.
+  nlohmann::json script;
+  std::filesystem::path script_folder;
 };
 
 /// Opens the window on the session and runs until it is closed (or, with a
