@@ -68,6 +68,8 @@ DesignedField buildField(const Design& design, const DesignRunOptions& options) 
     const ImageFileSpec spec = readImageSpec(photo);
     return Vec2(spec.width, spec.height);
   };
+  if (options.domain_mesh && design.domain.kind != Domain::Kind::Mesh)
+    return buildPlanarDesignField(design, options.domain_mesh, options.domain_size, field_options);
   return buildDesignField(design, field_options);
 }
 

@@ -3,6 +3,7 @@
 // validate the document, build its domain (and, as the modules land, the
 // field, its edits and its analysis), then write the requested outputs.
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,12 @@ struct DesignRunOptions {
   /// Analyse the edited field (the report's topology); commands that only
   /// consume the field (vfd hatch) skip it.
   bool analyze = true;
+  /// Plane/image domains: the domain mesh and size (DesignedField::mesh and
+  /// ::size) of an earlier run of a design with the same domain. The field is
+  /// built on it instead of on a new grid, with the same result (the grid
+  /// depends on the domain only); the studio reuses it on every drag.
+  std::shared_ptr<const Mesh> domain_mesh;
+  Vec2 domain_size = Vec2::Zero();
 };
 
 struct DesignRun {

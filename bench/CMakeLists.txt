@@ -81,3 +81,9 @@ if(TARGET vfd_texsynth AND TARGET vfd)
   target_compile_definitions(vfd_bench_texsynth PRIVATE VFD_CLI_PATH="$<TARGET_FILE:vfd>")
   add_dependencies(vfd_bench_texsynth vfd)
 endif()
+
+# The studio's drag latency (issue 15); bench/studio_fps.sh measures its frame rate.
+if(TARGET vfd_studio)
+  vfd_benchmark(vfd_bench_studio bench_studio.cpp)
+  target_link_libraries(vfd_bench_studio PRIVATE vfd_studio)
+endif()

@@ -13,6 +13,12 @@ namespace vfd::studio {
 
 namespace {
 
+bool sameDomain(const Design& a, const Design& b) {
+  return a.domain.kind == b.domain.kind && a.domain.size == b.domain.size &&
+         a.domain.resolution == b.domain.resolution && a.domain.subdivide == b.domain.subdivide &&
+         a.resolvedPath() == b.resolvedPath();
+}
+
 void sampleFlowGrid(Snapshot& s, int threads) {
   const cli::DesignRun& run = *s.run;
   if (run.design.domain.kind == Domain::Kind::Mesh) return;
@@ -71,6 +77,7 @@ bool AnalysisWorker::busy() const {
 }
 
 void AnalysisWorker::loop() {
+  std::shared_ptr<const cli::DesignRun> previous;  // its domain mesh is reused
   for (;;) {
     Request request;
     {
@@ -87,9 +94,20 @@ void AnalysisWorker::loop() {
     try {
       cli::DesignRunOptions options;
       options.threads = threads_;
+      // A drag changes elements, not the domain: keep its grid.
+      if (previous && sameDomain(previous->design, request.design) &&
+          request.design.domain.kind != Domain::Kind::Mesh) {
+        options.domain_mesh = previous->designed.mesh;
+        options.domain_size = previous->designed.size;
+      }
       snapshot->run = std::make_shared<const cli::DesignRun>(
           cli::runDesign(request.design, request.file, options));
+      const auto grid_start = std::chrono::steady_clock::now();
       sampleFlowGrid(*snapshot, threads_);
+      previous = snapshot->run;
+      snapshot->grid_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - grid_start)
+              .count();
     } catch (const std::exception& e) {
       snapshot->error = e.what();
     }

@@ -29,12 +29,15 @@ struct Snapshot {
   std::string error;
   /// Plane/image domains: the edited field sampled on a grid over the domain
   /// (longer side kFlowGridSize, the domain's aspect), what the flow view
-  /// advects along; and the median length of its valid vectors.
+  /// advects along (interpolated by the GPU); and the median length of its
+  /// valid vectors.
   FieldGrid grid;
   double grid_median = 0.0;
-  /// Wall time of the computation in milliseconds.
+  /// Wall time of the computation in milliseconds: all of it, and the share
+  /// of the flow grid's sampling.
   double ms = 0.0;
-  static constexpr int kFlowGridSize = 512;
+  double grid_ms = 0.0;
+  static constexpr int kFlowGridSize = 256;
 };
 
 class AnalysisWorker {
