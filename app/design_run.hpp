@@ -50,7 +50,7 @@ struct DesignRunOptions {
   /// ::size) of an earlier run of a design with the same domain. The field is
   /// built on it instead of on a new grid, with the same result (the grid
   /// depends on the domain only); the studio reuses it on every drag.
-  std::shared_ptr<const Mesh> domain_mesh;
+  std::shared_ptr<const Mesh> domain_mesh = nullptr;
   Vec2 domain_size = Vec2::Zero();
 };
 
