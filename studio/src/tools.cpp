@@ -30,7 +30,10 @@ const char* toString(Tool tool) {
 }
 
 void ToolController::setTool(Tool tool) {
-  if (down_) pointerUp(start_pixel_, PlaneView());
+  // A gesture under way ends where it is (nothing more is dispatched).
+  if (dragged_ >= 0) session_->endGesture();
+  down_ = false;
+  dragged_ = -1;
   tool_ = tool;
   picked_.clear();
   moving_.reset();

@@ -116,6 +116,19 @@ TEST_F(ToolsTest, DraggingOffThePlaneIsRefusedAndKeepsTheLastGoodPosition) {
   EXPECT_EQ(session->history().size(), 2u);
 }
 
+TEST_F(ToolsTest, SwitchingToolsMidDragEndsTheDragWhereItIs) {
+  tools->setTool(Tool::Select);
+  tools->pointerDown(px(150, 250), view);
+  tools->pointerMove(px(120, 250), view);
+  tools->setTool(Tool::Add);  // e.g. a key while the button is down
+  tools->pointerMove(px(60, 250), view);
+  tools->pointerUp(px(60, 250), view);  // no add either: the press belonged to the drag
+  EXPECT_NEAR(session->design().elements[0].at.x(), 120, 1e-9);
+  EXPECT_EQ(session->design().elements.size(), 5u);
+  EXPECT_EQ(session->history().size(), 2u);
+  EXPECT_FALSE(session->history().inGesture());
+}
+
 TEST_F(ToolsTest, ClickingTwoSingularitiesCancelsThem) {
   const Vec3 saddle = singularity(SingularityType::Saddle);
   const Vec3 sink = singularity(SingularityType::Sink);
