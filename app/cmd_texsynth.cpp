@@ -36,6 +36,7 @@ struct TexsynthArgs {
   int points = 100000;
   int neighborhood = 7;
   int passes = 2;
+  int coherence_set = 2;
   bool exact = false;
 };
 
@@ -137,6 +138,7 @@ void runSurfaceTexsynth(const TexsynthArgs& a, const CommonOptions& common, Desi
   o.neighborhood = a.neighborhood;
   o.passes = a.passes;
   o.exact = a.exact;
+  o.coherence_set = a.coherence_set;
   o.seed = common.seed;
   o.threads = common.threads;
   if (o.neighborhood < 3 || o.neighborhood > 15 || o.neighborhood % 2 == 0)
@@ -207,7 +209,7 @@ void runSurfaceTexsynth(const TexsynthArgs& a, const CommonOptions& common, Desi
                         {"levels", result.levels},
                         {"neighborhood", o.neighborhood},
                         {"passes", o.passes},
-                        {"search", o.exact ? "exact" : "coherent"},
+                        {"search", o.exact ? "exact" : "k-coherence"},
                         {"seed", o.seed},
                         {"mean_neighborhood_error", result.mean_error},
                         {"milliseconds", ms}};
@@ -216,7 +218,7 @@ void runSurfaceTexsynth(const TexsynthArgs& a, const CommonOptions& common, Desi
   if (!common.quiet) {
     std::cout << a.exemplar.filename().string() << " -> " << mesh.numVertices() << " vertices of "
               << design.resolvedPath().filename().string() << ", " << result.levels << " levels, "
-              << (o.exact ? "exact" : "coherent") << " search: mean neighbourhood error "
+              << (o.exact ? "exact" : "k-coherence") << " search: mean neighbourhood error "
               << result.mean_error << " (" << static_cast<long long>(ms) << " ms)\n";
     for (const auto& w : run.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   }
@@ -270,6 +272,7 @@ void runTexsynth(const TexsynthArgs& a, const CommonOptions& common) {
   o.neighborhood = a.neighborhood;
   o.passes = a.passes;
   o.exact = a.exact;
+  o.coherence_set = a.coherence_set;
   o.seed = common.seed;
   o.threads = common.threads;
   // Option checks (before the design's field is built).
@@ -330,7 +333,7 @@ void runTexsynth(const TexsynthArgs& a, const CommonOptions& common) {
                         {"levels", result.levels},
                         {"neighborhood", o.neighborhood},
                         {"passes", o.passes},
-                        {"search", o.exact ? "exact" : "coherent"},
+                        {"search", o.exact ? "exact" : "k-coherence"},
                         {"seed", o.seed},
                         {"mean_neighborhood_error", result.mean_error},
                         {"milliseconds", ms}};
@@ -338,7 +341,7 @@ void runTexsynth(const TexsynthArgs& a, const CommonOptions& common) {
   }
   if (!common.quiet)
     std::cout << a.exemplar.filename().string() << " -> " << W << "x" << H << ", " << result.levels
-              << " levels, " << (o.exact ? "exact" : "coherent")
+              << " levels, " << (o.exact ? "exact" : "k-coherence")
               << " search: mean neighbourhood error " << result.mean_error << " ("
               << static_cast<long long>(ms) << " ms)\n";
 }
@@ -373,8 +376,12 @@ Action setupTexsynth(CLI::App& sub, const CommonOptions& common) {
   sub.add_option("--neighborhood", a->neighborhood, "Neighbourhood side K (odd, 3 to 15)")
       ->capture_default_str();
   sub.add_option("--passes", a->passes, "Correction passes per level")->capture_default_str();
+  sub.add_option("--coherence-set", a->coherence_set,
+                 "k-coherence set size (Tong et al. 2002) of the fast search, with a kd-tree "
+                 "fallback over PCA-reduced neighbourhoods; 0: plain coherence (faster)")
+      ->capture_default_str();
   sub.add_flag("--exact", a->exact,
-               "Exhaustive neighbourhood search (the reference; slow) instead of coherent "
+               "Exhaustive neighbourhood search (the reference; slow) instead of k-coherence "
                "candidates");
   sub.add_option("--uv", a->uv,
                  "Write for each output pixel the exemplar coordinate its colour came from "

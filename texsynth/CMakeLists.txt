@@ -4,6 +4,7 @@
 # points, neighbourhoods laid out in each tangent plane along the field).
 add_library(vfd_texsynth
   src/exemplar_pyramid.cpp
+  src/neighbourhood_index.cpp
   src/planar_synthesis.cpp
   src/stripe_exemplar.cpp
   src/surface_hierarchy.cpp

@@ -71,7 +71,7 @@ TEST(TexsynthCli, UniformDesignTurnsTheStripes) {
   EXPECT_LT(orientationErrorDegrees(got, a), 5.0);
   const json rep = json::parse(readFile(dir / "r.json"));
   EXPECT_EQ(rep["size"], json({128, 128}));
-  EXPECT_EQ(rep["search"], "coherent");
+  EXPECT_EQ(rep["search"], "k-coherence");
   EXPECT_GT(rep["mean_neighborhood_error"].get<double>(), 0);
 }
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <vector>
 
@@ -90,11 +91,17 @@ TEST(PlanarSynthesis, FastSearchErrorWithin1_3xOfExact) {
   PlanarSynthesisOptions o;
   o.seed = 11;
   const PlanarSynthesis fast = synthesizePlanar(ex, f, o);
+  o.coherence_set = 0;  // plain coherence: no k-coherence sets, no kd-tree
+  const PlanarSynthesis plain = synthesizePlanar(ex, f, o);
   o.exact = true;
   const PlanarSynthesis exact = synthesizePlanar(ex, f, o);
   ASSERT_GT(exact.mean_error, 0);
   EXPECT_LE(fast.mean_error, 1.3 * exact.mean_error)
       << "fast " << fast.mean_error << " exact " << exact.mean_error;
+  // The k-coherence sets and the kd-tree fallback only add candidates.
+  EXPECT_LE(fast.mean_error, plain.mean_error);
+  std::printf("mean neighbourhood error: k-coherence %.6f, coherence %.6f, exact %.6f\n",
+              fast.mean_error, plain.mean_error, exact.mean_error);
   RecordProperty("fast_error", std::to_string(fast.mean_error));
   RecordProperty("exact_error", std::to_string(exact.mean_error));
 }

@@ -242,6 +242,25 @@ TEST(SurfaceSynthesis, SameSeedSameResultForAnyThreads) {
   EXPECT_NE(texsynth::synthesizeSurface(stripes(), f, o).coords, runs[0]);
 }
 
+TEST(SurfaceSynthesis, FastSearchErrorWithin1_3xOfExact) {
+  auto m = std::make_shared<const Mesh>(makeIcosphere(1.0, 2));
+  const VectorField f = fieldOf(m, [](const Vec3& p) { return Vec3(-p.y(), p.x(), 0); });
+  SurfaceSynthesisOptions o;
+  o.levels = 2;
+  o.points = 2500;
+  o.seed = 3;
+  const SurfaceSynthesis fast = texsynth::synthesizeSurface(stripes(), f, o);
+  o.coherence_set = 0;
+  const SurfaceSynthesis plain = texsynth::synthesizeSurface(stripes(), f, o);
+  o.exact = true;
+  const SurfaceSynthesis exact = texsynth::synthesizeSurface(stripes(), f, o);
+  ASSERT_EQ(fast.coords.size(), exact.coords.size());
+  ASSERT_GT(exact.mean_error, 0);
+  EXPECT_LE(fast.mean_error, 1.3 * exact.mean_error);
+  std::printf("surface mean neighbourhood error: k-coherence %.6f, coherence %.6f, exact %.6f\n",
+              fast.mean_error, plain.mean_error, exact.mean_error);
+}
+
 TEST(SurfaceSynthesis, ColoursAreTheExemplarsAtTheCoordinates) {
   auto m = std::make_shared<const Mesh>(makeIcosphere(1.0, 2));
   const VectorField f = fieldOf(m, [](const Vec3& p) { return Vec3(-p.y(), p.x(), 0); });

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include "exemplar_pyramid.hpp"
+#include "neighbourhood_index.hpp"
 #include "vfd/core/utilities/errors.hpp"
 #include "vfd/core/utilities/parallel.hpp"
 
@@ -64,6 +66,9 @@ class LevelSolver {
     lo_y_ = r_;
     hi_y_ = ex.h - 1 - r_;
     colour_.assign(static_cast<size_t>(w) * h * ex.c, 0.f);
+    if (!o.exact && o.coherence_set > 0)
+      index_ = std::make_unique<detail::NeighbourhoodIndex>(ex, o.neighborhood, o.pca_dimensions,
+                                                            o.coherence_set, o.threads);
   }
 
   ExemplarCoord clampCoord(int x, int y) const {
@@ -168,7 +173,7 @@ class LevelSolver {
           rows, o_.threads,
           [&](long long r0, long long r1, int) {
             std::vector<float> n(k2c);
-            std::vector<ExemplarCoord> cand;
+            std::vector<ExemplarCoord> seen;
             for (long long rr = r0; rr < r1; ++rr) {
               const int y = static_cast<int>(2 * rr + oy);
               for (int x = ox; x < w_; x += 2) {
@@ -189,6 +194,7 @@ class LevelSolver {
                     for (int qx = lo_x_; qx <= hi_x_; ++qx) tryq({qx, qy});
                 } else {
                   const Frame& f = frames_[i];
+                  seen.clear();
                   for (int dy = -1; dy <= 1; ++dy)
                     for (int dx = -1; dx <= 1; ++dx) {
                       if (dx == 0 && dy == 0) continue;
@@ -201,8 +207,12 @@ class LevelSolver {
                       // 2001); clamping would copy the border into runs.
                       const int qx = sn.x - static_cast<int>(std::lround(ex));
                       const int qy = sn.y - static_cast<int>(std::lround(ey));
-                      if (qx >= lo_x_ && qx <= hi_x_ && qy >= lo_y_ && qy <= hi_y_) tryq({qx, qy});
+                      if (qx < lo_x_ || qx > hi_x_ || qy < lo_y_ || qy > hi_y_) continue;
+                      detail::tryCoherent(index_.get(), {qx, qy}, seen, tryq);
                     }
+                  // The non-coherent fallback: the nearest exemplar neighbourhood in
+                  // PCA space (kd-tree).
+                  if (index_) tryq(index_->nearest(n.data()));
                   for (int k = 0; k < o_.random_candidates; ++k) {
                     const std::uint64_t h = hashOf(o_.seed, level_, pass * 4 + sub, i, k + 1);
                     tryq({lo_x_ + static_cast<int>(h % static_cast<unsigned>(hi_x_ - lo_x_ + 1)),
@@ -254,6 +264,7 @@ class LevelSolver {
   int pw_, ph_;
   int lo_x_ = 0, hi_x_ = 0, lo_y_ = 0, hi_y_ = 0;
   std::vector<float> colour_;
+  std::unique_ptr<detail::NeighbourhoodIndex> index_;
 };
 
 }  // namespace
@@ -264,6 +275,10 @@ PlanarSynthesis synthesizePlanar(const Image& exemplar, const FieldGrid& field,
   if (K < 3 || K > 15 || K % 2 == 0)
     throw InvalidInputError("--neighborhood must be odd, 3 to 15 (got " + std::to_string(K) + ")");
   if (o.passes < 1 || o.passes > 16) throw InvalidInputError("passes must be 1 to 16");
+  if (o.coherence_set < 0 || o.coherence_set > 32)
+    throw InvalidInputError("coherence set size must be 0 to 32");
+  if (o.pca_dimensions < 1 || o.pca_dimensions > 64)
+    throw InvalidInputError("PCA dimensions must be 1 to 64");
   if (o.random_candidates < 0 || o.random_candidates > 64)
     throw InvalidInputError("random candidates must be 0 to 64");
   if (exemplar.channels < 1 || exemplar.channels > 4)

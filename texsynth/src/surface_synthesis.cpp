@@ -4,9 +4,11 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include "exemplar_pyramid.hpp"
+#include "neighbourhood_index.hpp"
 #include "vfd/core/utilities/errors.hpp"
 #include "vfd/core/utilities/parallel.hpp"
 #include "vfd/texsynth/surface_hierarchy.hpp"
@@ -60,6 +62,9 @@ class SurfaceLevelSolver {
     buildNeighbours();
     colour_.assign(static_cast<size_t>(n_) * ex_.c, 0.f);
     known_.assign(n_, 0);
+    if (!exhaustive && o.coherence_set > 0)
+      index_ = std::make_unique<detail::NeighbourhoodIndex>(ex, o.neighborhood, o.pca_dimensions,
+                                                            o.coherence_set, o.threads);
   }
 
   int numVertices() const { return n_; }
@@ -260,12 +265,19 @@ class SurfaceLevelSolver {
         for (int qx = lo_x_; qx <= hi_x_; ++qx) tryq({qx, qy});
       return best;
     }
+    std::vector<ExemplarCoord> seen;
+    seen.reserve(16);
     for (int k = nb_start_[v]; k < nb_start_[v + 1]; ++k) {
       const Neighbour& nb = nb_[k];
       const ExemplarCoord sn = old[nb.vertex];
       const int qx = sn.x - nb.ex, qy = sn.y - nb.ey;
-      if (qx >= lo_x_ && qx <= hi_x_ && qy >= lo_y_ && qy <= hi_y_) tryq({qx, qy});
+      if (qx < lo_x_ || qx > hi_x_ || qy < lo_y_ || qy > hi_y_) continue;
+      detail::tryCoherent(index_.get(), {qx, qy}, seen, tryq);
     }
+    // The non-coherent fallback (kd-tree over PCA-reduced neighbourhoods), when
+    // the whole neighbourhood is known.
+    if (index_ && std::all_of(mask, mask + fine_count_, [](char m) { return m != 0; }))
+      tryq(index_->nearest(buf));
     for (int k = 0; k < o_.random_candidates; ++k) tryq(randomCoord(pass, v, k + 1));
     return best;
   }
@@ -379,6 +391,7 @@ class SurfaceLevelSolver {
   std::vector<Neighbour> nb_;
   std::vector<float> colour_;
   std::vector<char> known_;
+  std::unique_ptr<detail::NeighbourhoodIndex> index_;
 };
 
 }  // namespace
@@ -389,6 +402,10 @@ SurfaceSynthesis synthesizeSurface(const Image& exemplar, const VectorField& fie
   if (K < 3 || K > 15 || K % 2 == 0)
     throw InvalidInputError("--neighborhood must be odd, 3 to 15 (got " + std::to_string(K) + ")");
   if (o.passes < 0 || o.passes > 16) throw InvalidInputError("passes must be 0 to 16");
+  if (o.coherence_set < 0 || o.coherence_set > 32)
+    throw InvalidInputError("coherence set size must be 0 to 32");
+  if (o.pca_dimensions < 1 || o.pca_dimensions > 64)
+    throw InvalidInputError("PCA dimensions must be 1 to 64");
   if (o.random_candidates < 0 || o.random_candidates > 64)
     throw InvalidInputError("random candidates must be 0 to 64");
   if (o.levels < 1 || o.levels > 6) throw InvalidInputError("--levels must be 1 to 6");

@@ -11,8 +11,10 @@
 // and takes the best. The exemplar's x axis follows the field.
 //
 // Search: the fast mode tries the coherent candidates of the 3 x 3 neighbours
-// (the coordinate a neighbour's source implies for this pixel), the current
-// coordinate and a few random ones; --exact tries every exemplar coordinate.
+// (the coordinate a neighbour's source implies for this pixel) with their
+// k-coherence sets, the nearest exemplar neighbourhood from a kd-tree over
+// PCA-reduced neighbourhoods, the current coordinate and a few random ones;
+// --exact tries every exemplar coordinate.
 //
 // Determinism: each correction pass runs in four sub-passes (the pixels of
 // one 2 x 2 parity class each), reading the state at the sub-pass start and
@@ -35,6 +37,14 @@ struct PlanarSynthesisOptions {
   int neighborhood = 7;
   /// Correction passes per level.
   int passes = 2;
+  /// k-coherence (Tong et al. 2002): each coherent candidate also brings the
+  /// `coherence_set` exemplar pixels whose neighbourhoods are most like its
+  /// own, and the pixel's own neighbourhood is looked up in a kd-tree over
+  /// PCA-reduced exemplar neighbourhoods (the non-coherent fallback). 0: plain
+  /// coherence (Ashikhmin 2001).
+  int coherence_set = 2;
+  /// PCA dimensions of the kd-tree and the k-coherence sets.
+  int pca_dimensions = 12;
   /// Random candidates per pixel and pass in the fast search.
   int random_candidates = 3;
   /// Try every exemplar coordinate (the reference, slow).

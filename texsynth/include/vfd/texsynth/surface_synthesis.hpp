@@ -27,8 +27,11 @@
 //
 // Search: on the coarsest level every exemplar coordinate (the exemplar is
 // small there). Finer levels: the coherent candidates of the 1-ring (the
-// coordinate each neighbour's source implies for this point), the point's
-// current coordinate and a few random ones; `exact` tries every coordinate.
+// coordinate each neighbour's source implies for this point) with their
+// k-coherence sets (Tong et al. 2002), the nearest exemplar neighbourhood in a
+// kd-tree over PCA-reduced neighbourhoods (once the whole neighbourhood is
+// known), the point's current coordinate and a few random ones; `exact` tries
+// every coordinate.
 //
 // Determinism: a band or pass reads the state at its start, random numbers are
 // hashes of (seed, level, pass, point), so the result does not depend on the
@@ -54,6 +57,10 @@ struct SurfaceSynthesisOptions {
   int neighborhood = 7;
   /// Refinement passes per level after the sweep.
   int passes = 2;
+  /// k-coherence set size and PCA dimensions of the kd-tree fallback, as in
+  /// PlanarSynthesisOptions (0: plain coherence).
+  int coherence_set = 2;
+  int pca_dimensions = 12;
   /// Random candidates per point and pass in the fast search.
   int random_candidates = 3;
   /// Try every exemplar coordinate on every level (the reference, slow).
