@@ -149,8 +149,8 @@ std::vector<GalleryItem> texsynthBunnyStep(const DemoContext& ctx) {
   return {{"Stripes on the bunny: a sink at the tail, then moved", d.str(), files}};
 }
 
-[[maybe_unused]] const bool demo_registered = registerDemoStep({"texsynth", 30, texsynthStep});
-[[maybe_unused]] const bool bunny_registered =
+[[maybe_unused]] const bool texsynth_registered = registerDemoStep({"texsynth", 30, texsynthStep});
+[[maybe_unused]] const bool texsynth_bunny_registered =
     registerDemoStep({"texsynth_bunny", 31, texsynthBunnyStep});
 
 }  // namespace
