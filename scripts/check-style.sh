@@ -2,7 +2,8 @@
 # The style check CI runs (docs/style.md): clang-format on every tracked C++ file, and
 # clang-tidy's readability-identifier-naming check (.clang-tidy) on the project's code, every
 # header and the sources that need the parser (scripts/style_units.py says which and why).
-# Needs a configured tree only (cmake, no build): compile_commands.json gives the flags.
+# Needs a configured tree only (cmake, no build): compile_commands.json gives the flags. It is
+# configured without the unity build (VFD_UNITY=OFF): clang-tidy checks sources, not batches.
 #
 # usage: scripts/check-style.sh [--format-only | --naming-only]
 #   VFD_STYLE_JOBS   parallel clang-tidy processes (default: nproc)
@@ -35,7 +36,7 @@ fi
 
 start=$(date +%s)
 build="${VFD_STYLE_BUILD:-build-style}"
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DVFD_BUILD_TESTS=ON -DVFD_BUILD_BENCH=ON \
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DVFD_BUILD_TESTS=ON -DVFD_BUILD_BENCH=ON -DVFD_UNITY=OFF \
   -DCMAKE_EXPORT_COMPILE_COMMANDS=ON >/dev/null
 units="$build/style-units"
 rm -rf "$units"; mkdir -p "$units"
