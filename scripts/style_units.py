@@ -8,7 +8,8 @@ the check's walk over all their declarations), so the check parses only what it 
   flags of their nearest source, which includes all the headers of the group;
 * each source that defines a type (its members need the parser) or declares something at
   namespace scope that the text scan below does not clear: a function whose name is not
-  camelBack, a constexpr variable without the k prefix, a namespace that is not lower_case.
+  camelBack, a constexpr variable without the k prefix, a namespace that is not lower_case;
+  such sources go to clang-tidy in batches of up to eight that share compile flags.
 
 The sources left out declare only camelBack functions and define what their headers declare,
 which the header units check.
@@ -87,6 +88,27 @@ def main(root, build, units):
     def flags(e):  # the compile command without its source and output
         return ' '.join(a for a in arguments(e) if a != e['file'] and not a.endswith('.o'))
 
+    # The sources that need the parser, in batches of up to eight that share compile flags: a
+    # target's sources compile as one unit (docs/style.md), and a batch parses the third-party
+    # headers once instead of once per source (they are most of a unit's seconds).
+    sources = len(chosen)
+    batches = {}
+    for e in chosen:
+        batches.setdefault(flags(e), []).append(e)
+    chosen = []
+    for key, members in sorted(batches.items()):
+        for j in range(0, len(members), 8):
+            part = members[j:j + 8]
+            if len(part) == 1:
+                chosen.append(part[0])
+                continue
+            e = part[0]
+            unit = os.path.join(os.path.abspath(units), 'sources_%03d.cpp' % len(chosen))
+            with open(unit, 'w') as f:
+                f.write(''.join('#include "%s"\n' % m['file'] for m in part))
+            chosen.append({'directory': e['directory'], 'file': unit,
+                           'command': ' '.join(unit if a == e['file'] else a for a in arguments(e))})
+
     groups, first = {}, {}
     for header in headers:
         e = nearest(header)
@@ -102,7 +124,7 @@ def main(root, build, units):
         chosen.append({'directory': e['directory'], 'file': unit,
                        'command': ' '.join(unit if a == e['file'] else a for a in arguments(e))})
     json.dump(chosen, open(os.path.join(units, 'compile_commands.json'), 'w'), indent=1)
-    print(len(chosen) - len(groups), len(groups), len(project))
+    print(sources, len(groups), len(project))
 
 
 if __name__ == '__main__':
