@@ -38,9 +38,13 @@ start=$(date +%s)
 build="${VFD_STYLE_BUILD:-build-style}"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DVFD_BUILD_TESTS=ON -DVFD_BUILD_BENCH=ON -DVFD_UNITY=OFF \
   -DCMAKE_EXPORT_COMPILE_COMMANDS=ON >/dev/null
+# The same tree as a unity build, configured only for its batch lists: the sources that need
+# the parser go to clang-tidy in the batches CI's build compiles them in.
+cmake -S . -B "$build-unity" -DCMAKE_BUILD_TYPE=Release -DVFD_BUILD_TESTS=ON -DVFD_BUILD_BENCH=ON \
+  -DVFD_UNITY=ON >/dev/null
 units="$build/style-units"
 rm -rf "$units"; mkdir -p "$units"
-read -r nsrc nhdr nall < <(python3 scripts/style_units.py "$root" "$build" "$units")
+read -r nsrc nhdr nall < <(python3 scripts/style_units.py "$root" "$build" "$units" "$build-unity")
 
 python3 -c "import json,sys; [print(e['file']) for e in json.load(open(sys.argv[1]))]" \
     "$units/compile_commands.json" |

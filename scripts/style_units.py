@@ -9,7 +9,7 @@ the check's walk over all their declarations), so the check parses only what it 
 * each source that defines a type (its members need the parser) or declares something at
   namespace scope that the text scan below does not clear: a function whose name is not
   camelBack, a constexpr variable without the k prefix, a namespace that is not lower_case;
-  such sources go to clang-tidy in batches of up to eight that share compile flags.
+  such sources go to clang-tidy grouped as the unity build batches them (UNITY_DIR).
 
 The sources left out declare only camelBack functions and define what their headers declare,
 which the header units check.
@@ -18,7 +18,7 @@ With VFD_STYLE_ONLY naming a file that lists paths (relative to ROOT, one per li
 listed sources that need the parser and the header groups holding a listed header are chosen:
 the integrator's landing checks what a change touched, CI checks everything.
 
-usage: style_units.py ROOT BUILD_DIR UNITS_DIR   (writes UNITS_DIR/compile_commands.json)
+usage: style_units.py ROOT BUILD_DIR UNITS_DIR [UNITY_DIR]   (writes UNITS_DIR/compile_commands.json)
 """
 import json
 import os
@@ -67,7 +67,7 @@ def reasons(text):
     return found
 
 
-def main(root, build, units):
+def main(root, build, units, unity=None):
     db = json.load(open(os.path.join(build, 'compile_commands.json')))
     project = [e for e in db if e['file'].startswith(root + '/')]
     headers = subprocess.run(['git', 'ls-files', '*.hpp', '*.h'], capture_output=True, text=True,
@@ -88,13 +88,23 @@ def main(root, build, units):
     def flags(e):  # the compile command without its source and output
         return ' '.join(a for a in arguments(e) if a != e['file'] and not a.endswith('.o'))
 
-    # The sources that need the parser, in batches of up to eight that share compile flags: a
-    # target's sources compile as one unit (docs/style.md), and a batch parses the third-party
-    # headers once instead of once per source (they are most of a unit's seconds).
+    # The sources that need the parser, grouped as the unity build batches them (UNITY_DIR: a
+    # tree configured with VFD_UNITY=ON; its Unity/unity_*_cxx.cxx files list each batch): those
+    # sources compile together in CI's build, and a group parses the third-party headers once
+    # instead of once per source (they are most of a unit's seconds). Without UNITY_DIR, one
+    # unit per source.
+    unity_batch = {}
+    if unity:
+        for dirpath, _, names in os.walk(unity):
+            for name in names:
+                if re.match(r'unity_\d+_cxx\.cxx$', name) and os.path.basename(dirpath) == 'Unity':
+                    batch = os.path.join(dirpath, name)
+                    for member in re.findall(r'#include "([^"]+)"', open(batch).read()):
+                        unity_batch[os.path.normpath(member)] = batch
     sources = len(chosen)
     batches = {}
     for e in chosen:
-        batches.setdefault(flags(e), []).append(e)
+        batches.setdefault(unity_batch.get(os.path.normpath(e['file']), e['file']), []).append(e)
     chosen = []
     for key, members in sorted(batches.items()):
         for j in range(0, len(members), 8):
