@@ -11,10 +11,12 @@ mode="${1:-demo}"
 # lists its command-line tools (iconvert, oiiotool, ...) as imported targets and
 # find_package(OpenImageIO) fails when they are absent, yet libopenimageio-dev
 # does not depend on the package that ships them.
+# libopengl-dev: libOpenGL.so, CMake's OpenGL::OpenGL (the studio links it); libgl-dev
+# and libglfw3-dev do not bring it, and a clean root lacks it.
 packages=(build-essential cmake pkg-config libeigen3-dev nlohmann-json3-dev libcli11-dev
           libopencv-dev libopenimageio-dev openimageio-tools libpng-dev libjpeg-dev
           libgtest-dev libgmock-dev libbenchmark-dev libglfw3-dev libimgui-dev libgl-dev
-          xvfb xauth python3 python3-jsonschema libsuitesparse-dev clang-format clang-tidy
+          libopengl-dev xvfb xauth python3 python3-jsonschema libsuitesparse-dev clang-format clang-tidy
           libopenblas-dev libstb-dev fonts-dejavu-core)
 missing=()
 for p in "${packages[@]}"; do

@@ -36,7 +36,7 @@ set(VFD_IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
 if(NOT (glfw3_FOUND AND OpenGL_OpenGL_FOUND AND IMGUI_FOUND
         AND EXISTS ${VFD_IMGUI_BACKENDS}/imgui_impl_glfw.cpp))
   message(WARNING "GLFW, OpenGL or Dear ImGui (with its backend sources) not found: "
-                  "`vfd studio` is not built (apt-get install libglfw3-dev libimgui-dev libgl-dev)")
+                  "`vfd studio` is not built (apt-get install libglfw3-dev libimgui-dev libgl-dev libopengl-dev)")
   return()
 endif()
 
