@@ -49,6 +49,10 @@ target_link_libraries(vfd_imgui_backends PUBLIC PkgConfig::IMGUI glfw OpenGL::Op
                                                 ${CMAKE_DL_LIBS})
 # Not written to compile as one unit (the OpenGL 3 backend brings its own loader).
 set_target_properties(vfd_imgui_backends PROPERTIES UNITY_BUILD OFF)
+# ImGui 1.86's GL loader (imgui_impl_opengl3_loader.h:751) indexes one past its proc
+# array, which UBSan reports in the sanitizer build (scripts/sanitize.sh); third-party code is
+# exempt from UBSan by name, as third-party leaks are from LeakSanitizer.
+target_compile_options(vfd_imgui_backends PRIVATE -fno-sanitize=undefined)
 
 add_library(vfd_studio_gl STATIC
   gl/flow_renderer.cpp
