@@ -21,6 +21,7 @@
 #include "vfd/render/vertex_color_picture.hpp"
 #include "vfd/texsynth/planar_synthesis.hpp"
 #include "vfd/texsynth/surface_synthesis.hpp"
+#include "vfd/texsynth/texture_scale.hpp"
 
 namespace vfd::cli {
 
@@ -38,6 +39,7 @@ struct TexsynthArgs {
   int passes = 2;
   int coherence_set = 2;
   bool exact = false;
+  bool scale = false;
 };
 
 /// "WxH" -> (W, H); throws InvalidInputError naming --size.
@@ -98,6 +100,14 @@ std::vector<Rgb8> plyColours(const std::vector<float>& values, int c, Encoding e
   for (size_t v = 0; v < out.size(); ++v)
     for (int k = 0; k < 3; ++k) out[v][k] = toByte(values[v * c + (c >= 3 ? k : 0)], e);
   return out;
+}
+
+/// The report's texture_scale: [least, largest] of the scale used, null when off.
+template <class T>
+nlohmann::json scaleRange(const std::vector<T>& scale) {
+  if (scale.empty()) return nullptr;
+  const auto [lo, hi] = std::minmax_element(scale.begin(), scale.end());
+  return {*lo, *hi};
 }
 
 /// Surface mode: vfd texsynth MESH --design D.json --exemplar T.png -o OUT.ply.
@@ -170,6 +180,11 @@ void runSurfaceTexsynth(const TexsynthArgs& a, const CommonOptions& common, Desi
     if (progress) progress(0.1 * f, what);
   };
   const DesignRun run = runDesign(design, a.design, ro);
+  if (a.scale) {
+    TextureScaleOptions to;
+    to.threads = common.threads;
+    o.scale = meshElementScale(design, run.designed, to);
+  }
   o.progress = [&progress](double f, const std::string& what) {
     if (progress) progress(0.1 + 0.85 * f, what);
   };
@@ -210,6 +225,7 @@ void runSurfaceTexsynth(const TexsynthArgs& a, const CommonOptions& common, Desi
                         {"neighborhood", o.neighborhood},
                         {"passes", o.passes},
                         {"search", o.exact ? "exact" : "k-coherence"},
+                        {"texture_scale", scaleRange(o.scale)},
                         {"seed", o.seed},
                         {"mean_neighborhood_error", result.mean_error},
                         {"milliseconds", ms}};
@@ -295,6 +311,11 @@ void runTexsynth(const TexsynthArgs& a, const CommonOptions& common) {
   SampleGridOptions so;
   so.threads = common.threads;
   const FieldGrid field = sampleFieldGrid(run.designed.field, W, H, so);
+  if (a.scale) {
+    TextureScaleOptions to;
+    to.threads = common.threads;
+    o.scale = planarElementScale(run.designed, W, H, to);
+  }
 
   ProgressBar bar(common.quiet);
   o.progress = bar.callback();
@@ -334,6 +355,7 @@ void runTexsynth(const TexsynthArgs& a, const CommonOptions& common) {
                         {"neighborhood", o.neighborhood},
                         {"passes", o.passes},
                         {"search", o.exact ? "exact" : "k-coherence"},
+                        {"texture_scale", scaleRange(o.scale)},
                         {"seed", o.seed},
                         {"mean_neighborhood_error", result.mean_error},
                         {"milliseconds", ms}};
@@ -380,6 +402,11 @@ Action setupTexsynth(CLI::App& sub, const CommonOptions& common) {
                  "k-coherence set size (Tong et al. 2002) of the fast search, with a kd-tree "
                  "fallback over PCA-reduced neighbourhoods; 0: plain coherence (faster)")
       ->capture_default_str();
+  sub.add_flag("--scale", a->scale,
+               "Let the elements set the texture scale: each element's magnitude (a regular "
+               "element's vector length, a singular one's strength) blended with the field's decay "
+               "weights, relative to their geometric mean, clamped to 0.5-2 (off: the exemplar's "
+               "scale everywhere)");
   sub.add_flag("--exact", a->exact,
                "Exhaustive neighbourhood search (the reference; slow) instead of k-coherence "
                "candidates");

@@ -165,6 +165,7 @@ if(TARGET vfd_texsynth)
   vfd_test_executable(vfd_texsynth_tests
     texsynth/test_planar_synthesis.cpp
     texsynth/test_surface_synthesis.cpp
+    texsynth/test_texture_scale.cpp
   )
   target_link_libraries(vfd_texsynth_tests PRIVATE vfd_texsynth)
   if(TARGET vfd)

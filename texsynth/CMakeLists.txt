@@ -10,6 +10,7 @@ add_library(vfd_texsynth
   src/surface_hierarchy.cpp
   src/surface_synthesis.cpp
   src/tangent_walk.cpp
+  src/texture_scale.cpp
 )
 target_include_directories(vfd_texsynth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vfd_texsynth PUBLIC vfd_core vfd_images vfd_render)

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include <nlohmann/json.hpp>
 
@@ -121,6 +122,66 @@ TEST(TexsynthCli, SameSeedSameBytesForAnyThreads) {
   }
   EXPECT_EQ(bytes[0], bytes[1]);
   EXPECT_EQ(bytes[0], bytes[2]);
+}
+
+TEST(TexsynthCli, ScaleLetsTheElementsSetTheStripePeriod) {
+  // Two horizontal regular elements of lengths 1 and 2 (decay 1e-3: each
+  // dominates its half): --scale gives texture scales 1/sqrt(2) and sqrt(2)
+  // there, so the exemplar's period 16 becomes 11.3 and 22.6; without it both
+  // halves keep 16.
+  TempDir dir("texsynth_cli");
+  const fs::path ex = writeStripes(dir, "s.png");
+  json d = {{"version", 1},
+            {"domain", {{"kind", "plane"}, {"size", {256, 192}}, {"resolution", 64}}},
+            {"decay", 1e-3},
+            {"elements",
+             {{{"type", "regular"}, {"at", {64, 96}}, {"vector", {1, 0}}},
+              {{"type", "regular"}, {"at", {192, 96}}, {"vector", {2, 0}}}}}};
+  writeFile(dir / "d.json", d.dump());
+  std::vector<Image> out;
+  std::vector<std::string> bytes;
+  for (const char* t : {"2", "1", "0"}) {
+    const bool scaled = t[0] != '0';
+    const fs::path o = dir / (std::string("o") + t + ".png");
+    std::vector<std::string> args = {"texsynth",
+                                     "--design",
+                                     (dir / "d.json").string(),
+                                     "--exemplar",
+                                     ex.string(),
+                                     "-o",
+                                     o.string(),
+                                     "--seed",
+                                     "3",
+                                     "--threads",
+                                     scaled ? t : "2",
+                                     "--report",
+                                     (dir / "r.json").string(),
+                                     "--quiet"};
+    if (scaled) args.push_back("--scale");
+    const CliResult r = runVfd(args);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    out.push_back(readImage(o));
+    bytes.push_back(readFile(o));
+    const json rep = json::parse(readFile(dir / "r.json"));
+    if (scaled) {
+      EXPECT_NEAR(rep["texture_scale"][0].get<double>(), 1 / std::sqrt(2.0), 1e-3);
+      EXPECT_NEAR(rep["texture_scale"][1].get<double>(), std::sqrt(2.0), 1e-3);
+    } else {
+      EXPECT_TRUE(rep["texture_scale"].is_null());
+    }
+  }
+  EXPECT_EQ(bytes[0], bytes[1]);  // --threads 2 and 1
+  const double left = stripePeriod(out[0], 8, 100, 4, 188);
+  const double right = stripePeriod(out[0], 156, 248, 4, 188);
+  const double l0 = stripePeriod(out[2], 8, 100, 4, 188);
+  const double r0 = stripePeriod(out[2], 156, 248, 4, 188);
+  std::printf("cli periods: --scale %.2f / %.2f (11.3, 22.6), off %.2f / %.2f (16, 16)\n", left,
+              right, l0, r0);
+  EXPECT_NEAR(right / left, 2.0, 0.2);
+  EXPECT_NEAR(left, 16 / std::sqrt(2.0), 1.2);
+  EXPECT_NEAR(l0, 16.0, 1.6);
+  EXPECT_NEAR(r0, 16.0, 1.6);
+  EXPECT_NEAR(r0 / l0, 1.0, 0.1);
 }
 
 TEST(TexsynthCli, BadExemplarsAndDesignsExit2WithNoOutput) {

@@ -3,6 +3,7 @@
 // orientation of a synthesised image.
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "vfd/core/field/field_grid.hpp"
 #include "vfd/images/image.hpp"
@@ -51,6 +52,41 @@ inline double orientationErrorDegrees(double a, double b) {
   double d = std::fmod(std::abs(a - b), std::numbers::pi);
   if (d > std::numbers::pi / 2) d = std::numbers::pi - d;
   return d * 180 / std::numbers::pi;
+}
+
+/// The period (pixels) of horizontal stripes (channel 0 varying along y) in
+/// the columns [x0, x1) and rows [y0, y1): the first local maximum, after the
+/// first negative value, of the mean over columns of the normalised
+/// autocorrelation along y, refined by a parabola through its neighbours.
+/// 0 when there is none.
+inline double stripePeriod(const Image& img, int x0, int x1, int y0, int y1) {
+  const int n = y1 - y0, max_lag = n / 2;
+  std::vector<double> r(max_lag + 1, 0.0);
+  for (int x = x0; x < x1; ++x) {
+    std::vector<double> s(n);
+    double mean = 0;
+    for (int y = 0; y < n; ++y) mean += s[y] = img.at(x, y0 + y, 0);
+    mean /= n;
+    double var = 0;
+    for (double& v : s) {
+      v -= mean;
+      var += v * v;
+    }
+    if (var <= 0) continue;
+    for (int lag = 0; lag <= max_lag; ++lag) {
+      double c = 0;
+      for (int y = 0; y + lag < n; ++y) c += s[y] * s[y + lag];
+      r[lag] += c / var * n / (n - lag);
+    }
+  }
+  int lag = 1;
+  while (lag < max_lag && r[lag] >= 0) ++lag;
+  for (; lag < max_lag; ++lag)
+    if (r[lag] > 0 && r[lag] >= r[lag - 1] && r[lag] >= r[lag + 1]) {
+      const double den = r[lag - 1] - 2 * r[lag] + r[lag + 1];
+      return lag + (den < 0 ? 0.5 * (r[lag - 1] - r[lag + 1]) / den : 0.0);
+    }
+  return 0;
 }
 
 }  // namespace vfd::test

@@ -8,6 +8,7 @@
 // k-coherence set (the k pixels with the most similar neighbourhoods, at
 // least a neighbourhood radius away from it, so they are other places).
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "exemplar_pyramid.hpp"
@@ -54,6 +55,22 @@ class NeighbourhoodIndex {
   std::vector<ExemplarCoord> sets_;  // k_ per interior pixel
   std::vector<int> set_count_;
 };
+
+/// The integer exemplar offsets to try for a neighbour at fractional
+/// exemplar offset e (written to out, returns how many): the nearest one;
+/// with `both` (a texture scale is set), where e is not within 1/4 of an
+/// integer, the two around it (a magnified texture repeats coordinates, and
+/// rounding alone would always step).
+inline int offsetCandidates(float e, bool both, int* out) {
+  const float r = std::round(e);
+  if (!both || std::abs(e - r) < 0.25f) {
+    out[0] = static_cast<int>(r);
+    return 1;
+  }
+  out[0] = static_cast<int>(std::floor(e));
+  out[1] = out[0] + 1;
+  return 2;
+}
 
 /// Tries coherent candidate q unless tried already for this pixel (`seen`),
 /// then, with an index, its k-coherence set.

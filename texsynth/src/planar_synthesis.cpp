@@ -20,25 +20,33 @@ using detail::hashOf;
 using detail::Level;
 
 struct PixelFrame {
-  float cs = 1, sn = 0;  // the field's direction at the pixel (unit)
+  // s (cos, sin) of the field's direction at the pixel, s the texture scale:
+  // exemplar offset d sits at output offset s R d.
+  float cs = 1, sn = 0;
+  // (cos, sin) / s: output offset e sits at exemplar offset R^T e / s.
+  float ics = 1, isn = 0;
 };
 
-/// The field's direction at the output pixel centres of a level (scale 2^l).
-std::vector<PixelFrame> levelFrames(const FieldGrid& field, int w, int h, int scale) {
+/// The field's direction and the texture scale at the output pixel centres
+/// of a level (scale 2^l); `scale` as PlanarSynthesisOptions::scale.
+std::vector<PixelFrame> levelFrames(const FieldGrid& field, const std::vector<float>& scale, int w,
+                                    int h, int level_scale) {
   std::vector<PixelFrame> out(static_cast<size_t>(w) * h);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      const float fx = (x + 0.5f) * scale - 0.5f, fy = (y + 0.5f) * scale - 0.5f;
+      const float fx = (x + 0.5f) * level_scale - 0.5f, fy = (y + 0.5f) * level_scale - 0.5f;
       const Eigen::Vector2f v = field.bilinear(fx, fy);
       const int ix = std::clamp(static_cast<int>(std::lround(fx)), 0, field.width - 1);
       const int iy = std::clamp(static_cast<int>(std::lround(fy)), 0, field.height - 1);
+      const size_t k = static_cast<size_t>(iy) * field.width + ix;
       const float n = v.norm();
-      PixelFrame f;
-      if (n > 1e-12f && field.valid[static_cast<size_t>(iy) * field.width + ix]) {
-        f.cs = v.x() / n;
-        f.sn = v.y() / n;
+      const float s = scale.empty() ? 1.f : scale[k];
+      float cs = 1, sn = 0;
+      if (n > 1e-12f && field.valid[k]) {
+        cs = v.x() / n;
+        sn = v.y() / n;
       }
-      out[static_cast<size_t>(y) * w + x] = f;
+      out[static_cast<size_t>(y) * w + x] = {s * cs, s * sn, cs / s, sn / s};
     }
   return out;
 }
@@ -201,14 +209,20 @@ class LevelSolver {
                       const int nx = x + dx, ny = y + dy;
                       if (nx < 0 || ny < 0 || nx >= w_ || ny >= h_) continue;
                       const ExemplarCoord sn = old[static_cast<size_t>(ny) * w_ + nx];
-                      // The neighbour sits at exemplar offset R(-theta)(dx, dy) from us.
-                      const float ex = f.cs * dx + f.sn * dy, ey = -f.sn * dx + f.cs * dy;
-                      // Off the exemplar's interior: no coherent candidate (Ashikhmin
-                      // 2001); clamping would copy the border into runs.
-                      const int qx = sn.x - static_cast<int>(std::lround(ex));
-                      const int qy = sn.y - static_cast<int>(std::lround(ey));
-                      if (qx < lo_x_ || qx > hi_x_ || qy < lo_y_ || qy > hi_y_) continue;
-                      detail::tryCoherent(index_.get(), {qx, qy}, seen, tryq);
+                      // The neighbour sits at exemplar offset R(-theta)(dx, dy) / s from us.
+                      const float ex = f.ics * dx + f.isn * dy, ey = -f.isn * dx + f.ics * dy;
+                      int xs[2], ys[2];
+                      const bool both = !o_.scale.empty();
+                      const int nxs = detail::offsetCandidates(ex, both, xs);
+                      const int nys = detail::offsetCandidates(ey, both, ys);
+                      for (int a = 0; a < nxs; ++a)
+                        for (int b = 0; b < nys; ++b) {
+                          // Off the exemplar's interior: no coherent candidate (Ashikhmin
+                          // 2001); clamping would copy the border into runs.
+                          const int qx = sn.x - xs[a], qy = sn.y - ys[b];
+                          if (qx < lo_x_ || qx > hi_x_ || qy < lo_y_ || qy > hi_y_) continue;
+                          detail::tryCoherent(index_.get(), {qx, qy}, seen, tryq);
+                        }
                     }
                   // The non-coherent fallback: the nearest exemplar neighbourhood in
                   // PCA space (kd-tree).
@@ -291,6 +305,15 @@ PlanarSynthesis synthesizePlanar(const Image& exemplar, const FieldGrid& field,
         " neighbourhood (needs at least " + std::to_string(2 * K) + " pixels a side)");
   if (field.width < 1 || field.height < 1) throw InvalidInputError("output size must be positive");
   if (o.levels < 0 || o.levels > 8) throw InvalidInputError("--levels must be 0 (auto) to 8");
+  if (!o.scale.empty()) {
+    if (o.scale.size() != static_cast<size_t>(field.width) * field.height)
+      throw InvalidInputError("texture scale has " + std::to_string(o.scale.size()) +
+                              " values for " + std::to_string(field.width) + "x" +
+                              std::to_string(field.height) + " pixels");
+    for (float v : o.scale)
+      if (!(v > 0) || !std::isfinite(v))
+        throw InvalidInputError("texture scale " + std::to_string(v) + " is not positive");
+  }
 
   // Exemplar pyramid: stop before the short side drops below 4K (auto) or 2K.
   std::vector<Level> ex(1);
@@ -320,7 +343,7 @@ PlanarSynthesis synthesizePlanar(const Image& exemplar, const FieldGrid& field,
   for (int l = L - 1; l >= 0; --l) {
     const int scale = 1 << l;
     const int w = (field.width + scale - 1) / scale, h = (field.height + scale - 1) / scale;
-    const std::vector<PixelFrame> frames = levelFrames(field, w, h, scale);
+    const std::vector<PixelFrame> frames = levelFrames(field, o.scale, w, h, scale);
     std::vector<float> parent_colour;
     if (l < L - 1) {
       const Level& pe = ex[l + 1];
@@ -344,7 +367,7 @@ PlanarSynthesis synthesizePlanar(const Image& exemplar, const FieldGrid& field,
               parent[static_cast<size_t>(std::min(y / 2, ph - 1)) * pw + std::min(x / 2, pw - 1)];
           const PixelFrame& f = frames[static_cast<size_t>(y) * w + x];
           const float ox = (x & 1) ? 0.5f : -0.5f, oy = (y & 1) ? 0.5f : -0.5f;
-          const float ex2 = f.cs * ox + f.sn * oy, ey2 = -f.sn * ox + f.cs * oy;
+          const float ex2 = f.ics * ox + f.isn * oy, ey2 = -f.isn * ox + f.ics * oy;
           s[static_cast<size_t>(y) * w + x] =
               solver.clampCoord(static_cast<int>(std::floor(2 * q.x + 0.5f + ex2)),
                                 static_cast<int>(std::floor(2 * q.y + 0.5f + ey2)));

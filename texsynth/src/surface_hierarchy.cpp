@@ -1,5 +1,6 @@
 #include "vfd/texsynth/surface_hierarchy.hpp"
 
+#include <cmath>
 #include <string>
 
 #include "vfd/core/mesh/subdivision.hpp"
@@ -14,6 +15,14 @@ std::vector<SurfaceLevel> buildSurfaceHierarchy(const VectorField& field,
   if (o.levels < 1) throw InvalidInputError("--levels must be at least 1");
   if (o.points < 1) throw InvalidInputError("--points must be at least 1");
   const Mesh& domain = field.mesh();
+  if (!o.scale.empty()) {
+    if (o.scale.size() != static_cast<size_t>(domain.numVertices()))
+      throw InvalidInputError("texture scale has " + std::to_string(o.scale.size()) +
+                              " values for " + std::to_string(domain.numVertices()) + " vertices");
+    for (double v : o.scale)
+      if (!(v > 0) || !std::isfinite(v))
+        throw InvalidInputError("texture scale " + std::to_string(v) + " is not positive");
+  }
   // Subdivisions: until the finest has `points` vertices (V grows ~4x).
   // V' = V + E with E = 3F/2 on a closed mesh (a little more with a boundary).
   int subdivisions = 0;
@@ -55,6 +64,7 @@ std::vector<SurfaceLevel> buildSurfaceHierarchy(const VectorField& field,
     L.spacing = m.meanEdgeLength();
     L.angle.assign(m.numVertices(), 0.0);
     L.magnitude.assign(m.numVertices(), 0.0);
+    L.scale.assign(m.numVertices(), 1.0);
     L.direction.assign(m.numVertices(), Vec3::Zero());
     const std::vector<int>& par = parent[l];
     parallelChunks(
@@ -75,6 +85,11 @@ std::vector<SurfaceLevel> buildSurfaceHierarchy(const VectorField& field,
             L.angle[vv] = fanAngle(m, vv, w);
             L.magnitude[vv] = w.norm();
             if (L.magnitude[vv] > 0) L.direction[vv] = w / L.magnitude[vv];
+            if (!o.scale.empty()) {
+              const Eigen::Vector3i& t = domain.face(df);
+              L.scale[vv] =
+                  p.bary[0] * o.scale[t[0]] + p.bary[1] * o.scale[t[1]] + p.bary[2] * o.scale[t[2]];
+            }
           }
         },
         1024);

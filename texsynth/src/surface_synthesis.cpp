@@ -27,10 +27,12 @@ struct Sample {
   float b1 = 0, b2 = 0;
 };
 
-/// A 1-ring neighbour and where it sits in the point's exemplar frame (pixels).
+/// A 1-ring neighbour and where it sits in the point's exemplar frame
+/// (pixels: rounded, and as it is).
 struct Neighbour {
   int vertex = 0;
   int ex = 0, ey = 0;
+  float fx = 0, fy = 0;
 };
 
 class SurfaceLevelSolver {
@@ -77,11 +79,23 @@ class SurfaceLevelSolver {
   }
 
   /// Turk's sweep then Wei and Levoy's passes, starting from `coords` (the
-  /// upsampled coordinates, or anything at the coarsest level).
+  /// upsampled coordinates, or anything at the coarsest level). With a
+  /// texture scale the coarsest level starts from noise and is refined by
+  /// full-neighbourhood passes only (as the planar mode's coarsest level): the
+  /// sweep copies the structure of the bands before it along the field, so
+  /// where the scale changes across the field the later bands kept the first
+  /// bands' stripe period (uniform scales 0.75 and 1.5 gave periods 15.2 and
+  /// 21.8 pixels for the exemplar's 16, instead of 12 and 24). Finer levels
+  /// take their structure from the coarser one and keep the sweep.
   void run(std::vector<ExemplarCoord>& coords, const std::function<void(double)>& tick) {
     coords.resize(n_);
-    sweep(coords);
-    const int passes = coarse_ ? o_.passes : o_.passes + 1;
+    const bool from_noise = !coarse_ && !o_.scale.empty();
+    if (from_noise) {
+      for (int v = 0; v < n_; ++v) coords[v] = randomCoord(0, v, 0);
+    } else {
+      sweep(coords);
+    }
+    const int passes = from_noise ? 4 * o_.passes + 2 : coarse_ ? o_.passes : o_.passes + 1;
     tick(1.0 / (passes + 1));
     for (int p = 0; p < passes; ++p) {
       refine(coords, p + 1);
@@ -126,6 +140,7 @@ class SurfaceLevelSolver {
             const int v = static_cast<int>(vi);
             Sample* out = &samples_[static_cast<size_t>(v) * (fine_count_ + coarse_count_)];
             const double beta = lv_.angle[v];
+            const double step = lv_.spacing * lv_.scale[v];
             auto place = [&](int i, int j, double spacing) {
               if (i == 0 && j == 0) {
                 const SurfacePoint p = walkFromVertex(m_, v, 0, 0);
@@ -136,10 +151,10 @@ class SurfaceLevelSolver {
               return Sample{p.face, static_cast<float>(p.bary[1]), static_cast<float>(p.bary[2])};
             };
             for (int j = -r_; j <= r_; ++j)
-              for (int i = -r_; i <= r_; ++i) *out++ = place(i, j, lv_.spacing);
+              for (int i = -r_; i <= r_; ++i) *out++ = place(i, j, step);
             if (coarse_count_)
               for (int j = -rc_; j <= rc_; ++j)
-                for (int i = -rc_; i <= rc_; ++i) *out++ = place(i, j, 2 * lv_.spacing);
+                for (int i = -rc_; i <= rc_; ++i) *out++ = place(i, j, 2 * step);
           }
         },
         256);
@@ -158,9 +173,12 @@ class SurfaceLevelSolver {
             int k = nb_start_[v];
             for (int h : m_.outgoing(v)) {
               const double psi = halfedgeFanAngle(m_, h) - lv_.angle[v];
-              const double len = (m_.position(m_.head(h)) - m_.position(v)).norm() / lv_.spacing;
-              nb_[k++] = {m_.head(h), static_cast<int>(std::lround(len * std::cos(psi))),
-                          static_cast<int>(std::lround(-len * std::sin(psi)))};
+              const double len =
+                  (m_.position(m_.head(h)) - m_.position(v)).norm() / (lv_.spacing * lv_.scale[v]);
+              const double fx = len * std::cos(psi), fy = -len * std::sin(psi);
+              nb_[k++] = {m_.head(h), static_cast<int>(std::lround(fx)),
+                          static_cast<int>(std::lround(fy)), static_cast<float>(fx),
+                          static_cast<float>(fy)};
             }
           }
         },
@@ -270,9 +288,21 @@ class SurfaceLevelSolver {
     for (int k = nb_start_[v]; k < nb_start_[v + 1]; ++k) {
       const Neighbour& nb = nb_[k];
       const ExemplarCoord sn = old[nb.vertex];
-      const int qx = sn.x - nb.ex, qy = sn.y - nb.ey;
-      if (qx < lo_x_ || qx > hi_x_ || qy < lo_y_ || qy > hi_y_) continue;
-      detail::tryCoherent(index_.get(), {qx, qy}, seen, tryq);
+      if (o_.scale.empty()) {
+        const int qx = sn.x - nb.ex, qy = sn.y - nb.ey;
+        if (qx < lo_x_ || qx > hi_x_ || qy < lo_y_ || qy > hi_y_) continue;
+        detail::tryCoherent(index_.get(), {qx, qy}, seen, tryq);
+        continue;
+      }
+      int xs[2], ys[2];
+      const int nxs = detail::offsetCandidates(nb.fx, true, xs);
+      const int nys = detail::offsetCandidates(nb.fy, true, ys);
+      for (int a = 0; a < nxs; ++a)
+        for (int b = 0; b < nys; ++b) {
+          const int qx = sn.x - xs[a], qy = sn.y - ys[b];
+          if (qx < lo_x_ || qx > hi_x_ || qy < lo_y_ || qy > hi_y_) continue;
+          detail::tryCoherent(index_.get(), {qx, qy}, seen, tryq);
+        }
     }
     // The non-coherent fallback (kd-tree over PCA-reduced neighbourhoods), when
     // the whole neighbourhood is known.
@@ -423,6 +453,7 @@ SurfaceSynthesis synthesizeSurface(const Image& exemplar, const VectorField& fie
   SurfaceHierarchyOptions ho;
   ho.levels = o.levels;
   ho.points = o.points;
+  ho.scale = o.scale;
   ho.threads = o.threads;
   const std::vector<SurfaceLevel> hier = buildSurfaceHierarchy(field, ho);
   const int L = static_cast<int>(hier.size());

@@ -8,7 +8,8 @@
 // corrected in passes: every pixel compares its K x K neighbourhood, sampled
 // in the frame of the field at that pixel (offset d in the exemplar is read
 // at p + R(theta) d in the output, bilinearly), with exemplar neighbourhoods
-// and takes the best. The exemplar's x axis follows the field.
+// and takes the best. The exemplar's x axis follows the field; with a
+// texture scale s the offsets are s R(theta) d, so features grow s times.
 //
 // Search: the fast mode tries the coherent candidates of the 3 x 3 neighbours
 // (the coordinate a neighbour's source implies for this pixel) with their
@@ -49,6 +50,11 @@ struct PlanarSynthesisOptions {
   int random_candidates = 3;
   /// Try every exemplar coordinate (the reference, slow).
   bool exact = false;
+  /// Texture scale per output pixel (row-major, field.width * field.height,
+  /// positive; texture_scale.hpp): features are `scale` times their size in
+  /// the exemplar there (offset d of the exemplar is read at
+  /// p + scale R(theta) d). Empty: 1 everywhere.
+  std::vector<float> scale;
   std::uint64_t seed = 1;
   /// Worker threads (0 = all); the result does not depend on it.
   int threads = 0;
@@ -78,7 +84,7 @@ struct PlanarSynthesis {
 /// field gives the direction at each output pixel (zero or invalid samples
 /// keep the exemplar's orientation). Throws InvalidInputError for an
 /// exemplar smaller than 2 * neighborhood on a side, no channels, or bad
-/// options.
+/// options (a scale of the wrong size or not positive).
 PlanarSynthesis synthesizePlanar(const Image& exemplar, const FieldGrid& field,
                                  const PlanarSynthesisOptions& options = {});
 

@@ -24,6 +24,9 @@ struct SurfaceLevel {
   std::vector<Vec3> direction;
   /// Per vertex: the field's magnitude there.
   std::vector<double> magnitude;
+  /// Per vertex: the texture scale (SurfaceHierarchyOptions::scale
+  /// interpolated linearly over the domain faces; 1 without one).
+  std::vector<double> scale;
   /// Sample spacing of the level (its mean edge length, mesh units).
   double spacing = 0;
 };
@@ -34,6 +37,9 @@ struct SurfaceHierarchyOptions {
   /// The finest level gets at least this many vertices when subdivision can
   /// reach it (the domain mesh is subdivided until it has).
   int points = 100000;
+  /// Texture scale per vertex of the field's mesh (texture_scale.hpp), or
+  /// empty for 1 everywhere.
+  std::vector<double> scale;
   /// Worker threads (0 = all); the result does not depend on it.
   int threads = 0;
 };
@@ -42,7 +48,8 @@ struct SurfaceHierarchyOptions {
 /// already denser than `points` there are fewer subdivisions than levels - 1
 /// and the coarsest levels are the domain mesh itself or missing: the result
 /// holds min(levels, subdivisions + 1) levels. Throws InvalidInputError for
-/// levels < 1 or points < 1, or when the finest level would exceed 2^26 faces.
+/// levels < 1 or points < 1, a scale that is not one positive value per
+/// vertex, or when the finest level would exceed 2^26 faces.
 std::vector<SurfaceLevel> buildSurfaceHierarchy(const VectorField& field,
                                                 const SurfaceHierarchyOptions& options = {});
 

@@ -65,6 +65,10 @@ struct SurfaceSynthesisOptions {
   int random_candidates = 3;
   /// Try every exemplar coordinate on every level (the reference, slow).
   bool exact = false;
+  /// Texture scale per vertex of field.mesh() (texture_scale.hpp), carried to
+  /// every level: a point's samples are scale * spacing apart, so features
+  /// grow `scale` times. Empty: 1 everywhere.
+  std::vector<double> scale;
   std::uint64_t seed = 1;
   /// Worker threads (0 = all); the result does not depend on it.
   int threads = 0;
@@ -93,7 +97,8 @@ struct SurfaceSynthesis {
 
 /// Synthesises the exemplar over field.mesh(). Throws InvalidInputError for an
 /// exemplar with no channels or too small for the neighbourhood on the
-/// coarsest level (2K + 2 pixels a side), or bad options.
+/// coarsest level (2K + 2 pixels a side), or bad options (a scale that is
+/// not one positive value per vertex).
 SurfaceSynthesis synthesizeSurface(const Image& exemplar, const VectorField& field,
                                    const SurfaceSynthesisOptions& options = {});
 
