@@ -102,6 +102,48 @@ std::vector<Rgb8> plyColours(const std::vector<float>& values, int c, Encoding e
   return out;
 }
 
+/// The search options both modes share, from the flags, checked before any
+/// work (texsynth/synthesis_options.hpp); min_passes: the mode's least.
+SynthesisOptions synthesisOptions(const TexsynthArgs& a, const CommonOptions& common,
+                                  int min_passes, const Image& exemplar) {
+  SynthesisOptions o;
+  o.neighborhood = a.neighborhood;
+  o.passes = a.passes;
+  o.exact = a.exact;
+  o.coherence_set = a.coherence_set;
+  o.seed = common.seed;
+  o.threads = common.threads;
+  checkSynthesisOptions(o, min_passes, exemplar.channels);
+  return o;
+}
+
+/// Refuses an exemplar under min_side or over 8192 pixels on a side; `why`
+/// says what needs min_side.
+void checkExemplarSize(const fs::path& file, const Image& exemplar, int min_side,
+                       const std::string& why) {
+  const std::string size = std::to_string(exemplar.width) + "x" + std::to_string(exemplar.height);
+  if (std::min(exemplar.width, exemplar.height) < min_side)
+    throw InvalidInputError(file.string() + ": exemplar is " + size + ", too small for " + why +
+                            " (needs " + std::to_string(min_side) + " a side)");
+  if (exemplar.width > 8192 || exemplar.height > 8192)
+    throw InvalidInputError(file.string() + ": exemplar is " + size +
+                            ", larger than 8192 on a side");
+}
+
+/// The report's keys both modes write.
+nlohmann::json reportOf(const TexsynthArgs& a, const SynthesisOptions& o, int levels,
+                        double mean_error, double ms) {
+  return {{"design", a.design.string()},
+          {"exemplar", a.exemplar.string()},
+          {"levels", levels},
+          {"neighborhood", o.neighborhood},
+          {"passes", o.passes},
+          {"search", o.exact ? "exact" : "k-coherence"},
+          {"seed", o.seed},
+          {"mean_neighborhood_error", mean_error},
+          {"milliseconds", ms}};
+}
+
 /// The report's texture_scale: [least, largest] of the scale used, null when off.
 template <class T>
 nlohmann::json scaleRange(const std::vector<T>& scale) {
@@ -143,30 +185,14 @@ void runSurfaceTexsynth(const TexsynthArgs& a, const CommonOptions& common, Desi
   checkOutputs(outputs, inputs);
 
   SurfaceSynthesisOptions o;
+  static_cast<SynthesisOptions&>(o) = synthesisOptions(a, common, 0, exemplar);
   o.levels = a.levels > 0 ? a.levels : 3;
   o.points = a.points;
-  o.neighborhood = a.neighborhood;
-  o.passes = a.passes;
-  o.exact = a.exact;
-  o.coherence_set = a.coherence_set;
-  o.seed = common.seed;
-  o.threads = common.threads;
-  if (o.neighborhood < 3 || o.neighborhood > 15 || o.neighborhood % 2 == 0)
-    throw InvalidInputError("--neighborhood must be odd, 3 to 15");
   if (o.levels > 6) throw InvalidInputError("--levels must be 1 to 6 on a mesh");
   if (o.points < 1 || o.points > 4000000) throw InvalidInputError("--points must be 1 to 4000000");
-  if (o.passes < 0 || o.passes > 16) throw InvalidInputError("--passes must be 0 to 16");
-  const int min_side = (2 * o.neighborhood + 2) << (o.levels - 1);
-  if (std::min(exemplar.width, exemplar.height) < min_side)
-    throw InvalidInputError(a.exemplar.string() + ": exemplar is " +
-                            std::to_string(exemplar.width) + "x" + std::to_string(exemplar.height) +
-                            ", too small for " + std::to_string(o.levels) + " levels with a " +
-                            std::to_string(o.neighborhood) + "x" + std::to_string(o.neighborhood) +
-                            " neighbourhood (needs " + std::to_string(min_side) + " a side)");
-  if (exemplar.width > 8192 || exemplar.height > 8192)
-    throw InvalidInputError(a.exemplar.string() + ": exemplar is " +
-                            std::to_string(exemplar.width) + "x" + std::to_string(exemplar.height) +
-                            ", larger than 8192 on a side");
+  checkExemplarSize(a.exemplar, exemplar, (2 * o.neighborhood + 2) << (o.levels - 1),
+                    std::to_string(o.levels) + " levels with a " + std::to_string(o.neighborhood) +
+                        "x" + std::to_string(o.neighborhood) + " neighbourhood");
   VertexColorPictureOptions po;
   if (!a.size.empty()) std::tie(po.width, po.height) = parseSize(a.size);
   if (!a.view.empty()) po.camera = parseView(a.view);
@@ -217,18 +243,10 @@ void runSurfaceTexsynth(const TexsynthArgs& a, const CommonOptions& common, Desi
   bar.finish();
   const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   if (!a.report.empty()) {
-    nlohmann::json r = {{"design", a.design.string()},
-                        {"mesh", design.resolvedPath().string()},
-                        {"exemplar", a.exemplar.string()},
-                        {"level_vertices", result.level_vertices},
-                        {"levels", result.levels},
-                        {"neighborhood", o.neighborhood},
-                        {"passes", o.passes},
-                        {"search", o.exact ? "exact" : "k-coherence"},
-                        {"texture_scale", scaleRange(o.scale)},
-                        {"seed", o.seed},
-                        {"mean_neighborhood_error", result.mean_error},
-                        {"milliseconds", ms}};
+    nlohmann::json r = reportOf(a, o, result.levels, result.mean_error, ms);
+    r["mesh"] = design.resolvedPath().string();
+    r["level_vertices"] = result.level_vertices;
+    r["texture_scale"] = scaleRange(o.scale);
     writeTextAtomically(a.report, r.dump(2) + "\n");
   }
   if (!common.quiet) {
@@ -284,25 +302,11 @@ void runTexsynth(const TexsynthArgs& a, const CommonOptions& common) {
   }
 
   PlanarSynthesisOptions o;
+  static_cast<SynthesisOptions&>(o) = synthesisOptions(a, common, 1, exemplar);
   o.levels = a.levels;
-  o.neighborhood = a.neighborhood;
-  o.passes = a.passes;
-  o.exact = a.exact;
-  o.coherence_set = a.coherence_set;
-  o.seed = common.seed;
-  o.threads = common.threads;
-  // Option checks (before the design's field is built).
-  if (o.neighborhood < 3 || o.neighborhood > 15 || o.neighborhood % 2 == 0)
-    throw InvalidInputError("--neighborhood must be odd, 3 to 15");
-  if (exemplar.width < 2 * o.neighborhood || exemplar.height < 2 * o.neighborhood)
-    throw InvalidInputError(a.exemplar.string() + ": exemplar is " +
-                            std::to_string(exemplar.width) + "x" + std::to_string(exemplar.height) +
-                            ", too small for a " + std::to_string(o.neighborhood) + "x" +
-                            std::to_string(o.neighborhood) + " neighbourhood");
-  if (exemplar.width > 8192 || exemplar.height > 8192)
-    throw InvalidInputError(a.exemplar.string() + ": exemplar is " +
-                            std::to_string(exemplar.width) + "x" + std::to_string(exemplar.height) +
-                            ", larger than 8192 on a side");
+  checkExemplarSize(a.exemplar, exemplar, 2 * o.neighborhood,
+                    "a " + std::to_string(o.neighborhood) + "x" + std::to_string(o.neighborhood) +
+                        " neighbourhood");
 
   DesignRunOptions ro;
   ro.threads = common.threads;
@@ -348,17 +352,9 @@ void runTexsynth(const TexsynthArgs& a, const CommonOptions& common) {
   }
   const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   if (!a.report.empty()) {
-    nlohmann::json r = {{"design", a.design.string()},
-                        {"exemplar", a.exemplar.string()},
-                        {"size", {W, H}},
-                        {"levels", result.levels},
-                        {"neighborhood", o.neighborhood},
-                        {"passes", o.passes},
-                        {"search", o.exact ? "exact" : "k-coherence"},
-                        {"texture_scale", scaleRange(o.scale)},
-                        {"seed", o.seed},
-                        {"mean_neighborhood_error", result.mean_error},
-                        {"milliseconds", ms}};
+    nlohmann::json r = reportOf(a, o, result.levels, result.mean_error, ms);
+    r["size"] = {W, H};
+    r["texture_scale"] = scaleRange(o.scale);
     writeTextAtomically(a.report, r.dump(2) + "\n");
   }
   if (!common.quiet)

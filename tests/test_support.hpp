@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace vfd::test {
 
@@ -31,6 +32,23 @@ inline std::string readText(const std::filesystem::path& p) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+/// A command that refused its input: exit code 2, exactly one stderr line,
+/// starting "error: ", and none of `outputs` written. R is the CLI runner's
+/// result (app/cli_runner.hpp: exit_code, err, errLines()).
+template <class R>
+void expectBadInput(const R& r, const std::vector<std::filesystem::path>& outputs) {
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  for (const std::filesystem::path& o : outputs) EXPECT_FALSE(std::filesystem::exists(o)) << o;
+  const auto lines = r.errLines();
+  ASSERT_EQ(lines.size(), 1u) << r.err;
+  EXPECT_EQ(lines[0].rfind("error: ", 0), 0u) << lines[0];
+}
+
+template <class R>
+void expectBadInput(const R& r, const std::filesystem::path& output) {
+  expectBadInput(r, std::vector<std::filesystem::path>{output});
 }
 
 }  // namespace vfd::test

@@ -9,6 +9,7 @@ add_library(vfd_texsynth
   src/stripe_exemplar.cpp
   src/surface_hierarchy.cpp
   src/surface_synthesis.cpp
+  src/synthesis_options.cpp
   src/tangent_walk.cpp
   src/texture_scale.cpp
 )

@@ -39,14 +39,6 @@ fs::path writeCenterDesign(const TempDir& dir, const std::string& name, double w
   return dir / name;
 }
 
-void expectBadInput(const CliResult& r, const fs::path& output) {
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_FALSE(fs::exists(output)) << output;
-  const auto lines = r.errLines();
-  ASSERT_EQ(lines.size(), 1u) << r.err;
-  EXPECT_EQ(lines[0].rfind("error: ", 0), 0u) << lines[0];
-}
-
 TEST(PaintCli, PaintsWithAScaledPlaneDesign) {
   TempDir dir("paint_cli");
   const fs::path photo = writePhoto(dir, "p.png", 240, 120);

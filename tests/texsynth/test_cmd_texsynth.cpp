@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli_runner.hpp"
+#include "test_support.hpp"
 #include "texsynth_test_util.hpp"
 #include "vfd/images/image_io.hpp"
 #include "vfd/texsynth/stripe_exemplar.hpp"
@@ -41,14 +42,6 @@ fs::path writeStripes(const TempDir& dir, const std::string& name, BitDepth dept
   o.depth = depth;
   writeImage(dir / name, img, o);
   return dir / name;
-}
-
-void expectBadInput(const CliResult& r, const fs::path& output) {
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_FALSE(fs::exists(output)) << output;
-  const auto lines = r.errLines();
-  ASSERT_EQ(lines.size(), 1u) << r.err;
-  EXPECT_EQ(lines[0].rfind("error: ", 0), 0u) << lines[0];
 }
 
 TEST(TexsynthCli, UniformDesignTurnsTheStripes) {

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli_runner.hpp"
+#include "test_support.hpp"
 #include "vfd/core/mesh/generators.hpp"
 #include "vfd/core/mesh/io/mesh_io.hpp"
 #include "vfd/images/image_io.hpp"
@@ -76,14 +77,6 @@ SphereCase writeSphereCase(const TempDir& dir) {
       for (int k = 0; k < 3; ++k) rgb.at(x, y, k) = s.at(x, y, 0) * (1 - 0.3f * k) + 0.1f * k;
   writeImage(c.exemplar, rgb);
   return c;
-}
-
-void expectBadInput(const CliResult& r, const std::vector<fs::path>& outputs) {
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  for (const fs::path& o : outputs) EXPECT_FALSE(fs::exists(o)) << o;
-  const auto lines = r.errLines();
-  ASSERT_EQ(lines.size(), 1u) << r.err;
-  EXPECT_EQ(lines[0].rfind("error: ", 0), 0u) << lines[0];
 }
 
 TEST(TexsynthSurfaceCli, PlyColoursAreTheExemplarAtTheirUv) {

@@ -9,6 +9,7 @@
 // least a neighbourhood radius away from it, so they are other places).
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "exemplar_pyramid.hpp"
@@ -56,22 +57,6 @@ class NeighbourhoodIndex {
   std::vector<int> set_count_;
 };
 
-/// The integer exemplar offsets to try for a neighbour at fractional
-/// exemplar offset e (written to out, returns how many): the nearest one;
-/// with `both` (a texture scale is set), where e is not within 1/4 of an
-/// integer, the two around it (a magnified texture repeats coordinates, and
-/// rounding alone would always step).
-inline int offsetCandidates(float e, bool both, int* out) {
-  const float r = std::round(e);
-  if (!both || std::abs(e - r) < 0.25f) {
-    out[0] = static_cast<int>(r);
-    return 1;
-  }
-  out[0] = static_cast<int>(std::floor(e));
-  out[1] = out[0] + 1;
-  return 2;
-}
-
 /// Tries coherent candidate q unless tried already for this pixel (`seen`),
 /// then, with an index, its k-coherence set.
 template <class Try>
@@ -85,6 +70,53 @@ void tryCoherent(const NeighbourhoodIndex* index, ExemplarCoord q, std::vector<E
   int count = 0;
   const ExemplarCoord* similar = index->similar(q, count);
   for (int k = 0; k < count; ++k) tryq(similar[k]);
+}
+
+/// The exemplar pixels a search may return: those a neighbourhood radius or
+/// more from the edges.
+struct Interior {
+  int lo_x = 0, hi_x = 0, lo_y = 0, hi_y = 0;
+  bool contains(int x, int y) const { return x >= lo_x && x <= hi_x && y >= lo_y && y <= hi_y; }
+  /// The interior pixel a 64-bit random number picks.
+  ExemplarCoord pick(std::uint64_t h) const {
+    return {lo_x + static_cast<int>(h % static_cast<unsigned>(hi_x - lo_x + 1)),
+            lo_y + static_cast<int>((h >> 32) % static_cast<unsigned>(hi_y - lo_y + 1))};
+  }
+};
+
+/// The integer exemplar offsets to try for a neighbour at fractional offset
+/// e whose nearest integer is `nearest` (written to out, returns how many):
+/// `nearest`; with `both` (a texture scale is set), where e is not within
+/// 1/4 of an integer, the two around it (a magnified texture repeats
+/// coordinates, and rounding alone would always step).
+inline int offsetCandidates(int nearest, float e, bool both, int* out) {
+  if (!both || std::abs(e - std::round(e)) < 0.25f) {
+    out[0] = nearest;
+    return 1;
+  }
+  out[0] = static_cast<int>(std::floor(e));
+  out[1] = out[0] + 1;
+  return 2;
+}
+
+/// The coherent candidates of one neighbour (Ashikhmin 2001): the neighbour
+/// holds exemplar coordinate `source` and sits at exemplar offset (ex, ey)
+/// (nearest integers rx, ry) from the pixel or point, so the pixel continues
+/// its patch at source minus that offset (both integer neighbours of a
+/// fractional offset with `both`). Candidates off the interior are skipped:
+/// clamping them would copy the border into runs. Each goes through
+/// tryCoherent.
+template <class Try>
+void tryNeighbourCandidates(const NeighbourhoodIndex* index, ExemplarCoord source, int rx, int ry,
+                            float ex, float ey, bool both, const Interior& interior,
+                            std::vector<ExemplarCoord>& seen, Try&& tryq) {
+  int xs[2], ys[2];
+  const int nxs = offsetCandidates(rx, ex, both, xs), nys = offsetCandidates(ry, ey, both, ys);
+  for (int a = 0; a < nxs; ++a)
+    for (int b = 0; b < nys; ++b) {
+      const int qx = source.x - xs[a], qy = source.y - ys[b];
+      if (interior.contains(qx, qy)) tryCoherent(index, {qx, qy}, seen, tryq);
+    }
 }
 
 }  // namespace vfd::texsynth::detail

@@ -79,17 +79,16 @@ class LevelSolver {
                                                             o.coherence_set, o.threads);
   }
 
+  detail::Interior interior() const { return {lo_x_, hi_x_, lo_y_, hi_y_}; }
+
   ExemplarCoord clampCoord(int x, int y) const {
     return {std::clamp(x, lo_x_, hi_x_), std::clamp(y, lo_y_, hi_y_)};
   }
 
   void randomInit(std::vector<ExemplarCoord>& s) const {
     s.resize(static_cast<size_t>(w_) * h_);
-    for (long long i = 0; i < static_cast<long long>(s.size()); ++i) {
-      const std::uint64_t r = hashOf(o_.seed, level_, -1, i, 0);
-      s[i] = {lo_x_ + static_cast<int>(r % static_cast<unsigned>(hi_x_ - lo_x_ + 1)),
-              lo_y_ + static_cast<int>((r >> 32) % static_cast<unsigned>(hi_y_ - lo_y_ + 1))};
-    }
+    for (long long i = 0; i < static_cast<long long>(s.size()); ++i)
+      s[i] = interior().pick(hashOf(o_.seed, level_, -1, i, 0));
   }
 
   void refreshColour(const std::vector<ExemplarCoord>& s) {
@@ -208,31 +207,18 @@ class LevelSolver {
                       if (dx == 0 && dy == 0) continue;
                       const int nx = x + dx, ny = y + dy;
                       if (nx < 0 || ny < 0 || nx >= w_ || ny >= h_) continue;
-                      const ExemplarCoord sn = old[static_cast<size_t>(ny) * w_ + nx];
                       // The neighbour sits at exemplar offset R(-theta)(dx, dy) / s from us.
                       const float ex = f.ics * dx + f.isn * dy, ey = -f.isn * dx + f.ics * dy;
-                      int xs[2], ys[2];
-                      const bool both = !o_.scale.empty();
-                      const int nxs = detail::offsetCandidates(ex, both, xs);
-                      const int nys = detail::offsetCandidates(ey, both, ys);
-                      for (int a = 0; a < nxs; ++a)
-                        for (int b = 0; b < nys; ++b) {
-                          // Off the exemplar's interior: no coherent candidate (Ashikhmin
-                          // 2001); clamping would copy the border into runs.
-                          const int qx = sn.x - xs[a], qy = sn.y - ys[b];
-                          if (qx < lo_x_ || qx > hi_x_ || qy < lo_y_ || qy > hi_y_) continue;
-                          detail::tryCoherent(index_.get(), {qx, qy}, seen, tryq);
-                        }
+                      detail::tryNeighbourCandidates(
+                          index_.get(), old[static_cast<size_t>(ny) * w_ + nx],
+                          static_cast<int>(std::lround(ex)), static_cast<int>(std::lround(ey)), ex,
+                          ey, !o_.scale.empty(), interior(), seen, tryq);
                     }
                   // The non-coherent fallback: the nearest exemplar neighbourhood in
                   // PCA space (kd-tree).
                   if (index_) tryq(index_->nearest(n.data()));
-                  for (int k = 0; k < o_.random_candidates; ++k) {
-                    const std::uint64_t h = hashOf(o_.seed, level_, pass * 4 + sub, i, k + 1);
-                    tryq({lo_x_ + static_cast<int>(h % static_cast<unsigned>(hi_x_ - lo_x_ + 1)),
-                          lo_y_ + static_cast<int>((h >> 32) %
-                                                   static_cast<unsigned>(hi_y_ - lo_y_ + 1))});
-                  }
+                  for (int k = 0; k < o_.random_candidates; ++k)
+                    tryq(interior().pick(hashOf(o_.seed, level_, pass * 4 + sub, i, k + 1)));
                 }
                 s[i] = best;
               }
@@ -285,19 +271,8 @@ class LevelSolver {
 
 PlanarSynthesis synthesizePlanar(const Image& exemplar, const FieldGrid& field,
                                  const PlanarSynthesisOptions& o) {
+  checkSynthesisOptions(o, 1, exemplar.channels);
   const int K = o.neighborhood;
-  if (K < 3 || K > 15 || K % 2 == 0)
-    throw InvalidInputError("--neighborhood must be odd, 3 to 15 (got " + std::to_string(K) + ")");
-  if (o.passes < 1 || o.passes > 16) throw InvalidInputError("passes must be 1 to 16");
-  if (o.coherence_set < 0 || o.coherence_set > 32)
-    throw InvalidInputError("coherence set size must be 0 to 32");
-  if (o.pca_dimensions < 1 || o.pca_dimensions > 64)
-    throw InvalidInputError("PCA dimensions must be 1 to 64");
-  if (o.random_candidates < 0 || o.random_candidates > 64)
-    throw InvalidInputError("random candidates must be 0 to 64");
-  if (exemplar.channels < 1 || exemplar.channels > 4)
-    throw InvalidInputError("exemplar has " + std::to_string(exemplar.channels) +
-                            " channels (1 to 4 are supported)");
   if (exemplar.width < 2 * K || exemplar.height < 2 * K)
     throw InvalidInputError(
         "exemplar is " + std::to_string(exemplar.width) + "x" + std::to_string(exemplar.height) +

@@ -74,6 +74,8 @@ class SurfaceLevelSolver {
   int neighbourEnd(int v) const { return nb_start_[v + 1]; }
   const Neighbour& neighbour(int k) const { return nb_[k]; }
 
+  detail::Interior interior() const { return {lo_x_, hi_x_, lo_y_, hi_y_}; }
+
   ExemplarCoord clampCoord(int x, int y) const {
     return {std::clamp(x, lo_x_, hi_x_), std::clamp(y, lo_y_, hi_y_)};
   }
@@ -257,9 +259,7 @@ class SurfaceLevelSolver {
   }
 
   ExemplarCoord randomCoord(int pass, int v, int draw) const {
-    const std::uint64_t h = hashOf(o_.seed, level_, pass, v, draw);
-    return {lo_x_ + static_cast<int>(h % static_cast<unsigned>(hi_x_ - lo_x_ + 1)),
-            lo_y_ + static_cast<int>((h >> 32) % static_cast<unsigned>(hi_y_ - lo_y_ + 1))};
+    return interior().pick(hashOf(o_.seed, level_, pass, v, draw));
   }
 
   /// The best coordinate for v given the state in old/colour_/known_.
@@ -287,22 +287,8 @@ class SurfaceLevelSolver {
     seen.reserve(16);
     for (int k = nb_start_[v]; k < nb_start_[v + 1]; ++k) {
       const Neighbour& nb = nb_[k];
-      const ExemplarCoord sn = old[nb.vertex];
-      if (o_.scale.empty()) {
-        const int qx = sn.x - nb.ex, qy = sn.y - nb.ey;
-        if (qx < lo_x_ || qx > hi_x_ || qy < lo_y_ || qy > hi_y_) continue;
-        detail::tryCoherent(index_.get(), {qx, qy}, seen, tryq);
-        continue;
-      }
-      int xs[2], ys[2];
-      const int nxs = detail::offsetCandidates(nb.fx, true, xs);
-      const int nys = detail::offsetCandidates(nb.fy, true, ys);
-      for (int a = 0; a < nxs; ++a)
-        for (int b = 0; b < nys; ++b) {
-          const int qx = sn.x - xs[a], qy = sn.y - ys[b];
-          if (qx < lo_x_ || qx > hi_x_ || qy < lo_y_ || qy > hi_y_) continue;
-          detail::tryCoherent(index_.get(), {qx, qy}, seen, tryq);
-        }
+      detail::tryNeighbourCandidates(index_.get(), old[nb.vertex], nb.ex, nb.ey, nb.fx, nb.fy,
+                                     !o_.scale.empty(), interior(), seen, tryq);
     }
     // The non-coherent fallback (kd-tree over PCA-reduced neighbourhoods), when
     // the whole neighbourhood is known.
@@ -428,20 +414,9 @@ class SurfaceLevelSolver {
 
 SurfaceSynthesis synthesizeSurface(const Image& exemplar, const VectorField& field,
                                    const SurfaceSynthesisOptions& o) {
+  checkSynthesisOptions(o, 0, exemplar.channels);
   const int K = o.neighborhood;
-  if (K < 3 || K > 15 || K % 2 == 0)
-    throw InvalidInputError("--neighborhood must be odd, 3 to 15 (got " + std::to_string(K) + ")");
-  if (o.passes < 0 || o.passes > 16) throw InvalidInputError("passes must be 0 to 16");
-  if (o.coherence_set < 0 || o.coherence_set > 32)
-    throw InvalidInputError("coherence set size must be 0 to 32");
-  if (o.pca_dimensions < 1 || o.pca_dimensions > 64)
-    throw InvalidInputError("PCA dimensions must be 1 to 64");
-  if (o.random_candidates < 0 || o.random_candidates > 64)
-    throw InvalidInputError("random candidates must be 0 to 64");
   if (o.levels < 1 || o.levels > 6) throw InvalidInputError("--levels must be 1 to 6");
-  if (exemplar.channels < 1 || exemplar.channels > 4)
-    throw InvalidInputError("exemplar has " + std::to_string(exemplar.channels) +
-                            " channels (1 to 4 are supported)");
   const int min_side = 2 * K + 2;
   if (std::min(exemplar.width, exemplar.height) >> (o.levels - 1) < min_side)
     throw InvalidInputError("exemplar is " + std::to_string(exemplar.width) + "x" +

@@ -25,40 +25,20 @@
 #include <vector>
 
 #include "vfd/core/field/field_grid.hpp"
-#include "vfd/core/utilities/progress.hpp"
 #include "vfd/images/image.hpp"
+#include "vfd/texsynth/synthesis_options.hpp"
 
 namespace vfd::texsynth {
 
-struct PlanarSynthesisOptions {
+struct PlanarSynthesisOptions : SynthesisOptions {
   /// Pyramid levels (0 = as many as keep the coarsest exemplar at least
   /// 4 * neighborhood pixels on its short side, at most 5).
   int levels = 0;
-  /// Neighbourhood side K (odd, 3 to 15).
-  int neighborhood = 7;
-  /// Correction passes per level.
-  int passes = 2;
-  /// k-coherence (Tong et al. 2002): each coherent candidate also brings the
-  /// `coherence_set` exemplar pixels whose neighbourhoods are most like its
-  /// own, and the pixel's own neighbourhood is looked up in a kd-tree over
-  /// PCA-reduced exemplar neighbourhoods (the non-coherent fallback). 0: plain
-  /// coherence (Ashikhmin 2001).
-  int coherence_set = 2;
-  /// PCA dimensions of the kd-tree and the k-coherence sets.
-  int pca_dimensions = 12;
-  /// Random candidates per pixel and pass in the fast search.
-  int random_candidates = 3;
-  /// Try every exemplar coordinate (the reference, slow).
-  bool exact = false;
   /// Texture scale per output pixel (row-major, field.width * field.height,
   /// positive; texture_scale.hpp): features are `scale` times their size in
   /// the exemplar there (offset d of the exemplar is read at
   /// p + scale R(theta) d). Empty: 1 everywhere.
   std::vector<float> scale;
-  std::uint64_t seed = 1;
-  /// Worker threads (0 = all); the result does not depend on it.
-  int threads = 0;
-  ProgressFn progress;
 };
 
 /// Exemplar coordinate of an output pixel (integer pixel of the exemplar).

@@ -42,37 +42,21 @@
 
 #include "vfd/core/field/vector_field.hpp"
 #include "vfd/core/mesh/mesh.hpp"
-#include "vfd/core/utilities/progress.hpp"
 #include "vfd/images/image.hpp"
 #include "vfd/texsynth/planar_synthesis.hpp"
+#include "vfd/texsynth/synthesis_options.hpp"
 
 namespace vfd::texsynth {
 
-struct SurfaceSynthesisOptions {
-  /// Levels of the point hierarchy and of the exemplar pyramid.
+struct SurfaceSynthesisOptions : SynthesisOptions {
+  /// Levels of the point hierarchy and of the exemplar pyramid (1 to 6).
   int levels = 3;
   /// Points wanted on the finest level (surface_hierarchy.hpp).
   int points = 100000;
-  /// Neighbourhood side K (odd, 3 to 15).
-  int neighborhood = 7;
-  /// Refinement passes per level after the sweep.
-  int passes = 2;
-  /// k-coherence set size and PCA dimensions of the kd-tree fallback, as in
-  /// PlanarSynthesisOptions (0: plain coherence).
-  int coherence_set = 2;
-  int pca_dimensions = 12;
-  /// Random candidates per point and pass in the fast search.
-  int random_candidates = 3;
-  /// Try every exemplar coordinate on every level (the reference, slow).
-  bool exact = false;
   /// Texture scale per vertex of field.mesh() (texture_scale.hpp), carried to
   /// every level: a point's samples are scale * spacing apart, so features
   /// grow `scale` times. Empty: 1 everywhere.
   std::vector<double> scale;
-  std::uint64_t seed = 1;
-  /// Worker threads (0 = all); the result does not depend on it.
-  int threads = 0;
-  ProgressFn progress;
 };
 
 struct SurfaceSynthesis {
