@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "vfd/core/analysis/analysis.hpp"
 #include "vfd/core/analysis/singularities.hpp"
@@ -152,6 +153,62 @@ void BM_BunnyFourEditsSingularitiesFoundAgain(benchmark::State& state) {
   editsAndReportSingularities(state, false);
 }
 BENCHMARK(BM_BunnyFourEditsSingularitiesFoundAgain)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A cancellation that names one singularity and leaves the partner to the
+// search (cancelWithPartner: the nearest singularities of opposite index are
+// tried in turn, up to CancelOptions::max_partners), on the bundled
+// bunny_small.obj (no shared data needed) with ten elements, one of each kind
+// in turn: the saddle near (-4.31, 6.95, 2.78) of that design.
+struct SmallBunnyScene {
+  std::optional<DesignedField> designed;
+  std::vector<Singularity> sings;
+  int named = -1;
+};
+
+const SmallBunnyScene& smallBunnyScene() {
+  static const SmallBunnyScene scene = [] {
+    SmallBunnyScene s;
+    Design d;
+    d.domain.kind = Domain::Kind::Mesh;
+    d.domain.path = std::string(VFD_SOURCE_DIR) + "/meshes/bunny_small.obj";
+    const ElementType types[] = {ElementType::Source,    ElementType::Sink,
+                                 ElementType::Saddle,    ElementType::CwCenter,
+                                 ElementType::CcwCenter, ElementType::Regular};
+    const Vec3 at[] = {{2.446122, 0.091817, 1.37558},    {3.62353, 4.673843, 0.383452},
+                       {-0.972075, 4.432669, 2.788005},  {-2.461751, 0.386352, 3.008994},
+                       {-4.599645, 7.480953, 1.677134},  {-1.890939, 8.492628, -0.290768},
+                       {-1.498077, 3.854035, -1.369787}, {-4.000338, 2.801647, -0.235135},
+                       {-2.642297, 6.496932, -0.264175}, {0.193145, 0.19154, -0.977556}};
+    for (int k = 0; k < 10; ++k) {
+      Element e;
+      e.type = types[k % 6];
+      e.at = at[k];
+      e.vector = Vec3(1.0, 0.3, 0.2);
+      d.elements.push_back(e);
+    }
+    s.designed = buildDesignField(d);
+    s.sings = findSingularities(s.designed->field);
+    s.named = nearestSingularity(s.sings, Vec3(-4.312868, 6.950740, 2.781427));
+    return s;
+  }();
+  return scene;
+}
+
+void BM_SmallBunnyCancelWithPartner(benchmark::State& state) {
+  const SmallBunnyScene& sc = smallBunnyScene();
+  int faces = 0, partner = -1;
+  for (auto _ : state) {
+    const TopologicalEditResult e = cancelWithPartner(sc.designed->field, sc.sings, sc.named);
+    if (!e.ok) state.SkipWithError(e.message.c_str());
+    faces = e.region.size();
+    partner = e.partner;
+  }
+  state.counters["region_faces"] = faces;
+  state.counters["partner"] = partner;
+  state.counters["singularities"] = static_cast<double>(sc.sings.size());
+  state.counters["vertices"] = sc.designed->mesh->numVertices();
+}
+BENCHMARK(BM_SmallBunnyCancelWithPartner)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace vfd

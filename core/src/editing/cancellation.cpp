@@ -34,12 +34,12 @@ double traceLength(const Mesh& m, const CancelOptions& o, double pair_distance) 
   return std::min(0.25 * m.bboxDiagonal(), 4.0 * pair_distance);
 }
 
-// Singular faces of the list, as poincareIndices would report them.
-PoincareIndexResult indicesOf(const Mesh& m, const std::vector<Singularity>& sings) {
+// Singular faces and index sum of the list, as poincareIndices would report
+// them; face_index stays empty (the Conley checks read singular_faces only,
+// and a mesh-sized array per rotation is not free).
+PoincareIndexResult indicesOf(const std::vector<Singularity>& sings) {
   PoincareIndexResult r;
-  r.face_index.assign(m.numFaces(), 0);
   for (const auto& s : sings) {
-    r.face_index[s.point.face] = s.index;
     r.singular_faces.push_back(s.point.face);
     r.index_sum += s.index;
   }
@@ -136,7 +136,7 @@ Attempt cancelRotated(const VectorField& V, const std::vector<Singularity>& sing
   }
   const Trajectory s1 = detail::traceFromSaddle(tracer, W, sm, saddle, sm.outgoing, 1.0, true);
   const Trajectory s2 = detail::traceFromSaddle(tracer, W, sm, saddle, sm.outgoing, -1.0, true);
-  const PoincareIndexResult idx = indicesOf(m, ws);
+  const PoincareIndexResult idx = indicesOf(ws);
   // R always holds the pair's triangles (in the exact intersection the
   // source and the saddle may sit on its boundary) and, for c > 0, a capsule
   // of faces around the pair (PairFaces::capsule). Larger capsules give

@@ -25,14 +25,18 @@ bool isScaledRotation(const Mat2& M) {
   const double tol = 1e-12 * std::max(1.0, M.norm());
   return std::abs(M(0, 0) - M(1, 1)) <= tol && std::abs(M(0, 1) + M(1, 0)) <= tol;
 }
-}  // namespace
 
-VectorField applyMatrix(const VectorField& field, const Mat2& M, const std::vector<int>& vertices) {
-  const Mesh& mesh = field.mesh();
+void checkMatrixFor(const Mesh& mesh, const Mat2& M) {
   if (!mesh.isPlanar() && !isScaledRotation(M))
     throw InvalidInputError(
         "matrix action: a matrix other than a scaled rotation needs a planar mesh (vertex frames "
         "of a surface are not correlated)");
+}
+}  // namespace
+
+VectorField applyMatrix(const VectorField& field, const Mat2& M, const std::vector<int>& vertices) {
+  const Mesh& mesh = field.mesh();
+  checkMatrixFor(mesh, M);
   VectorField out = field;
   for (int v : vertices) {
     if (v < 0 || v >= mesh.numVertices())
@@ -44,9 +48,10 @@ VectorField applyMatrix(const VectorField& field, const Mat2& M, const std::vect
 }
 
 VectorField applyMatrix(const VectorField& field, const Mat2& M) {
-  std::vector<int> all(field.size());
-  for (int v = 0; v < field.size(); ++v) all[v] = v;
-  return applyMatrix(field, M, all);
+  checkMatrixFor(field.mesh(), M);
+  VectorField out = field;
+  for (int v = 0; v < field.size(); ++v) out.setValue(v, M * field.value(v));
+  return out;
 }
 
 VectorField rotateField(const VectorField& field, double theta, const FaceRegion& region) {

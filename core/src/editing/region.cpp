@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <queue>
@@ -245,22 +246,46 @@ FaceRegion planarDiskFaces(const Mesh& mesh, const std::vector<Vec3>& centres, d
     lo[k] -= margin;
     hi[k] += margin;
   }
-  for (int f = 0; f < nf; ++f) {
+  auto test = [&](int f) {
     const auto& t = mesh.face(f);
     const Vec3& p0 = mesh.position(t[0]);
     const Vec3& p1 = mesh.position(t[1]);
     const Vec3& p2 = mesh.position(t[2]);
     const double sx = p0.x() + p1.x() + p2.x(), sy = p0.y() + p1.y() + p2.y();
-    if (sx < lo[0] || sx > hi[0] || sy < lo[1] || sy > hi[1]) continue;
+    if (sx < lo[0] || sx > hi[0] || sy < lo[1] || sy > hi[1]) return;
     const Vec3 c = centroid(mesh, f);
     for (const Vec3& o : centres) {
       const double dx = c.x() - o.x(), dy = c.y() - o.y();
       if (dx * dx + dy * dy <= r2) {
         faces.push_back(f);
-        break;
+        return;
       }
     }
+  };
+  const Eigen::Vector2i cells = mesh.gridCells();
+  if (cells.x() > 0 && cells.y() > 0) {
+    // makePlaneGrid's layout: a face's coordinate sum lies within three
+    // times its cell's extent (to rounding), so only the cells that the box
+    // overlaps, with two cells of margin for that rounding, can hold faces
+    // that pass the test; the others are not visited.
+    const Vec3 extent = mesh.bboxMax() - mesh.bboxMin();
+    int first[2], last[2];
+    for (int k = 0; k < 2; ++k) {
+      if (!(lo[k] <= hi[k])) return FaceRegion(nf);  // no finite centre
+      const int n = cells[k];
+      const double cell = 3.0 * extent[k] / n;
+      first[k] = static_cast<int>(std::clamp(std::floor(lo[k] / cell) - 2.0, 0.0, n - 1.0));
+      last[k] = static_cast<int>(std::clamp(std::floor(hi[k] / cell) + 2.0, 0.0, n - 1.0));
+    }
+    for (int j = first[1]; j <= last[1]; ++j)
+      for (int i = first[0]; i <= last[0]; ++i) {
+        const int f = 2 * (j * cells.x() + i);
+        test(f);
+        test(f + 1);
+      }
+    return FaceRegion(nf, faces);
   }
+  for (int f = 0; f < nf; ++f) test(f);
   return FaceRegion(nf, faces);
 }
 

@@ -94,6 +94,8 @@ Mesh::Mesh(GridTag, std::vector<Vec3> positions, std::vector<Eigen::Vector3i> tr
   validate(options.threads);  // e.g. an infinite size gives non-finite positions
   buildGridAdjacency(nx, ny, options.threads);
   buildGeometry(options);
+  grid_nx_ = nx;
+  grid_ny_ = ny;
 }
 
 void Mesh::validate(int threads) const {

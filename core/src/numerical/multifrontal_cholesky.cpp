@@ -2,6 +2,8 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <atomic>
+#include <memory>
 #include <thread>
 
 #include "vfd/core/utilities/parallel.hpp"
@@ -225,7 +227,8 @@ MultifrontalCholesky::MultifrontalCholesky(const Eigen::SparseMatrix<double>& a,
     size_t offset;
   };
   struct Worker {
-    std::vector<double> front, stack;
+    std::unique_ptr<double[]> front;  // not zeroed: each node zeroes its m x m front
+    std::vector<double> stack;
     std::vector<Update> updates;
     std::vector<int> local;  // position -> row of the current front
   };
@@ -237,7 +240,7 @@ MultifrontalCholesky::MultifrontalCholesky(const Eigen::SparseMatrix<double>& a,
     const int s = node.own(), b = node.boundary(), m = s + b;
     for (int p = node.begin; p < node.end; ++p) w.local[p] = p - node.begin;
     for (int k = 0; k < b; ++k) w.local[bnd_[node.bnd_begin + k]] = s + k;
-    DenseMap F(w.front.data(), m, m);
+    DenseMap F(w.front.get(), m, m);
     F.setZero();
     // A's lower triangle (in elimination order) in the own columns.
     for (int p = node.begin; p < node.end; ++p) {
@@ -294,15 +297,35 @@ MultifrontalCholesky::MultifrontalCholesky(const Eigen::SparseMatrix<double>& a,
         const size_t off = w.stack.size();
         w.stack.resize(off + static_cast<size_t>(b) * b);
         DenseMap(w.stack.data() + off, b, b) =
-            DenseMap(w.front.data(), s + b, s + b).bottomRightCorner(b, b);
+            DenseMap(w.front.get(), s + b, s + b).bottomRightCorner(b, b);
         w.updates.push_back({t, off});
       }
     }
     return true;
   };
+  // The most the update stack holds when one worker runs every node in
+  // post-order (a half of the root never holds more), so that it is
+  // allocated once instead of growing by copies.
+  size_t peak = 0;
+  {
+    std::vector<std::pair<int, size_t>> pending;  // node, entries of its update
+    size_t held = 0;
+    for (int t = 0; t < nn; ++t) {
+      while (!pending.empty() && pending.back().first >= d.parts[t].first) {
+        held -= pending.back().second;
+        pending.pop_back();
+      }
+      const size_t b = static_cast<size_t>(nodes_[t].boundary());
+      if (b == 0) continue;
+      pending.emplace_back(t, b * b);
+      held += b * b;
+      peak = std::max(peak, held);
+    }
+  }
   auto makeWorker = [&] {
     Worker w;
-    w.front.resize(max_front * max_front);
+    w.front.reset(new double[max_front * max_front]);
+    w.stack.reserve(peak);
     w.local.assign(n_, 0);
     return w;
   };
@@ -313,12 +336,24 @@ MultifrontalCholesky::MultifrontalCholesky(const Eigen::SparseMatrix<double>& a,
     return;
   }
   // The root's two halves on two threads, nodes [0, half) and [half, root),
-  // then the root from both stacks (left first, as on one thread).
+  // then the root from both stacks (left first, as on one thread). The
+  // second half goes to whichever thread claims it first: on a busy machine
+  // the helper may not have started when the caller is done with the first,
+  // and then the caller factors it too instead of waiting. The arithmetic is
+  // the same whichever thread runs it.
   const int half = d.parts[root - 1].first;
   Worker w0 = makeWorker(), w1 = makeWorker();
+  std::atomic<bool> claimed{false};
   bool ok1 = false;
-  std::thread other([&] { ok1 = factorRange(half, root, w1); });
+  auto secondHalf = [&] {
+    if (!claimed.exchange(true)) ok1 = factorRange(half, root, w1);
+  };
+  std::thread other(secondHalf);
   const bool ok0 = factorRange(0, half, w0);
+  if (ok0)
+    secondHalf();
+  else
+    claimed = true;  // not positive definite: the other half is not needed
   other.join();
   if (!ok0 || !ok1) return;
   std::vector<Kid> kids;

@@ -268,6 +268,19 @@ TEST(FaceRegionSets, PlanarDisksMatchTheCentroidTest) {
       EXPECT_EQ(planarDiskFaces(mesh, centres, radius).faces(), want) << scale << " " << k;
     }
     EXPECT_TRUE(planarDiskFaces(mesh, {Vec3(12 * scale, 9 * scale, 0)}, 0.0).empty());
+    // The grid visits only the cells about the disks; the same triangles
+    // built generically are scanned face by face: the same faces either way,
+    // for disks inside, across and outside the domain and an infinite one.
+    ASSERT_EQ(mesh.gridCells(), Eigen::Vector2i(24, 18));
+    const Mesh generic(mesh.positions(), mesh.faces());
+    ASSERT_EQ(generic.gridCells(), Eigen::Vector2i(0, 0));
+    for (const double r : {0.3, 2.5, 40.0, std::numeric_limits<double>::infinity()})
+      for (const Vec3& c : {Vec3(0, 0, 0), Vec3(11.5, 4.25, 0), Vec3(-30, 9, 0), Vec3(24, 18, 0)}) {
+        const std::vector<Vec3> centres{scale * c, scale * (c + Vec3(3, 1, 0))};
+        EXPECT_EQ(planarDiskFaces(mesh, centres, scale * r).faces(),
+                  planarDiskFaces(generic, centres, scale * r).faces())
+            << scale << " " << r << " " << c.transpose();
+      }
   }
 }
 

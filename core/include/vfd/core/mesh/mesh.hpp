@@ -104,6 +104,11 @@ class Mesh {
   const std::vector<int>& faceComponent() const { return face_component_; }
   /// True when every face normal is parallel to z and z == 0 (a plane domain).
   bool isPlanar() const { return planar_; }
+  /// Cells (nx, ny) when the mesh was built by makePlaneGrid, whose layout is
+  /// then known in closed form: vertex j (nx + 1) + i at (w i / nx, h j / ny),
+  /// faces 2 (j nx + i) and 2 (j nx + i) + 1 in cell (i, j). (0, 0) for any
+  /// other mesh.
+  Eigen::Vector2i gridCells() const { return {grid_nx_, grid_ny_}; }
 
   // ---- geometry
   const Vec3& faceNormal(int f) const { return face_frames_[f].n; }
@@ -176,6 +181,7 @@ class Mesh {
   int num_components_ = 0;
   std::vector<int> face_component_;
   bool planar_ = false;
+  int grid_nx_ = 0, grid_ny_ = 0;  // makePlaneGrid's cells, 0 otherwise
 
   // Normals are the frames' n.
   LargeArray<double> face_areas_;
