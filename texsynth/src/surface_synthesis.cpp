@@ -27,10 +27,12 @@ struct Sample {
   float b1 = 0, b2 = 0;
 };
 
-/// A 1-ring neighbour and where it sits in the point's exemplar frame (pixels).
+/// A 1-ring neighbour and where it sits in the point's exemplar frame
+/// (pixels: rounded, and as it is).
 struct Neighbour {
   int vertex = 0;
   int ex = 0, ey = 0;
+  float fx = 0, fy = 0;
 };
 
 class SurfaceLevelSolver {
@@ -72,16 +74,30 @@ class SurfaceLevelSolver {
   int neighbourEnd(int v) const { return nb_start_[v + 1]; }
   const Neighbour& neighbour(int k) const { return nb_[k]; }
 
+  detail::Interior interior() const { return {lo_x_, hi_x_, lo_y_, hi_y_}; }
+
   ExemplarCoord clampCoord(int x, int y) const {
     return {std::clamp(x, lo_x_, hi_x_), std::clamp(y, lo_y_, hi_y_)};
   }
 
   /// Turk's sweep then Wei and Levoy's passes, starting from `coords` (the
-  /// upsampled coordinates, or anything at the coarsest level).
+  /// upsampled coordinates, or anything at the coarsest level). With a
+  /// texture scale the coarsest level starts from noise and is refined by
+  /// full-neighbourhood passes only (as the planar mode's coarsest level): the
+  /// sweep copies the structure of the bands before it along the field, so
+  /// where the scale changes across the field the later bands kept the first
+  /// bands' stripe period (uniform scales 0.75 and 1.5 gave periods 15.2 and
+  /// 21.8 pixels for the exemplar's 16, instead of 12 and 24). Finer levels
+  /// take their structure from the coarser one and keep the sweep.
   void run(std::vector<ExemplarCoord>& coords, const std::function<void(double)>& tick) {
     coords.resize(n_);
-    sweep(coords);
-    const int passes = coarse_ ? o_.passes : o_.passes + 1;
+    const bool from_noise = !coarse_ && !o_.scale.empty();
+    if (from_noise) {
+      for (int v = 0; v < n_; ++v) coords[v] = randomCoord(0, v, 0);
+    } else {
+      sweep(coords);
+    }
+    const int passes = from_noise ? 4 * o_.passes + 2 : coarse_ ? o_.passes : o_.passes + 1;
     tick(1.0 / (passes + 1));
     for (int p = 0; p < passes; ++p) {
       refine(coords, p + 1);
@@ -126,6 +142,7 @@ class SurfaceLevelSolver {
             const int v = static_cast<int>(vi);
             Sample* out = &samples_[static_cast<size_t>(v) * (fine_count_ + coarse_count_)];
             const double beta = lv_.angle[v];
+            const double step = lv_.spacing * lv_.scale[v];
             auto place = [&](int i, int j, double spacing) {
               if (i == 0 && j == 0) {
                 const SurfacePoint p = walkFromVertex(m_, v, 0, 0);
@@ -136,10 +153,10 @@ class SurfaceLevelSolver {
               return Sample{p.face, static_cast<float>(p.bary[1]), static_cast<float>(p.bary[2])};
             };
             for (int j = -r_; j <= r_; ++j)
-              for (int i = -r_; i <= r_; ++i) *out++ = place(i, j, lv_.spacing);
+              for (int i = -r_; i <= r_; ++i) *out++ = place(i, j, step);
             if (coarse_count_)
               for (int j = -rc_; j <= rc_; ++j)
-                for (int i = -rc_; i <= rc_; ++i) *out++ = place(i, j, 2 * lv_.spacing);
+                for (int i = -rc_; i <= rc_; ++i) *out++ = place(i, j, 2 * step);
           }
         },
         256);
@@ -158,9 +175,12 @@ class SurfaceLevelSolver {
             int k = nb_start_[v];
             for (int h : m_.outgoing(v)) {
               const double psi = halfedgeFanAngle(m_, h) - lv_.angle[v];
-              const double len = (m_.position(m_.head(h)) - m_.position(v)).norm() / lv_.spacing;
-              nb_[k++] = {m_.head(h), static_cast<int>(std::lround(len * std::cos(psi))),
-                          static_cast<int>(std::lround(-len * std::sin(psi)))};
+              const double len =
+                  (m_.position(m_.head(h)) - m_.position(v)).norm() / (lv_.spacing * lv_.scale[v]);
+              const double fx = len * std::cos(psi), fy = -len * std::sin(psi);
+              nb_[k++] = {m_.head(h), static_cast<int>(std::lround(fx)),
+                          static_cast<int>(std::lround(fy)), static_cast<float>(fx),
+                          static_cast<float>(fy)};
             }
           }
         },
@@ -239,9 +259,7 @@ class SurfaceLevelSolver {
   }
 
   ExemplarCoord randomCoord(int pass, int v, int draw) const {
-    const std::uint64_t h = hashOf(o_.seed, level_, pass, v, draw);
-    return {lo_x_ + static_cast<int>(h % static_cast<unsigned>(hi_x_ - lo_x_ + 1)),
-            lo_y_ + static_cast<int>((h >> 32) % static_cast<unsigned>(hi_y_ - lo_y_ + 1))};
+    return interior().pick(hashOf(o_.seed, level_, pass, v, draw));
   }
 
   /// The best coordinate for v given the state in old/colour_/known_.
@@ -269,10 +287,8 @@ class SurfaceLevelSolver {
     seen.reserve(16);
     for (int k = nb_start_[v]; k < nb_start_[v + 1]; ++k) {
       const Neighbour& nb = nb_[k];
-      const ExemplarCoord sn = old[nb.vertex];
-      const int qx = sn.x - nb.ex, qy = sn.y - nb.ey;
-      if (qx < lo_x_ || qx > hi_x_ || qy < lo_y_ || qy > hi_y_) continue;
-      detail::tryCoherent(index_.get(), {qx, qy}, seen, tryq);
+      detail::tryNeighbourCandidates(index_.get(), old[nb.vertex], nb.ex, nb.ey, nb.fx, nb.fy,
+                                     !o_.scale.empty(), interior(), seen, tryq);
     }
     // The non-coherent fallback (kd-tree over PCA-reduced neighbourhoods), when
     // the whole neighbourhood is known.
@@ -398,20 +414,9 @@ class SurfaceLevelSolver {
 
 SurfaceSynthesis synthesizeSurface(const Image& exemplar, const VectorField& field,
                                    const SurfaceSynthesisOptions& o) {
+  checkSynthesisOptions(o, 0, exemplar.channels);
   const int K = o.neighborhood;
-  if (K < 3 || K > 15 || K % 2 == 0)
-    throw InvalidInputError("--neighborhood must be odd, 3 to 15 (got " + std::to_string(K) + ")");
-  if (o.passes < 0 || o.passes > 16) throw InvalidInputError("passes must be 0 to 16");
-  if (o.coherence_set < 0 || o.coherence_set > 32)
-    throw InvalidInputError("coherence set size must be 0 to 32");
-  if (o.pca_dimensions < 1 || o.pca_dimensions > 64)
-    throw InvalidInputError("PCA dimensions must be 1 to 64");
-  if (o.random_candidates < 0 || o.random_candidates > 64)
-    throw InvalidInputError("random candidates must be 0 to 64");
   if (o.levels < 1 || o.levels > 6) throw InvalidInputError("--levels must be 1 to 6");
-  if (exemplar.channels < 1 || exemplar.channels > 4)
-    throw InvalidInputError("exemplar has " + std::to_string(exemplar.channels) +
-                            " channels (1 to 4 are supported)");
   const int min_side = 2 * K + 2;
   if (std::min(exemplar.width, exemplar.height) >> (o.levels - 1) < min_side)
     throw InvalidInputError("exemplar is " + std::to_string(exemplar.width) + "x" +
@@ -423,6 +428,7 @@ SurfaceSynthesis synthesizeSurface(const Image& exemplar, const VectorField& fie
   SurfaceHierarchyOptions ho;
   ho.levels = o.levels;
   ho.points = o.points;
+  ho.scale = o.scale;
   ho.threads = o.threads;
   const std::vector<SurfaceLevel> hier = buildSurfaceHierarchy(field, ho);
   const int L = static_cast<int>(hier.size());
