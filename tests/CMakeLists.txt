@@ -4,8 +4,10 @@ include(GoogleTest)
 # need it skip with a message when it is absent (a fresh machine has none).
 set(VFD_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "vfdesign shared test data")
 
+# vfd_test_executable(<name> sources... [PROPERTIES <CTest properties of every test>])
 function(vfd_test_executable name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "PROPERTIES")
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     VFD_SHARED_DATA="${VFD_SHARED_DATA}"
@@ -13,7 +15,7 @@ function(vfd_test_executable name)
     VFD_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   target_link_libraries(${name} PRIVATE GTest::gtest_main)
   vfd_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ${arg_PROPERTIES})
 endfunction()
 
 # Core tests mirror core's folders (tests/core/<folder>/test_*.cpp); shared
@@ -94,6 +96,19 @@ if(TARGET vfd)
   target_link_libraries(vfd_cli_tests PRIVATE nlohmann_json::nlohmann_json)
   add_dependencies(vfd_cli_tests vfd)
 
+  # `vfd demo` once for the suite (test_demo_gallery.cpp says why): its gallery is the fixture
+  # vfd_demo_gallery, which vfd_schema_validation reads.
+  set(VFD_DEMO_GALLERY ${CMAKE_CURRENT_BINARY_DIR}/demo_gallery)
+  vfd_test_executable(vfd_demo_tests
+    app/cli_runner.cpp
+    app/test_demo_gallery.cpp
+    PROPERTIES FIXTURES_SETUP vfd_demo_gallery
+  )
+  target_compile_definitions(vfd_demo_tests PRIVATE VFD_CLI_PATH="$<TARGET_FILE:vfd>"
+                                                    VFD_DEMO_GALLERY="${VFD_DEMO_GALLERY}")
+  target_link_libraries(vfd_demo_tests PRIVATE nlohmann_json::nlohmann_json)
+  add_dependencies(vfd_demo_tests vfd)
+
   # The CLI's shared code (vfd_cli), in process.
   vfd_test_executable(vfd_cli_unit_tests
     app/cli_runner.cpp
@@ -110,8 +125,10 @@ if(TARGET vfd)
     add_test(NAME vfd_schema_validation
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/validate_schemas.py
                      --vfd $<TARGET_FILE:vfd> --source ${CMAKE_SOURCE_DIR}
-                     --work ${CMAKE_CURRENT_BINARY_DIR}/schema_validation)
-    set_tests_properties(vfd_schema_validation PROPERTIES TIMEOUT 300)
+                     --work ${CMAKE_CURRENT_BINARY_DIR}/schema_validation
+                     --demo ${VFD_DEMO_GALLERY})
+    set_tests_properties(vfd_schema_validation PROPERTIES TIMEOUT 300
+                         FIXTURES_REQUIRED vfd_demo_gallery)
     # README.md documents every command and flag `vfd --help` names (issue 18).
     add_test(NAME vfd_readme_documents_every_command
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/check_readme.py

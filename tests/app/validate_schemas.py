@@ -29,6 +29,8 @@ def main():
     ap.add_argument("--vfd", required=True)
     ap.add_argument("--source", required=True)
     ap.add_argument("--work", required=True)
+    ap.add_argument("--demo", help="a gallery `vfd demo` wrote (the suite's fixture); "
+                    "without it the demo runs here")
     args = ap.parse_args()
     src = pathlib.Path(args.source)
     work = pathlib.Path(args.work)
@@ -58,8 +60,11 @@ def main():
         if report.exists():
             check(report_schema, report, "report")
 
-    demo = work / "demo"
-    vfd("demo", "-o", str(demo))
+    if args.demo:
+        demo = pathlib.Path(args.demo)
+    else:
+        demo = work / "demo"
+        vfd("demo", "-o", str(demo))
     for path in sorted(demo.rglob("*.json")):
         if "report" in path.name:
             check(report_schema, path, "report")
