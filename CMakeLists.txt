@@ -5,6 +5,10 @@ option(VFD_BUILD_TESTS  "Build the GoogleTest suites" ON)
 option(VFD_BUILD_BENCH  "Build the Google Benchmark programs" OFF)
 option(VFD_BUILD_STUDIO "Build the interactive studio (GLFW, Dear ImGui, OpenGL)" ON)
 option(VFD_BUILD_FUZZ   "Build the libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
+# clang links a sanitizer's runtime into the executable only, so a module built with it has
+# undefined sanitizer symbols until it is loaded: scripts/sanitize.sh and scripts/fuzz.sh turn
+# this off for their clang builds.
+option(VFD_MODULE_NO_UNDEFINED "Link modules with --no-undefined" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -61,7 +65,10 @@ set(VFD_MODULE_DIR ${CMAKE_BINARY_DIR}/modules)
 function(vfd_module name)
   add_library(${name} MODULE ${ARGN})
   set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${VFD_MODULE_DIR})
-  target_link_options(${name} PRIVATE LINKER:--exclude-libs,ALL LINKER:--no-undefined)
+  target_link_options(${name} PRIVATE LINKER:--exclude-libs,ALL)
+  if(VFD_MODULE_NO_UNDEFINED)
+    target_link_options(${name} PRIVATE LINKER:--no-undefined)
+  endif()
   vfd_warnings(${name})
 endfunction()
 

@@ -18,9 +18,9 @@ vfd_fuzzer(vfd_fuzz_mesh_obj fuzz_mesh_obj.cpp vfd_core)
 vfd_fuzzer(vfd_fuzz_mesh_ply fuzz_mesh_ply.cpp vfd_core)
 vfd_fuzzer(vfd_fuzz_mesh_off fuzz_mesh_off.cpp vfd_core)
 vfd_fuzzer(vfd_fuzz_design fuzz_design.cpp vfd_core)
+if(VFD_MODULE_NO_UNDEFINED)
+  message(FATAL_ERROR "VFD_BUILD_FUZZ needs -DVFD_MODULE_NO_UNDEFINED=OFF: the sanitizer runtime is in the executables")
+endif()
 if(TARGET vfd_images_internal)
-  # The sanitizer runtime is in the fuzzer executables, so a module cannot be linked with
-  # --no-undefined here (vfd_module adds it); the image fuzzer never loads the plugin anyway.
-  set_property(TARGET vfd_images_oiio PROPERTY LINK_OPTIONS "")
   vfd_fuzzer(vfd_fuzz_image fuzz_image.cpp vfd_images_internal)
 endif()

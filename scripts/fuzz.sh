@@ -28,7 +28,8 @@ cmake -S . -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCMAKE_MODULE_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DVFD_BUILD_TESTS=OFF -DVFD_BUILD_BENCH=OFF -DVFD_BUILD_STUDIO=OFF -DVFD_BUILD_FUZZ=ON > /dev/null
+  -DVFD_BUILD_TESTS=OFF -DVFD_BUILD_BENCH=OFF -DVFD_BUILD_STUDIO=OFF -DVFD_BUILD_FUZZ=ON \
+  -DVFD_MODULE_NO_UNDEFINED=OFF > /dev/null
 cmake --build "$build" -j"${VFD_FUZZ_JOBS:-$(nproc)}" --target "${targets[@]/#/vfd_fuzz_}" > "$build/build.log" 2>&1 ||
   { tail -40 "$build/build.log"; echo "fuzz: BUILD FAILED"; exit 1; }
 echo "fuzz: built in $(($(date +%s) - start)) s"
