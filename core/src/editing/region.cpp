@@ -129,14 +129,19 @@ bool insidePolygon(const std::vector<Vec3>& poly, double x, double y) {
 }
 
 // Shortest edge-path distances from the vertex nearest to p (Dijkstra),
-// exact up to `limit`: the search stops once every remaining distance is
+// exact up to a limit: the search stops once every remaining distance is
 // larger, leaving larger (or infinite) values there. A settled distance never
-// changes afterwards, so every distance <= limit is the full search's.
+// changes afterwards, so every distance <= the limit is the full search's.
+// The limit is what a disk of `radius` needs: a face whose mean vertex
+// distance is within the radius has a vertex v within it, and its other two
+// vertices are neighbours of v, so within radius + the longest edge at a
+// vertex within the radius (and within 3 radii, their mean's bound). The
+// search settles to the radius first, then on to that limit.
 struct EdgeDistances {
   std::vector<double> dist;  // per mesh vertex
-  std::vector<int> settled;  // the vertices whose distance is <= limit
+  std::vector<int> settled;  // the vertices whose distance is <= the limit
 };
-EdgeDistances edgeDistances(const Mesh& mesh, const Vec3& p, double limit) {
+EdgeDistances edgeDistances(const Mesh& mesh, const Vec3& p, double radius) {
   int src = 0;
   double best = std::numeric_limits<double>::infinity();
   for (int v = 0; v < mesh.numVertices(); ++v) {
@@ -153,23 +158,33 @@ EdgeDistances edgeDistances(const Mesh& mesh, const Vec3& p, double limit) {
   std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
   dist[src] = std::sqrt(best);
   heap.emplace(dist[src], src);
-  while (!heap.empty()) {
-    const auto [d, v] = heap.top();
-    if (d > limit) break;
-    heap.pop();
-    if (d > dist[v]) continue;
-    out.settled.push_back(v);
-    for (int h : mesh.outgoing(v)) {
-      // Both the head of h and the vertex before v in h's face are neighbours.
-      for (int w : {mesh.head(h), mesh.tail(Mesh::prev(h))}) {
-        const double nd = d + (mesh.position(w) - mesh.position(v)).norm();
-        if (nd < dist[w]) {
-          dist[w] = nd;
-          heap.emplace(nd, w);
+  // A margin keeps rounding out of both bounds (a face's computed mean may
+  // round below the radius with all three distances just above it).
+  const double near = radius * (1.0 + 1e-9);
+  double longest = 0;  // the longest edge at a vertex settled within `near`
+  auto settle = [&](double limit) {
+    while (!heap.empty()) {
+      const auto [d, v] = heap.top();
+      if (d > limit) break;
+      heap.pop();
+      if (d > dist[v]) continue;
+      out.settled.push_back(v);
+      for (int h : mesh.outgoing(v)) {
+        // Both the head of h and the vertex before v in h's face are neighbours.
+        for (int w : {mesh.head(h), mesh.tail(Mesh::prev(h))}) {
+          const double len = (mesh.position(w) - mesh.position(v)).norm();
+          if (d <= near) longest = std::max(longest, len);
+          const double nd = d + len;
+          if (nd < dist[w]) {
+            dist[w] = nd;
+            heap.emplace(nd, w);
+          }
         }
       }
     }
-  }
+  };
+  settle(near);
+  settle(std::min(near + longest, 3.0 * radius) * (1.0 + 1e-9));
   return out;
 }
 
@@ -205,10 +220,9 @@ FaceRegion regionFromSpec(const Mesh& mesh, const RegionSpec& spec) {
                                 " is not positive");
       if (mesh.isPlanar()) return planarDiskFaces(mesh, {spec.center}, spec.radius);
       {
-        // A face whose mean vertex distance is within the radius has no
-        // vertex farther than 3 radii (a margin keeps rounding out of it),
-        // so only faces around the vertices settled that far are tested.
-        const EdgeDistances e = edgeDistances(mesh, spec.center, 3.0 * spec.radius * (1.0 + 1e-9));
+        // Only faces around the vertices settled are tested: every face
+        // within the disk has all three vertices among them (edgeDistances).
+        const EdgeDistances e = edgeDistances(mesh, spec.center, spec.radius);
         std::vector<uint64_t> tested(wordsFor(nf), 0);
         for (int v : e.settled)
           for (int h : mesh.outgoing(v)) {
