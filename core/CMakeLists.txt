@@ -80,6 +80,11 @@ target_link_libraries(vfd_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
                                ${CMAKE_DL_LIBS})
 set_source_files_properties(src/utilities/module_loader.cpp PROPERTIES
                             COMPILE_DEFINITIONS VFD_MODULE_DIR="${VFD_MODULE_DIR}")
+# The `vfd` front links process_memory.cpp and module_loader.cpp alone: in a
+# unity batch with the solvers it would load CHOLMOD and OpenBLAS at start-up,
+# whose pool starts before the front can set OPENBLAS_NUM_THREADS.
+set_source_files_properties(src/utilities/process_memory.cpp PROPERTIES
+                            SKIP_UNITY_BUILD_INCLUSION ON)
 vfd_warnings(vfd_core)
 
 # The one internal include folder outside core: tests and benchmarks that test

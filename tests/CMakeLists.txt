@@ -93,6 +93,9 @@ if(TARGET vfd)
   target_compile_definitions(vfd_cli_tests PRIVATE VFD_CLI_PATH="$<TARGET_FILE:vfd>")
   target_link_libraries(vfd_cli_tests PRIVATE nlohmann_json::nlohmann_json)
   add_dependencies(vfd_cli_tests vfd)
+  add_test(NAME vfd_front_needs_no_solver
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app/check_front_libraries.sh $<TARGET_FILE:vfd>
+                   ${VFD_MODULE_DIR})
 
   # The CLI's shared code (vfd_cli), in process.
   vfd_test_executable(vfd_cli_unit_tests

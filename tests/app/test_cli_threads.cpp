@@ -16,6 +16,7 @@
 #include <regex>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -128,6 +129,47 @@ TEST(CliThreads, ThreadsOneMeansOneWorkerAtMostAndTheSameReportAsTwo) {
     for (const json& e : r["edits"]) EXPECT_TRUE(e["ok"].get<bool>()) << e.dump();
   }
   EXPECT_EQ(reports[1], reports[2]);
+}
+
+// The image commands at --threads 1: OpenCV's pool (limitImageThreads), ours
+// and OpenBLAS's (loaded with the solvers of the design) start no worker
+// beside the main thread's one at most. Bundled inputs only.
+TEST(CliThreads, PaintHatchAndTexsynthAtThreadsOneStartOneWorkerAtMost) {
+  const TempDir dir("threads_images");
+  const fs::path photo = sourceDir() / "images/samples/cat_chelsea.png";
+  const fs::path exemplar = sourceDir() / "images/samples/grass_gray.png";
+  const std::string mesh = (sourceDir() / "meshes/bunny_small.obj").string();
+  writeFile(dir / "mesh.json", json{{"version", 1},
+                                    {"domain", {{"kind", "mesh"}, {"path", mesh}}},
+                                    {"elements", json::parse(R"([
+                                      {"type": "source", "at": [-0.2, 8.6, -0.6]},
+                                      {"type": "ccw_center", "at": [3.5, 3.0, -0.75]}])")}}
+                                   .dump());
+  writeFile(dir / "plane.json",
+            json{{"version", 1},
+                 {"domain", {{"kind", "plane"}, {"size", {256, 256}}, {"resolution", 64}}},
+                 {"elements", json::parse(R"([
+                                       {"type": "source", "at": [80, 100]},
+                                       {"type": "ccw_center", "at": [180, 150]}])")}}
+                .dump());
+  const std::vector<std::pair<std::string, std::vector<std::string>>> runs = {
+      {"paint",
+       {"paint", "--threads", "1", "-q", "--direction", "gradient", photo.string(), "-o",
+        (dir / "paint.png").string()}},
+      {"hatch",
+       {"hatch", "--threads", "1", "-q", "--design", (dir / "mesh.json").string(), "--size",
+        "256x256", "-o", (dir / "hatch.png").string()}},
+      {"texsynth",
+       {"texsynth", "--threads", "1", "-q", "--design", (dir / "plane.json").string(), "--exemplar",
+        exemplar.string(), "--size", "96x96", "-o", (dir / "texsynth.png").string()}}};
+  for (const auto& [name, args] : runs) {
+    SCOPED_TRACE(name);
+    const WatchedRun run = runWatched(args);
+    ASSERT_EQ(run.exit_code, 0);
+    EXPECT_GE(run.max_threads, 1);
+    EXPECT_LE(run.max_threads, 2);
+    EXPECT_GT(fs::file_size(dir / (name + ".png")), 1000u);
+  }
 }
 
 }  // namespace
