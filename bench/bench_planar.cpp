@@ -9,6 +9,7 @@
 #include "vfd/core/analysis/singularities.hpp"
 #include "vfd/core/document/design_field.hpp"
 #include "vfd/core/mesh/generators.hpp"
+#include "vfd/core/utilities/thread_limit.hpp"
 
 namespace vfd {
 namespace {
@@ -80,6 +81,21 @@ BENCHMARK(BM_BuildDesignFieldAndSingularities)
     ->Args({128, 2})
     ->Args({1024, 2})
     ->Unit(benchmark::kMillisecond);
+
+// The planar grid mesh alone, 1024 x 1024 cells (1025 x 1025 vertices), as
+// buildDesignField builds it for a resolution-1024 plane (issue 16: < 20 ms).
+// The threads argument caps core's pools (setThreadLimit), as --threads does.
+void BM_PlaneGrid(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  setThreadLimit(static_cast<int>(state.range(1)));
+  for (auto _ : state) {
+    const Mesh m = makePlaneGrid(512, 512, n, n);
+    benchmark::DoNotOptimize(m.numEdges());
+  }
+  setThreadLimit(0);
+  state.counters["vertices"] = (n + 1.0) * (n + 1.0);
+}
+BENCHMARK(BM_PlaneGrid)->Args({1024, 1})->Args({1024, 2})->Unit(benchmark::kMillisecond);
 
 // Full skeleton: singularities and all separatrices of a built field.
 void BM_Skeleton(benchmark::State& state) {
