@@ -95,6 +95,9 @@ if(TARGET vfd)
   target_compile_definitions(vfd_cli_tests PRIVATE VFD_CLI_PATH="$<TARGET_FILE:vfd>")
   target_link_libraries(vfd_cli_tests PRIVATE nlohmann_json::nlohmann_json)
   add_dependencies(vfd_cli_tests vfd)
+  add_test(NAME vfd_front_needs_no_solver
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app/check_front_libraries.sh $<TARGET_FILE:vfd>
+                   ${VFD_MODULE_DIR})
 
   # `vfd demo` once for the suite (test_demo_gallery.cpp says why): its gallery is the fixture
   # vfd_demo_gallery, which vfd_schema_validation reads.
