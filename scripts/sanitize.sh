@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer, with LeakSanitizer on
-# (issue 18). Builds the tests (no benchmarks) with GCC's -fsanitize=address,undefined in their
-# own folder, then runs every CTest test (under a virtual display when xvfb-run exists).
+# (issue 18). Builds the tests (no benchmarks) with -fsanitize=address,undefined (clang, or GCC
+# where clang is missing) in their own folder, then runs every CTest test (under a virtual
+# display when xvfb-run exists).
 # Any sanitizer report fails the test it happened in: UBSan does not recover
 # (-fno-sanitize-recover=all), ASan and LSan exit non-zero. Leaks are suppressed only inside
 # third-party libraries, by name, in scripts/sanitizers/lsan.supp.
 #
 #   scripts/sanitize.sh [BUILD_DIR]     (default build-asan)
 #   VFD_SANITIZE_JOBS   parallel build and test jobs (default: nproc)
+#   VFD_SANITIZE_OPT    optimisation flag (default -O2)
 #   extra arguments after BUILD_DIR go to ctest (e.g. -R vfd_core)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,9 +20,16 @@ jobs="${VFD_SANITIZE_JOBS:-$(nproc)}"
 
 flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1"
 start=$(date +%s)
-# RelWithDebInfo-like: -O1 keeps ASan's reports exact and the suite fast enough.
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DVFD_BUILD_TESTS=ON -DVFD_BUILD_BENCH=OFF \
-  -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DCMAKE_CXX_FLAGS="$flags" \
+# clang where it is installed (.ci/run installs it for the fuzzers): it compiles the tree in
+# about three quarters of GCC's time. Its sanitizer runtime lives in the executables, hence
+# VFD_MODULE_NO_UNDEFINED=OFF. -O2: at -O1 neither compiler inlines Eigen's small fixed-size
+# expressions, and every such call pays ASan's stack checks (the demo's texture synthesis on
+# the bunny ran 25 times slower than Release); with -g1's line tables a report at -O2 still
+# names every frame, inlined ones included.
+compiler=()
+command -v clang++ > /dev/null && compiler=(-DCMAKE_CXX_COMPILER=clang++ -DVFD_MODULE_NO_UNDEFINED=OFF)
+cmake -S . -B "$build" "${compiler[@]}" -DCMAKE_BUILD_TYPE=Release -DVFD_BUILD_TESTS=ON -DVFD_BUILD_BENCH=OFF \
+  -DCMAKE_CXX_FLAGS_RELEASE="${VFD_SANITIZE_OPT:--O2} -DNDEBUG" -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCMAKE_MODULE_LINKER_FLAGS="-fsanitize=address,undefined" > /dev/null
