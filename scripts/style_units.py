@@ -8,7 +8,8 @@ the check's walk over all their declarations), so the check parses only what it 
   flags of their nearest source, which includes all the headers of the group;
 * each source that defines a type (its members need the parser) or declares something at
   namespace scope that the text scan below does not clear: a function whose name is not
-  camelBack, a constexpr variable without the k prefix, a namespace that is not lower_case.
+  camelBack, a constexpr variable without the k prefix, a namespace that is not lower_case;
+  such sources go to clang-tidy grouped as the unity build batches them (UNITY_DIR).
 
 The sources left out declare only camelBack functions and define what their headers declare,
 which the header units check.
@@ -17,7 +18,7 @@ With VFD_STYLE_ONLY naming a file that lists paths (relative to ROOT, one per li
 listed sources that need the parser and the header groups holding a listed header are chosen:
 the integrator's landing checks what a change touched, CI checks everything.
 
-usage: style_units.py ROOT BUILD_DIR UNITS_DIR   (writes UNITS_DIR/compile_commands.json)
+usage: style_units.py ROOT BUILD_DIR UNITS_DIR [UNITY_DIR]   (writes UNITS_DIR/compile_commands.json)
 """
 import json
 import os
@@ -66,7 +67,7 @@ def reasons(text):
     return found
 
 
-def main(root, build, units):
+def main(root, build, units, unity=None):
     db = json.load(open(os.path.join(build, 'compile_commands.json')))
     project = [e for e in db if e['file'].startswith(root + '/')]
     headers = subprocess.run(['git', 'ls-files', '*.hpp', '*.h'], capture_output=True, text=True,
@@ -87,6 +88,37 @@ def main(root, build, units):
     def flags(e):  # the compile command without its source and output
         return ' '.join(a for a in arguments(e) if a != e['file'] and not a.endswith('.o'))
 
+    # The sources that need the parser, grouped as the unity build batches them (UNITY_DIR: a
+    # tree configured with VFD_UNITY=ON; its Unity/unity_*_cxx.cxx files list each batch): those
+    # sources compile together in CI's build, and a group parses the third-party headers once
+    # instead of once per source (they are most of a unit's seconds). Without UNITY_DIR, one
+    # unit per source.
+    unity_batch = {}
+    if unity:
+        for dirpath, _, names in os.walk(unity):
+            for name in names:
+                if re.match(r'unity_\d+_cxx\.cxx$', name) and os.path.basename(dirpath) == 'Unity':
+                    batch = os.path.join(dirpath, name)
+                    for member in re.findall(r'#include "([^"]+)"', open(batch).read()):
+                        unity_batch[os.path.normpath(member)] = batch
+    sources = len(chosen)
+    batches = {}
+    for e in chosen:
+        batches.setdefault(unity_batch.get(os.path.normpath(e['file']), e['file']), []).append(e)
+    chosen = []
+    for key, members in sorted(batches.items()):
+        for j in range(0, len(members), 8):
+            part = members[j:j + 8]
+            if len(part) == 1:
+                chosen.append(part[0])
+                continue
+            e = part[0]
+            unit = os.path.join(os.path.abspath(units), 'sources_%03d.cpp' % len(chosen))
+            with open(unit, 'w') as f:
+                f.write(''.join('#include "%s"\n' % m['file'] for m in part))
+            chosen.append({'directory': e['directory'], 'file': unit,
+                           'command': ' '.join(unit if a == e['file'] else a for a in arguments(e))})
+
     groups, first = {}, {}
     for header in headers:
         e = nearest(header)
@@ -102,7 +134,7 @@ def main(root, build, units):
         chosen.append({'directory': e['directory'], 'file': unit,
                        'command': ' '.join(unit if a == e['file'] else a for a in arguments(e))})
     json.dump(chosen, open(os.path.join(units, 'compile_commands.json'), 'w'), indent=1)
-    print(len(chosen) - len(groups), len(groups), len(project))
+    print(sources, len(groups), len(project))
 
 
 if __name__ == '__main__':
