@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "texsynth_test_util.hpp"
@@ -111,9 +112,13 @@ TEST(PlanarSynthesis, StripePeriodFollowsTheTextureScale) {
   PlanarSynthesisOptions o;
   o.seed = 4;
   o.scale = halves(w, h, 0.75f, 1.5f);
+  // The period of each half, 16 px clear of the midline where the scale steps.
+  auto halfPeriods = [&](const Image& image) {
+    return std::pair{stripePeriod(image, 8, w / 2 - 16, 4, h - 4),
+                     stripePeriod(image, w / 2 + 16, w - 8, 4, h - 4)};
+  };
   const PlanarSynthesis r = synthesizePlanar(ex, uniformField(w, h, 0), o);
-  const double left = stripePeriod(r.image, 8, w / 2 - 16, 4, h - 4);
-  const double right = stripePeriod(r.image, w / 2 + 16, w - 8, 4, h - 4);
+  const auto [left, right] = halfPeriods(r.image);
   std::printf("scaled periods: left %.2f right %.2f (expected 12, 24)\n", left, right);
   EXPECT_NEAR(left, 12.0, 1.2);
   EXPECT_NEAR(right, 24.0, 2.4);
@@ -121,8 +126,7 @@ TEST(PlanarSynthesis, StripePeriodFollowsTheTextureScale) {
   // Off: both halves keep the exemplar's period.
   o.scale.clear();
   const PlanarSynthesis u = synthesizePlanar(ex, uniformField(w, h, 0), o);
-  const double l0 = stripePeriod(u.image, 8, w / 2 - 16, 4, h - 4);
-  const double r0 = stripePeriod(u.image, w / 2 + 16, w - 8, 4, h - 4);
+  const auto [l0, r0] = halfPeriods(u.image);
   std::printf("unscaled periods: left %.2f right %.2f (expected 16, 16)\n", l0, r0);
   EXPECT_NEAR(l0, 16.0, 1.6);
   EXPECT_NEAR(r0, 16.0, 1.6);
