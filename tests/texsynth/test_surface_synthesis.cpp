@@ -49,16 +49,21 @@ std::vector<double> stripeErrors(const SurfaceSynthesis& r, int stride = 1, int*
     for (int k = 0; k < 3; ++k) s += p.bary[k] * r.colors[static_cast<size_t>(t[k]) * c];
     return s;
   };
+  const int R = 4;
+  // (i, j): along the field and its counter-clockwise perpendicular.
+  std::vector<texsynth::WalkFan::Stop> stops;
+  for (int j = -R; j <= R; ++j)
+    for (int i = -R; i <= R; ++i)
+      stops.push_back({std::atan2(static_cast<double>(j), i), std::hypot(i, j)});
+  const texsynth::WalkFan fan(stops);
+  std::vector<SurfacePoint> points(stops.size());
   for (int v = 0; v < m.numVertices(); v += stride) {
     if (m.isBoundaryVertex(v)) continue;
-    const int R = 4;
+    fan.walk(m, v, r.angle[v], h, points.data());
     double g[2 * R + 1][2 * R + 1];
     for (int j = -R; j <= R; ++j)
-      for (int i = -R; i <= R; ++i) {
-        // (i, j): along the field and its counter-clockwise perpendicular.
-        const double a = r.angle[v] + std::atan2(static_cast<double>(j), i);
-        g[j + R][i + R] = colourAt(texsynth::walkFromVertex(m, v, a, h * std::hypot(i, j)));
-      }
+      for (int i = -R; i <= R; ++i)
+        g[j + R][i + R] = colourAt(points[(j + R) * (2 * R + 1) + i + R]);
     double jxx = 0, jxy = 0, jyy = 0;
     for (int j = -R + 1; j < R; ++j)
       for (int i = -R + 1; i < R; ++i) {
@@ -149,6 +154,39 @@ TEST(TangentWalk, SphereWalksFollowGreatCircles) {
     const Vec3 q2 = texsynth::walkFromVertex(m, v, 0.4 + kPi, 0.3).position(m) - p;
     EXPECT_LT(q1.normalized().dot(q2.normalized()), -0.95);
   }
+}
+
+TEST(TangentWalk, AFanGivesEveryStopTheWalksPointBitForBit) {
+  // Stops sharing rays (a 9 x 9 grid, a coarse grid at twice the spacing,
+  // a scale that is not a power of two), a zero-length stop, and on the
+  // plane rays that reach the boundary.
+  std::vector<texsynth::WalkFan::Stop> stops;
+  for (int j = -4; j <= 4; ++j)
+    for (int i = -4; i <= 4; ++i) stops.push_back({std::atan2(-j * 1.0, i), std::hypot(i, j)});
+  for (int j = -2; j <= 2; ++j)
+    for (int i = -2; i <= 2; ++i)
+      if (i || j) stops.push_back({std::atan2(-j * 1.0, i), std::hypot(i, j), 2});
+  stops.push_back({0.25, 3.0, 0.7});
+  stops.push_back({0.25, 1.0, 0.7});
+  const texsynth::WalkFan fan(stops);
+  ASSERT_EQ(fan.size(), stops.size());
+  int compared = 0;
+  const Mesh plane = makePlaneGrid(10, 10, 10, 10);
+  const Mesh sphere = makeIcosphere(1.0, 3);
+  for (const Mesh* m : {&plane, &sphere})
+    for (int v = 0; v < m->numVertices(); v += 7) {
+      const double base = 0.37 * v, step = m == &plane ? 0.9 : 0.05;
+      std::vector<SurfacePoint> got(fan.size());
+      fan.walk(*m, v, base, step, got.data());
+      for (size_t k = 0; k < stops.size(); ++k) {
+        const SurfacePoint want = texsynth::walkFromVertex(
+            *m, v, base + stops[k].angle, (stops[k].scale * step) * stops[k].length);
+        ASSERT_EQ(got[k].face, want.face) << v << " " << k;
+        ASSERT_EQ(got[k].bary, want.bary) << v << " " << k;
+        ++compared;
+      }
+    }
+  EXPECT_GT(compared, 10000);
 }
 
 TEST(SurfaceSynthesis, StripesFollowAUniformFieldOnAPlaneMesh) {

@@ -133,30 +133,41 @@ class SurfaceLevelSolver {
  private:
   int neighbourhoodValues() const { return (fine_count_ + coarse_count_) * ex_.c; }
 
+  /// The neighbourhood's offsets as walks (fine grid, then coarse grid at
+  /// twice the spacing, row by row; the centres are walked on their own).
+  WalkFan sampleFan() const {
+    std::vector<WalkFan::Stop> stops;
+    auto add = [&](int r, double scale) {
+      for (int j = -r; j <= r; ++j)
+        for (int i = -r; i <= r; ++i)
+          if (i != 0 || j != 0)
+            stops.push_back({std::atan2(-static_cast<double>(j), i), std::hypot(i, j), scale});
+    };
+    add(r_, 1);
+    if (coarse_count_) add(rc_, 2);
+    return WalkFan(stops);
+  }
+
   void buildSamples() {
     samples_.resize(static_cast<size_t>(n_) * (fine_count_ + coarse_count_));
+    const WalkFan fan = sampleFan();
     parallelChunks(
         n_, o_.threads,
         [&](long long b, long long e, int) {
+          std::vector<SurfacePoint> points(fan.size());
+          auto sample = [](const SurfacePoint& p) {
+            return Sample{p.face, static_cast<float>(p.bary[1]), static_cast<float>(p.bary[2])};
+          };
           for (long long vi = b; vi < e; ++vi) {
             const int v = static_cast<int>(vi);
             Sample* out = &samples_[static_cast<size_t>(v) * (fine_count_ + coarse_count_)];
-            const double beta = lv_.angle[v];
-            const double step = lv_.spacing * lv_.scale[v];
-            auto place = [&](int i, int j, double spacing) {
-              if (i == 0 && j == 0) {
-                const SurfacePoint p = walkFromVertex(m_, v, 0, 0);
-                return Sample{p.face, static_cast<float>(p.bary[1]), static_cast<float>(p.bary[2])};
-              }
-              const double a = beta + std::atan2(-static_cast<double>(j), i);
-              const SurfacePoint p = walkFromVertex(m_, v, a, spacing * std::hypot(i, j));
-              return Sample{p.face, static_cast<float>(p.bary[1]), static_cast<float>(p.bary[2])};
-            };
-            for (int j = -r_; j <= r_; ++j)
-              for (int i = -r_; i <= r_; ++i) *out++ = place(i, j, step);
-            if (coarse_count_)
-              for (int j = -rc_; j <= rc_; ++j)
-                for (int i = -rc_; i <= rc_; ++i) *out++ = place(i, j, 2 * step);
+            fan.walk(m_, v, lv_.angle[v], lv_.spacing * lv_.scale[v], points.data());
+            const Sample centre = sample(walkFromVertex(m_, v, 0, 0));
+            const SurfacePoint* p = points.data();
+            for (int k = 0; k < fine_count_; ++k)
+              *out++ = k == fine_count_ / 2 ? centre : sample(*p++);
+            for (int k = 0; k < coarse_count_; ++k)
+              *out++ = k == coarse_count_ / 2 ? centre : sample(*p++);
           }
         },
         256);

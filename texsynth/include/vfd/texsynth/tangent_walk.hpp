@@ -9,6 +9,8 @@
 // counter-clockwise about the normal from the first edge of the vertex's first
 // outgoing half-edge (Mesh::outgoing(v)[0]), in the unfolded star of the
 // vertex, which for a non-Euclidean vertex is scaled to a full turn.
+#include <vector>
+
 #include "vfd/core/mesh/mesh.hpp"
 
 namespace vfd::texsynth {
@@ -18,6 +20,37 @@ namespace vfd::texsynth {
 /// where it leaves the surface). Always returns a valid face and barycentric
 /// coordinates in [0, 1] that sum to 1.
 SurfacePoint walkFromVertex(const Mesh& mesh, int v, double angle, double distance);
+
+/// A fixed set of walks from a vertex (a neighbourhood's sample pattern),
+/// done ray by ray: stops with the same angle share one walk, which emits each
+/// stop where it reaches that stop's distance. A K x K grid has about half as
+/// many rays as points, and the shared walks cover ~1.7x less distance.
+class WalkFan {
+ public:
+  /// The point at angle `base + angle` and distance `(scale * step) * length`
+  /// from the vertex (base and step are given per walk).
+  struct Stop {
+    double angle = 0;
+    double length = 0;
+    double scale = 1;
+  };
+  explicit WalkFan(const std::vector<Stop>& stops);
+  /// out[k] (one per stop, in the order given) is, bit for bit,
+  /// walkFromVertex(mesh, v, base + stops[k].angle,
+  /// (stops[k].scale * step) * stops[k].length).
+  void walk(const Mesh& mesh, int v, double base, double step, SurfacePoint* out) const;
+  size_t size() const { return stops_.size(); }
+
+ private:
+  struct Ray {
+    double angle;
+    int first, count;  // into order_
+  };
+  std::vector<Stop> stops_;
+  std::vector<int> order_;  // stop indices, ray by ray
+  std::vector<Ray> rays_;
+  int longest_ = 0;  // most stops on one ray
+};
 
 /// The fan-frame angle of a 3D vector at vertex v (projected into the plane of
 /// the first fan face); 0 for a zero vector.
