@@ -19,6 +19,8 @@ shift || true
 jobs="${VFD_SANITIZE_JOBS:-$(nproc)}"
 
 flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1"
+# Eigen's small operators inlined as in Release (see the header for why and what it costs).
+flags+=" -include $root/scripts/sanitizers/eigen_always_inline.hpp"
 start=$(date +%s)
 # clang where it is installed (.ci/run installs it for the fuzzers): it compiles the tree in
 # about three quarters of GCC's time. Its sanitizer runtime lives in the executables, hence
