@@ -32,10 +32,11 @@ add_compile_options(-fno-semantic-interposition)
 # otherwise record every library on its command line, and each costs start-up.
 add_link_options(LINKER:--as-needed)
 
-# Unity builds (CMake's UNITY_BUILD): each target's sources compiled in batches of eight, one
+# Unity builds (CMake's UNITY_BUILD): each target's sources compiled in batches of sixteen, one
 # compiler run per batch. Most of a source's compile here is parsing and code generation of the
 # same Eigen, GoogleTest, nlohmann-json and standard-library code (measured: six test sources
-# took 68 s of CPU one by one and 35 s as one batch; a precompiled header saved only 2%). On by
+# took 68 s of CPU one by one and 35 s as one batch; a precompiled header saved only 2%; two
+# batches of 8 merged into one of 16 took 20% less CPU for core's tests, 11% less for core). On by
 # default only without ccache, as on a fresh machine or CI: while iterating, ccache's hits and
 # rebuilding one source instead of its batch save more. The landing build turns it on, so every
 # source must compile beside the others of its target (no clashing names at namespace scope,
@@ -47,7 +48,7 @@ else()
 endif()
 option(VFD_UNITY "Compile each target's sources in batches (unity build)" ${vfd_unity_default})
 set(CMAKE_UNITY_BUILD ${VFD_UNITY})
-set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 16)
 
 # Per-target warnings: every project target calls vfd_warnings(<target>).
 function(vfd_warnings target)
