@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "final_pixels.hpp"
 #include "stroke_height.hpp"
 
 namespace vfd::painterly::detail {
@@ -150,18 +151,6 @@ inline bool capsuleSpan(const Segment& s, float dx, float dy, float len, float r
   return lo <= hi;
 }
 
-/// True when bits [x0, x1] of a row are all set.
-inline bool allFinal(const std::uint64_t* bits, int x0, int x1) {
-  for (int w = x0 >> 6; w <= (x1 >> 6); ++w) {
-    std::uint64_t m = ~0ull;
-    if (w == (x0 >> 6)) m &= ~0ull << (x0 & 63);
-    if (w == (x1 >> 6)) m &= ~0ull >> (63 - (x1 & 63));
-    if ((bits[w] & m) != m) return false;
-  }
-  return true;
-}
-
-constexpr int kTile = 16;
 constexpr float kFinalT = 1.0f / 4096;
 
 /// Per-thread buffers of the block being composited (reused across blocks).
@@ -200,26 +189,16 @@ BlockCompositor::BlockCompositor(const CanvasView& canvas, const PixelBox& box, 
   block.gathered.assign(3 * n, 0.0f);
   if (canvas.relief) block.gathered_height.assign(n, 0.0f);
   block.trans.assign(n, 1.0f);
-  const int tilesY = (rows + kTile - 1) / kTile;
-  block.tile_final.assign(static_cast<size_t>(tiles_x_) * tilesY, 0);
-  block.tile_size.assign(block.tile_final.size(), 0);
+  countTilePixels(rows, cols_, tiles_x_, block.tile_size);
+  block.tile_final.assign(block.tile_size.size(), 0);
   block.words = (cols_ + 63) / 64;
   block.final_bits.assign(static_cast<size_t>(rows) * block.words, 0);
   block.final_pixels = 0;
-  for (int ty = 0; ty < tilesY; ++ty)
-    for (int tx = 0; tx < tiles_x_; ++tx)
-      block.tile_size[static_cast<size_t>(ty) * tiles_x_ + tx] =
-          (std::min(cols_, (tx + 1) * kTile) - tx * kTile) *
-          (std::min(rows, (ty + 1) * kTile) - ty * kTile);
 }
 
 bool BlockCompositor::tilesFinal(int xa, int xb, int ya, int yb) const {
-  for (int ty = (ya - y0_) / kTile; ty <= (yb - y0_) / kTile; ++ty)
-    for (int tx = (xa - x0_) / kTile; tx <= (xb - x0_) / kTile; ++tx) {
-      const size_t t = static_cast<size_t>(ty) * tiles_x_ + tx;
-      if (block.tile_final[t] < block.tile_size[t]) return false;
-    }
-  return true;
+  return detail::tilesFinal(block.tile_final, block.tile_size, tiles_x_, xa - x0_, xb - x0_,
+                            ya - y0_, yb - y0_);
 }
 
 bool BlockCompositor::done() const {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "../final_pixels.hpp"
 #include "../stroke_height.hpp"
 
 namespace vfd::painterly::detail {
@@ -21,31 +22,7 @@ struct ZBufferCompositor::Found {
 
 namespace {
 
-constexpr int kTile = 16;
 constexpr int kFull = -1;
-
-/// Sets bits [a, b] of a row of words.
-inline void setBits(std::uint64_t* row, int a, int b) {
-  const int wa = a >> 6, wb = b >> 6;
-  const std::uint64_t ma = ~0ull << (a & 63), mb = ~0ull >> (63 - (b & 63));
-  if (wa == wb) {
-    row[wa] |= ma & mb;
-    return;
-  }
-  row[wa] |= ma;
-  for (int w = wa + 1; w < wb; ++w) row[w] = ~0ull;
-  row[wb] |= mb;
-}
-
-inline bool allFinal(const std::uint64_t* bits, int x0, int x1) {
-  for (int w = x0 >> 6; w <= (x1 >> 6); ++w) {
-    std::uint64_t m = ~0ull;
-    if (w == (x0 >> 6)) m &= ~0ull << (x0 & 63);
-    if (w == (x1 >> 6)) m &= ~0ull >> (63 - (x1 & 63));
-    if ((bits[w] & m) != m) return false;
-  }
-  return true;
-}
 
 }  // namespace
 
@@ -86,14 +63,8 @@ ZBufferCompositor::ZBufferCompositor(const CanvasView& canvas, const PixelBox& b
   z.bound.assign(n, std::numeric_limits<std::int32_t>::max());
   z.head.assign(n, -1);
   z.found.clear();
-  const int tilesY = (rows + kTile - 1) / kTile;
-  z.tile_final.assign(static_cast<size_t>(tiles_x_) * tilesY, 0);
-  z.tile_size.resize(z.tile_final.size());
-  for (int ty = 0; ty < tilesY; ++ty)
-    for (int tx = 0; tx < tiles_x_; ++tx)
-      z.tile_size[static_cast<size_t>(ty) * tiles_x_ + tx] =
-          (std::min(cols_, (tx + 1) * kTile) - tx * kTile) *
-          (std::min(rows, (ty + 1) * kTile) - ty * kTile);
+  countTilePixels(rows, cols_, tiles_x_, z.tile_size);
+  z.tile_final.assign(z.tile_size.size(), 0);
   z.words = (cols_ + 63) / 64;
   z.claim_bits.assign(z.words, 0);
   z.final_bits.assign(static_cast<size_t>(rows) * z.words, 0);
@@ -102,12 +73,8 @@ ZBufferCompositor::ZBufferCompositor(const CanvasView& canvas, const PixelBox& b
 
 bool ZBufferCompositor::tilesFinal(int xa, int xb, int ya, int yb) const {
   const State& z = z_;
-  for (int ty = (ya - y0_) / kTile; ty <= (yb - y0_) / kTile; ++ty)
-    for (int tx = (xa - x0_) / kTile; tx <= (xb - x0_) / kTile; ++tx) {
-      const size_t t = static_cast<size_t>(ty) * tiles_x_ + tx;
-      if (z.tile_final[t] < z.tile_size[t]) return false;
-    }
-  return true;
+  return detail::tilesFinal(z.tile_final, z.tile_size, tiles_x_, xa - x0_, xb - x0_, ya - y0_,
+                            yb - y0_);
 }
 
 bool ZBufferCompositor::done() const {
