@@ -48,7 +48,9 @@ add_library(vfd_core
   src/field/face_quantities.cpp
   src/field/field_grid.cpp
   src/field/sample_grid.cpp
+  src/field/smoothest_field.cpp
   src/field/surface_basis.cpp
+  src/field/trivial_connection.cpp
   src/field/vector_field.cpp
   src/geodesics/geodesic_fmm.cpp
   src/geodesics/geodesic_heat.cpp

@@ -45,7 +45,9 @@ vfd_test_executable(vfd_core_tests
   core/field/test_elements.cpp
   core/field/test_far_field.cpp
   core/field/test_sample_grid.cpp
+  core/field/test_smoothest_field.cpp
   core/field/test_surface_field.cpp
+  core/field/test_trivial_connection.cpp
   core/field/test_vector_field.cpp
   core/geodesics/test_geodesics.cpp
   core/geodesics/test_polar_map.cpp

@@ -28,6 +28,16 @@ const char* toString(Transport t) {
   return "?";
 }
 
+const char* toString(Method m) {
+  switch (m) {
+    case Method::Paper:
+      return "paper";
+    case Method::Smoothest:
+      return "smoothest";
+  }
+  return "?";
+}
+
 std::filesystem::path Design::resolvedPath() const {
   const std::filesystem::path p(domain.path);
   if (p.empty() || p.is_absolute()) return p;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "vfd/core/field/smoothest_field.hpp"
 #include "vfd/core/field/surface_basis.hpp"
 #include "vfd/core/mesh/generators.hpp"
 #include "vfd/core/mesh/io/mesh_io.hpp"
@@ -198,16 +199,22 @@ DesignedField buildMeshDesignField(const Design& design, std::shared_ptr<const M
     se.vector = b.vector;
     elements.push_back(se);
   }
+  out.mesh = mesh;
+  out.frame = Frame{};
+  out.size = Vec2::Zero();
+  if (design.method == Method::Smoothest) {
+    SmoothestOptions smooth;
+    smooth.threads = options.threads;
+    out.field = SmoothestDesigner(mesh, smooth).design(elements).field;
+    return out;
+  }
   PolarMapOptions polar = options.polar_map;
   if (design.transport)
     polar.method = *design.transport == Transport::VectorHeat ? PolarMapMethod::VectorHeat
                                                               : PolarMapMethod::TwoRegion;
   if (polar.threads == 0) polar.threads = options.threads;  // the caller's budget
   PolarMapper mapper(mesh, polar);
-  out.mesh = mesh;
   out.field = surfaceDesignField(mapper, elements);
-  out.frame = Frame{};
-  out.size = Vec2::Zero();
   return out;
 }
 

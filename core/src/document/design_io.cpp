@@ -340,7 +340,7 @@ json regionJson(const RegionSpec& r, Domain::Kind domain, const std::string& pat
 
 Design designFromJson(const json& doc, const fs::path& base_dir) {
   requireObject(doc, "");
-  checkKeys(doc, "", {"version", "domain", "transport", "decay", "elements", "edits"},
+  checkKeys(doc, "", {"version", "domain", "method", "transport", "decay", "elements", "edits"},
             "the document");
   Design d;
   d.base_dir = base_dir;
@@ -361,6 +361,18 @@ Design designFromJson(const json& doc, const fs::path& base_dir) {
     else
       fail("transport",
            "unknown transport \"" + name + "\" (expected shortest_path or vector_heat)");
+  }
+  if (const json* t = member(doc, "method")) {
+    const std::string name = string(*t, "method");
+    if (name == toString(Method::Paper))
+      d.method = Method::Paper;
+    else if (name == toString(Method::Smoothest))
+      d.method = Method::Smoothest;
+    else
+      fail("method", "unknown method \"" + name + "\" (expected paper or smoothest)");
+    if (d.method == Method::Smoothest && d.domain.kind != Domain::Kind::Mesh)
+      fail("method", std::string("smoothest is for mesh domains (this domain is ") +
+                         (d.domain.kind == Domain::Kind::Plane ? "a plane" : "an image") + ")");
   }
   if (const json* decay = member(doc, "decay")) d.decay = positive(*decay, "decay");
   if (const json* elements = member(doc, "elements")) {
@@ -428,6 +440,7 @@ json designToJson(const Design& design) {
       break;
   }
   doc["domain"] = domain;
+  if (design.method != Method::Paper) doc["method"] = toString(design.method);
   if (design.transport) doc["transport"] = toString(*design.transport);
   if (design.decay) doc["decay"] = numberJson(*design.decay, "decay");
   json elements = json::array();

@@ -35,6 +35,7 @@ void expectSameDesign(const Design& a, const Design& b) {
   EXPECT_EQ(a.domain.subdivide, b.domain.subdivide);
   EXPECT_EQ(a.decay, b.decay);
   EXPECT_EQ(a.transport, b.transport);
+  EXPECT_EQ(a.method, b.method);
   ASSERT_EQ(a.elements.size(), b.elements.size());
   for (size_t i = 0; i < a.elements.size(); ++i) {
     SCOPED_TRACE("element " + std::to_string(i));
@@ -182,6 +183,16 @@ TEST(DesignIo, MeshDocumentRoundTripsExactly) {
     EXPECT_EQ(with["transport"], toString(t));
     EXPECT_EQ(designFromJson(json::parse(with.dump())).transport, t);
   }
+  EXPECT_FALSE(doc.contains("method"));  // paper, the default, is not written
+  EXPECT_EQ(designFromJson(doc).method, Method::Paper);
+  d.method = Method::Smoothest;
+  const json with_method = designToJson(d);
+  EXPECT_EQ(with_method["method"], "smoothest");
+  EXPECT_EQ(designFromJson(json::parse(with_method.dump())).method, Method::Smoothest);
+  EXPECT_EQ(parseDesign(R"({"version": 1, "domain": {"kind": "mesh", "path": "m.ply"},
+                            "method": "paper"})")
+                .method,
+            Method::Paper);
 }
 
 TEST(DesignIo, SaveAndLoadRoundTripAndRebaseRelativePaths) {
@@ -392,6 +403,12 @@ const BadCase kBadCases[] = {
      "transport: expected a string, got a number 1"},
     {R"({"version": 1, "domain": {"kind": "image", "path": "p.png"}, "transport": "vector_heat"})",
      "transport: only mesh domains carry fields by a transport (this domain is an image)"},
+    {R"({"version": 1, "domain": {"kind": "mesh", "path": "m.ply"}, "method": "smooth"})",
+     "method: unknown method \"smooth\" (expected paper or smoothest)"},
+    {R"({"version": 1, "domain": {"kind": "mesh", "path": "m.ply"}, "method": ["paper"]})",
+     "method: expected a string, got an array"},
+    {R"({"version": 1, "domain": {"kind": "plane", "size": [1, 1]}, "method": "smoothest"})",
+     "method: smoothest is for mesh domains (this domain is a plane)"},
 };
 
 INSTANTIATE_TEST_SUITE_P(BadDocuments, DesignIoErrors, testing::ValuesIn(kBadCases));

@@ -62,6 +62,14 @@ enum class Transport { ShortestPath, VectorHeat };
 
 const char* toString(Transport t);
 
+/// How a document's elements become a field: the paper's sum of basis fields
+/// (§4.1, §6.1), or the smoothest unit field whose singularities are exactly
+/// the designed ones and those the Euler characteristic forces, shaped like
+/// each element near it (field/smoothest_field.hpp; mesh domains).
+enum class Method { Paper, Smoothest };
+
+const char* toString(Method m);
+
 struct Design {
   int version = 1;
   Domain domain;
@@ -69,6 +77,8 @@ struct Design {
   /// map method; when empty DesignFieldOptions::polar_map does (default: the
   /// shortest-path transport).
   std::optional<Transport> transport;
+  /// The document's "method" (default paper).
+  Method method = Method::Paper;
   /// Document-wide decay; when absent, 16 / D^2 with D the domain's bounding
   /// box diagonal (docs/design.md §4).
   std::optional<double> decay;

@@ -1,0 +1,281 @@
+#include "vfd/core/field/smoothest_field.hpp"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <numbers>
+#include <string>
+
+#include "vfd/core/geodesics/geodesic_fmm.hpp"
+#include "vfd/core/mesh/corner_transport.hpp"
+#include "vfd/core/utilities/errors.hpp"
+#include "vfd/core/utilities/rotation.hpp"
+
+namespace vfd {
+
+namespace {
+
+// One element's support: its face's corners (ring 0), their neighbours
+// (ring 1: the hard ring) and support_rings further rings, with the element's
+// own field at each in the vertex frames.
+struct ElementSupport {
+  std::vector<int> vertices;
+  std::vector<int> ring;
+  std::vector<Vec2> field;  // scaled: magnitude <= 1 on the support
+};
+
+// Unfolds the rings around element e breadth first (the discrete exponential
+// map: each vertex's coordinates and transport from its first-found
+// neighbour), exactly Eq. 10's corner transport on the element's own face.
+ElementSupport elementSupport(const Mesh& m, const SurfaceElement& e, int rings) {
+  ElementSupport s;
+  const int f = e.at.face;
+  const Vec2 p = e.at.local(m);
+  std::vector<Vec2> coords;
+  std::vector<double> tau;  // rotation from the element's frame into the vertex frame
+  std::vector<int> slot_of;
+  auto slot = [&](int v) {
+    const auto it = std::find(s.vertices.begin(), s.vertices.end(), v);
+    return it == s.vertices.end() ? -1 : static_cast<int>(it - s.vertices.begin());
+  };
+  for (int c = 0; c < 3; ++c) {
+    const int v = m.face(f)[c];
+    s.vertices.push_back(v);
+    s.ring.push_back(0);
+    coords.push_back(m.cornerLocal(f, c) - p);
+    tau.push_back(-cornerRotation(m, f, c, cornerRayAngle(m, f, c, p)));
+  }
+  size_t begin = 0;
+  for (int r = 1; r <= rings; ++r) {
+    const size_t end = s.vertices.size();
+    for (size_t i = begin; i < end; ++i) {
+      const int v = s.vertices[i];
+      for (int h : m.outgoing(v)) {
+        const int w = m.head(h);
+        const int back = m.twin(h);
+        if (back < 0 || slot(w) >= 0) continue;
+        const double a = m.halfedgeAngle(h);
+        const double len = (m.position(w) - m.position(v)).norm();
+        const double dir = a - tau[i];
+        s.vertices.push_back(w);
+        s.ring.push_back(r);
+        coords.push_back(coords[i] + len * Vec2(std::cos(dir), std::sin(dir)));
+        tau.push_back(tau[i] + m.halfedgeAngle(back) + std::numbers::pi - a);
+      }
+    }
+    begin = end;
+  }
+  double largest = 0;
+  s.field.resize(s.vertices.size());
+  for (size_t i = 0; i < s.vertices.size(); ++i) {
+    const Vec2 local = e.regular ? Vec2(e.vector) : Vec2(e.matrix * coords[i]);
+    s.field[i] = rotationMatrix(tau[i]) * local;
+    largest = std::max(largest, local.norm());
+  }
+  if (largest > 0)
+    for (Vec2& w : s.field) w /= largest;
+  return s;
+}
+
+std::complex<double> asComplex(const Vec2& v) {
+  return {v.x(), v.y()};
+}
+
+// Circular mean of the angle from the element's field to the given values
+// on the support (ring >= 1: the corners of the element face are nearest
+// the zero, where directions say least).
+double phaseOffset(const ElementSupport& s, const std::vector<Vec2>& values) {
+  std::complex<double> acc = 0;
+  for (size_t i = 0; i < s.vertices.size(); ++i) {
+    if (s.ring[i] == 0) continue;
+    const std::complex<double> a = asComplex(values[s.vertices[i]]);
+    const std::complex<double> b = asComplex(s.field[i]);
+    if (std::abs(a) == 0 || std::abs(b) == 0) continue;
+    acc += (a / std::abs(a)) * std::conj(b / std::abs(b));
+  }
+  return std::abs(acc) > 0 ? std::arg(acc) : 0.0;
+}
+
+SurfacePoint vertexPoint(const Mesh& m, int v) {
+  const int h = m.outgoing(v)[0];
+  SurfacePoint p;
+  p.face = Mesh::faceOf(h);
+  p.bary = Vec3::Zero();
+  p.bary[Mesh::cornerOf(h)] = 1.0;
+  return p;
+}
+
+}  // namespace
+
+SmoothestDesigner::SmoothestDesigner(std::shared_ptr<const Mesh> mesh,
+                                     const SmoothestOptions& options)
+    : mesh_(std::move(mesh)), options_(options) {
+  if (options.support_rings < 0)
+    throw InvalidInputError("smoothest: support_rings " + std::to_string(options.support_rings) +
+                            " must be 0 or more");
+  TrivialConnectionOptions connection = options.connection;
+  if (connection.threads == 0) connection.threads = options.threads;
+  solver_ = std::make_unique<TrivialConnectionSolver>(mesh_, connection);
+  marching_ = std::make_unique<FastMarching>(mesh_);
+}
+
+SmoothestDesigner::~SmoothestDesigner() = default;
+
+SmoothestResult SmoothestDesigner::design(const std::vector<SurfaceElement>& elements) const {
+  const Mesh& m = *mesh_;
+  const int n = m.numVertices(), nf = m.numFaces();
+  SmoothestResult out;
+
+  // 1. The singularity set.
+  IndexPrescription prescription;
+  std::vector<SurfacePoint> sources;
+  std::vector<int> sums(solver_->componentEuler().size(), 0);
+  for (size_t i = 0; i < elements.size(); ++i) {
+    const SurfaceElement& e = elements[i];
+    if (e.at.face < 0 || e.at.face >= nf)
+      throw InvalidInputError("smoothest: element " + std::to_string(i) + " has face " +
+                              std::to_string(e.at.face) + " outside the mesh");
+    sources.push_back(e.at);
+    int vertex = -1;
+    if (!e.regular) {
+      const double det = e.matrix.determinant();
+      if (!std::isfinite(det) || det == 0.0)
+        throw InvalidInputError("smoothest: element " + std::to_string(i) +
+                                " has a singular matrix (det 0)");
+      const int k = det > 0 ? 1 : -1;
+      double best = -1;
+      for (int c = 0; c < 3; ++c) {
+        const int v = m.face(e.at.face)[c];
+        if (!m.isBoundaryVertex(v) && e.at.bary[c] > best) best = e.at.bary[c], vertex = v;
+      }
+      if (vertex >= 0) {
+        prescription.vertex_index.emplace_back(vertex, k);
+        sums[m.faceComponent()[e.at.face]] += k;
+      }
+    }
+    out.element_vertices.push_back(vertex);
+  }
+  for (size_t c = 0; c < sums.size(); ++c) {
+    if (!solver_->componentClosed()[c]) continue;
+    const int missing = solver_->componentEuler()[c] - sums[c];
+    for (int t = 0; t < std::abs(missing); ++t) {
+      const std::vector<double> d =
+          sources.empty() ? std::vector<double>(n, std::numeric_limits<double>::infinity())
+                          : marching_->distance(sources);
+      int best = -1;
+      double far = -1;
+      for (int f = 0; f < nf; ++f) {
+        if (m.faceComponent()[f] != static_cast<int>(c)) continue;
+        for (int k = 0; k < 3; ++k) {
+          const int v = m.face(f)[k];
+          const double dv = std::isfinite(d[v]) ? d[v] : std::numeric_limits<double>::max();
+          if (dv > far) far = dv, best = v;
+        }
+      }
+      const int sign = missing > 0 ? 1 : -1;
+      prescription.vertex_index.emplace_back(best, sign);
+      out.forced_vertices.push_back(best);
+      out.forced_indices.push_back(sign);
+      sources.push_back(vertexPoint(m, best));
+    }
+  }
+
+  // 2. The trivial connection and its parallel face field.
+  std::vector<double> u = solver_->solve(prescription);
+  const std::vector<int>& order = solver_->treeOrder();
+  std::vector<double> phi(nf, 0.0);
+  std::vector<Vec2> values(n);
+  auto propagate = [&]() {
+    for (int f : order) {
+      const int h = solver_->treeEntry(f);
+      phi[f] = h < 0 ? 0.0 : phi[Mesh::faceOf(h)] + solver_->crossing(u, h);
+    }
+    std::fill(values.begin(), values.end(), Vec2::Zero());
+    for (int f = 0; f < nf; ++f) {
+      const Vec2 w(std::cos(phi[f]), std::sin(phi[f]));
+      for (int c = 0; c < 3; ++c)
+        values[m.face(f)[c]] +=
+            m.faceArea(f) * faceToVertexFrame(m, f, c, w, 0.5 * m.cornerAngle(f, c));
+    }
+    for (Vec2& v : values)
+      if (v.squaredNorm() > 0) v.normalize();
+  };
+  propagate();
+
+  // 3. Phases: twist the connection so every element sees the first one's offset.
+  const int rings = 1 + options_.support_rings;
+  std::vector<ElementSupport> supports;
+  for (const SurfaceElement& e : elements) supports.push_back(elementSupport(m, e, rings));
+  if (elements.size() > 1) {
+    const double d0 = phaseOffset(supports[0], values);
+    std::vector<DualPath> paths;
+    std::vector<double> angles;
+    for (size_t i = 1; i < elements.size(); ++i) {
+      if (elements[i].at.face == elements[0].at.face) continue;
+      if (m.faceComponent()[elements[i].at.face] != m.faceComponent()[elements[0].at.face])
+        continue;
+      paths.push_back(solver_->treePath(elements[0].at.face, elements[i].at.face));
+      angles.push_back(-wrapToPi(phaseOffset(supports[i], values) - d0));
+    }
+    if (!paths.empty()) {
+      u = solver_->twist(std::move(u), paths, angles);
+      propagate();
+    }
+  }
+  for (double a : u) out.max_adjustment = std::max(out.max_adjustment, std::abs(a));
+
+  // One global rotation matches the first element.
+  if (!elements.empty()) {
+    const Mat2 rot = rotationMatrix(-phaseOffset(supports[0], values));
+    for (Vec2& v : values) v = rot * v;
+  }
+
+  // 4. The elements' own fields: blended on their outer rings, exact on the hard ring.
+  std::vector<Vec2> hard(n, Vec2::Zero());
+  std::vector<char> is_hard(n, 0);
+  for (size_t i = 0; i < elements.size(); ++i) {
+    const ElementSupport& s = supports[i];
+    for (size_t j = 0; j < s.vertices.size(); ++j)
+      if (s.ring[j] <= 1) {
+        hard[s.vertices[j]] += s.field[j];
+        is_hard[s.vertices[j]] = 1;
+      }
+  }
+  out.blend_dropped.assign(elements.size(), 0);
+  for (size_t i = 0; i < elements.size(); ++i) {
+    const ElementSupport& s = supports[i];
+    bool ok = true;
+    double widest = 0;
+    for (size_t j = 0; j < s.vertices.size(); ++j) {
+      if (s.ring[j] <= 1 || is_hard[s.vertices[j]]) continue;
+      const Vec2& a = values[s.vertices[j]];
+      const Vec2& b = s.field[j];
+      if (a.squaredNorm() == 0 || b.squaredNorm() == 0) continue;
+      const double angle = std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0));
+      widest = std::max(widest, angle);
+      if (angle >= 0.5 * std::numbers::pi) ok = false;
+    }
+    out.max_blend_angle = std::max(out.max_blend_angle, widest);
+    if (!ok) {
+      out.blend_dropped[i] = 1;
+      continue;
+    }
+    for (size_t j = 0; j < s.vertices.size(); ++j) {
+      const int v = s.vertices[j];
+      if (s.ring[j] <= 1 || is_hard[v]) continue;
+      const double beta = 1.0 - static_cast<double>(s.ring[j] - 1) / (options_.support_rings + 1);
+      const Vec2 b = s.field[j];
+      if (b.squaredNorm() == 0) continue;
+      const Vec2 dir = ((1 - beta) * values[v] + beta * b.normalized()).normalized();
+      values[v] = dir * ((1 - beta) + beta * std::min(1.0, b.norm()));
+    }
+  }
+  for (int v = 0; v < n; ++v)
+    if (is_hard[v]) values[v] = hard[v];
+  out.field = VectorField(mesh_, std::move(values));
+  return out;
+}
+
+}  // namespace vfd

@@ -1,0 +1,347 @@
+#include "vfd/core/field/trivial_connection.hpp"
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCore>
+#include <cmath>
+#include <numbers>
+#include <numeric>
+#include <string>
+
+#include "numerical/sparse_cholesky.hpp"
+#include "vfd/core/geodesics/geodesic_heat.hpp"
+#include "vfd/core/utilities/errors.hpp"
+
+namespace vfd {
+
+namespace {
+
+constexpr double kTwoPiTc = 2.0 * std::numbers::pi;
+
+// Angle of a 3D vector in a face frame.
+double angleInFrame(const Frame& frame, const Vec3& d) {
+  return std::atan2(d.dot(frame.e2), d.dot(frame.e1));
+}
+
+// Union-find over the primal vertices (boundary vertices of a component
+// merged into one node) for the tree-cotree split.
+struct PrimalForest {
+  std::vector<int> parent;
+  explicit PrimalForest(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int find(int x) {
+    while (parent[x] != x) {
+      parent[x] = parent[parent[x]];
+      x = parent[x];
+    }
+    return x;
+  }
+  bool unite(int a, int b) {
+    a = find(a);
+    b = find(b);
+    if (a == b) return false;
+    parent[a] = b;
+    return true;
+  }
+};
+
+}  // namespace
+
+TrivialConnectionSolver::TrivialConnectionSolver(std::shared_ptr<const Mesh> mesh,
+                                                 const TrivialConnectionOptions& options)
+    : mesh_(std::move(mesh)), threads_(options.threads) {
+  if (!mesh_ || mesh_->numFaces() == 0) throw InvalidInputError("trivial connection: empty mesh");
+  const Mesh& m = *mesh_;
+  const int n = m.numVertices(), nf = m.numFaces(), ne = m.numEdges();
+
+  // Cotan weights per edge, clamped from below.
+  weights_.assign(ne, 0.0);
+  for (int h = 0; h < m.numHalfedges(); ++h)
+    weights_[m.edgeOf(h)] += halfCotangent(m, Mesh::faceOf(h), (Mesh::cornerOf(h) + 2) % 3);
+  double sum = 0;
+  int count = 0;
+  for (double w : weights_)
+    if (w > 0) sum += w, ++count;
+  const double floor = options.min_weight * (count > 0 ? sum / count : 1.0);
+  for (double& w : weights_) w = std::max(w, floor);
+
+  levi_civita_.assign(ne, 0.0);
+  for (int e = 0; e < ne; ++e) {
+    const int h = m.edgeHalfedge(e);
+    if (m.twin(h) < 0) continue;
+    const Vec3 d = m.position(m.head(h)) - m.position(m.tail(h));
+    levi_civita_[e] = angleInFrame(m.faceFrame(m.adjacentFace(h)), d) -
+                      angleInFrame(m.faceFrame(Mesh::faceOf(h)), d);
+  }
+
+  // Components: Euler characteristic and whether closed.
+  const std::vector<int>& comp = m.faceComponent();
+  const int nc = m.numComponents();
+  std::vector<int> vertex_comp(n, -1);
+  for (int f = 0; f < nf; ++f)
+    for (int c = 0; c < 3; ++c) vertex_comp[m.face(f)[c]] = comp[f];
+  component_euler_.assign(nc, 0);
+  component_closed_.assign(nc, 1);
+  for (int v = 0; v < n; ++v) {
+    if (vertex_comp[v] < 0) continue;
+    ++component_euler_[vertex_comp[v]];
+    if (m.isBoundaryVertex(v)) component_closed_[vertex_comp[v]] = 0;
+  }
+  for (int e = 0; e < ne; ++e) --component_euler_[comp[Mesh::faceOf(m.edgeHalfedge(e))]];
+  for (int f = 0; f < nf; ++f) ++component_euler_[comp[f]];
+
+  // Dual spanning forest, breadth first from the lowest face of each component.
+  tree_entry_.assign(nf, -1);
+  tree_depth_.assign(nf, -1);
+  tree_order_.clear();
+  tree_order_.reserve(nf);
+  std::vector<char> in_tree(ne, 0);
+  std::vector<int> pinned;  // per closed component: its pinned vertex
+  for (int root = 0; root < nf; ++root) {
+    if (tree_depth_[root] >= 0) continue;
+    if (component_closed_[comp[root]]) pinned.push_back(m.face(root)[0]);
+    tree_depth_[root] = 0;
+    size_t head = tree_order_.size();
+    tree_order_.push_back(root);
+    while (head < tree_order_.size()) {
+      const int f = tree_order_[head++];
+      for (int c = 0; c < 3; ++c) {
+        const int h = 3 * f + c;
+        const int g = m.adjacentFace(h);
+        if (g < 0 || tree_depth_[g] >= 0) continue;
+        tree_depth_[g] = tree_depth_[f] + 1;
+        tree_entry_[g] = h;
+        in_tree[m.edgeOf(h)] = 1;
+        tree_order_.push_back(g);
+      }
+    }
+  }
+
+  // Unknowns: interior vertices except one pinned vertex per closed component.
+  unknown_.assign(n, -1);
+  std::vector<char> is_pinned(n, 0);
+  for (int v : pinned) is_pinned[v] = 1;
+  for (int v = 0; v < n; ++v)
+    if (vertex_comp[v] >= 0 && !m.isBoundaryVertex(v) && !is_pinned[v]) unknown_[v] = rows_++;
+  const int rows = rows_;
+
+  // Primal forest on the edges outside the dual tree; the rest are generators.
+  PrimalForest forest(n + nc);
+  auto node = [&](int v) { return m.isBoundaryVertex(v) ? n + vertex_comp[v] : v; };
+  for (int e = 0; e < ne; ++e) {
+    const int h = m.edgeHalfedge(e);
+    if (m.twin(h) < 0 || in_tree[e]) continue;
+    if (forest.unite(node(m.tail(h)), node(m.head(h)))) continue;
+    DualPath cycle{h};
+    const DualPath back = treePath(m.adjacentFace(h), Mesh::faceOf(h));
+    cycle.insert(cycle.end(), back.begin(), back.end());
+    generators_.push_back(std::move(cycle));
+  }
+
+  // C W C^T: the cotan Laplacian on the unknowns.
+  if (rows > 0) {
+    std::vector<Eigen::Triplet<double>> trip;
+    trip.reserve(static_cast<size_t>(ne) * 4);
+    for (int e = 0; e < ne; ++e) {
+      const int h = m.edgeHalfedge(e);
+      const int a = unknown_[m.tail(h)], b = unknown_[m.head(h)];
+      const double w = weights_[e];
+      if (a >= 0) trip.emplace_back(a, a, w);
+      if (b >= 0) trip.emplace_back(b, b, w);
+      if (a >= 0 && b >= 0) {
+        trip.emplace_back(a, b, -w);
+        trip.emplace_back(b, a, -w);
+      }
+    }
+    Eigen::SparseMatrix<double> A(rows, rows);
+    A.setFromTriplets(trip.begin(), trip.end());
+    factor_ = std::make_unique<SparseCholesky<double>>(A, threads_);
+    ++factorisations_;
+    if (!factor_->ok())
+      throw SolverError("trivial connection: factorising the cotan Laplacian failed");
+  }
+  generator_columns_.reserve(generators_.size());
+  for (const DualPath& g : generators_) generator_columns_.push_back(column(g));
+}
+
+TrivialConnectionSolver::~TrivialConnectionSolver() = default;
+
+double TrivialConnectionSolver::leviCivita(int h) const {
+  const int e = mesh_->edgeOf(h);
+  if (mesh_->twin(h) < 0) return 0.0;
+  return mesh_->edgeHalfedge(e) == h ? levi_civita_[e] : -levi_civita_[e];
+}
+
+double TrivialConnectionSolver::crossing(const std::vector<double>& u, int h) const {
+  const int e = mesh_->edgeOf(h);
+  if (mesh_->twin(h) < 0) return 0.0;
+  const double a = levi_civita_[e] + u[e];
+  return mesh_->edgeHalfedge(e) == h ? a : -a;
+}
+
+double TrivialConnectionSolver::transport(const std::vector<double>& u,
+                                          const DualPath& path) const {
+  double s = 0;
+  for (int h : path) s += crossing(u, h);
+  return s;
+}
+
+DualPath TrivialConnectionSolver::treePath(int from_face, int to_face) const {
+  const Mesh& m = *mesh_;
+  if (from_face < 0 || to_face < 0 || from_face >= m.numFaces() || to_face >= m.numFaces())
+    throw InvalidInputError("trivial connection: face out of range");
+  if (m.faceComponent()[from_face] != m.faceComponent()[to_face])
+    throw InvalidInputError("trivial connection: faces " + std::to_string(from_face) + " and " +
+                            std::to_string(to_face) + " are in different components");
+  DualPath up, down;
+  int a = from_face, b = to_face;
+  while (a != b) {
+    if (tree_depth_[a] >= tree_depth_[b]) {
+      up.push_back(m.twin(tree_entry_[a]));
+      a = Mesh::faceOf(tree_entry_[a]);
+    } else {
+      down.push_back(tree_entry_[b]);
+      b = Mesh::faceOf(tree_entry_[b]);
+    }
+  }
+  up.insert(up.end(), down.rbegin(), down.rend());
+  return up;
+}
+
+std::vector<double> TrivialConnectionSolver::rowCoefficients(const DualPath& path) const {
+  std::vector<double> coef(mesh_->numEdges(), 0.0);
+  for (int h : path) {
+    const int e = mesh_->edgeOf(h);
+    coef[e] += mesh_->edgeHalfedge(e) == h ? 1.0 : -1.0;
+  }
+  return coef;
+}
+
+TrivialConnectionSolver::PathColumn TrivialConnectionSolver::column(const DualPath& path) const {
+  const Mesh& m = *mesh_;
+  const std::vector<double> coef = rowCoefficients(path);
+  PathColumn col;
+  col.z.assign(m.numEdges(), 0.0);
+  Eigen::VectorXd y;
+  if (factor_) {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(rows_);
+    for (int e = 0; e < m.numEdges(); ++e) {
+      if (coef[e] == 0.0) continue;
+      const int h = m.edgeHalfedge(e);
+      const int x = unknown_[m.tail(h)], yv = unknown_[m.head(h)];
+      if (yv >= 0) q[yv] += weights_[e] * coef[e];
+      if (x >= 0) q[x] -= weights_[e] * coef[e];
+    }
+    y = factor_->solve(q);
+  }
+  for (int e = 0; e < m.numEdges(); ++e) {
+    const int h = m.edgeHalfedge(e);
+    if (m.twin(h) < 0) continue;
+    const int x = unknown_[m.tail(h)], yv = unknown_[m.head(h)];
+    const double cy = (yv >= 0 ? y[yv] : 0.0) - (x >= 0 ? y[x] : 0.0);
+    col.z[e] = weights_[e] * (coef[e] - cy);
+  }
+  return col;
+}
+
+std::vector<double> TrivialConnectionSolver::applyConstraints(
+    std::vector<double> u, const std::vector<DualPath>& rows,
+    const std::vector<const PathColumn*>& columns, const std::vector<double>& changes) const {
+  const int k = static_cast<int>(rows.size());
+  if (k == 0) return u;
+  Eigen::MatrixXd S(k, k);
+  for (int i = 0; i < k; ++i) {
+    for (int j = 0; j < k; ++j) {
+      double s = 0;
+      for (int h : rows[i]) {
+        const int e = mesh_->edgeOf(h);
+        s += (mesh_->edgeHalfedge(e) == h ? 1.0 : -1.0) * columns[j]->z[e];
+      }
+      S(i, j) = s;
+    }
+  }
+  Eigen::VectorXd r(k);
+  for (int i = 0; i < k; ++i) r[i] = changes[i];
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(S);
+  if (lu.rank() < k)
+    throw InvalidInputError("trivial connection: the path constraints are dependent");
+  const Eigen::VectorXd mu = lu.solve(r);
+  for (int j = 0; j < k; ++j)
+    for (size_t e = 0; e < u.size(); ++e) u[e] += columns[j]->z[e] * mu[j];
+  return u;
+}
+
+std::vector<double> TrivialConnectionSolver::solve(const IndexPrescription& prescription) const {
+  const Mesh& m = *mesh_;
+  const int n = m.numVertices();
+  std::vector<int> k(n, 0);
+  for (const auto& [v, index] : prescription.vertex_index) {
+    if (v < 0 || v >= n)
+      throw InvalidInputError("trivial connection: vertex " + std::to_string(v) +
+                              " is out of range [0, " + std::to_string(n) + ")");
+    k[v] += index;
+  }
+  // Sum of indices per closed component must be its Euler characteristic.
+  std::vector<int> sums(component_euler_.size(), 0);
+  std::vector<char> seen(n, 0);
+  for (int f = 0; f < m.numFaces(); ++f)
+    for (int c = 0; c < 3; ++c) {
+      const int v = m.face(f)[c];
+      if (seen[v]) continue;
+      seen[v] = 1;
+      sums[m.faceComponent()[f]] += k[v];
+    }
+  for (size_t c = 0; c < sums.size(); ++c)
+    if (component_closed_[c] && sums[c] != component_euler_[c])
+      throw InvalidInputError("trivial connection: the indices on closed component " +
+                              std::to_string(c) + " sum to " + std::to_string(sums[c]) +
+                              ", but its Euler characteristic is " +
+                              std::to_string(component_euler_[c]));
+  std::vector<double> u(m.numEdges(), 0.0);
+  if (factor_) {
+    Eigen::VectorXd b(rows_);
+    for (int v = 0; v < n; ++v)
+      if (unknown_[v] >= 0) b[unknown_[v]] = kTwoPiTc * k[v] - m.gaussianCurvature(v);
+    const Eigen::VectorXd lambda = factor_->solve(b);
+    for (int e = 0; e < m.numEdges(); ++e) {
+      const int h = m.edgeHalfedge(e);
+      if (m.twin(h) < 0) continue;
+      const int x = unknown_[m.tail(h)], y = unknown_[m.head(h)];
+      u[e] = weights_[e] * ((y >= 0 ? lambda[y] : 0.0) - (x >= 0 ? lambda[x] : 0.0));
+    }
+  }
+  // Generators: the nearest multiple of 2 pi (the least change).
+  std::vector<double> changes;
+  std::vector<const PathColumn*> cols;
+  for (size_t g = 0; g < generators_.size(); ++g) {
+    const double hol = transport(u, generators_[g]);
+    changes.push_back(kTwoPiTc * std::round(hol / kTwoPiTc) - hol);
+    cols.push_back(&generator_columns_[g]);
+  }
+  return applyConstraints(std::move(u), generators_, cols, changes);
+}
+
+std::vector<double> TrivialConnectionSolver::twist(std::vector<double> u,
+                                                   const std::vector<DualPath>& paths,
+                                                   const std::vector<double>& angles) const {
+  if (paths.size() != angles.size())
+    throw InvalidInputError("trivial connection: " + std::to_string(paths.size()) + " paths but " +
+                            std::to_string(angles.size()) + " angles");
+  if (u.size() != static_cast<size_t>(mesh_->numEdges()))
+    throw InvalidInputError("trivial connection: u has " + std::to_string(u.size()) +
+                            " entries, the mesh " + std::to_string(mesh_->numEdges()) + " edges");
+  if (paths.empty()) return u;
+  std::vector<DualPath> rows = generators_;
+  std::vector<const PathColumn*> cols;
+  std::vector<double> changes(generators_.size(), 0.0);
+  for (const PathColumn& c : generator_columns_) cols.push_back(&c);
+  std::vector<PathColumn> extra;
+  extra.reserve(paths.size());
+  for (size_t i = 0; i < paths.size(); ++i) {
+    extra.push_back(column(paths[i]));
+    rows.push_back(paths[i]);
+    changes.push_back(angles[i]);
+  }
+  for (const PathColumn& c : extra) cols.push_back(&c);
+  return applyConstraints(std::move(u), rows, cols, changes);
+}
+
+}  // namespace vfd
