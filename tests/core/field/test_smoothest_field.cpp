@@ -55,14 +55,14 @@ SiteResult designOne(std::shared_ptr<const Mesh> mesh, ElementType type, const V
   return r;
 }
 
-struct Domain0 {
+struct SiteMesh {
   std::string name;
   Mesh input;  // the element sites are its vertices
   std::shared_ptr<const Mesh> domain;
 };
 
-Domain0 bundledDomain(const std::string& name) {
-  Domain0 d;
+SiteMesh bundledDomain(const std::string& name) {
+  SiteMesh d;
   d.name = name + " s1";
   d.input = loadMesh(std::string(VFD_SOURCE_DIR) + "/meshes/" + name).mesh;
   d.domain = std::make_shared<const Mesh>(subdivide(d.input, 1).mesh);
@@ -72,9 +72,9 @@ Domain0 bundledDomain(const std::string& name) {
 // One source (then one sink) at 5 sites on every closed genus-0 mesh: the
 // designed singularity and the one chi forces, nothing else.
 TEST(SmoothestField, ExactlyTwoSingularitiesOnGenusZero) {
-  std::vector<Domain0> domains;
+  std::vector<SiteMesh> domains;
   {
-    Domain0 ico;
+    SiteMesh ico;
     ico.name = "icosphere s1";
     ico.input = makeIcosphere(1.0, 3);
     ico.domain = std::make_shared<const Mesh>(subdivide(ico.input, 1).mesh);
@@ -82,7 +82,7 @@ TEST(SmoothestField, ExactlyTwoSingularitiesOnGenusZero) {
   }
   domains.push_back(bundledDomain("bunny_small.obj"));
   domains.push_back(bundledDomain("cow.obj"));
-  for (const Domain0& dom : domains) {
+  for (const SiteMesh& dom : domains) {
     ASSERT_EQ(dom.domain->eulerCharacteristic(), 2);
     for (ElementType type : {ElementType::Source, ElementType::Sink}) {
       int exact = 0;

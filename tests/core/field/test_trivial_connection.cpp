@@ -18,7 +18,7 @@
 namespace vfd {
 namespace {
 
-std::shared_ptr<const Mesh> bundled(const std::string& name, int levels) {
+std::shared_ptr<const Mesh> bundledMesh(const std::string& name, int levels) {
   const Mesh m = loadMesh(std::string(VFD_SOURCE_DIR) + "/meshes/" + name).mesh;
   return std::make_shared<const Mesh>(levels > 0 ? subdivide(m, levels).mesh : m);
 }
@@ -59,8 +59,8 @@ double largestEdgeMismatch(const TrivialConnectionSolver& s, const std::vector<d
 TEST(TrivialConnection, ClosesAroundEveryVertexOnGenusZero) {
   const std::vector<std::pair<std::string, std::shared_ptr<const Mesh>>> meshes{
       {"icosphere", std::make_shared<const Mesh>(makeIcosphere(1.0, 3))},
-      {"bunny_small s1", bundled("bunny_small.obj", 1)},
-      {"cow s1", bundled("cow.obj", 1)}};
+      {"bunny_small s1", bundledMesh("bunny_small.obj", 1)},
+      {"cow s1", bundledMesh("cow.obj", 1)}};
   for (const auto& [name, mesh] : meshes) {
     SCOPED_TRACE(name);
     ASSERT_EQ(mesh->eulerCharacteristic(), 2);
@@ -110,7 +110,7 @@ TEST(TrivialConnection, RejectsIndicesThatDoNotSumToChi) {
 }
 
 TEST(TrivialConnection, OneFactorisationForManySolves) {
-  auto mesh = bundled("bunny_small.obj", 1);
+  auto mesh = bundledMesh("bunny_small.obj", 1);
   TrivialConnectionSolver s(mesh);
   const int n = mesh->numVertices();
   for (int i = 0; i < 10; ++i) {
