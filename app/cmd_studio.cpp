@@ -1,5 +1,5 @@
 // vfd studio [DESIGN.json] [--screenshot OUT.png [--frames N]] [--size WxH] [--no-flow]
-//            [--restore-autosave ask|yes|no] [--stats]
+//            [--restore-autosave ask|yes|no] [--view AZ,EL[,DIST]] [--stats]
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -29,6 +29,7 @@ struct StudioArgs {
   bool stats = false;
   Restore restore = Restore::Ask;
   fs::path script;
+  std::string view;
 };
 
 /// "WxH" with both in 64..8192. Throws InvalidInputError naming --size.
@@ -64,6 +65,7 @@ Action setupStudio(CLI::App& sub, const CommonOptions& common) {
       ->default_str("ask");
   sub.add_option("--script", args->script,
                  "Run these steps (JSON, README) through the tools once the window is laid out");
+  sub.add_option("--view", args->view, kViewHelp);
   sub.add_flag("--stats", args->stats,
                "Print the frame statistics on exit (frames, median and p95 frame time, fps)");
   sub.footer(
@@ -80,6 +82,7 @@ Action setupStudio(CLI::App& sub, const CommonOptions& common) {
     options.stats = args->stats;
     options.seed = static_cast<std::uint32_t>(common.seed);
     options.screenshot = args->screenshot;
+    if (!args->view.empty()) options.view = parseView(args->view);
     // Everything about the input is checked before a window library is touched.
     Design design;
     if (!args->design.empty()) design = loadDesignInput(args->design);

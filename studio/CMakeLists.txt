@@ -14,6 +14,7 @@ add_library(vfd_studio STATIC
   src/autosave.cpp
   src/document_file.cpp
   src/history.cpp
+  src/orbit_view.cpp
   src/plane_view.cpp
   src/recent_files.cpp
   src/script.cpp
@@ -57,6 +58,7 @@ target_compile_options(vfd_imgui_backends PRIVATE -fno-sanitize=undefined)
 add_library(vfd_studio_gl STATIC
   gl/flow_renderer.cpp
   gl/gl_program.cpp
+  gl/mesh_renderer.cpp
   gl/overlay.cpp
   gl/panels.cpp
   gl/studio_window.cpp

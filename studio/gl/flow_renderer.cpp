@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace vfd::studio {
@@ -32,7 +33,7 @@ void main() {
 
 // Texture rows are stored top row first, so uv.y grows downwards like the
 // document's y, and so do the field's vectors.
-const char* const kAdvectFragment = R"(#version 330 core
+const char* const kAdvectFragment = R"(
 in vec2 uv;
 out float value;
 uniform sampler2D previous;
@@ -41,10 +42,6 @@ uniform vec2 texel;          // uv size of one texel of F
 uniform float step_texels, alpha, slow, cell, patterns;
 uniform int frame;
 uniform uint seed;
-uint mixBits(uint x) {
-  x ^= x >> 16; x *= 0x7feb352du; x ^= x >> 15; x *= 0x846ca68bu; x ^= x >> 16;
-  return x;
-}
 void main() {
   vec4 v = texture(velocity, uv);
   if (v.z < 0.5) { value = 0.0; return; }
@@ -53,9 +50,7 @@ void main() {
   vec2 source = uv - d * step_texels * texel;
   bool on_domain = texture(velocity, source).z > 0.999;
   float before = texture(previous, on_domain ? source : uv).r;
-  uvec2 c = uvec2(floor(gl_FragCoord.xy / cell));
-  float phase = float(mixBits(mixBits(c.x * 0x9E3779B1u ^ seed) ^ (c.y * 0x85EBCA77u)) >> 24) / 256.0;
-  float noise = fract(float(frame) / patterns + phase) >= 0.5 ? 1.0 : 0.0;
+  float noise = flowNoise(gl_FragCoord.xy, cell, frame, patterns, seed);
   value = (1.0 - alpha) * before + alpha * noise;
 }
 )";
@@ -79,8 +74,34 @@ void main() {
 
 }  // namespace
 
+const char* flowNoiseGlsl() {
+  return R"(
+uint mixBits(uint x) {
+  x ^= x >> 16; x *= 0x7feb352du; x ^= x >> 15; x *= 0x846ca68bu; x ^= x >> 16;
+  return x;
+}
+// The noise N(x, t) at a fragment: a square wave in time per cell of `cell`
+// pixels, with a hashed phase per cell and seed.
+float flowNoise(vec2 fragment, float cell, int frame, float patterns, uint seed) {
+  uvec2 c = uvec2(floor(fragment / cell));
+  float phase = float(mixBits(mixBits(c.x * 0x9E3779B1u ^ seed) ^ (c.y * 0x85EBCA77u)) >> 24) / 256.0;
+  return fract(float(frame) / patterns + phase) >= 0.5 ? 1.0 : 0.0;
+}
+)";
+}
+
+void setFlowNoiseUniforms(const GlProgram& program, int frame, const FlowSettings& s) {
+  glUniform1f(program.uniform("alpha"), s.alpha);
+  glUniform1f(program.uniform("cell"), s.noise_cell);
+  glUniform1f(program.uniform("patterns"), static_cast<float>(s.patterns));
+  glUniform1i(program.uniform("frame"), frame);
+  glUniform1ui(program.uniform("seed"), s.seed);
+}
+
 FlowRenderer::FlowRenderer()
-    : advect_(kQuadVertex, kAdvectFragment, "flow advection"),
+    : advect_(kQuadVertex,
+              (std::string("#version 330 core\n") + flowNoiseGlsl() + kAdvectFragment).c_str(),
+              "flow advection"),
       composite_(kQuadVertex, kCompositeFragment, "flow composite") {
   glGenVertexArrays(1, &vao_);
   glGenFramebuffers(1, &fbo_);
@@ -155,12 +176,8 @@ void FlowRenderer::advance(int frame, const FlowSettings& s) {
   glUniform1i(advect_.uniform("place"), 0);
   glUniform2f(advect_.uniform("texel"), 1.0f / width_, 1.0f / height_);
   glUniform1f(advect_.uniform("step_texels"), s.step);
-  glUniform1f(advect_.uniform("alpha"), s.alpha);
+  setFlowNoiseUniforms(advect_, frame, s);
   glUniform1f(advect_.uniform("slow"), std::max(1e-20f, s.slow_share * median_));
-  glUniform1f(advect_.uniform("cell"), s.noise_cell);
-  glUniform1f(advect_.uniform("patterns"), static_cast<float>(s.patterns));
-  glUniform1i(advect_.uniform("frame"), frame);
-  glUniform1ui(advect_.uniform("seed"), s.seed);
   glBindVertexArray(vao_);
   glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
   current_ = next;

@@ -35,6 +35,14 @@ struct FlowSettings {
   std::uint32_t seed = 1;
 };
 
+/// GLSL 330 source (after a shader's #version and #extension lines) defining
+/// `float flowNoise(vec2 fragment, float cell, int frame, float patterns, uint seed)`,
+/// the noise N(x, t) both flow views inject.
+const char* flowNoiseGlsl();
+/// Sets the uniforms of the advection step (`alpha`, `cell`, `patterns`,
+/// `frame`, `seed`) on the bound `program`.
+void setFlowNoiseUniforms(const GlProgram& program, int frame, const FlowSettings& settings);
+
 class FlowRenderer {
  public:
   FlowRenderer();

@@ -118,6 +118,37 @@ void drawOverlay(ImDrawList& list, const PlaneView& view, const Design& design,
   }
 }
 
+MeshOverlay meshOverlay(const Design& design, const Snapshot* snapshot,
+                        const OverlayOptions& options) {
+  MeshOverlay out;
+  const FieldTopology* topology =
+      snapshot && snapshot->run ? &snapshot->run->report.topology : nullptr;
+  if (topology && options.separatrices) {
+    for (const PeriodicOrbit& o : topology->periodic_orbits)
+      out.lines.push_back({o.points, periodicOrbitColor(), 2.0f});
+    for (const Separatrix& s : topology->separatrices)
+      out.lines.push_back({s.points, separatrixColor(s.kind), 2.0f});
+  }
+  using Shape = MeshOverlay::Shape;
+  if (options.elements)
+    for (std::size_t i = 0; i < design.elements.size(); ++i) {
+      const Element& e = design.elements[i];
+      if (static_cast<int>(i) == options.selected)
+        out.markers.push_back({e.at, Rgb{1.0f, 1.0f, 1.0f}, kElementRadius + 6.0f, Shape::Ring});
+      if (e.type == ElementType::Regular)
+        out.markers.push_back({e.at, Rgb{0.35f, 0.67f, 1.0f}, kElementRadius, Shape::Ring});
+      else
+        out.markers.push_back({e.at, singularityColor(madeBy(e.type)), kElementRadius, Shape::Box});
+    }
+  if (topology && options.singularities)
+    for (const Singularity& s : topology->singularities) {
+      out.markers.push_back({s.position, singularityColor(s.type), 6.0f, Shape::Disc});
+      if (s.type == SingularityType::RepellingFocus || s.type == SingularityType::AttractingFocus)
+        out.markers.push_back({s.position, Rgb{1.0f, 1.0f, 1.0f}, 2.4f, Shape::Disc});
+    }
+  return out;
+}
+
 void drawToolOverlay(ImDrawList& list, const PlaneView& view, const ToolController& tools) {
   for (const Vec3& p : tools.picked()) {
     const ImVec2 c = toIm(view.project(p.head<2>()));

@@ -9,6 +9,7 @@
 // Drawn with Dear ImGui's background draw list: antialiased, under the panels.
 #include <imgui.h>
 
+#include "gl/mesh_renderer.hpp"
 #include "vfd/core/document/design.hpp"
 #include "vfd/studio/analysis_worker.hpp"
 #include "vfd/studio/plane_view.hpp"
@@ -29,6 +30,12 @@ inline constexpr float kElementRadius = 9.0f;
 
 void drawOverlay(ImDrawList& list, const PlaneView& view, const Design& design,
                  const Snapshot* snapshot, const OverlayOptions& options);
+
+/// The same on a mesh domain, in world coordinates for the mesh view (drawn
+/// there where the surface is visible): separatrices, periodic orbits,
+/// elements as boxes (regular ones as rings), singularities as discs.
+MeshOverlay meshOverlay(const Design& design, const Snapshot* snapshot,
+                        const OverlayOptions& options);
 
 /// The tools' state: the singularities picked for a cancellation (white
 /// rings), the target of a singularity being moved, the lasso.

@@ -132,10 +132,13 @@ void domainSection(const Session& session) {
 
 void elementsSection(Session& session, UiState& ui) {
   const Design& d = session.design();
-  ImGui::SetNextItemWidth(120);
-  ImGui::Combo("##addtype", &ui.add_type, kTypeNames, 6);
-  ImGui::SameLine();
-  if (ImGui::Button("Add at the centre")) {
+  const bool mesh = d.domain.kind == Domain::Kind::Mesh;
+  if (!mesh) {
+    ImGui::SetNextItemWidth(120);
+    ImGui::Combo("##addtype", &ui.add_type, kTypeNames, 6);
+    ImGui::SameLine();
+  }
+  if (!mesh && ImGui::Button("Add at the centre")) {
     Element e;
     e.type = kTypes[ui.add_type];
     const Vec2 size = d.domain.kind == Domain::Kind::Plane
@@ -174,10 +177,13 @@ void elementsSection(Session& session, UiState& ui) {
     }
     return changed;
   });
-  elementWidget(session, sel, [](Element& e) {
-    float at[2] = {static_cast<float>(e.at.x()), static_cast<float>(e.at.y())};
-    const bool changed = ImGui::DragFloat2("at", at, 0.5f);
-    if (changed) e.at = Vec3(at[0], at[1], e.at.z());
+  elementWidget(session, sel, [mesh](Element& e) {
+    float at[3] = {static_cast<float>(e.at.x()), static_cast<float>(e.at.y()),
+                   static_cast<float>(e.at.z())};
+    // On a mesh the point is snapped to the surface when the field is built.
+    const bool changed =
+        mesh ? ImGui::DragFloat3("at", at, 0.002f) : ImGui::DragFloat2("at", at, 0.5f);
+    if (changed) e.at = Vec3(at[0], at[1], mesh ? at[2] : e.at.z());
     return changed;
   });
   const ElementType type = session.design().elements[static_cast<std::size_t>(sel)].type;
@@ -340,7 +346,10 @@ void designPanel(Session& session, ToolController& tools, UiState& ui) {
                    ImGuiWindowFlags_NoSavedSettings);
   ImGui::PushItemWidth(-90);
   if (ImGui::CollapsingHeader("Domain", ImGuiTreeNodeFlags_DefaultOpen)) domainSection(session);
-  if (ImGui::CollapsingHeader("Tools", ImGuiTreeNodeFlags_DefaultOpen))
+  // The mouse tools need surface picking on a mesh, which the studio does
+  // not have yet: there the mouse only moves the camera.
+  if (session.design().domain.kind != Domain::Kind::Mesh &&
+      ImGui::CollapsingHeader("Tools", ImGuiTreeNodeFlags_DefaultOpen))
     toolsSection(session, tools, ui);
   if (ImGui::CollapsingHeader("Elements", ImGuiTreeNodeFlags_DefaultOpen))
     elementsSection(session, ui);

@@ -16,10 +16,12 @@
 
 #include "gl/flow_renderer.hpp"
 #include "gl/gl_api.hpp"
+#include "gl/mesh_renderer.hpp"
 #include "gl/overlay.hpp"
 #include "gl/panels.hpp"
 #include "vfd/core/utilities/errors.hpp"
 #include "vfd/images/image_io.hpp"
+#include "vfd/studio/orbit_view.hpp"
 #include "vfd/studio/recent_files.hpp"
 #include "vfd/studio/script.hpp"
 #include "vfd/studio/tools.hpp"
@@ -177,9 +179,12 @@ std::string screenshotName(const Session& session) {
 struct ViewInput {
   bool tool_down = false;
   bool panning = false;
+  bool orbiting = false;
   Vec2 last = Vec2::Zero();
 
-  void handle(Session& session, ToolController& tools, PlaneView& view, UiState& ui) {
+  /// Plane and photo: the left button is the tools', the right or middle
+  /// one pans, the wheel zooms about the cursor.
+  void planeMouse(ToolController& tools, PlaneView& view) {
     ImGuiIO& io = ImGui::GetIO();
     const Vec2 mouse(io.MousePos.x, io.MousePos.y);
     if (!io.WantCaptureMouse) {
@@ -208,6 +213,41 @@ struct ViewInput {
           !ImGui::IsMouseDown(ImGuiMouseButton_Middle))
         panning = false;
     }
+  }
+
+  /// Mesh: a left or right drag orbits, with shift (or the middle button)
+  /// it pans, the wheel zooms about the point under the cursor.
+  void meshMouse(OrbitView& view) {
+    ImGuiIO& io = ImGui::GetIO();
+    const Vec2 mouse(io.MousePos.x, io.MousePos.y);
+    const bool any_down = ImGui::IsMouseDown(ImGuiMouseButton_Left) ||
+                          ImGui::IsMouseDown(ImGuiMouseButton_Right) ||
+                          ImGui::IsMouseDown(ImGuiMouseButton_Middle);
+    if (!io.WantCaptureMouse) {
+      if (io.MouseWheel != 0.0f) view.zoom(std::pow(1.15, io.MouseWheel), mouse);
+      if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) ||
+          ImGui::IsMouseClicked(ImGuiMouseButton_Right)) {
+        orbiting = true;
+        last = mouse;
+      }
+      if (ImGui::IsMouseClicked(ImGuiMouseButton_Middle)) {
+        panning = true;
+        last = mouse;
+      }
+    }
+    if (orbiting || panning) {
+      const Vec2 delta = mouse - last;
+      if (panning || io.KeyShift)
+        view.pan(delta);
+      else
+        view.orbit(delta);
+      last = mouse;
+      if (!any_down) orbiting = panning = false;
+    }
+  }
+
+  void keys(Session& session, ToolController& tools, UiState& ui) {
+    ImGuiIO& io = ImGui::GetIO();
     if (io.WantCaptureKeyboard) return;
     const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Z)) {
@@ -262,9 +302,6 @@ double percentile(std::vector<double> v, double q) {
 
 void runStudio(Session& session, const WindowOptions& options) {
   ToolController tools(session);
-  if (session.design().domain.kind == Domain::Kind::Mesh)
-    throw InvalidInputError(
-        "the studio draws plane and photo domains; mesh domains are not supported yet");
   if (options.width < 64 || options.height < 64 || options.width > 8192 || options.height > 8192)
     throw InvalidInputError("studio: the window size must lie in 64..8192 pixels");
   Image photo;
@@ -282,6 +319,12 @@ void runStudio(Session& session, const WindowOptions& options) {
   ui.animate = options.flow;
   ui.flow.seed = options.seed;
   PlaneView view;
+  MeshRenderer mesh_view;
+  OrbitView orbit;
+  const Mesh* shown_mesh = nullptr;  // the mesh the mesh view holds
+  std::uint64_t overlay_revision = 0;
+  int overlay_selected = -2;
+  OverlayOptions overlay_options;
   ViewInput input;
   bool fitted = false;
   std::uint64_t shown_revision = 0;
@@ -305,14 +348,14 @@ void runStudio(Session& session, const WindowOptions& options) {
       try {
         Session opened = Session::open(path, session.options());
         Image opened_photo;
-        if (opened.design().domain.kind == Domain::Kind::Mesh)
-          throw InvalidInputError(path + ": the studio draws plane and photo domains only");
         if (opened.design().domain.kind == Domain::Kind::Image)
           opened_photo = readImage(opened.design().resolvedPath());
         session = std::move(opened);
         photo = std::move(opened_photo);
         flow.setPhoto(photo);
         domain = Vec2::Zero();  // refit, new flow texture
+        shown_mesh = nullptr;
+        shown_revision = 0;
         tools.setTool(Tool::Select);
         tools.clearLasso();
         RecentFiles().add(path);
@@ -329,7 +372,7 @@ void runStudio(Session& session, const WindowOptions& options) {
 
     const auto snapshot = session.snapshot();
     const Vec2 size = domainSize(session, photo);
-    if (size != domain) {
+    if (session.design().domain.kind != Domain::Kind::Mesh && size != domain) {
       // F gets about one texel per window pixel of the fitted domain: the
       // streaks are as sharp as the screen, and the advection costs no more.
       domain = size;
@@ -340,8 +383,20 @@ void runStudio(Session& session, const WindowOptions& options) {
       fitted = false;
       shown_revision = 0;
     }
-    if (snapshot && snapshot->revision != shown_revision && !snapshot->grid.data.empty()) {
+    const bool mesh_domain = session.design().domain.kind == Domain::Kind::Mesh;
+    if (!mesh_domain && snapshot && snapshot->revision != shown_revision &&
+        !snapshot->grid.data.empty()) {
       flow.setField(snapshot->grid, snapshot->grid_median);
+      shown_revision = snapshot->revision;
+    }
+    if (mesh_domain && snapshot && snapshot->run && snapshot->revision != shown_revision) {
+      const DesignedField& designed = snapshot->run->designed;
+      if (designed.mesh.get() != shown_mesh) {
+        mesh_view.setMesh(*designed.mesh);
+        shown_mesh = designed.mesh.get();
+        fitted = false;
+      }
+      mesh_view.setField(designed.field);
       shown_revision = snapshot->revision;
     }
 
@@ -357,33 +412,65 @@ void runStudio(Session& session, const WindowOptions& options) {
     const Vec2 view_origin(ui.panel_width, ui.menu_height);
     const Vec2 view_size(std::max(1.0, w - view_origin.x()),
                          std::max(1.0, h - view_origin.y() - ui.status_height));
+    orbit.setViewport(view_origin, view_size);
     if (!fitted || ui.fit_view) {
-      view.fit(domain, view_origin, view_size);
-      fitted = true;
+      if (!mesh_domain) {
+        view.fit(domain, view_origin, view_size);
+        fitted = true;
+      } else if (shown_mesh) {
+        orbit.fit(*shown_mesh, options.view);
+        fitted = true;
+      }
       ui.fit_view = false;
     }
     if (frame == 1 && !options.script.is_null()) {  // the view is fitted: run the script
       runScript(options.script, session, tools, view, options.script_folder);
       session.waitIdle();
     }
-    input.handle(session, tools, view, ui);
+    if (mesh_domain)
+      input.meshMouse(orbit);
+    else
+      input.planeMouse(tools, view);
+    input.keys(session, tools, ui);
     ui.overlay.selected = session.selectedElement();
+    if (mesh_domain &&
+        (shown_revision != overlay_revision || ui.overlay.selected != overlay_selected ||
+         ui.overlay.elements != overlay_options.elements ||
+         ui.overlay.singularities != overlay_options.singularities ||
+         ui.overlay.separatrices != overlay_options.separatrices)) {
+      // The snapshot shown may lag the document while the worker runs: the
+      // elements come from the document, the topology from the snapshot.
+      mesh_view.setOverlay(meshOverlay(session.design(), snapshot.get(), ui.overlay));
+      overlay_revision = shown_revision;
+      overlay_selected = ui.overlay.selected;
+      overlay_options = ui.overlay;
+    }
     ImDrawList& background = *ImGui::GetBackgroundDrawList();
     background.PushClipRect(
         ImVec2(static_cast<float>(view_origin.x()), static_cast<float>(view_origin.y())),
         ImVec2(static_cast<float>(view_origin.x() + view_size.x()),
                static_cast<float>(view_origin.y() + view_size.y())));
-    drawOverlay(background, view, session.design(), snapshot.get(), ui.overlay);
-    drawToolOverlay(background, view, tools);
+    if (!mesh_domain) {
+      drawOverlay(background, view, session.design(), snapshot.get(), ui.overlay);
+      drawToolOverlay(background, view, tools);
+    }
     background.PopClipRect();
     ImGui::Render();
 
-    if (ui.animate) flow.advance(frame, ui.flow);
+    if (mesh_domain && shown_mesh) {
+      Camera camera = orbit.camera();
+      mesh_view.render(camera, frame, ui.animate, ui.flow);
+    } else if (!mesh_domain && ui.animate) {
+      flow.advance(frame, ui.flow);
+    }
     target.bind();
     glDisable(GL_SCISSOR_TEST);
     glClearColor(0.13f, 0.14f, 0.16f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
-    flow.draw(view, Vec2(w, h), ui.animate, ui.flow);
+    if (mesh_domain)
+      mesh_view.draw(view_origin, h, ui.flow);
+    else
+      flow.draw(view, Vec2(w, h), ui.animate, ui.flow);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
     if (ui.screenshot) {

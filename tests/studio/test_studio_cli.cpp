@@ -17,11 +17,13 @@
 
 #include "app/cli_runner.hpp"
 #include "studio_fixtures.hpp"
+#include "vfd/core/document/design_field.hpp"
 #include "vfd/core/document/design_io.hpp"
 #include "vfd/core/document/report_io.hpp"
 #include "vfd/core/utilities/errors.hpp"
 #include "vfd/images/image_io.hpp"
 #include "vfd/render/field_picture.hpp"
+#include "vfd/render/rasterizer.hpp"
 
 namespace vfd {
 namespace {
@@ -138,6 +140,96 @@ TEST(StudioCli, ScreenshotsHaveTheAskedSizeAndThePhotoShows) {
   const double cov = sab / n - sa / n * sb / n;
   const double corr = cov / std::sqrt((saa / n - sa / n * sa / n) * (sbb / n - sb / n * sb / n));
   EXPECT_GT(corr, 0.6);
+}
+
+/// The view's rectangle in a screenshot of `width` x `height`: right of the
+/// 330-pixel design panel, below the menu bar, above the status bar.
+struct ViewRect {
+  int x0 = 330, y0 = 21, x1 = 0, y1 = 0;
+  ViewRect(int width, int height) : x1(width), y1(height - 27) {}
+  int width() const { return x1 - x0; }
+  int height() const { return y1 - y0; }
+};
+
+/// The mesh view's background colour (the window's clear colour).
+bool isBackground(const Image& im, int x, int y) {
+  const float bg[3] = {0.13f, 0.14f, 0.16f};
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(im.at(x, y, k) - bg[k]) > 2.5f / 255) return false;
+  return true;
+}
+
+TEST(StudioCli, MeshScreenshotShowsTheFlowOnTheSurfaceOnly) {
+  VFD_REQUIRE_DISPLAY();
+  test::TempDir dir("studio_mesh");
+  const fs::path design = test::studioDesign("cow_mesh.json");
+  const auto flow =
+      runVfd({"studio", design.string(), "--screenshot", (dir / "m.png").string(), "--frames", "40",
+              "--size", "640x400", "--view", "30,20", "--restore-autosave", "no"});
+  ASSERT_EQ(flow.exit_code, 0) << flow.err;
+  const auto flat = runVfd({"studio", design.string(), "--screenshot", (dir / "flat.png").string(),
+                            "--frames", "2", "--size", "640x400", "--view", "30,20", "--no-flow",
+                            "--restore-autosave", "no"});
+  ASSERT_EQ(flat.exit_code, 0) << flat.err;
+  const Image shot = readImage(dir / "m.png"), still = readImage(dir / "flat.png");
+  ASSERT_EQ(shot.width, 640);
+  ASSERT_EQ(shot.height, 400);
+  // The silhouette the CPU rasteriser gives with the same camera (the GPU
+  // view and render's camera agree) over the view's rectangle.
+  const ViewRect view(640, 400);
+  const DesignedField domain = buildDesignField(loadDesign(design));
+  CameraOptions camera;
+  camera.azimuth = 30 * M_PI / 180;
+  camera.elevation = 20 * M_PI / 180;
+  const GBuffer g =
+      rasterize(*domain.mesh, makeCamera(*domain.mesh, view.width(), view.height(), camera));
+  const auto covered = [&](int x, int y) {  // view pixel (x, y) on the CPU silhouette
+    return x >= 0 && y >= 0 && x < g.width && y < g.height && g.covered(x, y);
+  };
+  const auto nearSilhouette = [&](int x, int y, int r) {
+    for (int dy = -r; dy <= r; ++dy)
+      for (int dx = -r; dx <= r; ++dx)
+        if (covered(x + dx, y + dy)) return true;
+    return false;
+  };
+  int both = 0, either = 0, cpu = 0, stray = 0;
+  double steps = 0, still_steps = 0;
+  int interior = 0;
+  for (int y = 0; y < view.height(); ++y)
+    for (int x = 0; x < view.width(); ++x) {
+      const bool gpu = !isBackground(shot, view.x0 + x, view.y0 + y), c = covered(x, y);
+      both += gpu && c;
+      either += gpu || c;
+      cpu += c;
+      // Off the surface (beyond the markers' overhang) nothing is drawn.
+      if (gpu && !nearSilhouette(x, y, 7)) ++stray;
+      // Pairs of surface pixels, not under the overlays (coloured, or the
+      // markers' dark rims: the shading is never that dark).
+      const auto grey = [&](const Image& im, int px, int py) {
+        const float r = im.at(px, py, 0), gr = im.at(px, py, 1), b = im.at(px, py, 2);
+        return std::max({r, gr, b}) - std::min({r, gr, b}) < 0.1f &&
+               (&im != &still || luminance(im, px, py) > 0.15);
+      };
+      const int sx = view.x0 + x, sy = view.y0 + y;
+      if (c && covered(x + 1, y + 1) && covered(x - 1, y) && covered(x, y - 1) &&
+          grey(still, sx, sy) && grey(still, sx + 1, sy + 1) && grey(shot, sx, sy) &&
+          grey(shot, sx + 1, sy + 1)) {
+        steps += std::abs(luminance(shot, sx, sy) - luminance(shot, sx + 1, sy + 1));
+        still_steps += std::abs(luminance(still, sx, sy) - luminance(still, sx + 1, sy + 1));
+        ++interior;
+      }
+    }
+  // The cow covers a good share of the view, and the GPU's silhouette is
+  // the CPU's up to the edge pixels and the overlay markers' overhang.
+  EXPECT_GT(cpu, view.width() * view.height() / 8);
+  EXPECT_GT(static_cast<double>(both) / either, 0.95) << both << " / " << either;
+  EXPECT_EQ(stray, 0);
+  // The flow is on the surface: neighbouring pixels differ a lot (streaks
+  // of noise), where the still picture is smooth Lambert shading.
+  ASSERT_GT(interior, 1000);
+  EXPECT_GT(steps / interior, 0.08);
+  EXPECT_LT(still_steps / interior, 0.04);
+  EXPECT_GT(steps, 3 * still_steps);
 }
 
 TEST(StudioCli, WithoutADisplayItFailsWithOneLine) {

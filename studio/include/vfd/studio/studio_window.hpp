@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "vfd/render/rasterizer.hpp"
 #include "vfd/studio/session.hpp"
 
 namespace vfd::studio {
@@ -24,6 +25,8 @@ struct WindowOptions {
   bool flow = true;
   /// Seed of the flow's noise: the same seed and frame count give the same picture.
   std::uint32_t seed = 1;
+  /// Mesh domains: the camera the view starts from (and "fit" returns to).
+  CameraOptions view;
   /// Print the frame statistics on stdout when the window closes:
   /// "frames N, median frame X ms, p95 Y ms, Z fps".
   bool stats = false;
