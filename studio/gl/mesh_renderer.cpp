@@ -66,7 +66,7 @@ void main() {
 }
 )";
 
-const char* const kQuadVertex = R"(#version 330 core
+const char* const kMeshQuadVertex = R"(#version 330 core
 void main() {
   vec2 corner = vec2(float(gl_VertexID & 1), float(gl_VertexID >> 1));
   gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
@@ -77,7 +77,7 @@ void main() {
 // corner tells both the corner's value and whether it is on the pixel's
 // surface (the depth is that of the frame F was advected in: after a camera
 // move the first step re-seeds where the surface moved).
-const char* const kAdvectFragment = R"(
+const char* const kMeshAdvectFragment = R"(
 out vec2 value;
 uniform sampler2D previous, surface;
 uniform float step_px, alpha, cell, patterns, tolerance;
@@ -105,7 +105,7 @@ void main() {
 }
 )";
 
-const char* const kCompositeFragment = R"(#version 330 core
+const char* const kMeshCompositeFragment = R"(#version 330 core
 out vec4 colour;
 uniform sampler2D flow, surface;
 uniform int animated;
@@ -219,8 +219,8 @@ GLuint upload(GLenum target, const void* data, std::size_t bytes, GLenum usage) 
 
 MeshRenderer::MeshRenderer()
     : geometry_(withCamera(kGeometryVertex).c_str(), kGeometryFragment, "mesh geometry"),
-      advect_(kQuadVertex, withNoise(kAdvectFragment).c_str(), "mesh flow advection"),
-      composite_(kQuadVertex, kCompositeFragment, "mesh composite"),
+      advect_(kMeshQuadVertex, withNoise(kMeshAdvectFragment).c_str(), "mesh flow advection"),
+      composite_(kMeshQuadVertex, kMeshCompositeFragment, "mesh composite"),
       overlay_(withCamera(kOverlayVertex).c_str(), kOverlayFragment, "mesh overlay") {
   glGenVertexArrays(1, &mesh_vao_);
   glGenVertexArrays(1, &quad_vao_);
