@@ -68,7 +68,9 @@ DesignedField buildField(const Design& design, const DesignRunOptions& options) 
     const ImageFileSpec spec = readImageSpec(photo);
     return Vec2(spec.width, spec.height);
   };
-  if (options.domain_mesh && design.domain.kind != Domain::Kind::Mesh)
+  if (options.domain_mesh && design.domain.kind == Domain::Kind::Mesh)
+    return buildMeshDesignField(design, options.domain_mesh, field_options);
+  if (options.domain_mesh)
     return buildPlanarDesignField(design, options.domain_mesh, options.domain_size, field_options);
   return buildDesignField(design, field_options);
 }
@@ -97,7 +99,14 @@ DesignRun runDesign(const Design& design, const fs::path& file, const DesignRunO
     report(options.progress, 0.0, "building the field");
     run.threads = options.threads;
     const bool domain_only = design.domain.kind == Domain::Kind::Mesh && design.elements.empty();
-    run.designed = domain_only ? meshDomainOnly(design, run.warnings) : buildField(design, options);
+    if (domain_only && options.domain_mesh) {
+      run.designed.mesh = options.domain_mesh;
+      run.designed.field = VectorField(options.domain_mesh);
+      run.designed.decay = design.decay.value_or(defaultDecay(options.domain_mesh->bboxDiagonal()));
+    } else {
+      run.designed =
+          domain_only ? meshDomainOnly(design, run.warnings) : buildField(design, options);
+    }
     std::optional<std::vector<Singularity>> edited_singularities;
     if (!design.edits.empty()) {
       if (domain_only) {

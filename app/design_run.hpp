@@ -46,10 +46,11 @@ struct DesignRunOptions {
   /// Analyse the edited field (the report's topology); commands that only
   /// consume the field (vfd hatch) skip it.
   bool analyze = true;
-  /// Plane/image domains: the domain mesh and size (DesignedField::mesh and
-  /// ::size) of an earlier run of a design with the same domain. The field is
-  /// built on it instead of on a new grid, with the same result (the grid
-  /// depends on the domain only); the studio reuses it on every drag.
+  /// The domain mesh (and on plane/image domains the size: DesignedField::mesh
+  /// and ::size) of an earlier run of a design with the same domain. The
+  /// field is built on it instead of on a new grid or a newly loaded and
+  /// subdivided mesh, with the same result (the mesh depends on the domain
+  /// only); the studio reuses it on every drag.
   std::shared_ptr<const Mesh> domain_mesh = nullptr;
   Vec2 domain_size = Vec2::Zero();
 };

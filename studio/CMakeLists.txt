@@ -14,6 +14,7 @@ add_library(vfd_studio STATIC
   src/autosave.cpp
   src/document_file.cpp
   src/history.cpp
+  src/mesh_view.cpp
   src/orbit_view.cpp
   src/plane_view.cpp
   src/recent_files.cpp

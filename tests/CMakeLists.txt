@@ -203,6 +203,7 @@ if(TARGET vfd_studio)
     app/cli_runner.cpp
     studio/test_action.cpp
     studio/test_history.cpp
+    studio/test_mesh_tools.cpp
     studio/test_orbit_view.cpp
     studio/test_recent_files.cpp
     studio/test_session.cpp

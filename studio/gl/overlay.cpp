@@ -149,21 +149,24 @@ MeshOverlay meshOverlay(const Design& design, const Snapshot* snapshot,
   return out;
 }
 
-void drawToolOverlay(ImDrawList& list, const PlaneView& view, const ToolController& tools) {
+void drawToolOverlay(ImDrawList& list, const ToolView& view, const ToolController& tools) {
   for (const Vec3& p : tools.picked()) {
-    const ImVec2 c = toIm(view.project(p.head<2>()));
+    const auto at = view.pixelOf(p);
+    if (!at) continue;
+    const ImVec2 c = toIm(*at);
     list.AddCircle(c, 11.0f, kRim, 24, 4.0f);
     list.AddCircle(c, 11.0f, kHalo, 24, 2.0f);
   }
-  if (tools.moveTarget()) {
-    const ImVec2 c = toIm(view.project(tools.moveTarget()->head<2>()));
+  if (const auto target = tools.moveTarget() ? view.pixelOf(*tools.moveTarget()) : std::nullopt) {
+    const ImVec2 c = toIm(*target);
     list.AddCircle(c, 8.0f, kRim, 20, 4.0f);
     list.AddCircle(c, 8.0f, kHalo, 20, 2.0f);
   }
   const auto& lasso = tools.lasso();
   if (lasso.size() >= 2) {
     std::vector<ImVec2> screen;
-    for (const Vec3& p : lasso) screen.push_back(toIm(view.project(p.head<2>())));
+    for (const Vec3& p : lasso)
+      if (const auto at = view.pixelOf(p)) screen.push_back(toIm(*at));
     const ImDrawFlags flags = tools.lassoClosed() ? ImDrawFlags_Closed : ImDrawFlags_None;
     list.AddPolyline(screen.data(), static_cast<int>(screen.size()), kRim, flags, 4.0f);
     list.AddPolyline(screen.data(), static_cast<int>(screen.size()), IM_COL32(255, 200, 60, 255),

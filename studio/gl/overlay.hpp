@@ -39,6 +39,6 @@ MeshOverlay meshOverlay(const Design& design, const Snapshot* snapshot,
 
 /// The tools' state: the singularities picked for a cancellation (white
 /// rings), the target of a singularity being moved, the lasso.
-void drawToolOverlay(ImDrawList& list, const PlaneView& view, const ToolController& tools);
+void drawToolOverlay(ImDrawList& list, const ToolView& view, const ToolController& tools);
 
 }  // namespace vfd::studio

@@ -155,8 +155,12 @@ void elementsSection(Session& session, UiState& ui) {
     for (std::size_t i = 0; i < d.elements.size(); ++i) {
       const Element& e = d.elements[i];
       char label[96];
-      std::snprintf(label, sizeof label, "%zu  %-10s (%.1f, %.1f)", i, toString(e.type), e.at.x(),
-                    e.at.y());
+      if (mesh)
+        std::snprintf(label, sizeof label, "%zu  %-10s (%.3f, %.3f, %.3f)", i, toString(e.type),
+                      e.at.x(), e.at.y(), e.at.z());
+      else
+        std::snprintf(label, sizeof label, "%zu  %-10s (%.1f, %.1f)", i, toString(e.type), e.at.x(),
+                      e.at.y());
       if (ImGui::Selectable(label, session.selectedElement() == static_cast<int>(i)))
         session.selectElement(static_cast<int>(i));
     }
@@ -273,7 +277,10 @@ void topologySection(const Session& session) {
       ImGui::TableNextColumn();
       ImGui::TextColored(textColourOf(singularityColor(s.type)), "%s", toString(s.type));
       ImGui::TableNextColumn();
-      ImGui::Text("(%.1f, %.1f)", s.position.x(), s.position.y());
+      if (session.design().domain.kind == Domain::Kind::Mesh)
+        ImGui::Text("(%.3f, %.3f, %.3f)", s.position.x(), s.position.y(), s.position.z());
+      else
+        ImGui::Text("(%.1f, %.1f)", s.position.x(), s.position.y());
     }
     ImGui::EndTable();
   }
@@ -346,10 +353,7 @@ void designPanel(Session& session, ToolController& tools, UiState& ui) {
                    ImGuiWindowFlags_NoSavedSettings);
   ImGui::PushItemWidth(-90);
   if (ImGui::CollapsingHeader("Domain", ImGuiTreeNodeFlags_DefaultOpen)) domainSection(session);
-  // The mouse tools need surface picking on a mesh, which the studio does
-  // not have yet: there the mouse only moves the camera.
-  if (session.design().domain.kind != Domain::Kind::Mesh &&
-      ImGui::CollapsingHeader("Tools", ImGuiTreeNodeFlags_DefaultOpen))
+  if (ImGui::CollapsingHeader("Tools", ImGuiTreeNodeFlags_DefaultOpen))
     toolsSection(session, tools, ui);
   if (ImGui::CollapsingHeader("Elements", ImGuiTreeNodeFlags_DefaultOpen))
     elementsSection(session, ui);

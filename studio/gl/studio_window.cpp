@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,6 +22,7 @@
 #include "gl/panels.hpp"
 #include "vfd/core/utilities/errors.hpp"
 #include "vfd/images/image_io.hpp"
+#include "vfd/studio/mesh_view.hpp"
 #include "vfd/studio/orbit_view.hpp"
 #include "vfd/studio/recent_files.hpp"
 #include "vfd/studio/script.hpp"
@@ -215,19 +217,27 @@ struct ViewInput {
     }
   }
 
-  /// Mesh: a left or right drag orbits, with shift (or the middle button)
-  /// it pans, the wheel zooms about the point under the cursor.
-  void meshMouse(OrbitView& view) {
+  /// Mesh: the left button belongs to the tools as on a plane, except that
+  /// a Select drag that grabs no element orbits; a right drag orbits, with
+  /// shift (or a middle drag) it pans; the wheel zooms about the point under
+  /// the cursor.
+  void meshMouse(ToolController& tools, OrbitView& orbit, const MeshView& view) {
     ImGuiIO& io = ImGui::GetIO();
     const Vec2 mouse(io.MousePos.x, io.MousePos.y);
-    const bool any_down = ImGui::IsMouseDown(ImGuiMouseButton_Left) ||
-                          ImGui::IsMouseDown(ImGuiMouseButton_Right) ||
-                          ImGui::IsMouseDown(ImGuiMouseButton_Middle);
     if (!io.WantCaptureMouse) {
-      if (io.MouseWheel != 0.0f) view.zoom(std::pow(1.15, io.MouseWheel), mouse);
-      if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) ||
-          ImGui::IsMouseClicked(ImGuiMouseButton_Right)) {
-        orbiting = true;
+      if (io.MouseWheel != 0.0f) orbit.zoom(std::pow(1.15, io.MouseWheel), mouse);
+      if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+        if (io.KeyShift) {
+          panning = true;
+        } else {
+          tool_down = true;
+          tools.pointerDown(mouse, view);
+          orbiting = tools.tool() == Tool::Select && !tools.grabbing();
+        }
+        last = mouse;
+      }
+      if (ImGui::IsMouseClicked(ImGuiMouseButton_Right)) {
+        (io.KeyShift ? panning : orbiting) = true;
         last = mouse;
       }
       if (ImGui::IsMouseClicked(ImGuiMouseButton_Middle)) {
@@ -235,14 +245,24 @@ struct ViewInput {
         last = mouse;
       }
     }
+    if (tool_down && !orbiting) {
+      if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) tools.pointerMove(mouse, view);
+    }
+    if (tool_down && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+      tool_down = false;
+      tools.pointerUp(mouse, view);
+    }
     if (orbiting || panning) {
       const Vec2 delta = mouse - last;
-      if (panning || io.KeyShift)
-        view.pan(delta);
+      if (panning)
+        orbit.pan(delta);
       else
-        view.orbit(delta);
+        orbit.orbit(delta);
       last = mouse;
-      if (!any_down) orbiting = panning = false;
+      if (!ImGui::IsMouseDown(ImGuiMouseButton_Left) &&
+          !ImGui::IsMouseDown(ImGuiMouseButton_Right) &&
+          !ImGui::IsMouseDown(ImGuiMouseButton_Middle))
+        orbiting = panning = false;
     }
   }
 
@@ -321,7 +341,8 @@ void runStudio(Session& session, const WindowOptions& options) {
   PlaneView view;
   MeshRenderer mesh_view;
   OrbitView orbit;
-  const Mesh* shown_mesh = nullptr;  // the mesh the mesh view holds
+  const Mesh* shown_mesh = nullptr;    // the mesh the mesh view holds
+  std::optional<MeshView> mesh_tools;  // the tools' view of it
   std::uint64_t overlay_revision = 0;
   int overlay_selected = -2;
   OverlayOptions overlay_options;
@@ -355,6 +376,7 @@ void runStudio(Session& session, const WindowOptions& options) {
         flow.setPhoto(photo);
         domain = Vec2::Zero();  // refit, new flow texture
         shown_mesh = nullptr;
+        mesh_tools.reset();
         shown_revision = 0;
         tools.setTool(Tool::Select);
         tools.clearLasso();
@@ -394,6 +416,7 @@ void runStudio(Session& session, const WindowOptions& options) {
       if (designed.mesh.get() != shown_mesh) {
         mesh_view.setMesh(*designed.mesh);
         shown_mesh = designed.mesh.get();
+        mesh_tools.emplace(orbit, designed.mesh);
         fitted = false;
       }
       mesh_view.setField(designed.field);
@@ -423,14 +446,19 @@ void runStudio(Session& session, const WindowOptions& options) {
       }
       ui.fit_view = false;
     }
-    if (frame == 1 && !options.script.is_null()) {  // the view is fitted: run the script
-      runScript(options.script, session, tools, view, options.script_folder);
+    const ToolView* tool_view = nullptr;
+    if (!mesh_domain)
+      tool_view = &view;
+    else if (mesh_tools)
+      tool_view = &*mesh_tools;
+    if (frame == 1 && !options.script.is_null() && tool_view) {  // laid out: run the script
+      runScript(options.script, session, tools, *tool_view, options.script_folder);
       session.waitIdle();
     }
-    if (mesh_domain)
-      input.meshMouse(orbit);
-    else
+    if (!mesh_domain)
       input.planeMouse(tools, view);
+    else if (mesh_tools)
+      input.meshMouse(tools, orbit, *mesh_tools);
     input.keys(session, tools, ui);
     ui.overlay.selected = session.selectedElement();
     if (mesh_domain &&
@@ -450,10 +478,8 @@ void runStudio(Session& session, const WindowOptions& options) {
         ImVec2(static_cast<float>(view_origin.x()), static_cast<float>(view_origin.y())),
         ImVec2(static_cast<float>(view_origin.x() + view_size.x()),
                static_cast<float>(view_origin.y() + view_size.y())));
-    if (!mesh_domain) {
-      drawOverlay(background, view, session.design(), snapshot.get(), ui.overlay);
-      drawToolOverlay(background, view, tools);
-    }
+    if (!mesh_domain) drawOverlay(background, view, session.design(), snapshot.get(), ui.overlay);
+    if (tool_view) drawToolOverlay(background, *tool_view, tools);
     background.PopClipRect();
     ImGui::Render();
 

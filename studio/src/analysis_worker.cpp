@@ -94,9 +94,8 @@ void AnalysisWorker::loop() {
     try {
       cli::DesignRunOptions options;
       options.threads = threads_;
-      // A drag changes elements, not the domain: keep its grid.
-      if (previous && sameDomain(previous->design, request.design) &&
-          request.design.domain.kind != Domain::Kind::Mesh) {
+      // A drag changes elements, not the domain: keep its grid or mesh.
+      if (previous && sameDomain(previous->design, request.design)) {
         options.domain_mesh = previous->designed.mesh;
         options.domain_size = previous->designed.size;
       }

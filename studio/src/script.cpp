@@ -1,5 +1,6 @@
 #include "vfd/studio/script.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -19,10 +20,15 @@ namespace {
   throw InvalidInputError("steps[" + std::to_string(index) + "]: " + what);
 }
 
-Vec2 pointOf(const json& p, std::size_t index) {
-  if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
-    bad(index, "a position is [x, y] in document coordinates");
-  return Vec2(p[0].get<double>(), p[1].get<double>());
+/// The window pixel of a document position [x, y] or [x, y, z].
+Vec2 pixelOf(const json& p, std::size_t index, const ToolView& view) {
+  if (!p.is_array() || p.size() < 2 || p.size() > 3 ||
+      !std::all_of(p.begin(), p.end(), [](const json& c) { return c.is_number(); }))
+    bad(index, "a position is [x, y] or [x, y, z] in document coordinates");
+  const Vec3 at(p[0].get<double>(), p[1].get<double>(), p.size() == 3 ? p[2].get<double>() : 0.0);
+  const auto pixel = view.pixelOf(at);
+  if (!pixel) bad(index, "the position is behind the view");
+  return *pixel;
 }
 
 Tool toolOf(const std::string& name, std::size_t index) {
@@ -44,7 +50,7 @@ ElementType typeOf(const std::string& name, std::size_t index) {
 }
 
 void runStep(const json& step, std::size_t index, Session& session, ToolController& tools,
-             const PlaneView& view, const fs::path& folder) {
+             const ToolView& view, const fs::path& folder) {
   if (!step.is_object() || step.size() < 1) bad(index, "a step is an object");
   const std::string key = step.begin().key();
   const json& value = step.begin().value();
@@ -53,12 +59,12 @@ void runStep(const json& step, std::size_t index, Session& session, ToolControll
   } else if (key == "type" && value.is_string()) {
     tools.setAddType(typeOf(value.get<std::string>(), index));
   } else if (key == "click") {
-    tools.click(view.project(pointOf(value, index)), view);
+    tools.click(pixelOf(value, index, view), view);
   } else if (key == "drag") {
     if (!value.is_array() || value.size() < 2) bad(index, "a drag is a list of 2+ positions");
     const int steps = step.contains("steps") ? step["steps"].get<int>() : 10;
     std::vector<Vec2> points;
-    for (const json& p : value) points.push_back(view.project(pointOf(p, index)));
+    for (const json& p : value) points.push_back(pixelOf(p, index, view));
     tools.pointerDown(points[0], view);
     for (std::size_t k = 1; k < points.size(); ++k)
       for (int s = 1; s <= steps; ++s)
@@ -99,7 +105,7 @@ json loadScript(const fs::path& file) {
   return steps;
 }
 
-void runScript(const json& steps, Session& session, ToolController& tools, const PlaneView& view,
+void runScript(const json& steps, Session& session, ToolController& tools, const ToolView& view,
                const fs::path& folder) {
   for (std::size_t i = 0; i < steps.size(); ++i) runStep(steps[i], i, session, tools, view, folder);
 }

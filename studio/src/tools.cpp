@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "vfd/core/analysis/polyline_simplification.hpp"
+#include <utility>
+
+#include "vfd/core/utilities/errors.hpp"
 
 namespace vfd::studio {
 
@@ -40,42 +42,46 @@ void ToolController::setTool(Tool tool) {
   move_target_.reset();
 }
 
-Vec3 ToolController::point(const Vec2& pixel, const PlaneView& view) {
-  const Vec2 p = view.unproject(pixel);
-  return Vec3(p.x(), p.y(), 0.0);
-}
+namespace {
 
-int ToolController::pickElement(const Vec2& pixel, const PlaneView& view, double radius) const {
-  int best = -1;
-  double best_distance = radius;
-  const auto& elements = session_->design().elements;
-  for (std::size_t i = 0; i < elements.size(); ++i) {
-    const double d = (view.project(elements[i].at.head<2>()) - pixel).norm();
-    if (d <= best_distance) {
-      best_distance = d;
-      best = static_cast<int>(i);
-    }
+/// The index of the point nearest `pixel` on the screen within `radius`
+/// pixels that the view shows (the visibility test, a ray cast on a mesh,
+/// only for the candidates in reach, nearest first), or -1.
+int nearestShown(const std::vector<Vec3>& points, const Vec2& pixel, const ToolView& view,
+                 double radius) {
+  std::vector<std::pair<double, int>> near;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto p = view.pixelOf(points[i]);
+    if (!p) continue;
+    const double d = (*p - pixel).norm();
+    if (d <= radius) near.emplace_back(d, static_cast<int>(i));
   }
-  return best;
+  std::sort(near.begin(), near.end());
+  for (const auto& [d, i] : near)
+    if (view.visible(points[static_cast<std::size_t>(i)])) return i;
+  return -1;
 }
 
-std::optional<Vec3> ToolController::pickSingularity(const Vec2& pixel,
-                                                    const PlaneView& view) const {
+}  // namespace
+
+int ToolController::pickElement(const Vec2& pixel, const ToolView& view, double radius) const {
+  std::vector<Vec3> at;
+  for (const Element& e : session_->design().elements) at.push_back(e.at);
+  return nearestShown(at, pixel, view, radius);
+}
+
+std::optional<Vec3> ToolController::pickSingularity(const Vec2& pixel, const ToolView& view) const {
   const auto snapshot = session_->snapshot();
   if (!snapshot || !snapshot->run) return std::nullopt;
-  std::optional<Vec3> best;
-  double best_distance = kPickRadius;
-  for (const Singularity& s : snapshot->run->report.topology.singularities) {
-    const double d = (view.project(s.position.head<2>()) - pixel).norm();
-    if (d <= best_distance) {
-      best_distance = d;
-      best = s.position;
-    }
-  }
-  return best;
+  std::vector<Vec3> at;
+  for (const Singularity& s : snapshot->run->report.topology.singularities)
+    at.push_back(s.position);
+  const int k = nearestShown(at, pixel, view, kPickRadius);
+  if (k < 0) return std::nullopt;
+  return at[static_cast<std::size_t>(k)];
 }
 
-void ToolController::pointerDown(const Vec2& pixel, const PlaneView& view) {
+void ToolController::pointerDown(const Vec2& pixel, const ToolView& view) {
   down_ = true;
   start_pixel_ = pixel;
   dragged_ = -1;
@@ -90,7 +96,7 @@ void ToolController::pointerDown(const Vec2& pixel, const PlaneView& view) {
       if (hit < 0) return;
       dragged_ = hit;
       start_element_ = session_->design().elements[static_cast<std::size_t>(hit)];
-      grab_offset_ = start_element_.at.head<2>() - view.unproject(pixel);
+      grab_offset_ = view.pixelOf(start_element_.at).value_or(pixel) - pixel;
       session_->beginGesture();
       return;
     }
@@ -99,8 +105,8 @@ void ToolController::pointerDown(const Vec2& pixel, const PlaneView& view) {
       move_target_.reset();
       return;
     case Tool::Lasso:
-      lasso_ = {point(pixel, view)};
-      lasso_closed_ = false;
+      clearLasso();
+      lassoPoint(pixel, view);
       return;
     case Tool::Add:
     case Tool::Delete:
@@ -109,14 +115,17 @@ void ToolController::pointerDown(const Vec2& pixel, const PlaneView& view) {
   }
 }
 
-void ToolController::pointerMove(const Vec2& pixel, const PlaneView& view) {
+void ToolController::pointerMove(const Vec2& pixel, const ToolView& view) {
   if (!down_) return;
   if (dragged_ >= 0) {
     Element e = start_element_;
-    const Vec2 centre = view.project(start_element_.at.head<2>());
+    const Vec2 centre = view.pixelOf(start_element_.at).value_or(start_pixel_);
     if (tool_ == Tool::Select) {
-      const Vec2 at = view.unproject(pixel) + grab_offset_;
-      e.at = Vec3(at.x(), at.y(), start_element_.at.z());
+      // The grabbed point follows the cursor (off a mesh's surface the
+      // element stays where it was).
+      const auto at = view.pick(pixel + grab_offset_);
+      if (!at) return;
+      e.at = *at;
     } else if (tool_ == Tool::Rotate) {
       // Counter-clockwise on screen is positive; the window's y points down.
       const Vec2 a = start_pixel_ - centre, b = pixel - centre;
@@ -133,17 +142,15 @@ void ToolController::pointerMove(const Vec2& pixel, const PlaneView& view) {
     return;
   }
   if (tool_ == Tool::MoveSingularity && moving_) {
-    move_target_ = point(pixel, view);
+    if (const auto target = view.pick(pixel)) move_target_ = *target;
     return;
   }
-  if (tool_ == Tool::Lasso && !lasso_closed_ && !lasso_.empty()) {
-    const Vec3 p = point(pixel, view);
-    if ((view.project(p.head<2>()) - view.project(lasso_.back().head<2>())).norm() >= 2.0)
-      lasso_.push_back(p);
-  }
+  if (tool_ == Tool::Lasso && !lasso_closed_ && !lasso_pixels_.empty() &&
+      (pixel - lasso_pixels_.back()).norm() >= 2.0)
+    lassoPoint(pixel, view);
 }
 
-void ToolController::pointerUp(const Vec2& pixel, const PlaneView& view) {
+void ToolController::pointerUp(const Vec2& pixel, const ToolView& view) {
   if (!down_) return;
   pointerMove(pixel, view);
   down_ = false;
@@ -155,10 +162,12 @@ void ToolController::pointerUp(const Vec2& pixel, const PlaneView& view) {
   }
   switch (tool_) {
     case Tool::Add: {
+      const auto at = view.pick(pixel);
+      if (!at) return;  // off the surface
       Element e;
       e.type = add_type_;
-      e.at = point(pixel, view);
-      if (add_type_ == ElementType::Regular) e.vector = Vec3(1, 0, 0);
+      e.at = *at;
+      if (add_type_ == ElementType::Regular) e.vector = view.rightAt(*at);
       if (session_->dispatch(AddElement{e}))
         session_->selectElement(static_cast<int>(session_->design().elements.size()) - 1);
       return;
@@ -198,16 +207,14 @@ void ToolController::pointerUp(const Vec2& pixel, const PlaneView& view) {
       return;
     }
     case Tool::Lasso: {
-      std::vector<Vec3> closed = lasso_;
-      if (!closed.empty()) closed.push_back(closed.front());
-      // Simplified to within half a window pixel: the document stays small.
-      std::vector<Vec3> simple = simplifyPolyline(closed, 0.5 / view.scale());
-      if (simple.size() >= 2 && simple.front() == simple.back()) simple.pop_back();
-      if (simple.size() < 3) {
-        clearLasso();
+      try {
+        region_ = view.lassoRegion(lasso_pixels_);
+      } catch (const EditError&) {
+        clearLasso();  // a click or a scribble: no region
         return;
       }
-      lasso_ = std::move(simple);
+      // A plane's lasso is drawn as its simplified polygon.
+      if (region_.kind == RegionSpec::Kind::Polygon) lasso_ = region_.polygon;
       lasso_closed_ = true;
       return;
     }
@@ -218,7 +225,7 @@ void ToolController::pointerUp(const Vec2& pixel, const PlaneView& view) {
   }
 }
 
-void ToolController::click(const Vec2& pixel, const PlaneView& view) {
+void ToolController::click(const Vec2& pixel, const ToolView& view) {
   pointerDown(pixel, view);
   pointerUp(pixel, view);
 }
@@ -232,18 +239,20 @@ bool ToolController::cancelWithPartner() {
   return session_->propose(edit);
 }
 
+void ToolController::lassoPoint(const Vec2& pixel, const ToolView& view) {
+  lasso_pixels_.push_back(pixel);
+  if (const auto p = view.pick(pixel)) lasso_.push_back(*p);
+}
+
 void ToolController::clearLasso() {
   lasso_.clear();
+  lasso_pixels_.clear();
+  region_ = RegionSpec();
   lasso_closed_ = false;
 }
 
 RegionSpec ToolController::region() const {
-  RegionSpec r;
-  if (lasso_closed_) {
-    r.kind = RegionSpec::Kind::Polygon;
-    r.polygon = lasso_;
-  }
-  return r;
+  return lasso_closed_ ? region_ : RegionSpec();
 }
 
 bool ToolController::smoothRegion() {

@@ -11,6 +11,7 @@
 #include "app/cli_runner.hpp"
 #include "studio_fixtures.hpp"
 #include "vfd/core/document/design_io.hpp"
+#include "vfd/studio/plane_view.hpp"
 #include "vfd/studio/session.hpp"
 #include "vfd/studio/tools.hpp"
 

@@ -4,10 +4,11 @@
 // offset. The GL projection of the domain is derived from it, so the flow,
 // the overlays and picking agree by construction.
 #include "vfd/core/utilities/types.hpp"
+#include "vfd/studio/tool_view.hpp"
 
 namespace vfd::studio {
 
-class PlaneView {
+class PlaneView : public ToolView {
  public:
   /// Fits a domain of `size` into the `viewport` (window pixels, origin
   /// `origin`) with `margin` of the viewport's shorter side on each side.
@@ -22,6 +23,16 @@ class PlaneView {
   /// Window pixels per document unit.
   double scale() const { return scale_; }
   const Vec2& offset() const { return offset_; }
+
+  // ToolView: every point of the plane is seen; a pick is the unprojection.
+  std::optional<Vec2> pixelOf(const Vec3& p) const override { return project(Vec2(p.head<2>())); }
+  bool visible(const Vec3&) const override { return true; }
+  std::optional<Vec3> pick(const Vec2& pixel) const override;
+  Vec3 rightAt(const Vec3&) const override { return Vec3::UnitX(); }
+  double unitsPerPixel(const Vec3&) const override { return 1.0 / scale_; }
+  /// The lasso unprojected and simplified to within half a pixel (at most
+  /// the corners of a straight-sided lasso remain): a Polygon region.
+  RegionSpec lassoRegion(const std::vector<Vec2>& pixels) const override;
 
  private:
   double scale_ = 1.0;

@@ -7,7 +7,7 @@
 //
 //   {"tool": "select|add|rotate|scale|delete|cancel|move_singularity|lasso"}
 //   {"type": "source|sink|saddle|cw_center|ccw_center|regular"}   the Add tool's type
-//   {"click": [x, y]}
+//   {"click": [x, y]} or {"click": [x, y, z]}
 //   {"drag": [[x0, y0], [x1, y1], ...], "steps": N}   N moves per segment (default 10)
 //   {"cancel_with_partner": true}
 //   {"smooth": true} | {"rotate": radians} | {"reflect": axis radians}   on the lasso or the whole
@@ -21,8 +21,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "vfd/studio/plane_view.hpp"
 #include "vfd/studio/session.hpp"
+#include "vfd/studio/tool_view.hpp"
 #include "vfd/studio/tools.hpp"
 
 namespace vfd::studio {
@@ -34,6 +34,6 @@ nlohmann::json loadScript(const std::filesystem::path& file);
 /// Runs the steps. `folder` resolves relative save_as paths. Throws
 /// InvalidInputError for a malformed step, IoError when a save fails.
 void runScript(const nlohmann::json& steps, Session& session, ToolController& tools,
-               const PlaneView& view, const std::filesystem::path& folder);
+               const ToolView& view, const std::filesystem::path& folder);
 
 }  // namespace vfd::studio
