@@ -23,7 +23,11 @@ namespace {
 struct ElementSupport {
   std::vector<int> vertices;
   std::vector<int> ring;
-  std::vector<Vec2> field;  // scaled: magnitude <= 1 on the support
+  int rings = 0;                 // the outermost ring kept
+  std::vector<Vec2> coords;      // unfolded position relative to the element
+  std::vector<double> tau;       // rotation from the element's frame into the vertex frame
+  std::vector<Vec2> field;       // scaled: magnitude <= 1 on the support
+  std::vector<int> outer_faces;  // faces around the outermost ring's vertices
 };
 
 // Unfolds the rings around element e breadth first (the discrete exponential
@@ -33,9 +37,9 @@ ElementSupport elementSupport(const Mesh& m, const SurfaceElement& e, int rings)
   ElementSupport s;
   const int f = e.at.face;
   const Vec2 p = e.at.local(m);
-  std::vector<Vec2> coords;
-  std::vector<double> tau;  // rotation from the element's frame into the vertex frame
-  std::vector<int> slot_of;
+  std::vector<Vec2>& coords = s.coords;
+  std::vector<double>& tau = s.tau;
+  s.rings = rings;
   auto slot = [&](int v) {
     const auto it = std::find(s.vertices.begin(), s.vertices.end(), v);
     return it == s.vertices.end() ? -1 : static_cast<int>(it - s.vertices.begin());
@@ -67,6 +71,33 @@ ElementSupport elementSupport(const Mesh& m, const SurfaceElement& e, int rings)
     }
     begin = end;
   }
+  return s;
+}
+
+// Keeps the rings up to `rings` and evaluates the element's field there,
+// scaled to magnitude 1 at the farthest vertex kept.
+void finishSupport(const Mesh& m, const SurfaceElement& e, int rings, ElementSupport& s) {
+  size_t keep = 0;
+  for (size_t i = 0; i < s.vertices.size(); ++i) {
+    if (s.ring[i] > rings) continue;
+    s.vertices[keep] = s.vertices[i];
+    s.ring[keep] = s.ring[i];
+    s.coords[keep] = s.coords[i];
+    s.tau[keep] = s.tau[i];
+    ++keep;
+  }
+  s.vertices.resize(keep);
+  s.ring.resize(keep);
+  s.coords.resize(keep);
+  s.tau.resize(keep);
+  s.rings = rings;
+  const std::vector<Vec2>& coords = s.coords;
+  const std::vector<double>& tau = s.tau;
+  for (size_t i = 0; i < s.vertices.size(); ++i)
+    if (s.ring[i] == s.ring.back())
+      for (int h : m.outgoing(s.vertices[i])) s.outer_faces.push_back(Mesh::faceOf(h));
+  std::sort(s.outer_faces.begin(), s.outer_faces.end());
+  s.outer_faces.erase(std::unique(s.outer_faces.begin(), s.outer_faces.end()), s.outer_faces.end());
   double largest = 0;
   s.field.resize(s.vertices.size());
   for (size_t i = 0; i < s.vertices.size(); ++i) {
@@ -76,7 +107,29 @@ ElementSupport elementSupport(const Mesh& m, const SurfaceElement& e, int rings)
   }
   if (largest > 0)
     for (Vec2& w : s.field) w /= largest;
-  return s;
+}
+
+// Supports of different elements must not overlap (a vertex in two would
+// be pulled towards two fields): where they would, both are cut to the
+// rings before the shared vertex, never below the hard ring.
+void separateSupports(const Mesh& m, const std::vector<SurfaceElement>& elements,
+                      std::vector<ElementSupport>& supports) {
+  const size_t k = supports.size();
+  std::vector<int> limit(k);
+  for (size_t i = 0; i < k; ++i) limit[i] = supports[i].rings;
+  std::vector<std::vector<std::pair<int, int>>> at(m.numVertices());  // (element, ring)
+  for (size_t i = 0; i < k; ++i)
+    for (size_t j = 0; j < supports[i].vertices.size(); ++j)
+      at[supports[i].vertices[j]].emplace_back(static_cast<int>(i), supports[i].ring[j]);
+  for (const auto& list : at)
+    for (size_t a = 0; a < list.size(); ++a)
+      for (size_t b = a + 1; b < list.size(); ++b) {
+        if (list[a].first == list[b].first) continue;
+        const int cut = std::max(1, std::min(list[a].second, list[b].second) - 1);
+        limit[list[a].first] = std::min(limit[list[a].first], cut);
+        limit[list[b].first] = std::min(limit[list[b].first], cut);
+      }
+  for (size_t i = 0; i < k; ++i) finishSupport(m, elements[i], limit[i], supports[i]);
 }
 
 std::complex<double> asComplex(const Vec2& v) {
@@ -96,6 +149,16 @@ double phaseOffset(const ElementSupport& s, const std::vector<Vec2>& values) {
     acc += (a / std::abs(a)) * std::conj(b / std::abs(b));
   }
   return std::abs(acc) > 0 ? std::arg(acc) : 0.0;
+}
+
+// The mean of the dual-tree paths from `from` to each of `faces`, with the
+// given sign: a twist of it rotates the field uniformly inside the ring of
+// faces (a point constraint would twist it logarithmically about one face).
+void addMeanPath(const TrivialConnectionSolver& solver, int from, const std::vector<int>& faces,
+                 double sign, DualChain& chain) {
+  const double w = sign / static_cast<double>(faces.size());
+  for (int g : faces)
+    for (int h : solver.treePath(from, g)) chain.emplace_back(h, w);
 }
 
 SurfacePoint vertexPoint(const Mesh& m, int v) {
@@ -208,15 +271,18 @@ SmoothestResult SmoothestDesigner::design(const std::vector<SurfaceElement>& ele
   const int rings = 1 + options_.support_rings;
   std::vector<ElementSupport> supports;
   for (const SurfaceElement& e : elements) supports.push_back(elementSupport(m, e, rings));
+  separateSupports(m, elements, supports);
   if (elements.size() > 1) {
     const double d0 = phaseOffset(supports[0], values);
-    std::vector<DualPath> paths;
+    std::vector<DualChain> paths;
     std::vector<double> angles;
+    const int f0 = elements[0].at.face;
     for (size_t i = 1; i < elements.size(); ++i) {
-      if (elements[i].at.face == elements[0].at.face) continue;
-      if (m.faceComponent()[elements[i].at.face] != m.faceComponent()[elements[0].at.face])
-        continue;
-      paths.push_back(solver_->treePath(elements[0].at.face, elements[i].at.face));
+      if (m.faceComponent()[elements[i].at.face] != m.faceComponent()[f0]) continue;
+      DualChain chain;
+      addMeanPath(*solver_, f0, supports[i].outer_faces, 1.0, chain);
+      addMeanPath(*solver_, f0, supports[0].outer_faces, -1.0, chain);
+      paths.push_back(std::move(chain));
       angles.push_back(-wrapToPi(phaseOffset(supports[i], values) - d0));
     }
     if (!paths.empty()) {
@@ -265,7 +331,7 @@ SmoothestResult SmoothestDesigner::design(const std::vector<SurfaceElement>& ele
     for (size_t j = 0; j < s.vertices.size(); ++j) {
       const int v = s.vertices[j];
       if (s.ring[j] <= 1 || is_hard[v]) continue;
-      const double beta = 1.0 - static_cast<double>(s.ring[j] - 1) / (options_.support_rings + 1);
+      const double beta = 1.0 - static_cast<double>(s.ring[j] - 1) / s.rings;
       const Vec2 b = s.field[j];
       if (b.squaredNorm() == 0) continue;
       const Vec2 dir = ((1 - beta) * values[v] + beta * b.normalized()).normalized();

@@ -45,6 +45,13 @@ struct PrimalForest {
 
 }  // namespace
 
+DualChain chainOf(const DualPath& path) {
+  DualChain c;
+  c.reserve(path.size());
+  for (int h : path) c.emplace_back(h, 1.0);
+  return c;
+}
+
 TrivialConnectionSolver::TrivialConnectionSolver(std::shared_ptr<const Mesh> mesh,
                                                  const TrivialConnectionOptions& options)
     : mesh_(std::move(mesh)), threads_(options.threads) {
@@ -159,7 +166,7 @@ TrivialConnectionSolver::TrivialConnectionSolver(std::shared_ptr<const Mesh> mes
       throw SolverError("trivial connection: factorising the cotan Laplacian failed");
   }
   generator_columns_.reserve(generators_.size());
-  for (const DualPath& g : generators_) generator_columns_.push_back(column(g));
+  for (const DualPath& g : generators_) generator_columns_.push_back(column(chainOf(g)));
 }
 
 TrivialConnectionSolver::~TrivialConnectionSolver() = default;
@@ -181,6 +188,13 @@ double TrivialConnectionSolver::transport(const std::vector<double>& u,
                                           const DualPath& path) const {
   double s = 0;
   for (int h : path) s += crossing(u, h);
+  return s;
+}
+
+double TrivialConnectionSolver::transport(const std::vector<double>& u,
+                                          const DualChain& chain) const {
+  double s = 0;
+  for (const auto& [h, w] : chain) s += w * crossing(u, h);
   return s;
 }
 
@@ -206,18 +220,19 @@ DualPath TrivialConnectionSolver::treePath(int from_face, int to_face) const {
   return up;
 }
 
-std::vector<double> TrivialConnectionSolver::rowCoefficients(const DualPath& path) const {
+std::vector<double> TrivialConnectionSolver::rowCoefficients(const DualChain& chain) const {
   std::vector<double> coef(mesh_->numEdges(), 0.0);
-  for (int h : path) {
+  for (const auto& [h, w] : chain) {
+    if (mesh_->twin(h) < 0) continue;
     const int e = mesh_->edgeOf(h);
-    coef[e] += mesh_->edgeHalfedge(e) == h ? 1.0 : -1.0;
+    coef[e] += mesh_->edgeHalfedge(e) == h ? w : -w;
   }
   return coef;
 }
 
-TrivialConnectionSolver::PathColumn TrivialConnectionSolver::column(const DualPath& path) const {
+TrivialConnectionSolver::PathColumn TrivialConnectionSolver::column(const DualChain& chain) const {
   const Mesh& m = *mesh_;
-  const std::vector<double> coef = rowCoefficients(path);
+  const std::vector<double> coef = rowCoefficients(chain);
   PathColumn col;
   col.z.assign(m.numEdges(), 0.0);
   Eigen::VectorXd y;
@@ -243,18 +258,17 @@ TrivialConnectionSolver::PathColumn TrivialConnectionSolver::column(const DualPa
 }
 
 std::vector<double> TrivialConnectionSolver::applyConstraints(
-    std::vector<double> u, const std::vector<DualPath>& rows,
+    std::vector<double> u, const std::vector<DualChain>& rows,
     const std::vector<const PathColumn*>& columns, const std::vector<double>& changes) const {
   const int k = static_cast<int>(rows.size());
   if (k == 0) return u;
   Eigen::MatrixXd S(k, k);
   for (int i = 0; i < k; ++i) {
+    const std::vector<double> coef = rowCoefficients(rows[i]);
     for (int j = 0; j < k; ++j) {
       double s = 0;
-      for (int h : rows[i]) {
-        const int e = mesh_->edgeOf(h);
-        s += (mesh_->edgeHalfedge(e) == h ? 1.0 : -1.0) * columns[j]->z[e];
-      }
+      for (size_t e = 0; e < coef.size(); ++e)
+        if (coef[e] != 0.0) s += coef[e] * columns[j]->z[e];
       S(i, j) = s;
     }
   }
@@ -316,11 +330,21 @@ std::vector<double> TrivialConnectionSolver::solve(const IndexPrescription& pres
     changes.push_back(kTwoPiTc * std::round(hol / kTwoPiTc) - hol);
     cols.push_back(&generator_columns_[g]);
   }
-  return applyConstraints(std::move(u), generators_, cols, changes);
+  std::vector<DualChain> rows;
+  for (const DualPath& g : generators_) rows.push_back(chainOf(g));
+  return applyConstraints(std::move(u), rows, cols, changes);
 }
 
 std::vector<double> TrivialConnectionSolver::twist(std::vector<double> u,
                                                    const std::vector<DualPath>& paths,
+                                                   const std::vector<double>& angles) const {
+  std::vector<DualChain> chains;
+  for (const DualPath& p : paths) chains.push_back(chainOf(p));
+  return twist(std::move(u), chains, angles);
+}
+
+std::vector<double> TrivialConnectionSolver::twist(std::vector<double> u,
+                                                   const std::vector<DualChain>& paths,
                                                    const std::vector<double>& angles) const {
   if (paths.size() != angles.size())
     throw InvalidInputError("trivial connection: " + std::to_string(paths.size()) + " paths but " +
@@ -329,7 +353,8 @@ std::vector<double> TrivialConnectionSolver::twist(std::vector<double> u,
     throw InvalidInputError("trivial connection: u has " + std::to_string(u.size()) +
                             " entries, the mesh " + std::to_string(mesh_->numEdges()) + " edges");
   if (paths.empty()) return u;
-  std::vector<DualPath> rows = generators_;
+  std::vector<DualChain> rows;
+  for (const DualPath& g : generators_) rows.push_back(chainOf(g));
   std::vector<const PathColumn*> cols;
   std::vector<double> changes(generators_.size(), 0.0);
   for (const PathColumn& c : generator_columns_) cols.push_back(&c);

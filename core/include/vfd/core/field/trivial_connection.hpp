@@ -45,6 +45,13 @@ struct IndexPrescription {
 /// face of its twin, in order.
 using DualPath = std::vector<int>;
 
+/// A weighted sum of dual-edge crossings (half-edge, weight): e.g. the mean
+/// of several paths, whose transport is the mean of theirs.
+using DualChain = std::vector<std::pair<int, double>>;
+
+/// The chain of a path (every crossing with weight 1).
+DualChain chainOf(const DualPath& path);
+
 class TrivialConnectionSolver {
  public:
   /// Builds and factorises the cotan Laplacian of mesh and the generator
@@ -74,6 +81,10 @@ class TrivialConnectionSolver {
   /// dependent (e.g. two identical paths).
   std::vector<double> twist(std::vector<double> u, const std::vector<DualPath>& paths,
                             const std::vector<double>& angles) const;
+  /// The same for chains: the transport along each chain (weighted sum of
+  /// its crossings) turns by the given angle.
+  std::vector<double> twist(std::vector<double> u, const std::vector<DualChain>& chains,
+                            const std::vector<double>& angles) const;
 
   /// Angle by which crossing half-edge h (from face(h) into face(twin(h)))
   /// turns a face-frame vector under the adjusted connection: Levi-Civita
@@ -83,6 +94,7 @@ class TrivialConnectionSolver {
   double leviCivita(int h) const;
   /// Sum of crossing() along a path.
   double transport(const std::vector<double>& u, const DualPath& path) const;
+  double transport(const std::vector<double>& u, const DualChain& chain) const;
 
   /// The dual spanning forest: faces in breadth-first order, each (except
   /// the roots, one per component) entered by the half-edge treeEntry(f)
@@ -108,9 +120,9 @@ class TrivialConnectionSolver {
   struct PathColumn {
     std::vector<double> z;  // W (G^T - C^T A^-1 C W G^T), per edge
   };
-  PathColumn column(const DualPath& path) const;
-  std::vector<double> rowCoefficients(const DualPath& path) const;
-  std::vector<double> applyConstraints(std::vector<double> u, const std::vector<DualPath>& rows,
+  PathColumn column(const DualChain& chain) const;
+  std::vector<double> rowCoefficients(const DualChain& chain) const;
+  std::vector<double> applyConstraints(std::vector<double> u, const std::vector<DualChain>& rows,
                                        const std::vector<const PathColumn*>& columns,
                                        const std::vector<double>& changes) const;
 
