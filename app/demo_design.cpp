@@ -7,6 +7,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <sstream>
 #include <string>
 
 #include "cli_common.hpp"
@@ -265,6 +266,60 @@ std::vector<GalleryItem> meshFieldStep(const DemoContext& ctx) {
   return {item};
 }
 
+/// One source on the bunny and on the cow under both design methods, side by
+/// side: the paper's sum of basis fields (every extra singularity sits where
+/// the geodesic distance from the element has a critical point) and the
+/// smoothest field, which has only the source and the sink chi = 2 forces.
+std::vector<GalleryItem> methodComparisonStep(const DemoContext& ctx) {
+  struct Site {
+    const char* stem;
+    const char* mesh;
+    Vec3 at;
+    double azimuth_degrees;
+  };
+  const std::vector<Site> sites{{"bunny", "bunny_small.obj", {-1.5, 5, 1.5}, 0},
+                                {"cow", "cow.obj", {-0.428879, 0.139937, 0}, 0}};
+  GalleryItem item{"Paper method and smoothest method", "", {}};
+  for (size_t i = 0; i < sites.size(); ++i) {
+    const Site& site = sites[i];
+    const fs::path mesh = ctx.samples_root / "meshes" / site.mesh;
+    if (!fs::exists(mesh)) continue;
+    std::string counts;
+    for (const Method method : {Method::Paper, Method::Smoothest}) {
+      Design d;
+      d.domain.kind = Domain::Kind::Mesh;
+      d.domain.path = fs::absolute(mesh).string();
+      d.method = method;
+      d.elements = {meshElement(ElementType::Source, site.at)};
+      const std::string stem = std::string("methods_") + site.stem + "_" + toString(method);
+      const fs::path doc = ctx.out_dir / (stem + "_design.json");
+      DesignOutputs outputs;
+      outputs.report = ctx.out_dir / (stem + "_report.json");
+      outputs.picture = ctx.out_dir / (stem + ".png");
+      outputs.mesh_picture.camera.azimuth = site.azimuth_degrees * std::acos(-1.0) / 180;
+      const DesignRun run = runDemoDocument(ctx, d, doc, outputs, {}, {mesh}, false);
+      std::ostringstream c;
+      c << toString(method) << ": " << run.report.topology.singularities.size() << " singularities";
+      if (const auto& r = run.report.roles)
+        c << " (" << r->extra_count << " extra; the topology forces " << r->forced_extra << ")";
+      counts += (counts.empty() ? "" : ", ") + c.str();
+      item.files.push_back(outputs.picture.filename().string());
+      item.files.push_back(doc.filename().string());
+      item.files.push_back(outputs.report.filename().string());
+    }
+    item.description +=
+        std::string(i ? " " : "") + "One source on the " + site.stem + " (" + counts + ").";
+  }
+  if (item.files.empty()) return {};
+  item.description +=
+      " The paper's field (\"method\": \"paper\", §6.1) drains into a sink at every tip and "
+      "needs a saddle between each two; the smoothest field (\"method\": \"smoothest\", a "
+      "trivial connection) has the designed source and the one sink the sphere-like surface "
+      "forces, nothing else.";
+  vfd::report(ctx.progress, 1.0, "methods");
+  return {item};
+}
+
 /// Edits the bunny's one-source field on the surface: two saddle-sink
 /// cancellations (on the face and at the hind foot) and a move of the
 /// source down the cheek, named from the analysis of the unedited field.
@@ -322,6 +377,8 @@ std::vector<GalleryItem> meshEditStep(const DemoContext& ctx) {
 [[maybe_unused]] const bool edit_registered =
     registerDemoStep({"plane editing", 15, planeEditStep});
 [[maybe_unused]] const bool surface_registered = registerDemoStep({"surfaces", 40, meshFieldStep});
+[[maybe_unused]] const bool methods_registered =
+    registerDemoStep({"design methods", 42, methodComparisonStep});
 [[maybe_unused]] const bool surface_edit_registered =
     registerDemoStep({"surface editing", 45, meshEditStep});
 [[maybe_unused]] const bool mesh_registered =

@@ -15,7 +15,9 @@
 
 #include "vfd/core/analysis/singularities.hpp"
 #include "vfd/core/field/elements.hpp"
+#include "vfd/core/field/smoothest_field.hpp"
 #include "vfd/core/field/surface_basis.hpp"
+#include "vfd/core/field/trivial_connection.hpp"
 #include "vfd/core/geodesics/geodesic_fmm.hpp"
 #include "vfd/core/geodesics/geodesic_heat.hpp"
 #include "vfd/core/geodesics/polar_map.hpp"
@@ -213,6 +215,90 @@ void BM_FastMarchingAccuracy(benchmark::State& state) {
   state.SetLabel(state.range(0) == 0 ? "planar (Kimmel-Sethian)" : "circular");
 }
 BENCHMARK(BM_FastMarchingAccuracy)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The "smoothest" method (issue 14): the one factorisation of the cotan
+// Laplacian per mesh (goal < 2 s), and a new field after moving or adding an
+// element (goal < 60 ms): prescription (with one fast march per forced
+// singularity), one solve, one twist solve per further element, propagation,
+// vertex averaging, supports.
+void BM_SmoothestFactorisation(benchmark::State& state) {
+  VFD_NEED_BUNNY(state, m);
+  for (auto _ : state) {
+    TrivialConnectionSolver solver(m);
+    benchmark::DoNotOptimize(solver.factorisations());
+  }
+}
+BENCHMARK(BM_SmoothestFactorisation)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
+SurfaceElement smoothestSource(const Mesh& m, int k) {
+  SurfaceElement e;
+  e.at = site(m, k);
+  e.matrix = elementMatrix(k % 3 == 2 ? ElementType::Saddle : ElementType::Source, 1.0);
+  return e;
+}
+
+const SmoothestDesigner& bunnyDesigner(const std::shared_ptr<const Mesh>& m) {
+  static const SmoothestDesigner designer(m);
+  return designer;
+}
+
+// Moving element 1 of a design of range(0) elements (arg 1: the only one)
+// over 8 sites; range(1) = 1: a drag step (a few edges, the forced
+// singularities stay, no fast march); 0: a jump to another site (forced ones
+// placed anew by fast marching).
+void BM_SmoothestMoveElement(benchmark::State& state) {
+  VFD_NEED_BUNNY(state, m);
+  const SmoothestDesigner& designer = bunnyDesigner(m);
+  std::vector<SurfaceElement> els;
+  for (int i = 0; i < state.range(0); ++i) els.push_back(smoothestSource(*m, 20 + 3 * i));
+  const int moving = state.range(0) > 1 ? 1 : 0;
+  const bool drag = state.range(1) == 1;
+  SmoothestResult last = designer.design(els);
+  const SurfacePoint start = els[moving].at;
+  int k = 0;
+  for (auto _ : state) {
+    if (drag) {  // to a neighbouring face and back
+      const int h = 3 * start.face + (k++ % 3);
+      els[moving].at.face = k % 2 ? m->adjacentFace(h) : start.face;
+    } else {
+      els[moving].at = site(*m, k++ % 8);
+    }
+    SmoothestResult r = designer.design(els, drag ? &last : nullptr);
+    benchmark::DoNotOptimize(r.field.values().data());
+    if (drag) last = std::move(r);
+  }
+}
+BENCHMARK(BM_SmoothestMoveElement)
+    ->Args({1, 1})
+    ->Args({1, 0})
+    ->Args({3, 1})
+    ->Args({3, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
+// Adding a fourth element to a 3-element design.
+void BM_SmoothestAddElement(benchmark::State& state) {
+  VFD_NEED_BUNNY(state, m);
+  const SmoothestDesigner& designer = bunnyDesigner(m);
+  std::vector<SurfaceElement> els;
+  for (int i = 0; i < 3; ++i) els.push_back(smoothestSource(*m, 20 + 3 * i));
+  int k = 0;
+  for (auto _ : state) {
+    std::vector<SurfaceElement> more = els;
+    more.push_back(smoothestSource(*m, k++ % 8));
+    const SmoothestResult r = designer.design(more);
+    benchmark::DoNotOptimize(r.field.values().data());
+  }
+}
+BENCHMARK(BM_SmoothestAddElement)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace vfd

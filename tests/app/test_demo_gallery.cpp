@@ -57,6 +57,23 @@ TEST(Cli, DemoWritesAGallery) {
   const json bunny = json::parse(readFile(dir / "mesh_bunny_source_report.json"));
   EXPECT_EQ(bunny["index_sum"], 2);
   EXPECT_EQ(readFile(dir / "mesh_bunny_source.png").substr(1, 3), "PNG");
+  // One source under both methods: the smoothest field has only the source
+  // and the sink chi = 2 forces; the paper's has many more on both meshes.
+  for (const char* stem : {"bunny", "cow"}) {
+    SCOPED_TRACE(stem);
+    const json paper =
+        json::parse(readFile(dir / ("methods_" + std::string(stem) + "_paper_report.json")));
+    const json smooth =
+        json::parse(readFile(dir / ("methods_" + std::string(stem) + "_smoothest_report.json")));
+    EXPECT_EQ(smooth["singularities"].size(), 2u);
+    EXPECT_EQ(smooth["extra_count"], 1);
+    EXPECT_EQ(smooth["forced_extra"], 1);
+    EXPECT_EQ(smooth["index_sum"], 2);
+    EXPECT_GT(paper["extra_count"].get<int>(), 5);
+    EXPECT_EQ(paper["index_sum"], 2);
+    EXPECT_EQ(readFile(dir / ("methods_" + std::string(stem) + "_smoothest.png")).substr(1, 3),
+              "PNG");
+  }
   // The bunny edited on the surface: two cancellations and a move applied,
   // exactly four singularities fewer, the index sum still 2, the source kept.
   const json bunny_edited = json::parse(readFile(dir / "mesh_bunny_edited_report.json"));

@@ -182,11 +182,34 @@ SmoothestDesigner::SmoothestDesigner(std::shared_ptr<const Mesh> mesh,
   if (connection.threads == 0) connection.threads = options.threads;
   solver_ = std::make_unique<TrivialConnectionSolver>(mesh_, connection);
   marching_ = std::make_unique<FastMarching>(mesh_);
+  const Mesh& m = *mesh_;
+  // Eq. 10's corner transport at each corner's mid ray, face to vertex frame.
+  corner_to_vertex_.resize(m.numHalfedges());
+  for (int h = 0; h < m.numHalfedges(); ++h) {
+    const int f = Mesh::faceOf(h), c = Mesh::cornerOf(h);
+    const double a = -cornerRotation(m, f, c, 0.5 * m.cornerAngle(f, c));
+    corner_to_vertex_[h] = Vec2(std::cos(a), std::sin(a));
+  }
+  // The dual tree's entries by face: parent, edge, sign, Levi-Civita angle.
+  tree_parent_.assign(m.numFaces(), -1);
+  tree_edge_.assign(m.numFaces(), -1);
+  tree_sign_.assign(m.numFaces(), 0.0);
+  tree_levi_civita_.assign(m.numFaces(), 0.0);
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const int h = solver_->treeEntry(f);
+    if (h < 0) continue;
+    const int e = m.edgeOf(h);
+    tree_parent_[f] = Mesh::faceOf(h);
+    tree_edge_[f] = e;
+    tree_sign_[f] = m.edgeHalfedge(e) == h ? 1.0 : -1.0;
+    tree_levi_civita_[f] = solver_->leviCivita(h);
+  }
 }
 
 SmoothestDesigner::~SmoothestDesigner() = default;
 
-SmoothestResult SmoothestDesigner::design(const std::vector<SurfaceElement>& elements) const {
+SmoothestResult SmoothestDesigner::design(const std::vector<SurfaceElement>& elements,
+                                          const SmoothestResult* previous) const {
   const Mesh& m = *mesh_;
   const int n = m.numVertices(), nf = m.numFaces();
   SmoothestResult out;
@@ -201,6 +224,7 @@ SmoothestResult SmoothestDesigner::design(const std::vector<SurfaceElement>& ele
       throw InvalidInputError("smoothest: element " + std::to_string(i) + " has face " +
                               std::to_string(e.at.face) + " outside the mesh");
     sources.push_back(e.at);
+    out.element_points.push_back(e.at.position(m));
     int vertex = -1;
     if (!e.regular) {
       const double det = e.matrix.determinant();
@@ -220,7 +244,35 @@ SmoothestResult SmoothestDesigner::design(const std::vector<SurfaceElement>& ele
     }
     out.element_vertices.push_back(vertex);
   }
-  for (size_t c = 0; c < sums.size(); ++c) {
+  // A drag keeps the forced singularities of the previous field while every
+  // element moved less than a quarter of its distance to each of them.
+  bool reuse = previous != nullptr && previous->element_points.size() == elements.size();
+  for (size_t i = 0; reuse && i < elements.size(); ++i) {
+    const Vec3 now = elements[i].at.position(m);
+    const double moved = (now - previous->element_points[i]).norm();
+    for (int v : previous->forced_vertices)
+      if (moved >= 0.25 * (m.position(v) - previous->element_points[i]).norm()) reuse = false;
+  }
+  if (reuse) {
+    std::vector<int> wanted(sums.size(), 0), kept(sums.size(), 0);
+    for (size_t c = 0; c < sums.size(); ++c)
+      if (solver_->componentClosed()[c]) wanted[c] = solver_->componentEuler()[c] - sums[c];
+    for (size_t t = 0; t < previous->forced_vertices.size(); ++t) {
+      const int v = previous->forced_vertices[t];
+      kept[m.faceComponent()[Mesh::faceOf(m.outgoing(v)[0])]] += previous->forced_indices[t];
+    }
+    size_t count = 0;
+    for (size_t c = 0; c < sums.size(); ++c) count += std::abs(wanted[c]);
+    reuse = wanted == kept && count == previous->forced_vertices.size();
+  }
+  if (reuse) {
+    for (size_t t = 0; t < previous->forced_vertices.size(); ++t)
+      prescription.vertex_index.emplace_back(previous->forced_vertices[t],
+                                             previous->forced_indices[t]);
+    out.forced_vertices = previous->forced_vertices;
+    out.forced_indices = previous->forced_indices;
+  }
+  for (size_t c = 0; c < sums.size() && !reuse; ++c) {
     if (!solver_->componentClosed()[c]) continue;
     const int missing = solver_->componentEuler()[c] - sums[c];
     for (int t = 0; t < std::abs(missing); ++t) {
@@ -249,29 +301,46 @@ SmoothestResult SmoothestDesigner::design(const std::vector<SurfaceElement>& ele
   std::vector<double> u = solver_->solve(prescription);
   const std::vector<int>& order = solver_->treeOrder();
   std::vector<double> phi(nf, 0.0);
-  std::vector<Vec2> values(n);
-  auto propagate = [&]() {
+  std::vector<Vec2> values(n, Vec2::Zero());
+  auto propagatePhi = [&]() {
     for (int f : order) {
-      const int h = solver_->treeEntry(f);
-      phi[f] = h < 0 ? 0.0 : phi[Mesh::faceOf(h)] + solver_->crossing(u, h);
+      const int e = tree_edge_[f];
+      phi[f] = e < 0 ? 0.0 : phi[tree_parent_[f]] + tree_levi_civita_[f] + tree_sign_[f] * u[e];
     }
+  };
+  // The face field averaged at vertex v (its value in v's frame, unit).
+  auto vertexValue = [&](int v) {
+    Vec2 acc = Vec2::Zero();
+    for (int h : m.outgoing(v)) {
+      const int f = Mesh::faceOf(h);
+      const Vec2& cs = corner_to_vertex_[h];
+      const double c = std::cos(phi[f]), sn = std::sin(phi[f]);
+      acc += m.faceArea(f) * Vec2(cs.x() * c - cs.y() * sn, cs.y() * c + cs.x() * sn);
+    }
+    return acc.squaredNorm() > 0 ? Vec2(acc.normalized()) : acc;
+  };
+  auto averageAll = [&]() {
     std::fill(values.begin(), values.end(), Vec2::Zero());
     for (int f = 0; f < nf; ++f) {
-      const Vec2 w(std::cos(phi[f]), std::sin(phi[f]));
-      for (int c = 0; c < 3; ++c)
-        values[m.face(f)[c]] +=
-            m.faceArea(f) * faceToVertexFrame(m, f, c, w, 0.5 * m.cornerAngle(f, c));
+      const double a = m.faceArea(f), c = a * std::cos(phi[f]), sn = a * std::sin(phi[f]);
+      for (int k = 0; k < 3; ++k) {
+        const Vec2& cs = corner_to_vertex_[3 * f + k];
+        values[m.face(f)[k]] += Vec2(cs.x() * c - cs.y() * sn, cs.y() * c + cs.x() * sn);
+      }
     }
     for (Vec2& v : values)
       if (v.squaredNorm() > 0) v.normalize();
   };
-  propagate();
+  propagatePhi();
 
   // 3. Phases: twist the connection so every element sees the first one's offset.
   const int rings = 1 + options_.support_rings;
   std::vector<ElementSupport> supports;
   for (const SurfaceElement& e : elements) supports.push_back(elementSupport(m, e, rings));
   separateSupports(m, elements, supports);
+  // The phases need the field on the supports only.
+  for (const ElementSupport& sup : supports)
+    for (int v : sup.vertices) values[v] = vertexValue(v);
   if (elements.size() > 1) {
     const double d0 = phaseOffset(supports[0], values);
     std::vector<DualChain> paths;
@@ -287,9 +356,10 @@ SmoothestResult SmoothestDesigner::design(const std::vector<SurfaceElement>& ele
     }
     if (!paths.empty()) {
       u = solver_->twist(std::move(u), paths, angles);
-      propagate();
+      propagatePhi();
     }
   }
+  averageAll();
   for (double a : u) out.max_adjustment = std::max(out.max_adjustment, std::abs(a));
 
   // One global rotation matches the first element.

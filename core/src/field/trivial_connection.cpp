@@ -82,7 +82,8 @@ TrivialConnectionSolver::TrivialConnectionSolver(std::shared_ptr<const Mesh> mes
   // Components: Euler characteristic and whether closed.
   const std::vector<int>& comp = m.faceComponent();
   const int nc = m.numComponents();
-  std::vector<int> vertex_comp(n, -1);
+  std::vector<int>& vertex_comp = vertex_component_;
+  vertex_comp.assign(n, -1);
   for (int f = 0; f < nf; ++f)
     for (int c = 0; c < 3; ++c) vertex_comp[m.face(f)[c]] = comp[f];
   component_euler_.assign(nc, 0);
@@ -129,6 +130,15 @@ TrivialConnectionSolver::TrivialConnectionSolver(std::shared_ptr<const Mesh> mes
   for (int v = 0; v < n; ++v)
     if (vertex_comp[v] >= 0 && !m.isBoundaryVertex(v) && !is_pinned[v]) unknown_[v] = rows_++;
   const int rows = rows_;
+  // Per edge: the rows of its tail and head (kNoRow for boundary edges).
+  edge_tail_unknown_.assign(ne, kNoRow);
+  edge_head_unknown_.assign(ne, kNoRow);
+  for (int e = 0; e < ne; ++e) {
+    const int h = m.edgeHalfedge(e);
+    if (m.twin(h) < 0) continue;
+    edge_tail_unknown_[e] = unknown_[m.tail(h)];
+    edge_head_unknown_[e] = unknown_[m.head(h)];
+  }
 
   // Primal forest on the edges outside the dual tree; the rest are generators.
   PrimalForest forest(n + nc);
@@ -295,14 +305,8 @@ std::vector<double> TrivialConnectionSolver::solve(const IndexPrescription& pres
   }
   // Sum of indices per closed component must be its Euler characteristic.
   std::vector<int> sums(component_euler_.size(), 0);
-  std::vector<char> seen(n, 0);
-  for (int f = 0; f < m.numFaces(); ++f)
-    for (int c = 0; c < 3; ++c) {
-      const int v = m.face(f)[c];
-      if (seen[v]) continue;
-      seen[v] = 1;
-      sums[m.faceComponent()[f]] += k[v];
-    }
+  for (const auto& [v, index] : prescription.vertex_index)
+    if (vertex_component_[v] >= 0) sums[vertex_component_[v]] += index;
   for (size_t c = 0; c < sums.size(); ++c)
     if (component_closed_[c] && sums[c] != component_euler_[c])
       throw InvalidInputError("trivial connection: the indices on closed component " +
@@ -316,9 +320,8 @@ std::vector<double> TrivialConnectionSolver::solve(const IndexPrescription& pres
       if (unknown_[v] >= 0) b[unknown_[v]] = kTwoPiTc * k[v] - m.gaussianCurvature(v);
     const Eigen::VectorXd lambda = factor_->solve(b);
     for (int e = 0; e < m.numEdges(); ++e) {
-      const int h = m.edgeHalfedge(e);
-      if (m.twin(h) < 0) continue;
-      const int x = unknown_[m.tail(h)], y = unknown_[m.head(h)];
+      const int x = edge_tail_unknown_[e], y = edge_head_unknown_[e];
+      if (x == kNoRow && y == kNoRow) continue;
       u[e] = weights_[e] * ((y >= 0 ? lambda[y] : 0.0) - (x >= 0 ? lambda[x] : 0.0));
     }
   }

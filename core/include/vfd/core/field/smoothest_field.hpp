@@ -47,6 +47,8 @@ struct SmoothestOptions {
 
 struct SmoothestResult {
   VectorField field;
+  /// Per element: its point (3D), for the next design() of a drag.
+  std::vector<Vec3> element_points;
   /// Per element: the vertex that carries its index (-1 for regular elements
   /// and for elements whose face has only boundary vertices).
   std::vector<int> element_vertices;
@@ -77,7 +79,14 @@ class SmoothestDesigner {
   /// InvalidInputError for an element outside the mesh or a singular element
   /// whose matrix has det 0. An empty list gives the smoothest field with
   /// only the forced singularities.
-  SmoothestResult design(const std::vector<SurfaceElement>& elements) const;
+  ///
+  /// previous (optional): the result for the same elements before a change.
+  /// When the forced singularities needed are the same and every element
+  /// moved less than a quarter of its distance to each of them, they stay
+  /// where they were (no fast march: the interactive drag); otherwise they
+  /// are placed anew, exactly as without it.
+  SmoothestResult design(const std::vector<SurfaceElement>& elements,
+                         const SmoothestResult* previous = nullptr) const;
 
   const TrivialConnectionSolver& solver() const { return *solver_; }
 
@@ -86,6 +95,9 @@ class SmoothestDesigner {
   SmoothestOptions options_;
   std::unique_ptr<TrivialConnectionSolver> solver_;
   std::unique_ptr<FastMarching> marching_;
+  std::vector<Vec2> corner_to_vertex_;  // per half-edge (corner): cos, sin
+  std::vector<int> tree_parent_, tree_edge_;
+  std::vector<double> tree_sign_, tree_levi_civita_;
 };
 
 }  // namespace vfd

@@ -132,6 +132,11 @@ class TrivialConnectionSolver {
   std::vector<double> levi_civita_;  // per edge, from face(edgeHalfedge) into the twin's
   std::vector<int> unknown_;         // per vertex: row of the system or -1
   int rows_ = 0;
+  std::vector<int> vertex_component_;  // per vertex, -1 when isolated
+  // Per edge: the rows of its tail and head; kNoRow on boundary edges (no
+  // dual edge), -1 for a boundary or pinned vertex.
+  static constexpr int kNoRow = -2;
+  std::vector<int> edge_tail_unknown_, edge_head_unknown_;
   std::unique_ptr<SparseCholesky<double>> factor_;
   int factorisations_ = 0;
   std::vector<int> tree_order_, tree_entry_, tree_depth_;
