@@ -23,7 +23,11 @@ namespace {
 struct ElementSupport {
   std::vector<int> vertices;
   std::vector<int> ring;
-  std::vector<Vec2> field;  // scaled: magnitude <= 1 on the support
+  int rings = 0;                 // the outermost ring kept
+  std::vector<Vec2> coords;      // unfolded position relative to the element
+  std::vector<double> tau;       // rotation from the element's frame into the vertex frame
+  std::vector<Vec2> field;       // scaled: magnitude <= 1 on the support
+  std::vector<int> outer_faces;  // faces around the outermost ring's vertices
 };
 
 // Unfolds the rings around element e breadth first (the discrete exponential
@@ -33,9 +37,9 @@ ElementSupport elementSupport(const Mesh& m, const SurfaceElement& e, int rings)
   ElementSupport s;
   const int f = e.at.face;
   const Vec2 p = e.at.local(m);
-  std::vector<Vec2> coords;
-  std::vector<double> tau;  // rotation from the element's frame into the vertex frame
-  std::vector<int> slot_of;
+  std::vector<Vec2>& coords = s.coords;
+  std::vector<double>& tau = s.tau;
+  s.rings = rings;
   auto slot = [&](int v) {
     const auto it = std::find(s.vertices.begin(), s.vertices.end(), v);
     return it == s.vertices.end() ? -1 : static_cast<int>(it - s.vertices.begin());
@@ -67,6 +71,33 @@ ElementSupport elementSupport(const Mesh& m, const SurfaceElement& e, int rings)
     }
     begin = end;
   }
+  return s;
+}
+
+// Keeps the rings up to `rings` and evaluates the element's field there,
+// scaled to magnitude 1 at the farthest vertex kept.
+void finishSupport(const Mesh& m, const SurfaceElement& e, int rings, ElementSupport& s) {
+  size_t keep = 0;
+  for (size_t i = 0; i < s.vertices.size(); ++i) {
+    if (s.ring[i] > rings) continue;
+    s.vertices[keep] = s.vertices[i];
+    s.ring[keep] = s.ring[i];
+    s.coords[keep] = s.coords[i];
+    s.tau[keep] = s.tau[i];
+    ++keep;
+  }
+  s.vertices.resize(keep);
+  s.ring.resize(keep);
+  s.coords.resize(keep);
+  s.tau.resize(keep);
+  s.rings = rings;
+  const std::vector<Vec2>& coords = s.coords;
+  const std::vector<double>& tau = s.tau;
+  for (size_t i = 0; i < s.vertices.size(); ++i)
+    if (s.ring[i] == s.ring.back())
+      for (int h : m.outgoing(s.vertices[i])) s.outer_faces.push_back(Mesh::faceOf(h));
+  std::sort(s.outer_faces.begin(), s.outer_faces.end());
+  s.outer_faces.erase(std::unique(s.outer_faces.begin(), s.outer_faces.end()), s.outer_faces.end());
   double largest = 0;
   s.field.resize(s.vertices.size());
   for (size_t i = 0; i < s.vertices.size(); ++i) {
@@ -76,7 +107,29 @@ ElementSupport elementSupport(const Mesh& m, const SurfaceElement& e, int rings)
   }
   if (largest > 0)
     for (Vec2& w : s.field) w /= largest;
-  return s;
+}
+
+// Supports of different elements must not overlap (a vertex in two would
+// be pulled towards two fields): where they would, both are cut to the
+// rings before the shared vertex, never below the hard ring.
+void separateSupports(const Mesh& m, const std::vector<SurfaceElement>& elements,
+                      std::vector<ElementSupport>& supports) {
+  const size_t k = supports.size();
+  std::vector<int> limit(k);
+  for (size_t i = 0; i < k; ++i) limit[i] = supports[i].rings;
+  std::vector<std::vector<std::pair<int, int>>> at(m.numVertices());  // (element, ring)
+  for (size_t i = 0; i < k; ++i)
+    for (size_t j = 0; j < supports[i].vertices.size(); ++j)
+      at[supports[i].vertices[j]].emplace_back(static_cast<int>(i), supports[i].ring[j]);
+  for (const auto& list : at)
+    for (size_t a = 0; a < list.size(); ++a)
+      for (size_t b = a + 1; b < list.size(); ++b) {
+        if (list[a].first == list[b].first) continue;
+        const int cut = std::max(1, std::min(list[a].second, list[b].second) - 1);
+        limit[list[a].first] = std::min(limit[list[a].first], cut);
+        limit[list[b].first] = std::min(limit[list[b].first], cut);
+      }
+  for (size_t i = 0; i < k; ++i) finishSupport(m, elements[i], limit[i], supports[i]);
 }
 
 std::complex<double> asComplex(const Vec2& v) {
@@ -96,6 +149,16 @@ double phaseOffset(const ElementSupport& s, const std::vector<Vec2>& values) {
     acc += (a / std::abs(a)) * std::conj(b / std::abs(b));
   }
   return std::abs(acc) > 0 ? std::arg(acc) : 0.0;
+}
+
+// The mean of the dual-tree paths from `from` to each of `faces`, with the
+// given sign: a twist of it rotates the field uniformly inside the ring of
+// faces (a point constraint would twist it logarithmically about one face).
+void addMeanPath(const TrivialConnectionSolver& solver, int from, const std::vector<int>& faces,
+                 double sign, DualChain& chain) {
+  const double w = sign / static_cast<double>(faces.size());
+  for (int g : faces)
+    for (int h : solver.treePath(from, g)) chain.emplace_back(h, w);
 }
 
 SurfacePoint vertexPoint(const Mesh& m, int v) {
@@ -119,11 +182,34 @@ SmoothestDesigner::SmoothestDesigner(std::shared_ptr<const Mesh> mesh,
   if (connection.threads == 0) connection.threads = options.threads;
   solver_ = std::make_unique<TrivialConnectionSolver>(mesh_, connection);
   marching_ = std::make_unique<FastMarching>(mesh_);
+  const Mesh& m = *mesh_;
+  // Eq. 10's corner transport at each corner's mid ray, face to vertex frame.
+  corner_to_vertex_.resize(m.numHalfedges());
+  for (int h = 0; h < m.numHalfedges(); ++h) {
+    const int f = Mesh::faceOf(h), c = Mesh::cornerOf(h);
+    const double a = -cornerRotation(m, f, c, 0.5 * m.cornerAngle(f, c));
+    corner_to_vertex_[h] = Vec2(std::cos(a), std::sin(a));
+  }
+  // The dual tree's entries by face: parent, edge, sign, Levi-Civita angle.
+  tree_parent_.assign(m.numFaces(), -1);
+  tree_edge_.assign(m.numFaces(), -1);
+  tree_sign_.assign(m.numFaces(), 0.0);
+  tree_levi_civita_.assign(m.numFaces(), 0.0);
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const int h = solver_->treeEntry(f);
+    if (h < 0) continue;
+    const int e = m.edgeOf(h);
+    tree_parent_[f] = Mesh::faceOf(h);
+    tree_edge_[f] = e;
+    tree_sign_[f] = m.edgeHalfedge(e) == h ? 1.0 : -1.0;
+    tree_levi_civita_[f] = solver_->leviCivita(h);
+  }
 }
 
 SmoothestDesigner::~SmoothestDesigner() = default;
 
-SmoothestResult SmoothestDesigner::design(const std::vector<SurfaceElement>& elements) const {
+SmoothestResult SmoothestDesigner::design(const std::vector<SurfaceElement>& elements,
+                                          const SmoothestResult* previous) const {
   const Mesh& m = *mesh_;
   const int n = m.numVertices(), nf = m.numFaces();
   SmoothestResult out;
@@ -138,6 +224,7 @@ SmoothestResult SmoothestDesigner::design(const std::vector<SurfaceElement>& ele
       throw InvalidInputError("smoothest: element " + std::to_string(i) + " has face " +
                               std::to_string(e.at.face) + " outside the mesh");
     sources.push_back(e.at);
+    out.element_points.push_back(e.at.position(m));
     int vertex = -1;
     if (!e.regular) {
       const double det = e.matrix.determinant();
@@ -157,7 +244,35 @@ SmoothestResult SmoothestDesigner::design(const std::vector<SurfaceElement>& ele
     }
     out.element_vertices.push_back(vertex);
   }
-  for (size_t c = 0; c < sums.size(); ++c) {
+  // A drag keeps the forced singularities of the previous field while every
+  // element moved less than a quarter of its distance to each of them.
+  bool reuse = previous != nullptr && previous->element_points.size() == elements.size();
+  for (size_t i = 0; reuse && i < elements.size(); ++i) {
+    const Vec3 now = elements[i].at.position(m);
+    const double moved = (now - previous->element_points[i]).norm();
+    for (int v : previous->forced_vertices)
+      if (moved >= 0.25 * (m.position(v) - previous->element_points[i]).norm()) reuse = false;
+  }
+  if (reuse) {
+    std::vector<int> wanted(sums.size(), 0), kept(sums.size(), 0);
+    for (size_t c = 0; c < sums.size(); ++c)
+      if (solver_->componentClosed()[c]) wanted[c] = solver_->componentEuler()[c] - sums[c];
+    for (size_t t = 0; t < previous->forced_vertices.size(); ++t) {
+      const int v = previous->forced_vertices[t];
+      kept[m.faceComponent()[Mesh::faceOf(m.outgoing(v)[0])]] += previous->forced_indices[t];
+    }
+    size_t count = 0;
+    for (size_t c = 0; c < sums.size(); ++c) count += std::abs(wanted[c]);
+    reuse = wanted == kept && count == previous->forced_vertices.size();
+  }
+  if (reuse) {
+    for (size_t t = 0; t < previous->forced_vertices.size(); ++t)
+      prescription.vertex_index.emplace_back(previous->forced_vertices[t],
+                                             previous->forced_indices[t]);
+    out.forced_vertices = previous->forced_vertices;
+    out.forced_indices = previous->forced_indices;
+  }
+  for (size_t c = 0; c < sums.size() && !reuse; ++c) {
     if (!solver_->componentClosed()[c]) continue;
     const int missing = solver_->componentEuler()[c] - sums[c];
     for (int t = 0; t < std::abs(missing); ++t) {
@@ -186,44 +301,65 @@ SmoothestResult SmoothestDesigner::design(const std::vector<SurfaceElement>& ele
   std::vector<double> u = solver_->solve(prescription);
   const std::vector<int>& order = solver_->treeOrder();
   std::vector<double> phi(nf, 0.0);
-  std::vector<Vec2> values(n);
-  auto propagate = [&]() {
+  std::vector<Vec2> values(n, Vec2::Zero());
+  auto propagatePhi = [&]() {
     for (int f : order) {
-      const int h = solver_->treeEntry(f);
-      phi[f] = h < 0 ? 0.0 : phi[Mesh::faceOf(h)] + solver_->crossing(u, h);
+      const int e = tree_edge_[f];
+      phi[f] = e < 0 ? 0.0 : phi[tree_parent_[f]] + tree_levi_civita_[f] + tree_sign_[f] * u[e];
     }
+  };
+  // The face field averaged at vertex v (its value in v's frame, unit).
+  auto vertexValue = [&](int v) {
+    Vec2 acc = Vec2::Zero();
+    for (int h : m.outgoing(v)) {
+      const int f = Mesh::faceOf(h);
+      const Vec2& cs = corner_to_vertex_[h];
+      const double c = std::cos(phi[f]), sn = std::sin(phi[f]);
+      acc += m.faceArea(f) * Vec2(cs.x() * c - cs.y() * sn, cs.y() * c + cs.x() * sn);
+    }
+    return acc.squaredNorm() > 0 ? Vec2(acc.normalized()) : acc;
+  };
+  auto averageAll = [&]() {
     std::fill(values.begin(), values.end(), Vec2::Zero());
     for (int f = 0; f < nf; ++f) {
-      const Vec2 w(std::cos(phi[f]), std::sin(phi[f]));
-      for (int c = 0; c < 3; ++c)
-        values[m.face(f)[c]] +=
-            m.faceArea(f) * faceToVertexFrame(m, f, c, w, 0.5 * m.cornerAngle(f, c));
+      const double a = m.faceArea(f), c = a * std::cos(phi[f]), sn = a * std::sin(phi[f]);
+      for (int k = 0; k < 3; ++k) {
+        const Vec2& cs = corner_to_vertex_[3 * f + k];
+        values[m.face(f)[k]] += Vec2(cs.x() * c - cs.y() * sn, cs.y() * c + cs.x() * sn);
+      }
     }
     for (Vec2& v : values)
       if (v.squaredNorm() > 0) v.normalize();
   };
-  propagate();
+  propagatePhi();
 
   // 3. Phases: twist the connection so every element sees the first one's offset.
   const int rings = 1 + options_.support_rings;
   std::vector<ElementSupport> supports;
   for (const SurfaceElement& e : elements) supports.push_back(elementSupport(m, e, rings));
+  separateSupports(m, elements, supports);
+  // The phases need the field on the supports only.
+  for (const ElementSupport& sup : supports)
+    for (int v : sup.vertices) values[v] = vertexValue(v);
   if (elements.size() > 1) {
     const double d0 = phaseOffset(supports[0], values);
-    std::vector<DualPath> paths;
+    std::vector<DualChain> paths;
     std::vector<double> angles;
+    const int f0 = elements[0].at.face;
     for (size_t i = 1; i < elements.size(); ++i) {
-      if (elements[i].at.face == elements[0].at.face) continue;
-      if (m.faceComponent()[elements[i].at.face] != m.faceComponent()[elements[0].at.face])
-        continue;
-      paths.push_back(solver_->treePath(elements[0].at.face, elements[i].at.face));
+      if (m.faceComponent()[elements[i].at.face] != m.faceComponent()[f0]) continue;
+      DualChain chain;
+      addMeanPath(*solver_, f0, supports[i].outer_faces, 1.0, chain);
+      addMeanPath(*solver_, f0, supports[0].outer_faces, -1.0, chain);
+      paths.push_back(std::move(chain));
       angles.push_back(-wrapToPi(phaseOffset(supports[i], values) - d0));
     }
     if (!paths.empty()) {
       u = solver_->twist(std::move(u), paths, angles);
-      propagate();
+      propagatePhi();
     }
   }
+  averageAll();
   for (double a : u) out.max_adjustment = std::max(out.max_adjustment, std::abs(a));
 
   // One global rotation matches the first element.
@@ -265,7 +401,7 @@ SmoothestResult SmoothestDesigner::design(const std::vector<SurfaceElement>& ele
     for (size_t j = 0; j < s.vertices.size(); ++j) {
       const int v = s.vertices[j];
       if (s.ring[j] <= 1 || is_hard[v]) continue;
-      const double beta = 1.0 - static_cast<double>(s.ring[j] - 1) / (options_.support_rings + 1);
+      const double beta = 1.0 - static_cast<double>(s.ring[j] - 1) / s.rings;
       const Vec2 b = s.field[j];
       if (b.squaredNorm() == 0) continue;
       const Vec2 dir = ((1 - beta) * values[v] + beta * b.normalized()).normalized();

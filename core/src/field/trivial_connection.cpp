@@ -45,6 +45,13 @@ struct PrimalForest {
 
 }  // namespace
 
+DualChain chainOf(const DualPath& path) {
+  DualChain c;
+  c.reserve(path.size());
+  for (int h : path) c.emplace_back(h, 1.0);
+  return c;
+}
+
 TrivialConnectionSolver::TrivialConnectionSolver(std::shared_ptr<const Mesh> mesh,
                                                  const TrivialConnectionOptions& options)
     : mesh_(std::move(mesh)), threads_(options.threads) {
@@ -75,7 +82,8 @@ TrivialConnectionSolver::TrivialConnectionSolver(std::shared_ptr<const Mesh> mes
   // Components: Euler characteristic and whether closed.
   const std::vector<int>& comp = m.faceComponent();
   const int nc = m.numComponents();
-  std::vector<int> vertex_comp(n, -1);
+  std::vector<int>& vertex_comp = vertex_component_;
+  vertex_comp.assign(n, -1);
   for (int f = 0; f < nf; ++f)
     for (int c = 0; c < 3; ++c) vertex_comp[m.face(f)[c]] = comp[f];
   component_euler_.assign(nc, 0);
@@ -122,6 +130,15 @@ TrivialConnectionSolver::TrivialConnectionSolver(std::shared_ptr<const Mesh> mes
   for (int v = 0; v < n; ++v)
     if (vertex_comp[v] >= 0 && !m.isBoundaryVertex(v) && !is_pinned[v]) unknown_[v] = rows_++;
   const int rows = rows_;
+  // Per edge: the rows of its tail and head (kNoRow for boundary edges).
+  edge_tail_unknown_.assign(ne, kNoRow);
+  edge_head_unknown_.assign(ne, kNoRow);
+  for (int e = 0; e < ne; ++e) {
+    const int h = m.edgeHalfedge(e);
+    if (m.twin(h) < 0) continue;
+    edge_tail_unknown_[e] = unknown_[m.tail(h)];
+    edge_head_unknown_[e] = unknown_[m.head(h)];
+  }
 
   // Primal forest on the edges outside the dual tree; the rest are generators.
   PrimalForest forest(n + nc);
@@ -159,7 +176,7 @@ TrivialConnectionSolver::TrivialConnectionSolver(std::shared_ptr<const Mesh> mes
       throw SolverError("trivial connection: factorising the cotan Laplacian failed");
   }
   generator_columns_.reserve(generators_.size());
-  for (const DualPath& g : generators_) generator_columns_.push_back(column(g));
+  for (const DualPath& g : generators_) generator_columns_.push_back(column(chainOf(g)));
 }
 
 TrivialConnectionSolver::~TrivialConnectionSolver() = default;
@@ -181,6 +198,13 @@ double TrivialConnectionSolver::transport(const std::vector<double>& u,
                                           const DualPath& path) const {
   double s = 0;
   for (int h : path) s += crossing(u, h);
+  return s;
+}
+
+double TrivialConnectionSolver::transport(const std::vector<double>& u,
+                                          const DualChain& chain) const {
+  double s = 0;
+  for (const auto& [h, w] : chain) s += w * crossing(u, h);
   return s;
 }
 
@@ -206,18 +230,19 @@ DualPath TrivialConnectionSolver::treePath(int from_face, int to_face) const {
   return up;
 }
 
-std::vector<double> TrivialConnectionSolver::rowCoefficients(const DualPath& path) const {
+std::vector<double> TrivialConnectionSolver::rowCoefficients(const DualChain& chain) const {
   std::vector<double> coef(mesh_->numEdges(), 0.0);
-  for (int h : path) {
+  for (const auto& [h, w] : chain) {
+    if (mesh_->twin(h) < 0) continue;
     const int e = mesh_->edgeOf(h);
-    coef[e] += mesh_->edgeHalfedge(e) == h ? 1.0 : -1.0;
+    coef[e] += mesh_->edgeHalfedge(e) == h ? w : -w;
   }
   return coef;
 }
 
-TrivialConnectionSolver::PathColumn TrivialConnectionSolver::column(const DualPath& path) const {
+TrivialConnectionSolver::PathColumn TrivialConnectionSolver::column(const DualChain& chain) const {
   const Mesh& m = *mesh_;
-  const std::vector<double> coef = rowCoefficients(path);
+  const std::vector<double> coef = rowCoefficients(chain);
   PathColumn col;
   col.z.assign(m.numEdges(), 0.0);
   Eigen::VectorXd y;
@@ -243,18 +268,17 @@ TrivialConnectionSolver::PathColumn TrivialConnectionSolver::column(const DualPa
 }
 
 std::vector<double> TrivialConnectionSolver::applyConstraints(
-    std::vector<double> u, const std::vector<DualPath>& rows,
+    std::vector<double> u, const std::vector<DualChain>& rows,
     const std::vector<const PathColumn*>& columns, const std::vector<double>& changes) const {
   const int k = static_cast<int>(rows.size());
   if (k == 0) return u;
   Eigen::MatrixXd S(k, k);
   for (int i = 0; i < k; ++i) {
+    const std::vector<double> coef = rowCoefficients(rows[i]);
     for (int j = 0; j < k; ++j) {
       double s = 0;
-      for (int h : rows[i]) {
-        const int e = mesh_->edgeOf(h);
-        s += (mesh_->edgeHalfedge(e) == h ? 1.0 : -1.0) * columns[j]->z[e];
-      }
+      for (size_t e = 0; e < coef.size(); ++e)
+        if (coef[e] != 0.0) s += coef[e] * columns[j]->z[e];
       S(i, j) = s;
     }
   }
@@ -281,14 +305,8 @@ std::vector<double> TrivialConnectionSolver::solve(const IndexPrescription& pres
   }
   // Sum of indices per closed component must be its Euler characteristic.
   std::vector<int> sums(component_euler_.size(), 0);
-  std::vector<char> seen(n, 0);
-  for (int f = 0; f < m.numFaces(); ++f)
-    for (int c = 0; c < 3; ++c) {
-      const int v = m.face(f)[c];
-      if (seen[v]) continue;
-      seen[v] = 1;
-      sums[m.faceComponent()[f]] += k[v];
-    }
+  for (const auto& [v, index] : prescription.vertex_index)
+    if (vertex_component_[v] >= 0) sums[vertex_component_[v]] += index;
   for (size_t c = 0; c < sums.size(); ++c)
     if (component_closed_[c] && sums[c] != component_euler_[c])
       throw InvalidInputError("trivial connection: the indices on closed component " +
@@ -302,9 +320,8 @@ std::vector<double> TrivialConnectionSolver::solve(const IndexPrescription& pres
       if (unknown_[v] >= 0) b[unknown_[v]] = kTwoPiTc * k[v] - m.gaussianCurvature(v);
     const Eigen::VectorXd lambda = factor_->solve(b);
     for (int e = 0; e < m.numEdges(); ++e) {
-      const int h = m.edgeHalfedge(e);
-      if (m.twin(h) < 0) continue;
-      const int x = unknown_[m.tail(h)], y = unknown_[m.head(h)];
+      const int x = edge_tail_unknown_[e], y = edge_head_unknown_[e];
+      if (x == kNoRow && y == kNoRow) continue;
       u[e] = weights_[e] * ((y >= 0 ? lambda[y] : 0.0) - (x >= 0 ? lambda[x] : 0.0));
     }
   }
@@ -316,11 +333,21 @@ std::vector<double> TrivialConnectionSolver::solve(const IndexPrescription& pres
     changes.push_back(kTwoPiTc * std::round(hol / kTwoPiTc) - hol);
     cols.push_back(&generator_columns_[g]);
   }
-  return applyConstraints(std::move(u), generators_, cols, changes);
+  std::vector<DualChain> rows;
+  for (const DualPath& g : generators_) rows.push_back(chainOf(g));
+  return applyConstraints(std::move(u), rows, cols, changes);
 }
 
 std::vector<double> TrivialConnectionSolver::twist(std::vector<double> u,
                                                    const std::vector<DualPath>& paths,
+                                                   const std::vector<double>& angles) const {
+  std::vector<DualChain> chains;
+  for (const DualPath& p : paths) chains.push_back(chainOf(p));
+  return twist(std::move(u), chains, angles);
+}
+
+std::vector<double> TrivialConnectionSolver::twist(std::vector<double> u,
+                                                   const std::vector<DualChain>& paths,
                                                    const std::vector<double>& angles) const {
   if (paths.size() != angles.size())
     throw InvalidInputError("trivial connection: " + std::to_string(paths.size()) + " paths but " +
@@ -329,7 +356,8 @@ std::vector<double> TrivialConnectionSolver::twist(std::vector<double> u,
     throw InvalidInputError("trivial connection: u has " + std::to_string(u.size()) +
                             " entries, the mesh " + std::to_string(mesh_->numEdges()) + " edges");
   if (paths.empty()) return u;
-  std::vector<DualPath> rows = generators_;
+  std::vector<DualChain> rows;
+  for (const DualPath& g : generators_) rows.push_back(chainOf(g));
   std::vector<const PathColumn*> cols;
   std::vector<double> changes(generators_.size(), 0.0);
   for (const PathColumn& c : generator_columns_) cols.push_back(&c);

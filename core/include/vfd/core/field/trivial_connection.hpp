@@ -45,6 +45,13 @@ struct IndexPrescription {
 /// face of its twin, in order.
 using DualPath = std::vector<int>;
 
+/// A weighted sum of dual-edge crossings (half-edge, weight): e.g. the mean
+/// of several paths, whose transport is the mean of theirs.
+using DualChain = std::vector<std::pair<int, double>>;
+
+/// The chain of a path (every crossing with weight 1).
+DualChain chainOf(const DualPath& path);
+
 class TrivialConnectionSolver {
  public:
   /// Builds and factorises the cotan Laplacian of mesh and the generator
@@ -74,6 +81,10 @@ class TrivialConnectionSolver {
   /// dependent (e.g. two identical paths).
   std::vector<double> twist(std::vector<double> u, const std::vector<DualPath>& paths,
                             const std::vector<double>& angles) const;
+  /// The same for chains: the transport along each chain (weighted sum of
+  /// its crossings) turns by the given angle.
+  std::vector<double> twist(std::vector<double> u, const std::vector<DualChain>& chains,
+                            const std::vector<double>& angles) const;
 
   /// Angle by which crossing half-edge h (from face(h) into face(twin(h)))
   /// turns a face-frame vector under the adjusted connection: Levi-Civita
@@ -83,6 +94,7 @@ class TrivialConnectionSolver {
   double leviCivita(int h) const;
   /// Sum of crossing() along a path.
   double transport(const std::vector<double>& u, const DualPath& path) const;
+  double transport(const std::vector<double>& u, const DualChain& chain) const;
 
   /// The dual spanning forest: faces in breadth-first order, each (except
   /// the roots, one per component) entered by the half-edge treeEntry(f)
@@ -108,9 +120,9 @@ class TrivialConnectionSolver {
   struct PathColumn {
     std::vector<double> z;  // W (G^T - C^T A^-1 C W G^T), per edge
   };
-  PathColumn column(const DualPath& path) const;
-  std::vector<double> rowCoefficients(const DualPath& path) const;
-  std::vector<double> applyConstraints(std::vector<double> u, const std::vector<DualPath>& rows,
+  PathColumn column(const DualChain& chain) const;
+  std::vector<double> rowCoefficients(const DualChain& chain) const;
+  std::vector<double> applyConstraints(std::vector<double> u, const std::vector<DualChain>& rows,
                                        const std::vector<const PathColumn*>& columns,
                                        const std::vector<double>& changes) const;
 
@@ -120,6 +132,11 @@ class TrivialConnectionSolver {
   std::vector<double> levi_civita_;  // per edge, from face(edgeHalfedge) into the twin's
   std::vector<int> unknown_;         // per vertex: row of the system or -1
   int rows_ = 0;
+  std::vector<int> vertex_component_;  // per vertex, -1 when isolated
+  // Per edge: the rows of its tail and head; kNoRow on boundary edges (no
+  // dual edge), -1 for a boundary or pinned vertex.
+  static constexpr int kNoRow = -2;
+  std::vector<int> edge_tail_unknown_, edge_head_unknown_;
   std::unique_ptr<SparseCholesky<double>> factor_;
   int factorisations_ = 0;
   std::vector<int> tree_order_, tree_entry_, tree_depth_;
