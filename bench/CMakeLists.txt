@@ -87,3 +87,12 @@ if(TARGET vfd_studio)
   vfd_benchmark(vfd_bench_studio bench_studio.cpp)
   target_link_libraries(vfd_bench_studio PRIVATE vfd_studio)
 endif()
+
+# bench/run (issue 16) on one quick row: the script, its build-tree checks and its table parser
+# work. It asserts no speed (speed goals are the table's business, not the suite's).
+if(VFD_BUILD_TESTS)
+  add_test(NAME bench_run_smoke
+           COMMAND sh -c "bash \"$1/bench/run\" \"$2\" --quick --no-build --no-process --filter PlaneGrid > \"$2/bench-run-smoke.txt\" && grep -q '^| issue | figure | goal | median | min | max |' \"$2/bench-run-smoke.txt\" && grep -qE '^[|] #16 [|] plane 1025.: the grid mesh alone [|] < 20 ms [|] [0-9.,]+ ms [|]' \"$2/bench-run-smoke.txt\""
+                   _ ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  set_tests_properties(bench_run_smoke PROPERTIES LABELS bench)
+endif()
