@@ -218,7 +218,7 @@ BENCHMARK(BM_FastMarchingAccuracy)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond
 
 // The "smoothest" method (issue 14): the one factorisation of the cotan
 // Laplacian per mesh (goal < 2 s), and a new field after moving or adding an
-// element (goal < 60 ms): prescription (with one fast march per forced
+// element (goal < 60 ms): prescription (one placement solve per forced
 // singularity), one solve, one twist solve per further element, propagation,
 // vertex averaging, supports.
 void BM_SmoothestFactorisation(benchmark::State& state) {
@@ -234,10 +234,16 @@ BENCHMARK(BM_SmoothestFactorisation)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
 
-SurfaceElement smoothestSource(const Mesh& m, int k) {
+// The i-th element of the benchmark designs at site k: a source, a saddle,
+// a sink, then sources (sum of indices 1 for three elements, so chi = 2
+// forces one singularity, as for one source).
+SurfaceElement smoothestElement(const Mesh& m, int i, int k) {
   SurfaceElement e;
   e.at = site(m, k);
-  e.matrix = elementMatrix(k % 3 == 2 ? ElementType::Saddle : ElementType::Source, 1.0);
+  e.matrix = elementMatrix(i == 1   ? ElementType::Saddle
+                           : i == 2 ? ElementType::Sink
+                                    : ElementType::Source,
+                           1.0);
   return e;
 }
 
@@ -248,13 +254,12 @@ const SmoothestDesigner& bunnyDesigner(const std::shared_ptr<const Mesh>& m) {
 
 // Moving element 1 of a design of range(0) elements (arg 1: the only one)
 // over 8 sites; range(1) = 1: a drag step (a few edges, the forced
-// singularities stay, no fast march); 0: a jump to another site (forced ones
-// placed anew by fast marching).
+// singularities stay); 0: a jump to another site (forced ones placed anew).
 void BM_SmoothestMoveElement(benchmark::State& state) {
   VFD_NEED_BUNNY(state, m);
   const SmoothestDesigner& designer = bunnyDesigner(m);
   std::vector<SurfaceElement> els;
-  for (int i = 0; i < state.range(0); ++i) els.push_back(smoothestSource(*m, 20 + 3 * i));
+  for (int i = 0; i < state.range(0); ++i) els.push_back(smoothestElement(*m, i, 20 + 3 * i));
   const int moving = state.range(0) > 1 ? 1 : 0;
   const bool drag = state.range(1) == 1;
   SmoothestResult last = designer.design(els);
@@ -286,11 +291,11 @@ void BM_SmoothestAddElement(benchmark::State& state) {
   VFD_NEED_BUNNY(state, m);
   const SmoothestDesigner& designer = bunnyDesigner(m);
   std::vector<SurfaceElement> els;
-  for (int i = 0; i < 3; ++i) els.push_back(smoothestSource(*m, 20 + 3 * i));
+  for (int i = 0; i < 3; ++i) els.push_back(smoothestElement(*m, i, 20 + 3 * i));
   int k = 0;
   for (auto _ : state) {
     std::vector<SurfaceElement> more = els;
-    more.push_back(smoothestSource(*m, k++ % 8));
+    more.push_back(smoothestElement(*m, 3, k++ % 8));
     const SmoothestResult r = designer.design(more);
     benchmark::DoNotOptimize(r.field.values().data());
   }

@@ -8,7 +8,6 @@
 #include <numbers>
 #include <string>
 
-#include "vfd/core/geodesics/geodesic_fmm.hpp"
 #include "vfd/core/mesh/corner_transport.hpp"
 #include "vfd/core/utilities/errors.hpp"
 #include "vfd/core/utilities/rotation.hpp"
@@ -161,15 +160,6 @@ void addMeanPath(const TrivialConnectionSolver& solver, int from, const std::vec
     for (int h : solver.treePath(from, g)) chain.emplace_back(h, w);
 }
 
-SurfacePoint vertexPoint(const Mesh& m, int v) {
-  const int h = m.outgoing(v)[0];
-  SurfacePoint p;
-  p.face = Mesh::faceOf(h);
-  p.bary = Vec3::Zero();
-  p.bary[Mesh::cornerOf(h)] = 1.0;
-  return p;
-}
-
 }  // namespace
 
 SmoothestDesigner::SmoothestDesigner(std::shared_ptr<const Mesh> mesh,
@@ -181,7 +171,6 @@ SmoothestDesigner::SmoothestDesigner(std::shared_ptr<const Mesh> mesh,
   TrivialConnectionOptions connection = options.connection;
   if (connection.threads == 0) connection.threads = options.threads;
   solver_ = std::make_unique<TrivialConnectionSolver>(mesh_, connection);
-  marching_ = std::make_unique<FastMarching>(mesh_);
   const Mesh& m = *mesh_;
   // Eq. 10's corner transport at each corner's mid ray, face to vertex frame.
   corner_to_vertex_.resize(m.numHalfedges());
@@ -216,14 +205,19 @@ SmoothestResult SmoothestDesigner::design(const std::vector<SurfaceElement>& ele
 
   // 1. The singularity set.
   IndexPrescription prescription;
-  std::vector<SurfacePoint> sources;
+  std::vector<int> source_vertices;
   std::vector<int> sums(solver_->componentEuler().size(), 0);
   for (size_t i = 0; i < elements.size(); ++i) {
     const SurfaceElement& e = elements[i];
     if (e.at.face < 0 || e.at.face >= nf)
       throw InvalidInputError("smoothest: element " + std::to_string(i) + " has face " +
                               std::to_string(e.at.face) + " outside the mesh");
-    sources.push_back(e.at);
+    {
+      int nearest = 0;
+      for (int c = 1; c < 3; ++c)
+        if (e.at.bary[c] > e.at.bary[nearest]) nearest = c;
+      source_vertices.push_back(m.face(e.at.face)[nearest]);
+    }
     out.element_points.push_back(e.at.position(m));
     int vertex = -1;
     if (!e.regular) {
@@ -276,24 +270,24 @@ SmoothestResult SmoothestDesigner::design(const std::vector<SurfaceElement>& ele
     if (!solver_->componentClosed()[c]) continue;
     const int missing = solver_->componentEuler()[c] - sums[c];
     for (int t = 0; t < std::abs(missing); ++t) {
-      const std::vector<double> d =
-          sources.empty() ? std::vector<double>(n, std::numeric_limits<double>::infinity())
-                          : marching_->distance(sources);
+      // Farthest from the elements and the forced ones already placed, in
+      // the sense of the Laplacian's Green's function (one solve with the
+      // connection's factor): the vertex of least potential.
+      const std::vector<double> potential = solver_->sourcePotential(source_vertices);
       int best = -1;
-      double far = -1;
+      double low = std::numeric_limits<double>::infinity();
       for (int f = 0; f < nf; ++f) {
         if (m.faceComponent()[f] != static_cast<int>(c)) continue;
         for (int k = 0; k < 3; ++k) {
           const int v = m.face(f)[k];
-          const double dv = std::isfinite(d[v]) ? d[v] : std::numeric_limits<double>::max();
-          if (dv > far) far = dv, best = v;
+          if (potential[v] < low) low = potential[v], best = v;
         }
       }
       const int sign = missing > 0 ? 1 : -1;
       prescription.vertex_index.emplace_back(best, sign);
       out.forced_vertices.push_back(best);
       out.forced_indices.push_back(sign);
-      sources.push_back(vertexPoint(m, best));
+      source_vertices.push_back(best);
     }
   }
 

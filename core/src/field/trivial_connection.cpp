@@ -338,6 +338,35 @@ std::vector<double> TrivialConnectionSolver::solve(const IndexPrescription& pres
   return applyConstraints(std::move(u), rows, cols, changes);
 }
 
+std::vector<double> TrivialConnectionSolver::sourcePotential(
+    const std::vector<int>& vertices) const {
+  const Mesh& m = *mesh_;
+  const int n = m.numVertices();
+  std::vector<double> b(n, 0.0), phi(n, 0.0);
+  std::vector<int> count(component_euler_.size(), 0), size(component_euler_.size(), 0);
+  for (int v : vertices) {
+    if (v < 0 || v >= n)
+      throw InvalidInputError("trivial connection: vertex " + std::to_string(v) +
+                              " is out of range [0, " + std::to_string(n) + ")");
+    b[v] += 1.0;
+    if (vertex_component_[v] >= 0) ++count[vertex_component_[v]];
+  }
+  for (int v = 0; v < n; ++v)
+    if (vertex_component_[v] >= 0) ++size[vertex_component_[v]];
+  for (int v = 0; v < n; ++v) {
+    const int c = vertex_component_[v];
+    if (c >= 0 && component_closed_[c]) b[v] -= static_cast<double>(count[c]) / size[c];
+  }
+  if (!factor_) return phi;
+  Eigen::VectorXd rhs(rows_);
+  for (int v = 0; v < n; ++v)
+    if (unknown_[v] >= 0) rhs[unknown_[v]] = b[v];
+  const Eigen::VectorXd x = factor_->solve(rhs);
+  for (int v = 0; v < n; ++v)
+    if (unknown_[v] >= 0) phi[v] = x[unknown_[v]];
+  return phi;
+}
+
 std::vector<double> TrivialConnectionSolver::twist(std::vector<double> u,
                                                    const std::vector<DualPath>& paths,
                                                    const std::vector<double>& angles) const {

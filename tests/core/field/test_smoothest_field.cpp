@@ -241,7 +241,9 @@ TEST(SmoothestField, HandlesGetOnlyTheForcedSingularities) {
       ASSERT_GE(d, 0);
       EXPECT_EQ(s[d].type, SingularityType::Source);
       for (size_t i = 0; i < s.size(); ++i)
-        if (static_cast<int>(i) != d) EXPECT_EQ(s[i].type, SingularityType::Saddle);
+        if (static_cast<int>(i) != d) {
+          EXPECT_EQ(s[i].type, SingularityType::Saddle);
+        }
     }
   }
 }
@@ -451,7 +453,9 @@ TEST(SmoothestField, CancellationOfConnectedPairs) {
           std::vector<char> changed(m.numVertices(), 0);
           for (int v : e.changed_vertices) changed[v] = 1;
           for (int v = 0; v < m.numVertices(); ++v)
-            if (!changed[v]) ASSERT_EQ(e.field.value(v), field.value(v)) << v;
+            if (!changed[v]) {
+              ASSERT_EQ(e.field.value(v), field.value(v)) << v;
+            }
         }
       }
     }

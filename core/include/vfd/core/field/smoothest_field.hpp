@@ -7,8 +7,10 @@
 //      sources, sinks and centers, -1 for saddles) at the vertex of its face
 //      nearest the element point; on each closed component, |chi - sum k|
 //      forced singularities of sign chi - sum k placed farthest-point (the
-//      vertex of greatest fast-marching distance from the elements and the
-//      ones already placed). Boundaries absorb index: none are forced there.
+//      vertex of least potential of unit sources at the elements and the
+//      ones already placed: the cotan Laplacian's Green's function, one solve
+//      with the connection's factor). Boundaries absorb index: none are
+//      forced there.
 //   2. The trivial connection with those indices (trivial_connection.hpp);
 //      a unit field parallel under it, propagated over the faces, averaged to
 //      the vertices (Eq. 10's corner transport at the corner's mid ray).
@@ -33,8 +35,6 @@
 #include "vfd/core/field/vector_field.hpp"
 
 namespace vfd {
-
-class FastMarching;
 
 struct SmoothestOptions {
   /// Rings beyond the hard 1-ring over which an element's field is blended
@@ -83,7 +83,7 @@ class SmoothestDesigner {
   /// previous (optional): the result for the same elements before a change.
   /// When the forced singularities needed are the same and every element
   /// moved less than a quarter of its distance to each of them, they stay
-  /// where they were (no fast march: the interactive drag); otherwise they
+  /// where they were (no placement solve: the interactive drag); otherwise they
   /// are placed anew, exactly as without it.
   SmoothestResult design(const std::vector<SurfaceElement>& elements,
                          const SmoothestResult* previous = nullptr) const;
@@ -94,7 +94,6 @@ class SmoothestDesigner {
   std::shared_ptr<const Mesh> mesh_;
   SmoothestOptions options_;
   std::unique_ptr<TrivialConnectionSolver> solver_;
-  std::unique_ptr<FastMarching> marching_;
   std::vector<Vec2> corner_to_vertex_;  // per half-edge (corner): cos, sin
   std::vector<int> tree_parent_, tree_edge_;
   std::vector<double> tree_sign_, tree_levi_civita_;

@@ -86,6 +86,14 @@ class TrivialConnectionSolver {
   std::vector<double> twist(std::vector<double> u, const std::vector<DualChain>& chains,
                             const std::vector<double>& angles) const;
 
+  /// The potential of unit sources at the given vertices (several entries
+  /// add): the solution of L phi = sum delta_v - mean on each closed
+  /// component (phi = 0 at the pinned vertex), with phi = 0 on the boundary
+  /// elsewhere. It is largest at the sources and smallest far from all of
+  /// them (the Green's function of the cotan Laplacian, one solve with the
+  /// factor). Throws InvalidInputError for a vertex out of range.
+  std::vector<double> sourcePotential(const std::vector<int>& vertices) const;
+
   /// Angle by which crossing half-edge h (from face(h) into face(twin(h)))
   /// turns a face-frame vector under the adjusted connection: Levi-Civita
   /// (the shared edge keeps its direction) plus the signed u of its edge.
