@@ -132,10 +132,13 @@ void domainSection(const Session& session) {
 
 void elementsSection(Session& session, UiState& ui) {
   const Design& d = session.design();
-  ImGui::SetNextItemWidth(120);
-  ImGui::Combo("##addtype", &ui.add_type, kTypeNames, 6);
-  ImGui::SameLine();
-  if (ImGui::Button("Add at the centre")) {
+  const bool mesh = d.domain.kind == Domain::Kind::Mesh;
+  if (!mesh) {
+    ImGui::SetNextItemWidth(120);
+    ImGui::Combo("##addtype", &ui.add_type, kTypeNames, 6);
+    ImGui::SameLine();
+  }
+  if (!mesh && ImGui::Button("Add at the centre")) {
     Element e;
     e.type = kTypes[ui.add_type];
     const Vec2 size = d.domain.kind == Domain::Kind::Plane
@@ -152,8 +155,12 @@ void elementsSection(Session& session, UiState& ui) {
     for (std::size_t i = 0; i < d.elements.size(); ++i) {
       const Element& e = d.elements[i];
       char label[96];
-      std::snprintf(label, sizeof label, "%zu  %-10s (%.1f, %.1f)", i, toString(e.type), e.at.x(),
-                    e.at.y());
+      if (mesh)
+        std::snprintf(label, sizeof label, "%zu  %-10s (%.3f, %.3f, %.3f)", i, toString(e.type),
+                      e.at.x(), e.at.y(), e.at.z());
+      else
+        std::snprintf(label, sizeof label, "%zu  %-10s (%.1f, %.1f)", i, toString(e.type), e.at.x(),
+                      e.at.y());
       if (ImGui::Selectable(label, session.selectedElement() == static_cast<int>(i)))
         session.selectElement(static_cast<int>(i));
     }
@@ -174,10 +181,13 @@ void elementsSection(Session& session, UiState& ui) {
     }
     return changed;
   });
-  elementWidget(session, sel, [](Element& e) {
-    float at[2] = {static_cast<float>(e.at.x()), static_cast<float>(e.at.y())};
-    const bool changed = ImGui::DragFloat2("at", at, 0.5f);
-    if (changed) e.at = Vec3(at[0], at[1], e.at.z());
+  elementWidget(session, sel, [mesh](Element& e) {
+    float at[3] = {static_cast<float>(e.at.x()), static_cast<float>(e.at.y()),
+                   static_cast<float>(e.at.z())};
+    // On a mesh the point is snapped to the surface when the field is built.
+    const bool changed =
+        mesh ? ImGui::DragFloat3("at", at, 0.002f) : ImGui::DragFloat2("at", at, 0.5f);
+    if (changed) e.at = Vec3(at[0], at[1], mesh ? at[2] : e.at.z());
     return changed;
   });
   const ElementType type = session.design().elements[static_cast<std::size_t>(sel)].type;
@@ -267,7 +277,10 @@ void topologySection(const Session& session) {
       ImGui::TableNextColumn();
       ImGui::TextColored(textColourOf(singularityColor(s.type)), "%s", toString(s.type));
       ImGui::TableNextColumn();
-      ImGui::Text("(%.1f, %.1f)", s.position.x(), s.position.y());
+      if (session.design().domain.kind == Domain::Kind::Mesh)
+        ImGui::Text("(%.3f, %.3f, %.3f)", s.position.x(), s.position.y(), s.position.z());
+      else
+        ImGui::Text("(%.1f, %.1f)", s.position.x(), s.position.y());
     }
     ImGui::EndTable();
   }
