@@ -46,8 +46,9 @@ runner=()
 command -v xvfb-run > /dev/null && runner=(xvfb-run -a -s "-screen 0 1280x1024x24")
 # The studio's tests that open a window (Mesa's llvmpipe under Xvfb) are left out: Mesa leaks in
 # libLLVM and unloads it at exit, so the leak's module is unknown by then and cannot be
-# suppressed by name. The studio's headless tests run here as all the others.
-gl_tests='^StudioCli\.(PlaneScreenshotShowsTheFlowAndTheTopology|ScreenshotsHaveTheAskedSizeAndThePhotoShows|AScriptedCancelIsSavedAndShown|AnAutosaveOutlivesAKilledProcess)$'
+# suppressed by name (every StudioCli test that opens a window must be named here). The studio's
+# headless tests run here as all the others.
+gl_tests='^StudioCli\.(PlaneScreenshotShowsTheFlowAndTheTopology|ScreenshotsHaveTheAskedSizeAndThePhotoShows|MeshScreenshotShowsTheFlowOnTheSurfaceOnly|AScriptedCancelIsSavedAndShown|AnAutosaveOutlivesAKilledProcess)$'
 "${runner[@]}" ctest --test-dir "$build" -j"$jobs" --timeout 1200 --output-on-failure -E "$gl_tests" "$@" \
   > "$build/ctest.log" 2>&1 || status=$?
 grep -E 'tests passed|tests failed' "$build/ctest.log" || true

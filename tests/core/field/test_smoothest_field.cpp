@@ -405,7 +405,10 @@ TEST(SmoothestField, CancellationOfConnectedPairs) {
     SmoothestDesigner designer(mesh);
     std::uniform_int_distribution<int> face(0, m.numFaces() - 1), type(0, 5), extra_count(0, 4);
     std::uniform_real_distribution<double> u(0, 1);
-    for (int d = 0; d < 20; ++d) {
+    // 40 designs per mesh: with 20 the rate moved across 90 % between the GCC and
+    // the clang sanitizer build (41 of 45 and 41 of 46), floating-point noise in
+    // which pairs qualify; with 40, 85 of 94 (90.4 %) and 90 of 96 (93.8 %).
+    for (int d = 0; d < 40; ++d) {
       std::vector<SurfaceElement> els;
       // A saddle and a source a few rings apart: a separatrix joins them.
       const int f = face(rng);
