@@ -6,8 +6,9 @@ usage: run_table.py BUILD [--reps N] [--filter REGEX] [--quick] [--json OUT]
 Each row is one figure: the issue and goal it belongs to, the benchmark that measures it (a
 Google Benchmark of bench/ by its full name), and the goal. A benchmark family (one binary) runs
 once with --benchmark_repetitions=N and random interleaving; median, min and max come from the
-per-repetition entries (Google Benchmark's aggregates have no min or max), the CPU column is the
-median CPU time per iteration (for a whole-process benchmark the child's own CPU time, its
+per-repetition entries (Google Benchmark's aggregates have no min or max; a benchmark that
+reports its aggregates only, with its own repetition count, gives its median alone), the CPU
+column is the median CPU time per iteration (for a whole-process benchmark the child's own CPU time, its
 cpu_ms counter; none where it reports none). The machine's 1-minute load is read before
 and after each family. Ratio rows compare two other rows' medians. A benchmark that is missing
 (not built, or skipped, e.g. without the shared data) gives a row that says so.
@@ -148,10 +149,18 @@ def run_family(binary, names, reps, quick):
         data = {"benchmarks": []}
     finally:
         os.unlink(out)
+    medians = {}
     for b in data.get("benchmarks", []):
-        if b.get("run_type") != "iteration" or b.get("error_occurred"):
+        if b.get("error_occurred"):
             continue
-        runs.setdefault(b.get("run_name", b["name"]), []).append(b)
+        if b.get("run_type") == "iteration":
+            runs.setdefault(b.get("run_name", b["name"]), []).append(b)
+        elif b.get("aggregate_name") == "median":
+            medians[b.get("run_name", b["name"])] = b
+    # A benchmark that reports its aggregates only (its own repetitions) gives its median.
+    for name, b in medians.items():
+        if name not in runs:
+            runs[name] = [dict(b, aggregate_only=True)]
     if proc.returncode != 0 and not runs:
         msg = proc.stderr.strip().splitlines()[-1:] or ["exit %d" % proc.returncode]
         print(f"warning: {os.path.basename(binary)}: {msg[0]}", file=sys.stderr)
@@ -173,7 +182,10 @@ def figures(entries, counter):
         cpu = None  # the parent only waited
     else:
         cpu = [e["cpu_time"] * scale for e in entries]
-    return statistics.median(real), min(real), max(real), statistics.median(cpu) if cpu else None
+    cpu_med = statistics.median(cpu) if cpu else None
+    if entries[0].get("aggregate_only"):  # its median only: no min or max
+        return real[0], None, None, cpu_med
+    return statistics.median(real), min(real), max(real), cpu_med
 
 
 def fmt(x):
@@ -230,9 +242,10 @@ def main():
         met = "—" if goal is None else ("yes" if med < goal else "**no**")
         print(f"| {issue} | {name} | {goal_txt} | {fmt(med)} {unit} | {fmt(lo)} | {fmt(hi)} | "
               f"{fmt(cpu)} | {ldtxt} | {met} |")
+        reps = entries[0].get("repetitions") if entries[0].get("aggregate_only") else len(entries)
         table.append({"issue": issue, "figure": name, "benchmark": bench, "unit": unit,
                       "goal": goal, "median": med, "min": lo, "max": hi, "cpu_median": cpu,
-                      "repetitions": len(entries), "load": ld, "measured": True})
+                      "repetitions": reps, "load": ld, "measured": True})
     for issue, name, num, den, goal in RATIOS:
         if sel and not (sel.search(name) or sel.search(num)):
             continue
