@@ -127,6 +127,8 @@ DesignRun runDesign(const Design& design, const fs::path& file, const DesignRunO
     run.report.domain = summarize(*run.designed.mesh);
     run.report.planar_document = design.domain.kind != Domain::Kind::Mesh;
     run.report.polyline_tolerance = kReportPolylineTolerance * run.designed.mesh->bboxDiagonal();
+    if (design.method == Method::Smoothest && !domain_only)
+      run.report.blend = BlendRecord{run.designed.blend_dropped, run.designed.max_blend_angle};
     if (!domain_only && options.analyze) {  // the zero field has nothing to analyse
       AnalysisOptions analysis;
       analysis.threads = options.threads;
@@ -285,6 +287,12 @@ std::string summaryLine(const DesignRun& run) {
   if (const auto& r = run.report.roles)
     s << "; " << r->designed_count << " designed, " << r->extra_count << " extra (at least "
       << r->forced_extra << " forced by the topology)";
+  if (run.report.blend && !run.report.blend->dropped.empty()) {
+    s << "; blend dropped for element";
+    const std::vector<int>& d = run.report.blend->dropped;
+    s << (d.size() == 1 ? " " : "s ");
+    for (size_t i = 0; i < d.size(); ++i) s << (i ? ", " : "") << d[i];
+  }
   int failed = 0;
   for (const auto& e : run.report.edits) failed += e.ok ? 0 : 1;
   if (!run.report.edits.empty())

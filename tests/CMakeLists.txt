@@ -29,6 +29,7 @@ vfd_test_executable(vfd_core_tests
   core/document/test_design_field.cpp
   core/document/test_design_io.cpp
   core/document/test_edits.cpp
+  core/document/test_planar_smoothest.cpp
   core/document/test_report_io.cpp
   core/document/test_singularity_roles.cpp
   core/editing/test_cancellation.cpp

@@ -6,10 +6,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include "test_support.hpp"
 #include "vfd/core/document/design_io.hpp"
+#include "vfd/core/document/report_io.hpp"
 #include "vfd/core/field/sample_grid.hpp"
 #include "vfd/core/utilities/errors.hpp"
+#include "vfd/core/utilities/rotation.hpp"
 #include "vfd/images/image_io.hpp"
 #include "vfd/render/field_picture.hpp"
 #include "vfd/render/region_outline.hpp"
@@ -182,6 +186,49 @@ TEST(DesignRun, SummaryCountsSingularitiesByType) {
   t.singularities[2].type = SingularityType::Source;
   t.index_sum = -1;
   EXPECT_EQ(singularityCounts(t), "3 singularities (2 saddle, 1 source), index sum -1");
+}
+
+// "method": "smoothest" on a plane through the whole pipeline: only the
+// designed singularities, the blend record in the report and its JSON, the
+// summary line's counts, and an edit applied to it.
+TEST(DesignRun, SmoothestOnAPlane) {
+  const Design d = parseDesign(
+      R"({"version": 1, "domain": {"kind": "plane", "size": [400, 300], "resolution": 60},
+          "method": "smoothest", "smoothest": {"support_rings": 3},
+          "elements": [{"type": "source", "at": [100, 150]}, {"type": "saddle", "at": [220, 150]},
+                       {"type": "ccw_center", "at": [320, 80]}],
+          "edits": [{"op": "cancel", "singularities": [[100, 150], [220, 150]]}]})");
+  const DesignRun run = runDesign(d, "s.json");
+  ASSERT_EQ(run.report.edits.size(), 1u);
+  EXPECT_TRUE(run.report.edits[0].ok) << run.report.edits[0].message;
+  ASSERT_EQ(run.report.topology.singularities.size(), 1u);  // the center is left
+  EXPECT_EQ(run.report.topology.singularities[0].type, SingularityType::CcwCenter);
+  ASSERT_TRUE(run.report.roles);
+  EXPECT_EQ(run.report.roles->designed_count, 1);
+  EXPECT_EQ(run.report.roles->extra_count, 0);
+  EXPECT_EQ(run.report.roles->forced_extra, 0);
+  ASSERT_TRUE(run.report.blend);
+  EXPECT_TRUE(run.report.blend->dropped.empty());
+  EXPECT_GT(run.report.blend->max_angle, 0.0);
+  EXPECT_LT(run.report.blend->max_angle, kPi / 2);
+  EXPECT_NE(summaryLine(run).find("1 designed, 0 extra (at least 0 forced by the topology)"),
+            std::string::npos)
+      << summaryLine(run);
+  const test::TempDir dir("smoothest");
+  DesignOutputs outputs;
+  outputs.report = dir / "r.json";
+  writeDesignOutputs(run, outputs);
+  std::ifstream in(outputs.report);
+  const Report back = reportFromJson(nlohmann::json::parse(in));
+  ASSERT_TRUE(back.blend);
+  EXPECT_EQ(back.blend->max_angle, run.report.blend->max_angle);
+  // Without edits: exactly the three designed singularities.
+  Design plain = d;
+  plain.edits.clear();
+  const DesignRun before = runDesign(plain, "s.json");
+  EXPECT_EQ(before.report.topology.singularities.size(), 3u);
+  EXPECT_EQ(before.report.roles->designed_count, 3);
+  EXPECT_EQ(before.report.topology.index_sum, 1);
 }
 
 }  // namespace

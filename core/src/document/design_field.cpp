@@ -78,6 +78,44 @@ std::shared_ptr<const Mesh> planarDomainMesh(const Design& design, const Vec2& s
   return std::make_shared<const Mesh>(makePlaneGrid(size.x(), size.y(), cells.x(), cells.y()));
 }
 
+SmoothestOptions smoothestOptionsOf(const Design& design, const DesignFieldOptions& options) {
+  SmoothestOptions smooth;
+  smooth.threads = options.threads;
+  smooth.support_rings = design.smoothest.support_rings;
+  if (smooth.support_rings < 0 || smooth.support_rings > kMaxSupportRings)
+    throw InvalidInputError("smoothest.support_rings: " + std::to_string(smooth.support_rings) +
+                            " must be 0 to " + std::to_string(kMaxSupportRings));
+  return smooth;
+}
+
+// The smoothest field of the elements on `out.mesh`; records the blends.
+void designSmoothest(DesignedField& out, const std::vector<SurfaceElement>& elements,
+                     const Design& design, const DesignFieldOptions& options) {
+  const SmoothestResult r =
+      SmoothestDesigner(out.mesh, smoothestOptionsOf(design, options)).design(elements);
+  out.field = r.field;
+  out.blend_dropped.clear();
+  for (size_t i = 0; i < r.blend_dropped.size(); ++i)
+    if (r.blend_dropped[i]) out.blend_dropped.push_back(static_cast<int>(i));
+  out.max_blend_angle = r.max_blend_angle;
+}
+
+// A planar basis field (frame coordinates of `frame`) as a surface element of
+// the plane mesh, in the tangent frame of the face it lies in.
+SurfaceElement planarSurfaceElement(const Mesh& mesh, const Frame& frame, const BasisField& b) {
+  SurfaceElement se;
+  se.at = closestSurfacePoint(mesh, frame.toWorld(b.center));
+  const Frame& face = mesh.faceFrame(se.at.face);
+  Mat2 to_face;  // frame coordinates -> face frame coordinates
+  to_face.col(0) = face.toLocal(frame.toWorld(Vec2(1, 0)));
+  to_face.col(1) = face.toLocal(frame.toWorld(Vec2(0, 1)));
+  se.regular = b.type == ElementType::Regular;
+  se.matrix = to_face * b.matrix * to_face.transpose();
+  se.vector = to_face * b.vector;
+  se.decay = b.decay;
+  return se;
+}
+
 DesignedField buildPlaneOrImage(const Design& design, const DesignFieldOptions& options) {
   const Vec2 size = domainSize(design, options);
   return buildPlanarDesignField(design, planarDomainMesh(design, size), size, options);
@@ -140,6 +178,13 @@ DesignedField buildPlanarDesignField(const Design& design, std::shared_ptr<const
     out.basis.push_back(makeBasisField(el, center, vec, el.decay ? *el.decay : out.decay));
   }
   out.mesh = mesh;
+  if (design.method == Method::Smoothest) {
+    std::vector<SurfaceElement> elements;
+    for (const BasisField& b : out.basis)
+      elements.push_back(planarSurfaceElement(*mesh, out.frame, b));
+    designSmoothest(out, elements, design, options);
+    return out;
+  }
   out.field = sampleBasisFields(std::move(mesh), out.frame, out.basis, options.threads);
   return out;
 }
@@ -203,9 +248,7 @@ DesignedField buildMeshDesignField(const Design& design, std::shared_ptr<const M
   out.frame = Frame{};
   out.size = Vec2::Zero();
   if (design.method == Method::Smoothest) {
-    SmoothestOptions smooth;
-    smooth.threads = options.threads;
-    out.field = SmoothestDesigner(mesh, smooth).design(elements).field;
+    designSmoothest(out, elements, design, options);
     return out;
   }
   PolarMapOptions polar = options.polar_map;

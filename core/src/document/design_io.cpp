@@ -340,7 +340,8 @@ json regionJson(const RegionSpec& r, Domain::Kind domain, const std::string& pat
 
 Design designFromJson(const json& doc, const fs::path& base_dir) {
   requireObject(doc, "");
-  checkKeys(doc, "", {"version", "domain", "method", "transport", "decay", "elements", "edits"},
+  checkKeys(doc, "",
+            {"version", "domain", "method", "smoothest", "transport", "decay", "elements", "edits"},
             "the document");
   Design d;
   d.base_dir = base_dir;
@@ -370,9 +371,15 @@ Design designFromJson(const json& doc, const fs::path& base_dir) {
       d.method = Method::Smoothest;
     else
       fail("method", "unknown method \"" + name + "\" (expected paper or smoothest)");
-    if (d.method == Method::Smoothest && d.domain.kind != Domain::Kind::Mesh)
-      fail("method", std::string("smoothest is for mesh domains (this domain is ") +
-                         (d.domain.kind == Domain::Kind::Plane ? "a plane" : "an image") + ")");
+  }
+  if (const json* s = member(doc, "smoothest")) {
+    if (d.method != Method::Smoothest)
+      fail("smoothest", "options of the smoothest method, but the document's method is " +
+                            std::string(toString(d.method)) + " (add \"method\": \"smoothest\")");
+    requireObject(*s, "smoothest");
+    checkKeys(*s, "smoothest", {"support_rings"}, "the smoothest options");
+    if (const json* r = member(*s, "support_rings"))
+      d.smoothest.support_rings = integer(*r, "smoothest.support_rings", 0, kMaxSupportRings);
   }
   if (const json* decay = member(doc, "decay")) d.decay = positive(*decay, "decay");
   if (const json* elements = member(doc, "elements")) {
@@ -441,6 +448,9 @@ json designToJson(const Design& design) {
   }
   doc["domain"] = domain;
   if (design.method != Method::Paper) doc["method"] = toString(design.method);
+  if (design.method == Method::Smoothest &&
+      design.smoothest.support_rings != SmoothestSettings{}.support_rings)
+    doc["smoothest"] = {{"support_rings", design.smoothest.support_rings}};
   if (design.transport) doc["transport"] = toString(*design.transport);
   if (design.decay) doc["decay"] = numberJson(*design.decay, "decay");
   json elements = json::array();

@@ -121,6 +121,9 @@ json reportToJson(const Report& report) {
     out["extra_count"] = report.roles->extra_count;
     out["forced_extra"] = report.roles->forced_extra;
   }
+  if (report.blend)
+    out["blend"] = {{"dropped", report.blend->dropped},
+                    {"max_angle", finite(report.blend->max_angle, "blend.max_angle")}};
   const double tolerance = report.polyline_tolerance;
   if (!std::isfinite(tolerance) || tolerance < 0)
     fail("polyline_tolerance", "must be a finite number >= 0");
@@ -241,6 +244,16 @@ Report reportFromJson(const json& doc) {
   }
   r.topology.index_sum =
       integer(required(doc, "", "index_sum", "integer"), "index_sum", -kMaxInt, kMaxInt);
+  if (const json* b = member(doc, "blend")) {
+    requireObject(*b, "blend");
+    BlendRecord blend;
+    const json& dropped = required(*b, "blend", "dropped", "array of element indices");
+    requireArray(dropped, "blend.dropped");
+    for (size_t i = 0; i < dropped.size(); ++i)
+      blend.dropped.push_back(integer(dropped[i], item("blend.dropped", i), 0, kMaxInt));
+    blend.max_angle = number(required(*b, "blend", "max_angle", "radians"), "blend.max_angle");
+    r.blend = blend;
+  }
   // Reports written before polylines were simplified have no tolerance: 0.
   if (const json* t = member(doc, "polyline_tolerance")) {
     r.polyline_tolerance = number(*t, "polyline_tolerance");

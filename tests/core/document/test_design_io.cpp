@@ -36,6 +36,7 @@ void expectSameDesign(const Design& a, const Design& b) {
   EXPECT_EQ(a.decay, b.decay);
   EXPECT_EQ(a.transport, b.transport);
   EXPECT_EQ(a.method, b.method);
+  EXPECT_EQ(a.smoothest.support_rings, b.smoothest.support_rings);
   ASSERT_EQ(a.elements.size(), b.elements.size());
   for (size_t i = 0; i < a.elements.size(); ++i) {
     SCOPED_TRACE("element " + std::to_string(i));
@@ -189,6 +190,25 @@ TEST(DesignIo, MeshDocumentRoundTripsExactly) {
   const json with_method = designToJson(d);
   EXPECT_EQ(with_method["method"], "smoothest");
   EXPECT_EQ(designFromJson(json::parse(with_method.dump())).method, Method::Smoothest);
+  EXPECT_FALSE(with_method.contains("smoothest"));  // default options are not written
+  d.smoothest.support_rings = 5;
+  const json with_rings = designToJson(d);
+  EXPECT_EQ(with_rings["smoothest"], json::parse(R"({"support_rings": 5})"));
+  EXPECT_EQ(designFromJson(json::parse(with_rings.dump())).smoothest.support_rings, 5);
+  d.method = Method::Paper;  // options of another method are not written
+  EXPECT_FALSE(designToJson(d).contains("smoothest"));
+  for (const char* kind :
+       {R"({"kind": "plane", "size": [64, 32]})", R"({"kind": "image", "path": "p.png"})"}) {
+    const Design planar = parseDesign(std::string(R"({"version": 1, "domain": )") + kind +
+                                      R"(, "method": "smoothest", "smoothest": {"support_rings": 0},
+                                          "elements": [{"type": "sink", "at": [3, 4]}]})");
+    EXPECT_EQ(planar.method, Method::Smoothest);
+    EXPECT_EQ(planar.smoothest.support_rings, 0);
+    const Design again = designFromJson(json::parse(designToJson(planar).dump()));
+    EXPECT_EQ(again.method, Method::Smoothest);
+    EXPECT_EQ(again.smoothest.support_rings, 0);
+    expectSameDesign(planar, again);
+  }
   EXPECT_EQ(parseDesign(R"({"version": 1, "domain": {"kind": "mesh", "path": "m.ply"},
                             "method": "paper"})")
                 .method,
@@ -407,8 +427,24 @@ const BadCase kBadCases[] = {
      "method: unknown method \"smooth\" (expected paper or smoothest)"},
     {R"({"version": 1, "domain": {"kind": "mesh", "path": "m.ply"}, "method": ["paper"]})",
      "method: expected a string, got an array"},
-    {R"({"version": 1, "domain": {"kind": "plane", "size": [1, 1]}, "method": "smoothest"})",
-     "method: smoothest is for mesh domains (this domain is a plane)"},
+    {R"({"version": 1, "domain": {"kind": "plane", "size": [1, 1]}, "smoothest": {}})",
+     "smoothest: options of the smoothest method, but the document's method is paper (add "
+     "\"method\": \"smoothest\")"},
+    {R"({"version": 1, "domain": {"kind": "plane", "size": [1, 1]}, "method": "smoothest",
+         "smoothest": {"support_rings": -1}})",
+     "smoothest.support_rings: must be at least 0, got -1"},
+    {R"({"version": 1, "domain": {"kind": "plane", "size": [1, 1]}, "method": "smoothest",
+         "smoothest": {"support_rings": 17}})",
+     "smoothest.support_rings: must be at most 16, got 17"},
+    {R"({"version": 1, "domain": {"kind": "plane", "size": [1, 1]}, "method": "smoothest",
+         "smoothest": {"support_rings": 1.5}})",
+     "smoothest.support_rings: expected an integer, got a number 1.5"},
+    {R"({"version": 1, "domain": {"kind": "mesh", "path": "m.ply"}, "method": "smoothest",
+         "smoothest": {"rings": 2}})",
+     "smoothest.rings: unknown key in the smoothest options (allowed: support_rings)"},
+    {R"({"version": 1, "domain": {"kind": "mesh", "path": "m.ply"}, "method": "smoothest",
+         "smoothest": [2]})",
+     "smoothest: expected an object, got an array"},
 };
 
 INSTANTIATE_TEST_SUITE_P(BadDocuments, DesignIoErrors, testing::ValuesIn(kBadCases));

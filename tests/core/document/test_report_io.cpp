@@ -207,6 +207,30 @@ TEST(ReportIo, RoundTripsOnPlanesAndMeshes) {
   }
 }
 
+// The smoothest method's blend record: written only when present, read back
+// exactly; reports without it load without one.
+TEST(ReportIo, BlendRecordRoundTrips) {
+  Report r = sampleReport(true);
+  EXPECT_FALSE(reportToJson(r).contains("blend"));
+  EXPECT_FALSE(reportFromJson(reportToJson(r)).blend);
+  r.blend = BlendRecord{{1, 3}, 0.7125};
+  const json j = reportToJson(r);
+  EXPECT_EQ(j["blend"], json::parse(R"({"dropped": [1, 3], "max_angle": 0.7125})"));
+  const Report back = reportFromJson(json::parse(j.dump()));
+  ASSERT_TRUE(back.blend);
+  EXPECT_EQ(back.blend->dropped, (std::vector<int>{1, 3}));
+  EXPECT_EQ(back.blend->max_angle, 0.7125);
+  json bad = j;
+  bad["blend"]["dropped"][1] = -2;
+  try {
+    reportFromJson(bad);
+    FAIL();
+  } catch (const InvalidInputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("blend.dropped[1]: must be at least 0", 0), 0u)
+        << e.what();
+  }
+}
+
 TEST(ReportIo, NonFiniteValuesAreRefusedWithTheirPath) {
   Report r = sampleReport(true);
   r.topology.separatrices[2].points[1].y() = std::numeric_limits<double>::quiet_NaN();

@@ -65,10 +65,22 @@ const char* toString(Transport t);
 /// How a document's elements become a field: the paper's sum of basis fields
 /// (§4.1, §6.1), or the smoothest unit field whose singularities are exactly
 /// the designed ones and those the Euler characteristic forces, shaped like
-/// each element near it (field/smoothest_field.hpp; mesh domains).
+/// each element near it (field/smoothest_field.hpp; every domain kind: on a
+/// plane or image the boundary absorbs index, so nothing is forced).
 enum class Method { Paper, Smoothest };
 
 const char* toString(Method m);
+
+/// The document's "smoothest" options (method smoothest only). Each element's
+/// own field is a hard constraint on the vertices of its face's 1-ring (no
+/// weight: its zero, type and Jacobian are the element's) and blended into the
+/// smooth field over `support_rings` further rings.
+struct SmoothestSettings {
+  int support_rings = 2;
+};
+
+/// Largest "smoothest.support_rings" a document may ask for.
+inline constexpr int kMaxSupportRings = 16;
 
 struct Design {
   int version = 1;
@@ -79,6 +91,8 @@ struct Design {
   std::optional<Transport> transport;
   /// The document's "method" (default paper).
   Method method = Method::Paper;
+  /// The document's "smoothest" options (used by method smoothest).
+  SmoothestSettings smoothest;
   /// Document-wide decay; when absent, 16 / D^2 with D the domain's bounding
   /// box diagonal (docs/design.md §4).
   std::optional<double> decay;

@@ -13,6 +13,8 @@
 //          tangent plane there, and the surface basis fields (geodesic polar
 //          map, decay in geodesic distance, transport) summed at the vertices
 //          (surface_basis.hpp).
+// Method smoothest (every kind): the same elements, in the tangent frames of
+// the faces they lie in, are given to SmoothestDesigner instead of summed.
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -47,8 +49,16 @@ struct DesignedField {
   /// coordinates the basis fields live in (toLocal of (x, y, 0)).
   Frame frame;
   /// Plane/image: the elements resolved into frame coordinates, in document
-  /// order (editing code can re-evaluate them anywhere).
+  /// order (editing code can re-evaluate them anywhere). The field is their
+  /// sum only for method paper.
   std::vector<BasisField> basis;
+  /// Method smoothest: the elements (document order) whose blend into the
+  /// smooth field was dropped (the two fields were pi/2 or more apart on a
+  /// blend ring: only the hard 1-ring carries the element's own field), and
+  /// the largest angle between an element's field and the smooth one on the
+  /// blend rings that were kept (radians).
+  std::vector<int> blend_dropped;
+  double max_blend_angle = 0.0;
 };
 
 /// The default decay 16 / D^2 (D = domain bounding-box diagonal): influence

@@ -43,6 +43,16 @@ struct SingularityRoles {
   double designed_radius = 0.0;
 };
 
+/// Method smoothest: what became of the elements' blends (DesignedField).
+struct BlendRecord {
+  /// Elements (document order) whose blend was dropped: their own field holds
+  /// only on their face's 1-ring.
+  std::vector<int> dropped;
+  /// Largest angle between an element's field and the smooth field on the
+  /// blend rings kept (radians).
+  double max_angle = 0.0;
+};
+
 struct Report {
   DomainSummary domain;
   FieldTopology topology;
@@ -50,6 +60,8 @@ struct Report {
   /// Designed and extra singularities; absent for a design with no
   /// elements or when the field was not analysed.
   std::optional<SingularityRoles> roles;
+  /// Method smoothest only.
+  std::optional<BlendRecord> blend;
   /// Plane/image domains: positions, vectors and Jacobians are written in
   /// document coordinates (y down).
   bool planar_document = true;
