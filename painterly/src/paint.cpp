@@ -200,7 +200,7 @@ struct LayerContext {
   int g = 1;
   int ncx = 0, ncy = 0;  // cells (grid points) across and down
   const PaintStyle* style = nullptr;
-  const cv::Mat* ref = nullptr;   // CV_32FC3, 0-255
+  detail::ReferencePixels ref;
   const float* canvas = nullptr;  // before the layer
   const std::uint8_t* flags = nullptr;
   const DirectionSampler* dir = nullptr;
@@ -215,7 +215,8 @@ struct LayerContext {
 void makeStroke(const LayerContext& L, int x0, int y0, std::uint64_t cellId, std::int32_t z_index,
                 ChunkStrokes& out) {
   const ReferenceRules& rules = L.rules;
-  const float* refp = L.ref->ptr<float>(y0) + 3 * x0;
+  float refp[3];
+  L.ref.load(static_cast<size_t>(y0) * L.width + x0, refp);
   const std::array<float, 3> color{refp[0], refp[1], refp[2]};
   const size_t first = out.points.size();
   out.point_begin.push_back(static_cast<int>(first));
@@ -291,7 +292,6 @@ void strokeOfPaperCell(const LayerContext& L, int cx, int cy, ChunkStrokes& out)
   float bestBare = std::numeric_limits<float>::max();
   int ux = -1, uy = -1;  // unpainted pixel nearest the centre
   for (int y = ya; y < yb; ++y) {
-    const float* r = L.ref->ptr<float>(y);
     const size_t row = static_cast<size_t>(y) * L.width;
     for (int x = xa; x < xb; ++x) {
       float e;
@@ -303,7 +303,9 @@ void strokeOfPaperCell(const LayerContext& L, int cx, int cy, ChunkStrokes& out)
         }
         e = bareError;
       } else {
-        e = dist3(r + 3 * x, L.canvas + 3 * (row + x));
+        float r[3];
+        L.ref.load(row + x, r);
+        e = dist3(r, L.canvas + 3 * (row + x));
       }
       sum += e;
       if (e > best) best = e, bx = x, by = y;
@@ -333,19 +335,35 @@ void strokeOfAuthorCell(const LayerContext& L, int ix, int iy, ChunkStrokes& out
   int cx = gx, cy = gy;
   long long bestBare = std::numeric_limits<long long>::max();
   int ux = -1, uy = -1;
-  for (int x = xa; x <= xb; ++x)
-    for (int y = ya; y <= yb; ++y) {
-      const size_t i = static_cast<size_t>(y) * L.width + x;
-      if (!authorStart && !(L.flags[i] & detail::kTouched)) {
-        const long long d2 =
-            static_cast<long long>(x - gx) * (x - gx) + static_cast<long long>(y - gy) * (y - gy);
-        if (d2 < bestBare) bestBare = d2, ux = x, uy = y;
-        continue;
+  if (authorStart && L.trace.error) {
+    // The same sums from the error image, inline: a bare pixel's -1 is his
+    // 2^31 - 1, and the largest error is found on the integers (the square
+    // root is strictly increasing on them, so the same pixel wins).
+    std::int32_t maxSq = 0;
+    for (int x = xa; x <= xb; ++x) {
+      const std::int32_t* col = L.trace.error + x;
+      for (int y = ya; y <= yb; ++y) {
+        const std::int32_t v = col[static_cast<size_t>(y) * L.width];
+        const std::int32_t sq = v < 0 ? std::numeric_limits<std::int32_t>::max() : v;
+        total += std::sqrt(static_cast<double>(sq));
+        if (sq > maxSq) cx = x, cy = y, maxSq = sq;
       }
-      const double e = detail::authorError(L.trace, i);
-      total += e;
-      if (e > maxErr) cx = x, cy = y, maxErr = e;
     }
+  } else {
+    for (int x = xa; x <= xb; ++x)
+      for (int y = ya; y <= yb; ++y) {
+        const size_t i = static_cast<size_t>(y) * L.width + x;
+        if (!authorStart && !(L.flags[i] & detail::kTouched)) {
+          const long long d2 =
+              static_cast<long long>(x - gx) * (x - gx) + static_cast<long long>(y - gy) * (y - gy);
+          if (d2 < bestBare) bestBare = d2, ux = x, uy = y;
+          continue;
+        }
+        const double e = detail::authorError(L.trace, i);
+        total += e;
+        if (e > maxErr) cx = x, cy = y, maxErr = e;
+      }
+  }
   const std::uint64_t cellId = static_cast<std::uint64_t>(iy) * L.ncx + ix;
   const std::int32_t z_index = ix * L.ncy + iy;
   if (ux >= 0)
@@ -436,7 +454,9 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
   float* const srcData = result.image.pixels.data();
   LargeArray<float> canvas(3 * N);
   LargeArray<std::uint8_t> flags(N);
-  LargeArray<float> refData(3 * N);
+  // The photo as the painting reads it, rows found outside 0..255 (none for
+  // an 8- or 16-bit file), set below.
+  std::vector<std::uint8_t> rowOutOfRange(H, 0);
   // The z-buffer of the back-to-front sequence compositor (rule mixes).
   LargeArray<std::int32_t> zbuffer(rules.order && !(rules.brush && rules.color) ? N : 0);
   LargeArray<std::uint8_t> blurScratch(rules.blur ? 3 * N : 0);
@@ -448,6 +468,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
   LargeArray<float> relief(textured ? N : 0);
   parallelFor(H, [&](int y) {
     const size_t row = static_cast<size_t>(y) * W;
+    bool outOfRange = false;
     for (int x = 0; x < W; ++x) {
       const float* s = photoData + (row + x) * C;  // is d when converted in place
       float* d = srcData + 3 * (row + x);
@@ -455,12 +476,21 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
       for (int k = 0; k < 3; ++k) {
         d[k] = 255.0f * (C >= 3 ? s[k] : s[0]);
         if (eightBitPhoto) d[k] = static_cast<float>(static_cast<int>(d[k] + 0.5f));  // >= 0
+        outOfRange |= !(d[k] >= 0.0f && d[k] <= 255.0f);
         c[k] = 255.0f * canvasColor[k];
       }
       flags[row + x] = 0;
       if (textured) relief[row + x] = 0.0f;
     }
+    rowOutOfRange[y] = outOfRange;
   });
+  // The author's blur makes 8-bit references of an 8-bit photo: kept as
+  // bytes then (the same values, a quarter of the memory).
+  const bool byteReference =
+      rules.blur && eightBitPhoto &&
+      std::none_of(rowOutOfRange.begin(), rowOutOfRange.end(), [](std::uint8_t o) { return o; });
+  LargeArray<float> refData(byteReference ? 0 : 3 * N);
+  LargeArray<std::uint8_t> refBytes(byteReference ? 3 * N : 0);
   const cv::Mat src(H, W, CV_32FC3, srcData);
   const CanvasView view{canvas.data(), flags.data(), W, H, textured ? relief.data() : nullptr};
   // Stroke storage, per chunk of cells, reused from layer to layer.
@@ -491,11 +521,17 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
                               " (radius " + std::to_string(static_cast<int>(std::lround(R))) + ")";
     report(options.progress, 0.0, stage);
 
-    cv::Mat ref(H, W, CV_32FC3, refData.data());
-    if (rules.blur) {
+    cv::Mat ref;  // the float reference (unless byteReference)
+    const auto rowsInParallel = [](int n, auto&& body) { parallelFor(n, body); };
+    if (byteReference) {
+      detail::authorBlur(srcData, refBytes.data(), blurScratch.data(), W, H, style.blur * R,
+                         rowsInParallel);
+    } else if (rules.blur) {
+      ref = cv::Mat(H, W, CV_32FC3, refData.data());
       detail::authorBlur(srcData, refData.data(), blurScratch.data(), W, H, style.blur * R,
-                         [](int n, auto&& body) { parallelFor(n, body); });
+                         rowsInParallel);
     } else {
+      ref = cv::Mat(H, W, CV_32FC3, refData.data());
       const double sigma = style.blur * R;
       if (sigma > 0) {
         const int k = 2 * static_cast<int>(std::ceil(3 * sigma)) + 1;  // +-3 sigma
@@ -503,11 +539,22 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
       } else
         ref = src;
     }
+    detail::ReferencePixels refPixels;
+    if (byteReference)
+      refPixels.bytes = refBytes.data();
+    else
+      refPixels.floats = ref.ptr<float>(0);
     const bool needGradient = guide.direction != Direction::Field;
-    const FieldGrid* gradient = needGradient && !rules.gradient ? &luminanceGradient(ref) : nullptr;
+    const FieldGrid* gradient = nullptr;
+    if (needGradient && !rules.gradient) {
+      cv::Mat floats = ref;
+      if (byteReference)  // a rule mix: the paper's gradient of the author's blur
+        cv::Mat(H, W, CV_8UC3, refBytes.data()).convertTo(floats, CV_32F);
+      gradient = &luminanceGradient(floats);
+    }
     if (needGradient && rules.gradient) {
       authorGradient.resize(W, H);
-      parallelFor(H, [&](int y) { authorGradient.fill(ref.ptr<float>(0), y, y + 1); });
+      parallelFor(H, [&](int y) { authorGradient.fill(refPixels, y, y + 1); });
     }
     const DirectionSampler dir(guide, gradient,
                                needGradient && rules.gradient ? &authorGradient : nullptr, R);
@@ -521,7 +568,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
     L.ncx = (W + L.g - 1) / L.g;
     L.ncy = (H + L.g - 1) / L.g;
     L.style = &style;
-    L.ref = &ref;
+    L.ref = refPixels;
     L.canvas = canvas.data();
     L.flags = flags.data();
     L.dir = &dir;
@@ -532,7 +579,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
     L.trace.height = H;
     L.trace.radius = R;
     L.trace.style = &style;
-    L.trace.ref = ref.ptr<float>(0);
+    L.trace.ref = refPixels;
     L.trace.canvas = canvas.data();
     L.trace.flags = flags.data();
     L.trace.dir = &dir;

@@ -40,10 +40,11 @@ void AuthorGradient::resize(int width, int height) {
   lum_.resize(static_cast<size_t>(width) * height);
 }
 
-void AuthorGradient::fill(const float* ref, int y0, int y1) {
+void AuthorGradient::fill(const ReferencePixels& ref, int y0, int y1) {
   for (size_t i = static_cast<size_t>(y0) * width_; i < static_cast<size_t>(y1) * width_; ++i) {
-    const int r = static_cast<int>(ref[3 * i]), g = static_cast<int>(ref[3 * i + 1]),
-              b = static_cast<int>(ref[3 * i + 2]);
+    float c[3];
+    ref.load(i, c);
+    const int r = static_cast<int>(c[0]), g = static_cast<int>(c[1]), b = static_cast<int>(c[2]);
     lum_[i] = static_cast<std::int16_t>((30 * r + 59 * g + 11 * b) / 100);
   }
 }
@@ -160,7 +161,9 @@ double authorError(const TraceInput& in, size_t i) {
     return e < 0 ? kAuthorBareError : std::sqrt(static_cast<double>(e));
   }
   if (!(in.flags[i] & kTouched)) return kAuthorBareError;
-  return dist3d(in.ref + 3 * i, in.canvas + 3 * i);
+  float r[3];
+  in.ref.load(i, r);
+  return dist3d(r, in.canvas + 3 * i);
 }
 
 void authorErrors(const TraceInput& in, size_t begin, size_t end, std::int32_t* error) {
@@ -169,7 +172,8 @@ void authorErrors(const TraceInput& in, size_t begin, size_t end, std::int32_t* 
       error[i] = -1;
       continue;
     }
-    const float* r = in.ref + 3 * i;
+    float r[3];
+    in.ref.load(i, r);
     const float* c = in.canvas + 3 * i;
     const int d0 = static_cast<int>(r[0] - c[0]), d1 = static_cast<int>(r[1] - c[1]),
               d2 = static_cast<int>(r[2] - c[2]);
@@ -188,7 +192,8 @@ void tracePaper(const TraceInput& in, int x0, int y0, const std::array<float, 3>
     const int px = static_cast<int>(p.x()), py = static_cast<int>(p.y());
     const size_t pi = static_cast<size_t>(py) * in.width + px;
     if (i > st.min_length && (in.flags[pi] & kTouched)) {
-      const float* r = in.ref + 3 * pi;
+      float r[3];
+      in.ref.load(pi, r);
       if (dist3(r, in.canvas + 3 * pi) < dist3(r, color.data())) break;
     }
     Vec2f d = Vec2f::Zero();
@@ -221,7 +226,8 @@ void traceAuthor(const TraceInput& in, int x0, int y0, Vec2d& memory, std::vecto
   const PaintStyle& st = *in.style;
   double cx = x0, cy = y0;
   points.emplace_back(cx, cy);
-  const float* c0 = in.ref + 3 * (static_cast<size_t>(y0) * in.width + x0);
+  float c0[3];
+  in.ref.load(static_cast<size_t>(y0) * in.width + x0, c0);
   const float color[3] = {std::floor(c0[0]), std::floor(c0[1]), std::floor(c0[2])};
   const double fc = st.curvature;
   const double length = in.radius;
@@ -249,7 +255,11 @@ void traceAuthor(const TraceInput& in, int x0, int y0, Vec2d& memory, std::vecto
     cy = cy + length * d.y() / ms;
     if (cx < 0 || cy < 0 || cx >= in.width || cy >= in.height) break;
     const size_t i = static_cast<size_t>(static_cast<int>(cy)) * in.width + static_cast<int>(cx);
-    if (k >= st.min_length && authorError(in, i) < dist3d(color, in.ref + 3 * i)) break;
+    if (k >= st.min_length) {
+      float r[3];
+      in.ref.load(i, r);
+      if (authorError(in, i) < dist3d(color, r)) break;
+    }
     points.emplace_back(cx, cy);
   }
 }

@@ -21,11 +21,12 @@ struct AuthorKernel {
 AuthorKernel authorKernel(double sigma);
 
 /// Blurs an interleaved 8-bit-valued RGB image (floats 0..255, integral,
-/// width x height) with authorKernel(sigma) into `out`, `tmp` (as many 8-bit
-/// samples) holding the first pass; none of them may alias.
-/// `parallelFor(n, body(i))` runs body over [0, n).
-template <class ParallelFor>
-void authorBlur(const float* in, float* out, std::uint8_t* tmp, int width, int height, double sigma,
+/// width x height) with authorKernel(sigma) into `out` (floats or bytes: the
+/// values are the same 8-bit integers), `tmp` (as many 8-bit samples) holding
+/// the first pass; none of them may alias. `parallelFor(n, body(i))` runs body
+/// over [0, n).
+template <class T, class ParallelFor>
+void authorBlur(const float* in, T* out, std::uint8_t* tmp, int width, int height, double sigma,
                 ParallelFor&& parallelFor);
 
 }  // namespace vfd::painterly::detail

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 #include <vector>
 
 namespace vfd::painterly::detail {
@@ -20,13 +21,22 @@ inline void finishRow(const double* acc, T* out, int n) {
 
 }  // namespace blur_detail
 
-template <class ParallelFor>
-void authorBlur(const float* in, float* out, std::uint8_t* tmp, int width, int height, double sigma,
+template <class T, class ParallelFor>
+void authorBlur(const float* in, T* out, std::uint8_t* tmp, int width, int height, double sigma,
                 ParallelFor&& parallelFor) {
   const AuthorKernel k = authorKernel(sigma);
   const size_t n = static_cast<size_t>(width) * height * 3;
   if (k.taps.empty()) {
-    std::memcpy(out, in, n * sizeof(float));
+    if constexpr (std::is_same_v<T, float>) {
+      std::memcpy(out, in, n * sizeof(float));
+    } else {
+      const size_t row = static_cast<size_t>(width) * 3;
+      parallelFor(height, [&](int y) {
+        const float* s = in + static_cast<size_t>(y) * row;
+        T* d = out + static_cast<size_t>(y) * row;
+        for (size_t j = 0; j < row; ++j) d[j] = static_cast<T>(s[j]);  // integral 0..255
+      });
+    }
     return;
   }
   const int taps = static_cast<int>(k.taps.size()), c = k.center;
