@@ -59,6 +59,7 @@ vfd_test_executable(vfd_core_tests
   core/test_design_citations.cpp
   core/test_include_direction.cpp
   core/utilities/test_large_array.cpp
+  core/utilities/test_parallel.cpp
   core/utilities/test_thread_limit.cpp
 )
 # Internal headers (solvers, editing helpers) through the one documented
@@ -151,6 +152,7 @@ endif()
 
 if(TARGET vfd_hatching)
   vfd_test_executable(vfd_hatching_tests
+    hatching/test_hatch_cancel.cpp
     hatching/test_hatching.cpp
     hatching/test_ibfv.cpp
   )
@@ -166,6 +168,7 @@ endif()
 if(TARGET vfd_painterly)
   vfd_test_executable(vfd_painterly_tests
     painterly/test_paint.cpp
+    painterly/test_paint_cancel.cpp
     painterly/test_raster.cpp
     painterly/test_reference.cpp
     painterly/test_style.cpp
@@ -187,6 +190,7 @@ if(TARGET vfd_texsynth)
   vfd_test_executable(vfd_texsynth_tests
     texsynth/test_planar_synthesis.cpp
     texsynth/test_surface_synthesis.cpp
+    texsynth/test_synthesis_cancel.cpp
     texsynth/test_texture_scale.cpp
   )
   target_link_libraries(vfd_texsynth_tests PRIVATE vfd_texsynth)

@@ -54,8 +54,12 @@ struct Hatcher::State {
   AdvectionMap forward, backward, cross_forward, cross_backward;
   std::vector<float> unlit, tone, lines, grain, texture;
   std::vector<Vec2> cross_field;
+  double progress_at = 0.0;  // still(): where the next advection's progress starts
 
+  /// Reports progress after polling the cancel flag: every stage boundary is
+  /// a cancellation point.
   void report(double f, const std::string& what) const {
+    throwIfCancelled(options.cancel, "hatch");
     if (options.progress) options.progress(f, what);
   }
 
@@ -123,6 +127,8 @@ Hatcher::Hatcher(const VectorField& field, const HatchOptions& o) : s_(std::make
   s.ibfv.patterns = s.style.patterns;
   s.ibfv.seed = o.seed;
   s.ibfv.threads = o.threads;
+  s.ibfv.cancel = o.cancel;
+  throwIfCancelled(o.cancel, "hatch");
   s.forward = advectionMap(s.g, 1.0, s.ibfv);
   s.backward = advectionMap(s.g, -1.0, s.ibfv);
   if (o.cross) {
@@ -155,6 +161,7 @@ Hatcher::Hatcher(const VectorField& field, const HatchOptions& o) : s_(std::make
   grain.seed = o.seed * 2654435761U + 7;
   grain.threads = o.threads;
   s.grain = paperGrain(s.g, grain);  // read on covered pixels only
+  throwIfCancelled(o.cancel, "hatch");
 }
 
 Hatcher::~Hatcher() = default;
@@ -164,11 +171,16 @@ Image Hatcher::still() {
   auto both = [&](const AdvectionMap& fwd, const AdvectionMap& bwd, std::uint32_t seed, double to) {
     IbfvOptions ibfv = s.ibfv;
     ibfv.seed = seed;
-    std::vector<float> out = ibfvStill(fwd, bwd, s.options.steps, ibfv);
+    const double from = s.progress_at;
+    std::vector<float> out = ibfvStill(fwd, bwd, s.options.steps, ibfv, [&](double f) {
+      s.report(from + (to - from) * f, "advecting");
+    });
+    s.progress_at = to;
     s.report(to, "advecting");
     return out;
   };
   const double split = s.options.cross ? 0.55 : 0.95;
+  s.progress_at = 0.0;
   s.texture = both(s.forward, s.backward, s.ibfv.seed, split);
   std::vector<float> perpendicular;
   if (s.options.cross)

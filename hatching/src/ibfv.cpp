@@ -165,7 +165,12 @@ void IbfvTexture::advance(int steps) {
   const float keep = static_cast<float>((1.0 - options_.alpha) / 255.0);
   const int patterns = options_.patterns;
   const int workers = chunkWorkers(n, options_.threads, 16384);
-  std::barrier sync(workers);
+  // The cancel flag is read once per step, by the barrier's completion (which
+  // runs before any worker is released), so every worker stops after the same
+  // step and none waits at a barrier the others have left.
+  bool stopped = false;
+  auto pollCancel = [&]() noexcept { stopped = cancelRequested(options_.cancel); };
+  std::barrier sync(workers, pollCancel);
   const AdvectionMap::Entry* entries = map.entries.data();
   const std::uint8_t* phase = phase_.data();
   auto work = [&](std::int64_t begin, std::int64_t end) {
@@ -196,7 +201,11 @@ void IbfvTexture::advance(int steps) {
           dst[at] = keep * gathered + alpha * noise;
         }
       }
-      if (workers > 1) sync.arrive_and_wait();
+      if (workers > 1)
+        sync.arrive_and_wait();
+      else
+        pollCancel();
+      if (stopped) return;
     }
   };
   if (workers <= 1) {
@@ -208,6 +217,7 @@ void IbfvTexture::advance(int steps) {
     work(0, n / workers);
     for (auto& th : pool) th.join();
   }
+  if (stopped) throw CancelledError("ibfv: cancelled");
   if (steps % 2 == 1) std::swap(a_, b_);
   time_ += steps;
 }
@@ -223,7 +233,8 @@ std::vector<float> IbfvTexture::texture() const {
 }
 
 std::vector<float> ibfvStill(const AdvectionMap& forward, const AdvectionMap& backward, int steps,
-                             const IbfvOptions& options) {
+                             const IbfvOptions& options,
+                             const std::function<void(double)>& progress) {
   // The two directions are independent: with two or more workers each runs
   // on its own half of them (no barrier between the two), and each texture
   // is the same for any thread count.
@@ -231,13 +242,20 @@ std::vector<float> ibfvStill(const AdvectionMap& forward, const AdvectionMap& ba
   IbfvOptions half = options;
   half.threads = std::max(1, workers / 2);
   IbfvTexture f(forward, half), b(backward, half);
-  if (workers >= 2) {
-    std::thread other([&] { b.advance(steps); });
-    f.advance(steps);
-    other.join();
-  } else {
-    f.advance(steps);
-    b.advance(steps);
+  // Worker 0 (this thread) advances f, worker 1 b; one worker runs both. A
+  // CancelledError of either reaches the caller after both have stopped. With
+  // a progress callback the steps run in slices (the same texture: a slice
+  // continues the time and the buffers of the last).
+  const int slice = progress ? kIbfvProgressSteps : std::max(steps, 1);
+  for (int done = 0; done < steps; done += slice) {
+    const int now = std::min(slice, steps - done);
+    parallelChunks(
+        2, std::min(workers, 2),
+        [&](long long begin, long long end, int) {
+          for (long long k = begin; k < end; ++k) (k == 0 ? f : b).advance(now);
+        },
+        1);
+    if (progress) progress(static_cast<double>(done + now) / steps);
   }
   if (forward.width != backward.width || forward.height != backward.height)
     throw InvalidInputError("ibfv: the two maps are of different pictures");

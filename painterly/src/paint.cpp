@@ -489,6 +489,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
     const float R = static_cast<float>(style.brushes[layer]);
     const std::string stage = "layer " + std::to_string(layer + 1) + "/" + std::to_string(nLayers) +
                               " (radius " + std::to_string(static_cast<int>(std::lround(R))) + ")";
+    throwIfCancelled(options.cancel, "paint");
     report(options.progress, 0.0, stage);
 
     cv::Mat ref(H, W, CV_32FC3, refData.data());
@@ -566,7 +567,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
       r.stamp_writers = {&rowWriter, &firstWriter, &runWriter};
       const int u0 = static_cast<int>(static_cast<long long>(c) * units / nChunks);
       const int u1 = static_cast<int>(static_cast<long long>(c + 1) * units / nChunks);
-      for (int u = u0; u < u1; ++u) {
+      for (int u = u0; u < u1 && !cancelRequested(options.cancel); ++u) {
         const int across = columnMajor ? ncy : ncx;
         for (int v = 0; v < across; ++v) {
           const int cx = columnMajor ? u : v, cy = columnMajor ? v : u;
@@ -597,6 +598,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
       }
       r.stamp_writers = {};  // the writers end here; their spans stay
     });
+    throwIfCancelled(options.cancel, "paint");
     for (int c = nChunks; c < kChunks; ++c) chunks[c].clear();
     // The layer's strokes in cell order: one cache line each, a copy of the
     // stroke and pointers into its chunk's storage.
@@ -751,6 +753,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
       std::mutex progressMutex;
       int blocksDone = 0;
       parallelFor(nBlocks, [&](int b) {
+        if (cancelRequested(options.cancel)) return;
         detail::PixelBox box;
         box.row_begin = (b / nBlockCols) * kBlockRows;
         box.row_end = std::min(H, box.row_begin + kBlockRows);
@@ -831,6 +834,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
       std::mutex progressMutex;
       int bandsDone = 0;
       parallelFor(nBands, [&](int b) {
+        if (cancelRequested(options.cancel)) return;
         const int y0 = b * kSequenceBandRows, y1 = std::min(H, y0 + kSequenceBandRows);
         detail::compositeBand(view, zbuffer.data(), y0, y1, sequence.data(),
                               binned.data() + binStart[b], binStart[b + 1] - binStart[b], mask, so);
@@ -840,6 +844,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
       });
     }
 
+    throwIfCancelled(options.cancel, "paint");
     // Figures of the layer.
     const int nBands = (H + kBandRows - 1) / kBandRows;
     std::vector<double> errSum(nBands, 0.0);

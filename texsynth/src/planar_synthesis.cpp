@@ -184,6 +184,7 @@ class LevelSolver {
             for (long long rr = r0; rr < r1; ++rr) {
               const int y = static_cast<int>(2 * rr + oy);
               for (int x = ox; x < w_; x += 2) {
+                if (cancelRequested(o_.cancel)) return;
                 const long long i = static_cast<long long>(y) * w_ + x;
                 gather(x, y, n.data());
                 ExemplarCoord best = old[i];
@@ -225,6 +226,7 @@ class LevelSolver {
             }
           },
           o_.exact ? 1 : 8);
+      throwIfCancelled(o_.cancel, "texsynth");
     }
   }
 

@@ -368,12 +368,13 @@ class SurfaceLevelSolver {
           [&](long long i0, long long i1, int) {
             std::vector<float> buf(nv);
             std::vector<char> mask(fine_count_ + coarse_count_);
-            for (long long i = i0; i < i1; ++i) {
+            for (long long i = i0; i < i1 && !cancelRequested(o_.cancel); ++i) {
               const int v = order[b + i];
               next[v] = solve(v, coords, 0, buf.data(), mask.data());
             }
           },
           exhaustive_ ? 4 : 32);
+      throwIfCancelled(o_.cancel, "texsynth");
       const int c = ex_.c;
       for (size_t i = b; i < e; ++i) {
         const int v = order[i];
@@ -396,10 +397,11 @@ class SurfaceLevelSolver {
         [&](long long b, long long e, int) {
           std::vector<float> buf(nv);
           std::vector<char> mask(fine_count_ + coarse_count_);
-          for (long long v = b; v < e; ++v)
+          for (long long v = b; v < e && !cancelRequested(o_.cancel); ++v)
             coords[v] = solve(static_cast<int>(v), old, pass, buf.data(), mask.data());
         },
         exhaustive_ ? 4 : 64);
+    throwIfCancelled(o_.cancel, "texsynth");
   }
 
   const SurfaceLevel& lv_;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "vfd/core/field/vector_field.hpp"
+#include "vfd/core/utilities/cancel_flag.hpp"
 #include "vfd/core/utilities/progress.hpp"
 #include "vfd/hatching/hatch_style.hpp"
 #include "vfd/hatching/ibfv.hpp"
@@ -38,6 +39,11 @@ struct HatchOptions {
   /// Worker threads (0 = all cores); the picture does not depend on it.
   int threads = 0;
   ProgressFn progress;
+  /// Polled at every progress report, after rasterising, at the end of the
+  /// preparation and after every IBFV step (ibfv.hpp): once set, the
+  /// constructor, still() and frames() throw CancelledError within the
+  /// preparation's maps, tone, lines and grain or one advection step. Null: never.
+  const CancelFlag* cancel = nullptr;
 };
 
 /// A prepared hatching: G-buffer, advection maps, tone, lines and grain for

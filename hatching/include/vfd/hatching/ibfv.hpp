@@ -23,8 +23,10 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
+#include "vfd/core/utilities/cancel_flag.hpp"
 #include "vfd/core/utilities/types.hpp"
 #include "vfd/render/rasterizer.hpp"
 
@@ -49,6 +51,10 @@ struct IbfvOptions {
   std::uint32_t seed = 1;
   /// Worker threads (0 = all cores); results do not depend on it.
   int threads = 0;
+  /// Polled after every advection step (all workers take the same decision at
+  /// the step's barrier): once set, advance() and ibfvStill() throw
+  /// CancelledError within one step of each direction. Null: never.
+  const CancelFlag* cancel = nullptr;
 };
 
 /// The backward map of one advection direction. Covered pixels are stored as
@@ -85,7 +91,8 @@ class IbfvTexture {
   /// Starts from the noise at time 0 on the map's covered pixels.
   IbfvTexture(const AdvectionMap& map, const IbfvOptions& options);
   /// Runs `steps` advection steps (parallel over pixels, the same result for
-  /// any thread count).
+  /// any thread count). Throws CancelledError when the options' cancel flag is
+  /// seen set after a step; the texture is then unspecified.
   void advance(int steps);
   /// Steps run so far.
   int time() const { return time_; }
@@ -107,8 +114,13 @@ class IbfvTexture {
 /// pixel (van Wijk 2003). Values in [0, 1], 0 off the surface.
 std::vector<float> ibfvStill(const GBuffer& g, int steps, const IbfvOptions& options = {});
 
-/// The same from maps already made (advectionMap with +1 and -1).
+/// The same from maps already made (advectionMap with +1 and -1). `progress`
+/// (when set) is called on the calling thread with the share of steps done,
+/// every kIbfvProgressSteps steps of both directions.
 std::vector<float> ibfvStill(const AdvectionMap& forward, const AdvectionMap& backward, int steps,
-                             const IbfvOptions& options);
+                             const IbfvOptions& options,
+                             const std::function<void(double)>& progress = {});
+
+inline constexpr int kIbfvProgressSteps = 8;
 
 }  // namespace vfd

@@ -25,6 +25,7 @@
 #include <Eigen/Core>
 
 #include "vfd/core/field/field_grid.hpp"
+#include "vfd/core/utilities/cancel_flag.hpp"
 #include "vfd/core/utilities/progress.hpp"
 #include "vfd/images/image.hpp"
 #include "vfd/painterly/paint_texture.hpp"
@@ -76,6 +77,11 @@ struct PaintOptions {
   /// Called with the fraction done of the current layer and a label
   /// "layer i/n (radius R)"; possibly from worker threads, never concurrently.
   ProgressFn progress;
+  /// Polled at each layer's start, per cell row (or column) while the layer's
+  /// strokes are made and per block (band) while they are composited: once
+  /// set, paint() throws CancelledError after at most one row of cells' strokes
+  /// or one block per worker. Null: never.
+  const CancelFlag* cancel = nullptr;
 };
 
 /// One painted stroke, in photo pixel coordinates (x right, y down).

@@ -4,6 +4,7 @@
 // one check of their ranges that both entry points and the CLI apply.
 #include <cstdint>
 
+#include "vfd/core/utilities/cancel_flag.hpp"
 #include "vfd/core/utilities/progress.hpp"
 
 namespace vfd::texsynth {
@@ -30,6 +31,10 @@ struct SynthesisOptions {
   /// Worker threads (0 = all); the result does not depend on it.
   int threads = 0;
   ProgressFn progress;
+  /// Polled per output pixel (planar) or per vertex (surface) while they are
+  /// searched: once set, the synthesis throws CancelledError after at most one
+  /// pixel's or vertex's search per worker. Null: never.
+  const CancelFlag* cancel = nullptr;
 };
 
 /// Throws InvalidInputError (the message names the option and the value)

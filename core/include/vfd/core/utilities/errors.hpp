@@ -42,4 +42,12 @@ class EditError : public Error {
   using Error::Error;
 };
 
+/// The operation stopped because its options' cancel flag was set
+/// (cancel_flag.hpp). Nothing it would have returned or written exists; its
+/// inputs are unchanged (except one it was given to consume, as paint(Image&&)).
+class CancelledError : public Error {
+ public:
+  using Error::Error;
+};
+
 }  // namespace vfd

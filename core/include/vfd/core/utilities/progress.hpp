@@ -1,7 +1,8 @@
 #pragma once
 // Progress reporting for long operations. Library code calls the callback (if
 // set) with a fraction in [0, 1] and a short stage label; the CLI turns it into
-// a progress bar on stderr. Libraries never print.
+// a progress bar on stderr. Libraries never print. A callback does not throw:
+// an operation is stopped through its options' cancel flag (cancel_flag.hpp).
 #include <functional>
 #include <string>
 
