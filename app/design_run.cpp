@@ -289,9 +289,9 @@ std::string summaryLine(const DesignRun& run) {
       << r->forced_extra << " forced by the topology)";
   if (run.report.blend && !run.report.blend->dropped.empty()) {
     s << "; blend dropped for element";
-    const std::vector<int>& d = run.report.blend->dropped;
-    s << (d.size() == 1 ? " " : "s ");
-    for (size_t i = 0; i < d.size(); ++i) s << (i ? ", " : "") << d[i];
+    const std::vector<int>& dropped = run.report.blend->dropped;
+    s << (dropped.size() == 1 ? " " : "s ");
+    for (size_t i = 0; i < dropped.size(); ++i) s << (i ? ", " : "") << dropped[i];
   }
   int failed = 0;
   for (const auto& e : run.report.edits) failed += e.ok ? 0 : 1;

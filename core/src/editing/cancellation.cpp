@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -104,6 +105,52 @@ class PairFaces {
   std::vector<std::optional<FaceRegion>> capsules_;
 };
 
+// Disks of faces about the pair, for pairs the flow construction cannot
+// isolate: a pair a face or two apart (the extras of fields whose elements
+// crowd each other), where Omega(M) ∩ Omega^-1(N) degenerates to a face set
+// with holes or corners, or an orbit that leaves the disk the growth is held
+// to. Each candidate is the component of (capsule about the pair) ∩ allowed
+// holding both faces, holes without another singularity filled, checked by
+// the same Conley conditions and smoothed as the gamma search's candidates,
+// smallest first. Only tried when a separatrix joins the pair.
+detail::GammaResult pairDiskBlock(
+    const Mesh& m, const Singularity& sp, const Singularity& sm, const FaceRegion& allowed,
+    const PoincareIndexResult& idx, const std::function<ConleyCheck(const FaceRegion&)>& check,
+    const std::function<std::optional<VectorField>(const FaceRegion&)>& attempt) {
+  detail::GammaResult out;
+  const int fp = sp.point.face, fm = sm.point.face;
+  const double h = m.meanEdgeLength();
+  const double pair = std::max((sp.position - sm.position).norm(), h);
+  std::vector<int> others;
+  for (int f : idx.singular_faces)
+    if (f != fp && f != fm) others.push_back(f);
+  FaceRegion previous(m.numFaces());
+  for (double scale : {0.75, 1.25, 2.0, 3.0}) {
+    FaceRegion disk = detail::capsuleFaces(m, sp.position, sm.position, scale * pair);
+    disk.insert(fp);
+    disk.insert(fm);
+    FaceRegion r = connectedComponent(m, disk.intersection(allowed), fp);
+    if (!r.contains(fm)) continue;
+    r = fillHoles(m, r, others);
+    if (r == previous) continue;
+    previous = r;
+    const ConleyCheck c = check(r);
+    if (!c.ok) {
+      out.last_reason = c.reason;
+      continue;
+    }
+    if (std::optional<VectorField> f = attempt(r)) {
+      out.ok = true;
+      out.gamma = 0.0;
+      out.region = std::move(r);
+      out.field = std::move(*f);
+      return out;
+    }
+    out.last_reason = "smoothing the region left a singularity in it";
+  }
+  return out;
+}
+
 // PairCancellation in the field rotated by theta.
 Attempt cancelRotated(const VectorField& V, const std::vector<Singularity>& sings, int plus,
                       int saddle, double theta, const CancelOptions& o, PairFaces& faces) {
@@ -130,13 +177,50 @@ Attempt cancelRotated(const VectorField& V, const std::vector<Singularity>& sing
   const FaceRegion& allowed = faces.allowed();
   const FlowRegionGrower grower(W, allowed);
   const FaceRegion omega = grower.grow({fp}, FlowDirection::Forward, allowed);
+  const PoincareIndexResult idx = indicesOf(ws);
+  auto check_plain = [&](const FaceRegion& r) {
+    return checkConleyConditions(W, idx, r, {fp, fm}, BlockKind::Trivial);
+  };
+  auto attempt = [&](const FaceRegion& r) -> std::optional<VectorField> {
+    const RegionSmoother smoother(V.meshPtr(), r);
+    VectorField s = smoother.smooth(W);
+    if (detail::regionIndicesAre(s, r, {})) return s;
+    // The vector Laplacian left a zero: the polar extension of the same
+    // boundary values (same factorisation) has none when the boundary turns
+    // smoothly.
+    std::optional<VectorField> p = smoother.smoothPolar(W);
+    if (p && detail::regionIndicesAre(*p, r, {})) return p;
+    return std::nullopt;
+  };
+  auto finish = [&](const detail::GammaResult& g) {
+    const std::vector<int> free = interiorVertices(m, g.region);
+    VectorField result = detail::writeBack(V, g.field, free, A.transpose());
+    if (!detail::regionIndicesAre(result, g.region, {})) {
+      out.reason = "the compensating rotation left a singularity in the region";
+      return false;
+    }
+    TopologicalEditResult& e = out.outcome;
+    e.ok = true;
+    e.field = std::move(result);
+    e.region = g.region;
+    e.changed_vertices = free;
+    e.rotation = theta;
+    e.gamma = g.gamma;
+    return true;
+  };
   if (!omega.contains(fm)) {
     out.reason = "the saddle is not in the forward image of the source (no connecting orbit)";
+    // The traced orbit may leave the disk the growth is held to, or cross
+    // faces whose exit edges the growth does not follow: the disks below
+    // need neither.
+    if (out.orbit) {
+      const detail::GammaResult d = pairDiskBlock(m, sp, sm, allowed, idx, check_plain, attempt);
+      if (d.ok) finish(d);
+    }
     return out;
   }
   const Trajectory s1 = detail::traceFromSaddle(tracer, W, sm, saddle, sm.outgoing, 1.0, true);
   const Trajectory s2 = detail::traceFromSaddle(tracer, W, sm, saddle, sm.outgoing, -1.0, true);
-  const PoincareIndexResult idx = indicesOf(ws);
   // R always holds the pair's triangles (in the exact intersection the
   // source and the saddle may sit on its boundary) and, for c > 0, a capsule
   // of faces around the pair (PairFaces::capsule). Larger capsules give
@@ -153,18 +237,7 @@ Attempt cancelRotated(const VectorField& V, const std::vector<Singularity>& sing
   auto check = [&](const FaceRegion& r) {
     if (r == last.region)
       return checkConleyConditions(W, idx, r, last.structure, {fp, fm}, BlockKind::Trivial);
-    return checkConleyConditions(W, idx, r, {fp, fm}, BlockKind::Trivial);
-  };
-  auto attempt = [&](const FaceRegion& r) -> std::optional<VectorField> {
-    const RegionSmoother smoother(V.meshPtr(), r);
-    VectorField s = smoother.smooth(W);
-    if (detail::regionIndicesAre(s, r, {})) return s;
-    // The vector Laplacian left a zero: the polar extension of the same
-    // boundary values (same factorisation) has none when the boundary turns
-    // smoothly.
-    std::optional<VectorField> p = smoother.smoothPolar(W);
-    if (p && detail::regionIndicesAre(*p, r, {})) return p;
-    return std::nullopt;
+    return check_plain(r);
   };
   detail::GammaResult g;
   for (size_t k = 0; k < o.capsule_radii.size(); ++k) {
@@ -173,20 +246,9 @@ Attempt cancelRotated(const VectorField& V, const std::vector<Singularity>& sing
     if (g.ok) break;
     if (out.reason.empty()) out.reason = g.last_reason;
   }
+  if (!g.ok && out.orbit) g = pairDiskBlock(m, sp, sm, allowed, idx, check_plain, attempt);
   if (!g.ok) return out;
-  const std::vector<int> free = interiorVertices(m, g.region);
-  VectorField result = detail::writeBack(V, g.field, free, A.transpose());
-  if (!detail::regionIndicesAre(result, g.region, {})) {
-    out.reason = "the compensating rotation left a singularity in the region";
-    return out;
-  }
-  TopologicalEditResult& e = out.outcome;
-  e.ok = true;
-  e.field = std::move(result);
-  e.region = std::move(g.region);
-  e.changed_vertices = free;
-  e.rotation = theta;
-  e.gamma = g.gamma;
+  finish(g);
   return out;
 }
 

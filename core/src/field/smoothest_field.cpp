@@ -160,6 +160,12 @@ void addMeanPath(const TrivialConnectionSolver& solver, int from, const std::vec
     for (int h : solver.treePath(from, g)) chain.emplace_back(h, w);
 }
 
+std::vector<int> sortedFaces(std::vector<int> faces) {
+  std::sort(faces.begin(), faces.end());
+  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  return faces;
+}
+
 }  // namespace
 
 SmoothestDesigner::SmoothestDesigner(std::shared_ptr<const Mesh> mesh,
@@ -340,8 +346,17 @@ SmoothestResult SmoothestDesigner::design(const std::vector<SurfaceElement>& ele
     std::vector<DualChain> paths;
     std::vector<double> angles;
     const int f0 = elements[0].at.face;
+    // Elements whose supports end on the same faces (two elements in one
+    // face, where the supports cannot be separated) share one phase: a second
+    // chain would repeat the first (or, against element 0, vanish), which
+    // makes the constraints dependent. The first of them is phased; the
+    // others keep their own field on their hard ring.
+    std::vector<std::vector<int>> phased{sortedFaces(supports[0].outer_faces)};
     for (size_t i = 1; i < elements.size(); ++i) {
       if (m.faceComponent()[elements[i].at.face] != m.faceComponent()[f0]) continue;
+      std::vector<int> outer = sortedFaces(supports[i].outer_faces);
+      if (std::find(phased.begin(), phased.end(), outer) != phased.end()) continue;
+      phased.push_back(std::move(outer));
       DualChain chain;
       addMeanPath(*solver_, f0, supports[i].outer_faces, 1.0, chain);
       addMeanPath(*solver_, f0, supports[0].outer_faces, -1.0, chain);

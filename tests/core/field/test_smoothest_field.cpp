@@ -392,6 +392,82 @@ TEST(SmoothestField, RandomDesignsHaveFewExtras) {
   }
 }
 
+// Poincaré–Hopf for the smoothest method: the index sum equals chi for 100
+// random designs of 1-6 elements (types, strengths, rotations, scales and
+// positions at random) on each generated closed mesh, genus 0, 1 and 2.
+TEST(SmoothestField, PoincareHopfOnGeneratedMeshes) {
+  const std::vector<std::pair<std::string, std::shared_ptr<const Mesh>>> meshes{
+      {"icosphere", std::make_shared<const Mesh>(makeIcosphere(1.0, 3))},
+      {"torus", std::make_shared<const Mesh>(makeTorus(1.0, 0.35, 32, 16))},
+      {"genus 2", std::make_shared<const Mesh>(makeGenus2(2))}};
+  std::mt19937 rng(2026);
+  for (const auto& [name, mesh] : meshes) {
+    const Mesh& m = *mesh;
+    SmoothestDesigner designer(mesh);
+    std::uniform_int_distribution<int> count(1, 6), face(0, m.numFaces() - 1), type(0, 5);
+    std::uniform_real_distribution<double> u(0, 1);
+    const int designs = 100;
+    int ok = 0, singularities = 0;
+    for (int d = 0; d < designs; ++d) {
+      std::vector<SurfaceElement> els;
+      const int k = count(rng);
+      for (int i = 0; i < k; ++i) {
+        const Vec3 b(u(rng) + 1e-3, u(rng) + 1e-3, u(rng) + 1e-3);
+        els.push_back(surfaceElement(static_cast<ElementType>(type(rng)),
+                                     SurfacePoint{face(rng), b / b.sum()}, 0.5 + 1.5 * u(rng),
+                                     2 * std::acos(-1.0) * u(rng),
+                                     Vec2(0.5 + 1.5 * u(rng), 0.5 + 1.5 * u(rng))));
+      }
+      const std::vector<Singularity> s = findSingularities(designer.design(els).field);
+      int sum = 0;
+      for (const Singularity& x : s) sum += x.index;
+      ok += sum == m.eulerCharacteristic();
+      singularities += static_cast<int>(s.size());
+    }
+    std::printf(
+        "[ smoothest ] %s (chi %d): index sum chi in %d of %d random designs (%d "
+        "singularities in all)\n",
+        name.c_str(), m.eulerCharacteristic(), ok, designs, singularities);
+    EXPECT_EQ(ok, designs) << name;
+  }
+}
+
+// Two elements in one face (their supports cannot be separated) share one
+// phase instead of making the phase constraints dependent: the design of
+// random torus design 0 above threw "the path constraints are dependent".
+TEST(SmoothestField, TwoElementsInOneFace) {
+  for (const auto& mesh : {std::make_shared<const Mesh>(makeTorus(1.0, 0.35, 32, 16)),
+                           std::make_shared<const Mesh>(makeIcosphere(1.0, 3))}) {
+    const Mesh& m = *mesh;
+    SmoothestDesigner designer(mesh);
+    const int f = m.numFaces() / 3;
+    const std::vector<SurfaceElement> els{
+        surfaceElement(ElementType::Regular, {f, Vec3(0.4, 0.2, 0.4)}),
+        surfaceElement(ElementType::Source, {m.numFaces() / 2, Vec3(0.2, 0.3, 0.5)}),
+        surfaceElement(ElementType::Saddle, {f, Vec3(0.45, 0.15, 0.4)}, 1.0, 0.3)};
+    const SmoothestResult r = designer.design(els);
+    const std::vector<Singularity> s = findSingularities(r.field);
+    int sum = 0;
+    for (const Singularity& x : s) sum += x.index;
+    EXPECT_EQ(sum, m.eulerCharacteristic());
+    // The saddle is kept, within two rings of its face (it shares its hard
+    // ring with the regular element's field, which contradicts it there: on
+    // the torus that leaves one more saddle and +1 pair, 4 singularities).
+    const std::set<int> near = faceOneRing(m, f);
+    std::set<int> near2;
+    for (int g : near)
+      for (int h : faceOneRing(m, g)) near2.insert(h);
+    int saddles_near = 0;
+    for (const Singularity& x : s) saddles_near += x.index == -1 && near2.count(x.point.face);
+    EXPECT_GE(saddles_near, 1);
+    EXPECT_LE(static_cast<int>(s.size()), 4 + std::abs(m.eulerCharacteristic() - 0));
+    std::printf(
+        "[ smoothest ] a regular element and a saddle in one face, a source elsewhere: "
+        "%zu singularities (chi %d)\n",
+        s.size(), m.eulerCharacteristic());
+  }
+}
+
 // Editing works on smoothest fields: every saddle/source pair that a
 // separatrix connects cancels, with the cancellation's guarantees.
 TEST(SmoothestField, CancellationOfConnectedPairs) {
@@ -407,7 +483,9 @@ TEST(SmoothestField, CancellationOfConnectedPairs) {
     std::uniform_real_distribution<double> u(0, 1);
     // 40 designs per mesh: with 20 the rate moved across 90 % between the GCC and
     // the clang sanitizer build (41 of 45 and 41 of 46), floating-point noise in
-    // which pairs qualify; with 40, 85 of 94 (90.4 %) and 90 of 96 (93.8 %).
+    // which pairs qualify; with 40, 85 of 94 (90.4 %) and 90 of 96 (93.8 %)
+    // before cancelPair tried disks about the pair (pairs a face apart, and
+    // orbits that leave the growth's disk), 87 of 94 (92.6 %) after.
     for (int d = 0; d < 40; ++d) {
       std::vector<SurfaceElement> els;
       // A saddle and a source a few rings apart: a separatrix joins them.

@@ -124,9 +124,15 @@ TEST(SurfaceField, PoincareHopfOnRealClosedMeshes) {
   }
 }
 
+// The same for the vector heat transport ("transport": "vector_heat"), 100
+// designs on each generated closed mesh (genus 0, 1, 2).
 TEST(SurfaceField, PoincareHopfWithVectorHeatLogMap) {
   expectPoincareHopf(std::make_shared<Mesh>(makeTorus(1.0, 0.35, 32, 16)),
-                     PolarMapMethod::VectorHeat, 50, "torus_vector_heat");
+                     PolarMapMethod::VectorHeat, 100, "torus_vector_heat");
+  expectPoincareHopf(std::make_shared<Mesh>(makeIcosphere(1.0, 3)), PolarMapMethod::VectorHeat, 100,
+                     "icosphere_vector_heat");
+  expectPoincareHopf(std::make_shared<Mesh>(makeGenus2(2)), PolarMapMethod::VectorHeat, 100,
+                     "genus2_vector_heat");
 }
 
 // Fig. 14 left: one source on a sphere gives a dipole: exactly one source and
