@@ -46,6 +46,7 @@ vfd_test_executable(vfd_core_tests
   core/field/test_elements.cpp
   core/field/test_far_field.cpp
   core/field/test_sample_grid.cpp
+  core/field/test_extras_by_cause.cpp
   core/field/test_smoothest_field.cpp
   core/field/test_surface_field.cpp
   core/field/test_trivial_connection.cpp
