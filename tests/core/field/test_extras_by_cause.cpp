@@ -157,7 +157,9 @@ TEST(ExtrasByCause, BundledMeshes) {
             regular ? "regular" : "source", k.extra, c.roles.forced_extra, k.cut_locus, k.far_field,
             k.disk, k.other, k.regular);
         EXPECT_EQ(k.far_field, 0);
-        if (method == PolarMapMethod::TwoRegion) EXPECT_GE(k.cut_locus, 0.7 * k.extra);
+        if (method == PolarMapMethod::TwoRegion) {
+          EXPECT_GE(k.cut_locus, 0.7 * k.extra);
+        }
       }
   }
 }
