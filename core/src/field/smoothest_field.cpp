@@ -160,6 +160,18 @@ void addMeanPath(const TrivialConnectionSolver& solver, int from, const std::vec
     for (int h : solver.treePath(from, g)) chain.emplace_back(h, w);
 }
 
+// Whether element i's support still shares a vertex with an earlier one's
+// after separateSupports (which never cuts below the hard ring): their hard
+// rings overlap, the elements are within about two rings of each other.
+bool supportsTouch(const std::vector<ElementSupport>& supports, size_t i) {
+  for (size_t j = 0; j < i; ++j)
+    for (int v : supports[i].vertices)
+      if (std::find(supports[j].vertices.begin(), supports[j].vertices.end(), v) !=
+          supports[j].vertices.end())
+        return true;
+  return false;
+}
+
 std::vector<int> sortedFaces(std::vector<int> faces) {
   std::sort(faces.begin(), faces.end());
   faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
@@ -356,6 +368,7 @@ SmoothestResult SmoothestDesigner::design(const std::vector<SurfaceElement>& ele
       if (m.faceComponent()[elements[i].at.face] != m.faceComponent()[f0]) continue;
       std::vector<int> outer = sortedFaces(supports[i].outer_faces);
       if (std::find(phased.begin(), phased.end(), outer) != phased.end()) continue;
+      if (supportsTouch(supports, i)) continue;
       phased.push_back(std::move(outer));
       DualChain chain;
       addMeanPath(*solver_, f0, supports[i].outer_faces, 1.0, chain);

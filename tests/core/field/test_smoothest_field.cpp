@@ -485,7 +485,10 @@ TEST(SmoothestField, CancellationOfConnectedPairs) {
     // the clang sanitizer build (41 of 45 and 41 of 46), floating-point noise in
     // which pairs qualify; with 40, 85 of 94 (90.4 %) and 90 of 96 (93.8 %)
     // before cancelPair tried disks about the pair (pairs a face apart, and
-    // orbits that leave the growth's disk), 87 of 94 (92.6 %) after.
+    // orbits that leave the growth's disk), 87 of 94 (92.6 %) after, and 86 of
+    // 90 (95.6 %) once elements whose hard rings touch are no longer phased
+    // against each other (over 160 designs per mesh: 337 of 375, 89.9 %,
+    // before that; 330 of 352, 93.8 %, after).
     for (int d = 0; d < 40; ++d) {
       std::vector<SurfaceElement> els;
       // A saddle and a source a few rings apart: a separatrix joins them.
