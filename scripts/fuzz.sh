@@ -5,13 +5,15 @@
 #   scripts/fuzz.sh [BUILD_DIR] [SECONDS]      (defaults: build-fuzz, 60 per target)
 #   VFD_FUZZ_TARGETS="mesh_obj design"         only these targets
 #   VFD_FUZZ_JOBS                              parallel build jobs (default: nproc)
+#   VFD_FUZZ_CORES                             cores the targets share while they run (default: nproc)
 #   VFD_FUZZ_SEED                              libFuzzer's seed (default 1: a CI finding
 #                                              reproduces with the same seed and time)
 #
 # Seeds: fuzz/corpus/<target> and the matching files of the bad-input corpus (tests/data/bad);
 # what a run adds to the corpus stays in BUILD_DIR/corpus/<target> (reused by the next run there).
 # A finding (crash, sanitizer report, leak, uncaught exception other than InvalidInputError or
-# IoError, an allocation over 2 GiB, an input taking over 10 s) is written to
+# IoError, an allocation over 2 GiB, an input taking over 10 s of
+# CPU) is written to
 # BUILD_DIR/findings/<target>/ and fails the script. Fix it, then add the input to the bad-input
 # corpus (tests/data/bad/...) with its expected outcome, so the suite keeps it fixed.
 set -euo pipefail
@@ -47,22 +49,24 @@ seeds_of() {  # the bad-input corpus files that suit a target
 export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/scripts/sanitizers/lsan.supp"
-# One target: fuzz it for $seconds, then write its one-line summary (and the first lines of any
+# One target: fuzz it for $wall s, then write its one-line summary (and the first lines of any
 # finding) to $build/fuzz-$t.summary; exit non-zero on a finding.
 fuzz_one() {
   local t="$1" corpus="$build/corpus/$1" findings="$build/findings/$1" log="$build/fuzz-$1.log"
-  local rc=0 runs cov found
+  local rc=0 runs cov found cpu
   mkdir -p "$corpus" "$findings"
   cp -n fuzz/corpus/"$t"/* "$corpus"/ 2> /dev/null || true
   seeds_of "$t" | while read -r f; do cp -n "$f" "$corpus/seed_$(basename "$f")"; done
-  "$build/fuzz/vfd_fuzz_$t" "$corpus" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  local TIMEFORMAT='%U %S'
+  { time "$build/fuzz/vfd_fuzz_$t" "$corpus" -max_total_time="$wall" -timeout="$input_timeout" -rss_limit_mb=2048 \
     -malloc_limit_mb=2048 -max_len=65536 -seed="${VFD_FUZZ_SEED:-1}" -print_final_stats=1 -artifact_prefix="$findings/" \
-    > "$log" 2>&1 || rc=$?
+    > "$log" 2>&1 || rc=$?; } 2> "$build/fuzz-$t.cpu"
   runs=$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$' || echo "?")
   cov=$(grep -oE 'cov: [0-9]+' "$log" | tail -1 | grep -oE '[0-9]+' || echo "?")
   found=$(find "$findings" -type f | wc -l)
+  cpu=$(awk '{printf "%.0f", $1 + $2}' "$build/fuzz-$t.cpu")
   {
-    echo "fuzz: $t: ${seconds} s, $runs inputs, coverage $cov edges, corpus $(ls "$corpus" | wc -l) files, findings $found (exit $rc)"
+    echo "fuzz: $t: ${wall} s, CPU ${cpu} s, $runs inputs, coverage $cov edges, corpus $(ls "$corpus" | wc -l) files, findings $found (exit $rc)"
     if [ "$rc" != 0 ] || [ "$found" != 0 ]; then
       grep -E 'ERROR: |SUMMARY: |runtime error: |==[0-9]+==.*(Sanitizer|deadly|out-of-memory|timeout)' "$log" | head -5
       echo "fuzz: $t: findings in $findings/, log $log"
@@ -71,12 +75,21 @@ fuzz_one() {
   [ "$rc" = 0 ] && [ "$found" = 0 ]
 }
 
-# Each target is one process (libFuzzer runs single-threaded), so as many run at once as there
-# are cores (VFD_FUZZ_PARALLEL): every target still gets its full time, in 1/cores of the wall.
-parallel="${VFD_FUZZ_PARALLEL:-$(nproc)}"
+# Each target is one process (libFuzzer runs single-threaded). All of them run at once: with more
+# targets than cores (VFD_FUZZ_CORES, default nproc) each gets its share of the cores for
+# proportionally longer, so every target still has about $seconds s of CPU, and the last round
+# does not leave a core idle (five targets on two cores: 150 s instead of three rounds, 180 s).
+# The per-input timeout stretches by the same factor.
+cores="${VFD_FUZZ_CORES:-$(nproc)}"
+n=${#targets[@]}
+wall=$seconds
+input_timeout=10
+if ((n > cores)); then
+  wall=$(((seconds * n + cores - 1) / cores))
+  input_timeout=$(((10 * n + cores - 1) / cores))
+fi
 pids=()
 for t in "${targets[@]}"; do
-  while (($(jobs -rp | wc -l) >= parallel)); do wait -n || true; done
   fuzz_one "$t" &
   pids+=($!)
 done
