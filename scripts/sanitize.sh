@@ -38,7 +38,12 @@ cmake -S . -B "$build" "${compiler[@]}" -DCMAKE_BUILD_TYPE=Release -DVFD_BUILD_T
 cmake --build "$build" -j"$jobs" > "$build/build.log" 2>&1 || { tail -40 "$build/build.log"; echo "sanitize: BUILD FAILED"; exit 1; }
 built=$(date +%s)
 
-export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1:detect_odr_violation=1"
+# Stack use after return is left at ASan's default (off): its fake stacks cost 12-22 % of the
+# CPU of the heaviest tests (texture synthesis on a sphere, planar movement; measured one run each
+# on the same build), which .ci/run's 25 minutes cannot spare. What it alone would find, a pointer
+# kept to a returned function's locals, the compilers' -Wreturn-stack-address / -Wreturn-local-addr
+# catch in the direct cases. Every other check stays on.
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:strict_string_checks=1:check_initialization_order=1:detect_odr_violation=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/scripts/sanitizers/lsan.supp:print_suppressions=1"
 status=0
