@@ -67,6 +67,28 @@ def reasons(text):
     return found
 
 
+def split_flags(args):
+    """A compile command's include folders (as (flag, folder) pairs), its definitions
+    ({name: '=value' or ''}) and the rest of its arguments, in order."""
+    paths, defines, rest = [], {}, []
+    i = 0
+    while i < len(args):
+        a = args[i]
+        if a in ('-I', '-isystem', '-iquote') and i + 1 < len(args):
+            paths.append((a, args[i + 1]))
+            i += 2
+            continue
+        if a.startswith('-I'):
+            paths.append(('-I', a[2:]))
+        elif a.startswith('-D'):
+            name, eq, value = a[2:].partition('=')
+            defines[name] = eq + value
+        else:
+            rest.append(a)
+        i += 1
+    return paths, defines, rest
+
+
 def main(root, build, units, unity=None):
     db = json.load(open(os.path.join(build, 'compile_commands.json')))
     project = [e for e in db if e['file'].startswith(root + '/')]
@@ -107,8 +129,8 @@ def main(root, build, units, unity=None):
         batches.setdefault(unity_batch.get(os.path.normpath(e['file']), e['file']), []).append(e)
     chosen = []
     for key, members in sorted(batches.items()):
-        for j in range(0, len(members), 8):
-            part = members[j:j + 8]
+        for j in range(0, len(members), 16):  # CMakeLists.txt's CMAKE_UNITY_BUILD_BATCH_SIZE
+            part = members[j:j + 16]
             if len(part) == 1:
                 chosen.append(part[0])
                 continue
@@ -126,15 +148,41 @@ def main(root, build, units, unity=None):
         groups.setdefault(flags(e), []).append(header)
     if only is not None:
         groups = {k: m for k, m in groups.items() if any(h in only for h in m)}
-    for i, (key, members) in enumerate(sorted(groups.items())):
+    # The groups merged into as few units as their flags allow: a unit with the union of its
+    # groups' include folders and definitions parses the third-party headers once instead of once
+    # per group. Only the modules' and the app's headers merge: they share one namespace in one
+    # program, while each test program (and the fuzz and sanitizer helpers) may reuse a name
+    # another one has. A group that defines a macro differently from every unit so far starts a
+    # unit of its own.
+    def mergeable(members):
+        return not any(h.startswith(('tests/', 'fuzz/', 'scripts/', 'bench/')) for h in members)
+
+    merged = []
+    for key, members in sorted(groups.items()):
         e = first[key]
-        unit = os.path.join(os.path.abspath(units), 'headers_%02d.cpp' % i)
-        with open(unit, 'w') as f:
-            f.write(''.join('#include "%s"\n' % os.path.join(root, h) for h in sorted(members)))
-        chosen.append({'directory': e['directory'], 'file': unit,
-                       'command': ' '.join(unit if a == e['file'] else a for a in arguments(e))})
+        paths, defines, rest = split_flags(arguments(e))
+        for unit in merged if mergeable(members) else []:
+            if unit['mergeable'] and \
+                    all(unit['defines'].get(name, value) == value for name, value in defines.items()):
+                unit['paths'] += [p for p in paths if p not in unit['paths']]
+                unit['defines'].update(defines)
+                unit['headers'] += members
+                break
+        else:
+            merged.append({'entry': e, 'rest': rest, 'paths': list(paths), 'defines': dict(defines),
+                           'headers': list(members), 'mergeable': mergeable(members)})
+    for i, unit in enumerate(merged):
+        e = unit['entry']
+        path = os.path.join(os.path.abspath(units), 'headers_%02d.cpp' % i)
+        with open(path, 'w') as f:
+            f.write(''.join('#include "%s"\n' % os.path.join(root, h) for h in sorted(unit['headers'])))
+        flags = [a for pair in unit['paths'] for a in pair] + \
+                ['-D' + n + v for n, v in sorted(unit['defines'].items())]
+        rest = [path if a == e['file'] else a for a in unit['rest']]
+        chosen.append({'directory': e['directory'], 'file': path,
+                       'command': ' '.join(rest[:1] + flags + rest[1:])})
     json.dump(chosen, open(os.path.join(units, 'compile_commands.json'), 'w'), indent=1)
-    print(sources, len(groups), len(project))
+    print(sources, len(merged), len(project))
 
 
 if __name__ == '__main__':
