@@ -79,10 +79,8 @@ struct Outcome {
 // Moves the case's singularity 30 px along its own trajectory (from 0.5 mean
 // edge lengths off it in the case's direction, forward from a source and
 // backward into a sink) and checks every guarantee of a successful move.
-Outcome moveAlongTrajectory(const Case& c, const MoveOptions& options) {
+Outcome moveAlongTrajectory(const Case& c, const VectorField& field, const MoveOptions& options) {
   Outcome out;
-  const DesignedField d = buildDesignField(c.design);
-  const VectorField& field = d.field;
   const Mesh& m = field.mesh();
   const std::vector<Singularity> sb = findSingularities(field);
   const int which = test::nearestOfIndex(sb, 1, c.start);
@@ -169,10 +167,11 @@ TEST(MovementConleyClass, PlanarMovesAlongTheTrajectorySucceed) {
                  << c.start.transpose() << ", strength " << c.design.elements[0].strength
                  << ", rotation " << c.design.elements[0].rotation << ", scale "
                  << c.design.elements[0].scale.transpose() << ", direction " << c.direction);
-    const Outcome a = moveAlongTrajectory(c, MoveOptions{});
+    const DesignedField d = buildDesignField(c.design);  // both options move on the same field
+    const Outcome a = moveAlongTrajectory(c, d.field, MoveOptions{});
     ok += a.ok;
     exact += a.ok && a.exact_type;
-    const Outcome b = moveAlongTrajectory(c, strict);
+    const Outcome b = moveAlongTrajectory(c, d.field, strict);
     ok_strict += b.ok;
     // keep_type only ever refuses more.
     EXPECT_TRUE(a.ok || !b.ok);
