@@ -14,6 +14,7 @@
 
 #include "cli_common.hpp"
 #include "design_run.hpp"
+#include "vertex_colours.hpp"
 #include "vfd/core/field/sample_grid.hpp"
 #include "vfd/core/mesh/io/mesh_io.hpp"
 #include "vfd/core/utilities/atomic_file.hpp"
@@ -85,21 +86,6 @@ std::string lowerExtension(const fs::path& p) {
   std::string e = p.extension().string();
   std::transform(e.begin(), e.end(), e.begin(), [](unsigned char ch) { return std::tolower(ch); });
   return e;
-}
-
-/// One sample in [0, 1] of the given encoding -> an 8-bit sRGB value.
-std::uint8_t toByte(float v, Encoding e) {
-  double x = std::clamp(static_cast<double>(v), 0.0, 1.0);
-  if (e == Encoding::Linear) x = x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1 / 2.4) - 0.055;
-  return static_cast<std::uint8_t>(std::lround(x * 255));
-}
-
-/// Per-vertex colours (c channels each) as PLY bytes: grey is repeated, alpha dropped.
-std::vector<Rgb8> plyColours(const std::vector<float>& values, int c, Encoding e) {
-  std::vector<Rgb8> out(values.size() / c);
-  for (size_t v = 0; v < out.size(); ++v)
-    for (int k = 0; k < 3; ++k) out[v][k] = toByte(values[v * c + (c >= 3 ? k : 0)], e);
-  return out;
 }
 
 /// The search options both modes share, from the flags, checked before any
@@ -219,7 +205,7 @@ void runSurfaceTexsynth(const TexsynthArgs& a, const CommonOptions& common, Desi
   const Mesh& mesh = *result.mesh;
   const int c = result.channels;
   SavePlyOptions ply;
-  ply.colors = plyColours(result.colors, c, exemplar.encoding);
+  ply.colors = vertexColourBytes(result.colors, c, exemplar.encoding);
   ply.uv.resize(result.coords.size());
   for (size_t v = 0; v < result.coords.size(); ++v)
     ply.uv[v] = Vec2((result.coords[v].x + 0.5) / exemplar.width,
@@ -229,16 +215,13 @@ void runSurfaceTexsynth(const TexsynthArgs& a, const CommonOptions& common, Desi
     const Image carried =
         transferMap(maps[m], result.coords, mesh.numVertices(), 1, exemplar.width, exemplar.height);
     SavePlyOptions mp;
-    mp.colors = plyColours(carried.pixels, carried.channels, carried.encoding);
+    mp.colors = vertexColourBytes(carried.pixels, carried.channels, carried.encoding);
     mp.uv = ply.uv;
     savePly(map_outputs[m], mesh, mp);
   }
   if (!a.render.empty()) {
-    std::vector<Vec3> colours(ply.colors.size());
-    for (size_t v = 0; v < colours.size(); ++v)
-      colours[v] = Vec3(ply.colors[v][0], ply.colors[v][1], ply.colors[v][2]) / 255.0;
     po.threads = common.threads;
-    writeImage(a.render, vertexColorPicture(mesh, colours, po));
+    writeImage(a.render, vertexColorPicture(mesh, vertexColoursOf(ply.colors), po));
   }
   bar.finish();
   const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();

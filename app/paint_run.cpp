@@ -39,6 +39,28 @@ std::string referenceName(const ReferenceRules& rules) {
 
 }  // namespace
 
+StrokeGuide designStrokeGuide(const Design& design, const fs::path& design_file,
+                              const fs::path& photo, int W, int H, Direction direction,
+                              int threads) {
+  StrokeGuide guide;
+  guide.direction = direction;
+  const std::vector<fs::path> named = {design.resolvedPath(), photo};
+  const Design fitted =
+      withFile(design_file, named, [&] { return fitDesignToPhoto(design, W, H, photo); });
+  if (direction == Direction::Gradient) return guide;
+  if (fitted.edits.empty()) {
+    guide.field = withFile(design_file, named, [&] { return photoField(fitted, W, H, threads); });
+  } else {
+    // The design pipeline applies the edits (and analyses the result).
+    const DesignRun run = runDesign(fitted, design_file, {threads, {}});
+    SampleGridOptions so;
+    so.threads = threads;
+    guide.field = sampleFieldGrid(run.designed.field, W, H, so);
+  }
+  if (direction == Direction::Blend) guide.weight = elementWeight(fitted, W, H);
+  return guide;
+}
+
 PaintSummary runPaint(const PaintRequest& req) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
@@ -72,24 +94,8 @@ PaintSummary runPaint(const PaintRequest& req) {
 
   StrokeGuide guide;
   guide.direction = req.direction;
-  if (!req.design.empty()) {
-    const std::vector<fs::path> named = {design.resolvedPath(), req.photo};
-    const Design fitted =
-        withFile(req.design, named, [&] { return fitDesignToPhoto(design, W, H, req.photo); });
-    if (needDesign) {
-      if (fitted.edits.empty()) {
-        guide.field =
-            withFile(req.design, named, [&] { return photoField(fitted, W, H, req.threads); });
-      } else {
-        // The design pipeline applies the edits (and analyses the result).
-        const DesignRun run = runDesign(fitted, req.design, {req.threads, {}});
-        SampleGridOptions so;
-        so.threads = req.threads;
-        guide.field = sampleFieldGrid(run.designed.field, W, H, so);
-      }
-      if (req.direction == Direction::Blend) guide.weight = elementWeight(fitted, W, H);
-    }
-  }
+  if (!req.design.empty())
+    guide = designStrokeGuide(design, req.design, req.photo, W, H, req.direction, req.threads);
 
   PaintOptions options;
   options.style = req.style;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "vfd/core/document/design.hpp"
 #include "vfd/core/utilities/progress.hpp"
 #include "vfd/painterly/paint.hpp"
 #include "vfd/painterly/style.hpp"
@@ -41,6 +42,15 @@ struct PaintSummary {
   /// One line: "<photo> WxH, <style>, <direction>: N strokes in L layers, mean error E".
   std::string line;
 };
+
+/// The stroke guide `vfd paint` makes for `design` (read from `design_file`)
+/// on a W x H photo: the design fitted to the photo (fitDesignToPhoto), its
+/// field on the photo's pixels (edits applied through runDesign when it has
+/// any) and, for Blend, the element weights. Throws as runPaint does.
+painterly::StrokeGuide designStrokeGuide(const Design& design,
+                                         const std::filesystem::path& design_file,
+                                         const std::filesystem::path& photo, int W, int H,
+                                         painterly::Direction direction, int threads);
 
 /// Runs the request. All input checks (photo, design, domain/photo match,
 /// outputs) happen before painting, so a bad input leaves no output file.

@@ -17,6 +17,8 @@ add_library(vfd_studio STATIC
   src/mesh_view.cpp
   src/orbit_view.cpp
   src/plane_view.cpp
+  src/preview_jobs.cpp
+  src/preview_panes.cpp
   src/recent_files.cpp
   src/script.cpp
   src/session.cpp
@@ -25,6 +27,9 @@ add_library(vfd_studio STATIC
 target_include_directories(vfd_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # vfd_cli for runDesign: the studio analyses a document exactly as `vfd design` does.
 target_link_libraries(vfd_studio PUBLIC vfd_core vfd_images vfd_render vfd_cli Threads::Threads)
+# The previews run the apps as their commands do (app/paint_run, vfd_hatching, vfd_texsynth).
+target_link_libraries(vfd_studio PUBLIC vfd_paint_run vfd_hatching vfd_texsynth)
+target_compile_definitions(vfd_studio PRIVATE VFD_STUDIO_SAMPLES_ROOT="${CMAKE_SOURCE_DIR}")
 vfd_warnings(vfd_studio)
 
 find_package(glfw3 3.3 QUIET)
@@ -62,6 +67,7 @@ add_library(vfd_studio_gl STATIC
   gl/mesh_renderer.cpp
   gl/overlay.cpp
   gl/panels.cpp
+  gl/preview_window.cpp
   gl/studio_window.cpp
 )
 target_include_directories(vfd_studio_gl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

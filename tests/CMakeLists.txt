@@ -211,13 +211,15 @@ if(TARGET vfd_studio)
     studio/test_history.cpp
     studio/test_mesh_tools.cpp
     studio/test_orbit_view.cpp
+    studio/test_preview_jobs.cpp
     studio/test_recent_files.cpp
     studio/test_session.cpp
     studio/test_tools.cpp
   )
   target_link_libraries(vfd_studio_tests PRIVATE vfd_studio)
-  # cli_runner for its TempDir (the tests run no command).
-  target_compile_definitions(vfd_studio_tests PRIVATE VFD_CLI_PATH="")
+  # The previews are compared with the commands' outputs (test_preview_jobs).
+  target_compile_definitions(vfd_studio_tests PRIVATE VFD_CLI_PATH="$<TARGET_FILE:vfd>")
+  add_dependencies(vfd_studio_tests vfd)
 endif()
 if(TARGET vfd_cmd_studio)
   vfd_test_executable(vfd_studio_cli_tests

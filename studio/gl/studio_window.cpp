@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -20,6 +19,7 @@
 #include "gl/mesh_renderer.hpp"
 #include "gl/overlay.hpp"
 #include "gl/panels.hpp"
+#include "gl/preview_window.hpp"
 #include "vfd/core/utilities/errors.hpp"
 #include "vfd/images/image_io.hpp"
 #include "vfd/studio/mesh_view.hpp"
@@ -164,16 +164,6 @@ Vec2 domainSize(const Session& session, const Image& photo) {
   const Design& d = session.design();
   if (d.domain.kind == Domain::Kind::Image) return Vec2(photo.width, photo.height);
   return d.domain.size;
-}
-
-std::string screenshotName(const Session& session) {
-  const std::time_t now = std::time(nullptr);
-  char stamp[32];
-  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
-  const fs::path doc = session.file().path();
-  const fs::path folder = doc.empty() ? fs::current_path() : fs::absolute(doc).parent_path();
-  const std::string stem = doc.empty() ? std::string("untitled") : doc.stem().string();
-  return (folder / (stem + "-" + stamp + ".png")).string();
 }
 
 /// Mouse and keys on the view (when ImGui does not want them). The left
@@ -347,6 +337,8 @@ void runStudio(Session& session, const WindowOptions& options) {
   int overlay_selected = -2;
   OverlayOptions overlay_options;
   ViewInput input;
+  PreviewPanes previews;
+  PreviewWindows preview_windows;
   bool fitted = false;
   std::uint64_t shown_revision = 0;
   std::string title;
@@ -432,6 +424,8 @@ void runStudio(Session& session, const WindowOptions& options) {
     }
     ImGui::NewFrame();
     drawPanels(session, tools, ui);
+    preview_windows.draw(previews, session, mesh_domain ? &orbit : nullptr, static_cast<float>(w),
+                         ui.notice);
     const Vec2 view_origin(ui.panel_width, ui.menu_height);
     const Vec2 view_size(std::max(1.0, w - view_origin.x()),
                          std::max(1.0, h - view_origin.y() - ui.status_height));
@@ -452,7 +446,7 @@ void runStudio(Session& session, const WindowOptions& options) {
     else if (mesh_tools)
       tool_view = &*mesh_tools;
     if (frame == 1 && !options.script.is_null() && tool_view) {  // laid out: run the script
-      runScript(options.script, session, tools, *tool_view, options.script_folder);
+      runScript(options.script, session, tools, *tool_view, options.script_folder, &previews);
       session.waitIdle();
     }
     if (!mesh_domain)
@@ -501,7 +495,7 @@ void runStudio(Session& session, const WindowOptions& options) {
 
     if (ui.screenshot) {
       ui.screenshot = false;
-      const std::string name = screenshotName(session);
+      const std::string name = session.file().picturePath().string();
       try {
         writeImage(name, target.read());
         ui.notice = "screenshot: " + name;

@@ -50,7 +50,7 @@ ElementType typeOf(const std::string& name, std::size_t index) {
 }
 
 void runStep(const json& step, std::size_t index, Session& session, ToolController& tools,
-             const ToolView& view, const fs::path& folder) {
+             const ToolView& view, const fs::path& folder, PreviewPanes* previews) {
   if (!step.is_object() || step.size() < 1) bad(index, "a step is an object");
   const std::string key = step.begin().key();
   const json& value = step.begin().value();
@@ -89,6 +89,20 @@ void runStep(const json& step, std::size_t index, Session& session, ToolControll
   } else if (key == "save_as" && value.is_string()) {
     const fs::path p(value.get<std::string>());
     session.saveAs(p.is_absolute() ? p : folder / p);
+  } else if ((key == "preview" || key == "wait_preview") && value.is_string()) {
+    if (!previews) bad(index, "previews need the window");
+    PreviewKind kind{};
+    try {
+      kind = previewKindFromString(value.get<std::string>());
+      if (key == "preview" && step.contains("settings"))
+        previews->applySettings(kind, step["settings"]);
+    } catch (const InvalidInputError& e) {
+      bad(index, e.what());
+    }
+    if (key == "wait_preview")
+      previews->worker(kind).waitIdle();
+    else
+      previews->render(kind, session.snapshot().get());
   } else {
     bad(index, "unknown step \"" + key + "\"");
   }
@@ -106,8 +120,9 @@ json loadScript(const fs::path& file) {
 }
 
 void runScript(const json& steps, Session& session, ToolController& tools, const ToolView& view,
-               const fs::path& folder) {
-  for (std::size_t i = 0; i < steps.size(); ++i) runStep(steps[i], i, session, tools, view, folder);
+               const fs::path& folder, PreviewPanes* previews) {
+  for (std::size_t i = 0; i < steps.size(); ++i)
+    runStep(steps[i], i, session, tools, view, folder, previews);
 }
 
 }  // namespace vfd::studio

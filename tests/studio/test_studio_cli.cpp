@@ -232,6 +232,57 @@ TEST(StudioCli, MeshScreenshotShowsTheFlowOnTheSurfaceOnly) {
   EXPECT_GT(steps, 3 * still_steps);
 }
 
+// A preview pane opened through the action path (the script's preview step is
+// the Render button's call): the screenshot shows the pane with the hatching
+// `vfd hatch` makes for the same design and settings, at 1:1, to within 2/255
+// mean absolute difference (the texture is drawn at texel centres).
+TEST(StudioCli, APreviewPaneShowsTheCommandsPicture) {
+  VFD_REQUIRE_DISPLAY();
+  test::TempDir dir("studio_preview");
+  const fs::path design = test::studioDesign("cow_mesh.json");
+  auto r = runVfd({"hatch", "--design", design.string(), "-o", (dir / "cli.png").string(), "--size",
+                   "200x150", "--steps", "16", "--threads", "1", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  test::writeFile(dir / "preview.json",
+                  R"([{"wait": true},
+                      {"preview": "hatching", "settings": {"size": [200, 150], "steps": 16}},
+                      {"wait_preview": "hatching"}])");
+  r = runVfd({"studio", design.string(), "--script", (dir / "preview.json").string(),
+              "--screenshot", (dir / "s.png").string(), "--frames", "6", "--size", "1280x800",
+              "--no-flow", "--restore-autosave", "no"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Image shot = readImage(dir / "s.png"), cli = readImage(dir / "cli.png");
+  ASSERT_EQ(shot.width, 1280);
+  ASSERT_EQ(cli.width, 200);
+  // Where the picture is: the offset whose 64 sample pixels match best.
+  std::vector<std::pair<int, int>> samples;
+  for (int k = 0; k < 64; ++k) samples.emplace_back((k * 37) % 200, (k * 53) % 150);
+  const auto differenceAt = [&](int ox, int oy, const std::vector<std::pair<int, int>>& at) {
+    double d = 0;
+    for (const auto& [x, y] : at)
+      for (int c = 0; c < 3; ++c) d += std::abs(shot.at(ox + x, oy + y, c) - cli.at(x, y, c));
+    return d / (3.0 * at.size());
+  };
+  double best = 1e9;
+  int bx = -1, by = -1;
+  for (int oy = 0; oy + 150 <= shot.height; ++oy)
+    for (int ox = 640; ox + 200 <= shot.width; ++ox) {
+      const double d = differenceAt(ox, oy, samples);
+      if (d < best) {
+        best = d;
+        bx = ox;
+        by = oy;
+      }
+    }
+  std::vector<std::pair<int, int>> every;
+  for (int y = 0; y < 150; ++y)
+    for (int x = 0; x < 200; ++x) every.emplace_back(x, y);
+  ASSERT_GE(bx, 0);
+  EXPECT_LT(differenceAt(bx, by, every), 2.0 / 255) << "at " << bx << ", " << by;
+  // Not blank: the hatching has paper and graphite.
+  EXPECT_GT(spread(shot, bx, by, bx + 200, by + 150), 0.05);
+}
+
 TEST(StudioCli, WithoutADisplayItFailsWithOneLine) {
   test::TempDir dir("studio_nodisplay");
   test::ScopedEnv display("DISPLAY", std::nullopt);

@@ -21,6 +21,10 @@ class DocumentFile {
   void saved(std::filesystem::path path, std::string text);
   /// "plane.json* — vfd studio", "untitled — vfd studio".
   std::string windowTitle(const std::string& current_text) const;
+  /// A picture beside the document named after it and the local time:
+  /// "<folder>/<stem>[-<tag>]-YYYYmmdd-HHMMSS.png" (the working folder and
+  /// "untitled" for an untitled document). Screenshots and saved previews.
+  std::filesystem::path picturePath(const std::string& tag = {}) const;
 
  private:
   std::filesystem::path path_;

@@ -14,6 +14,8 @@
 //   field
 //   {"undo": true} | {"redo": true} | {"wait": true}   wait: for the analysis
 //   {"save": true} | {"save_as": "path"}   relative to the script's folder
+//   {"preview": "painterly|hatching|texsynth", "settings": {...}}   opens the pane and renders
+//   (PreviewPanes::render, applySettings); {"wait_preview": "hatching"} waits for its job
 // A step that fails (a refused edit) does not stop the script; its message is
 // the session's, as in the window.
 #include <filesystem>
@@ -21,6 +23,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "vfd/studio/preview_panes.hpp"
 #include "vfd/studio/session.hpp"
 #include "vfd/studio/tool_view.hpp"
 #include "vfd/studio/tools.hpp"
@@ -31,9 +34,11 @@ namespace vfd::studio {
 /// ("<file>: steps[3]: unknown step ...").
 nlohmann::json loadScript(const std::filesystem::path& file);
 
-/// Runs the steps. `folder` resolves relative save_as paths. Throws
+/// Runs the steps. `folder` resolves relative save_as paths; `previews` are
+/// the window's panes (preview steps are refused without them). Throws
 /// InvalidInputError for a malformed step, IoError when a save fails.
 void runScript(const nlohmann::json& steps, Session& session, ToolController& tools,
-               const ToolView& view, const std::filesystem::path& folder);
+               const ToolView& view, const std::filesystem::path& folder,
+               PreviewPanes* previews = nullptr);
 
 }  // namespace vfd::studio
