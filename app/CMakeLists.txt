@@ -12,7 +12,7 @@
 add_library(vfd_cli STATIC
   cli_common.cpp
   design_run.cpp
-  vertex_colours.cpp
+  colour_bytes.cpp
 )
 target_include_directories(vfd_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vfd_cli PUBLIC vfd_core vfd_images vfd_render CLI11::CLI11)

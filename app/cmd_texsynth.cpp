@@ -13,8 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
+#include "colour_bytes.hpp"
 #include "design_run.hpp"
-#include "vertex_colours.hpp"
 #include "vfd/core/field/sample_grid.hpp"
 #include "vfd/core/mesh/io/mesh_io.hpp"
 #include "vfd/core/utilities/atomic_file.hpp"

@@ -7,8 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "colour_bytes.hpp"
 #include "paint_run.hpp"
-#include "vertex_colours.hpp"
 #include "vfd/core/field/sample_grid.hpp"
 #include "vfd/core/utilities/errors.hpp"
 #include "vfd/hatching/hatching.hpp"

@@ -1,4 +1,4 @@
-#include "vertex_colours.hpp"
+#include "colour_bytes.hpp"
 
 #include <algorithm>
 #include <cmath>
