@@ -200,8 +200,8 @@ struct LayerContext {
   int g = 1;
   int ncx = 0, ncy = 0;  // cells (grid points) across and down
   const PaintStyle* style = nullptr;
-  detail::ReferencePixels ref;
-  const float* canvas = nullptr;  // before the layer
+  detail::RgbPixels ref;
+  detail::RgbPixels canvas;  // before the layer
   const std::uint8_t* flags = nullptr;
   const DirectionSampler* dir = nullptr;
   std::uint64_t seed = 0;
@@ -303,9 +303,10 @@ void strokeOfPaperCell(const LayerContext& L, int cx, int cy, ChunkStrokes& out)
         }
         e = bareError;
       } else {
-        float r[3];
+        float r[3], c[3];
         L.ref.load(row + x, r);
-        e = dist3(r, L.canvas + 3 * (row + x));
+        L.canvas.load(row + x, c);
+        e = dist3(r, c);
       }
       sum += e;
       if (e > best) best = e, bx = x, by = y;
@@ -452,7 +453,6 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
     result.image.pixels =
         largeZeroVector<float>(N * outC, [](int n, auto&& body) { parallelFor(n, body); });
   float* const srcData = result.image.pixels.data();
-  LargeArray<float> canvas(3 * N);
   LargeArray<std::uint8_t> flags(N);
   // The photo as the painting reads it, rows found outside 0..255 (none for
   // an 8- or 16-bit file), set below.
@@ -472,12 +472,10 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
     for (int x = 0; x < W; ++x) {
       const float* s = photoData + (row + x) * C;  // is d when converted in place
       float* d = srcData + 3 * (row + x);
-      float* c = canvas.data() + 3 * (row + x);
       for (int k = 0; k < 3; ++k) {
         d[k] = 255.0f * (C >= 3 ? s[k] : s[0]);
         if (eightBitPhoto) d[k] = static_cast<float>(static_cast<int>(d[k] + 0.5f));  // >= 0
         outOfRange |= !(d[k] >= 0.0f && d[k] <= 255.0f);
-        c[k] = 255.0f * canvasColor[k];
       }
       flags[row + x] = 0;
       if (textured) relief[row + x] = 0.0f;
@@ -491,8 +489,40 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
       std::none_of(rowOutOfRange.begin(), rowOutOfRange.end(), [](std::uint8_t o) { return o; });
   LargeArray<float> refData(byteReference ? 0 : 3 * N);
   LargeArray<std::uint8_t> refBytes(byteReference ? 3 * N : 0);
+  // The canvas: with the author's 8-bit colour every painted value is an
+  // 8-bit integer, kept as bytes (without paint texture, whose lighting works
+  // on floats). A bare pixel's colour is the canvas colour itself (it is never
+  // blended: a bare pixel takes a stroke's colour), read as `bare` below.
+  const bool byteCanvas = rules.color && !textured;
+  const float bare[3] = {255.0f * canvasColor[0], 255.0f * canvasColor[1], 255.0f * canvasColor[2]};
+  LargeArray<float> canvas(byteCanvas ? 0 : 3 * N);
+  LargeArray<std::uint8_t> canvasBytes(byteCanvas ? 3 * N : 0);
+  parallelFor(H, [&](int y) {
+    const size_t row = static_cast<size_t>(y) * W;
+    if (byteCanvas) {
+      std::fill(canvasBytes.data() + 3 * row, canvasBytes.data() + 3 * (row + W), 0);
+      return;
+    }
+    for (int x = 0; x < W; ++x)
+      for (int k = 0; k < 3; ++k) canvas[3 * (row + x) + k] = bare[k];
+  });
+  detail::RgbPixels canvasPixels;
+  if (byteCanvas)
+    canvasPixels.bytes = canvasBytes.data();
+  else
+    canvasPixels.floats = canvas.data();
+  // Pixel i of the canvas.
+  const auto canvasAt = [&](size_t i, float out[3]) {
+    if (byteCanvas && !(flags[i] & detail::kTouched)) {
+      for (int k = 0; k < 3; ++k) out[k] = bare[k];
+      return;
+    }
+    canvasPixels.load(i, out);
+  };
   const cv::Mat src(H, W, CV_32FC3, srcData);
-  const CanvasView view{canvas.data(), flags.data(), W, H, textured ? relief.data() : nullptr};
+  CanvasView view{byteCanvas ? nullptr : canvas.data(), flags.data(), W, H,
+                  textured ? relief.data() : nullptr};
+  view.rgb8 = byteCanvas ? canvasBytes.data() : nullptr;
   // Stroke storage, per chunk of cells, reused from layer to layer.
   std::vector<ChunkStrokes> chunks(kChunks);
   // The author brush's stamp tables of the layer's strokes (all chunks).
@@ -539,7 +569,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
       } else
         ref = src;
     }
-    detail::ReferencePixels refPixels;
+    detail::RgbPixels refPixels;
     if (byteReference)
       refPixels.bytes = refBytes.data();
     else
@@ -569,7 +599,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
     L.ncy = (H + L.g - 1) / L.g;
     L.style = &style;
     L.ref = refPixels;
-    L.canvas = canvas.data();
+    L.canvas = canvasPixels;
     L.flags = flags.data();
     L.dir = &dir;
     L.seed = options.seed;
@@ -580,7 +610,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
     L.trace.radius = R;
     L.trace.style = &style;
     L.trace.ref = refPixels;
-    L.trace.canvas = canvas.data();
+    L.trace.canvas = canvasPixels;
     L.trace.flags = flags.data();
     L.trace.dir = &dir;
     L.trace.author_filter = rules.filter;
@@ -899,7 +929,9 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
         const float* s = src.ptr<float>(y);
         const size_t row = static_cast<size_t>(y) * W;
         for (int x = 0; x < W; ++x) {
-          e += dist3(s + 3 * x, canvas.data() + 3 * (row + x));
+          float c[3];
+          canvasAt(row + x, c);
+          e += dist3(s + 3 * x, c);
           u += !(flags[row + x] & detail::kCovered);
         }
       }
@@ -947,7 +979,9 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
     for (int x = 0; x < W; ++x) {
       const size_t i = row + x;
       float* d = srcData + i * outC;
-      for (int k = 0; k < 3; ++k) d[k] = std::clamp(canvas[3 * i + k] / 255.0f, 0.0f, 1.0f);
+      float c[3];
+      canvasAt(i, c);
+      for (int k = 0; k < 3; ++k) d[k] = std::clamp(c[k] / 255.0f, 0.0f, 1.0f);
       if (hasAlpha) d[3] = photoData[i * C + C - 1];  // (never in place)
     }
   });

@@ -46,13 +46,32 @@ struct PixelBox {
 /// (empty ranges when it touches none).
 PixelBox strokeBox(const RasterStroke& s, const Segment* segs, int width, int height);
 
-/// The canvas being painted: RGB floats on the 0-255 scale and flags.
+/// Read access to an interleaved RGB image on the 0-255 scale: floats, or
+/// bytes where every value is an 8-bit integer (a quarter of the memory).
+struct RgbPixels {
+  const float* floats = nullptr;
+  const std::uint8_t* bytes = nullptr;
+  /// The three samples of pixel i.
+  void load(size_t i, float out[3]) const {
+    if (bytes) {
+      for (int k = 0; k < 3; ++k) out[k] = bytes[3 * i + k];
+    } else {
+      for (int k = 0; k < 3; ++k) out[k] = floats[3 * i + k];
+    }
+  }
+};
+
+/// The canvas being painted: RGB on the 0-255 scale and flags. The colour is
+/// `rgb` (floats) or, with the author's 8-bit colour, `rgb8` (bytes; rgb is
+/// null then): the sequence and z-buffer compositors write either, the
+/// front-to-back BlockCompositor floats only.
 struct CanvasView {
   float* rgb = nullptr;
   std::uint8_t* flags = nullptr;
   int width = 0, height = 0;
   /// The paint's height field (one value per pixel), or null without texture.
   float* relief = nullptr;
+  std::uint8_t* rgb8 = nullptr;
 };
 
 struct StrokeHeight;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "stroke_height.hpp"
 
@@ -56,11 +57,11 @@ void roundRow(const SequenceStroke& s, float r, int y, int c0, int c1, int width
   }
 }
 
-}  // namespace
-
-void compositeBand(const CanvasView& canvas, std::int32_t* zbuffer, int y0, int y1,
-                   const SequenceStroke* strokes, const int* order, int count,
-                   const StampMask& mask, const SequenceOptions& o) {
+/// compositeBand on the canvas colour `rgb` (canvas.rgb or canvas.rgb8).
+template <class P>
+void compositeBandPixels(P* rgb, const CanvasView& canvas, std::int32_t* zbuffer, int y0, int y1,
+                         const SequenceStroke* strokes, const int* order, int count,
+                         const StampMask& mask, const SequenceOptions& o) {
   const int W = canvas.width;
   const int R = mask.radius();
   const int keyLimit = R * R;  // keys >= R^2 have mask 0 (squared distance > R^2)
@@ -81,7 +82,7 @@ void compositeBand(const CanvasView& canvas, std::int32_t* zbuffer, int y0, int 
       for (const auto& [xa, xb] : scratch.intervals) {
         for (int x = xa; x <= xb; ++x) {
           const size_t i = row + x;
-          float* px = canvas.rgb + 3 * i;
+          P* px = rgb + 3 * i;
           std::uint8_t& fl = canvas.flags[i];
           double a;
           if (o.stamped) {
@@ -91,7 +92,7 @@ void compositeBand(const CanvasView& canvas, std::int32_t* zbuffer, int y0, int 
             }
             // A bare pixel takes the colour whatever the mask is (8 bits).
             if (o.eight_bit && !(fl & kTouched)) {
-              px[0] = s.color[0], px[1] = s.color[1], px[2] = s.color[2];
+              for (int ch = 0; ch < 3; ++ch) px[ch] = static_cast<P>(s.color[ch]);
               if (canvas.relief && s.height) canvas.relief[i] = s.height->at(x, y);
               fl |= kTouched | kCovered;
               continue;
@@ -111,7 +112,7 @@ void compositeBand(const CanvasView& canvas, std::int32_t* zbuffer, int y0, int 
           float* relief = canvas.relief && s.height ? canvas.relief + i : nullptr;
           if (o.eight_bit) {
             if (!(fl & kTouched)) {
-              px[0] = s.color[0], px[1] = s.color[1], px[2] = s.color[2];
+              for (int ch = 0; ch < 3; ++ch) px[ch] = static_cast<P>(s.color[ch]);
               if (relief) *relief = s.height->at(x, y);
               fl |= kTouched | kCovered;
               continue;
@@ -119,9 +120,9 @@ void compositeBand(const CanvasView& canvas, std::int32_t* zbuffer, int y0, int 
             if (a <= 0) continue;
             const double b = 1 - a;
             for (int ch = 0; ch < 3; ++ch)
-              px[ch] = static_cast<float>(
+              px[ch] = static_cast<P>(
                   static_cast<int>(a * c[ch] + b * static_cast<double>(px[ch])));  // >= 0: floor
-          } else {
+          } else if constexpr (std::is_same_v<P, float>) {  // bytes hold 8-bit colour only
             if (a <= 0) continue;
             const float af = static_cast<float>(a);
             for (int ch = 0; ch < 3; ++ch) px[ch] = af * s.color[ch] + (1 - af) * px[ch];
@@ -140,6 +141,17 @@ void compositeBand(const CanvasView& canvas, std::int32_t* zbuffer, int y0, int 
           std::fill(scratch.cover.begin() + xa, scratch.cover.begin() + xb + 1, 0.0f);
     }
   }
+}
+
+}  // namespace
+
+void compositeBand(const CanvasView& canvas, std::int32_t* zbuffer, int y0, int y1,
+                   const SequenceStroke* strokes, const int* order, int count,
+                   const StampMask& mask, const SequenceOptions& o) {
+  if (canvas.rgb8)
+    compositeBandPixels(canvas.rgb8, canvas, zbuffer, y0, y1, strokes, order, count, mask, o);
+  else
+    compositeBandPixels(canvas.rgb, canvas, zbuffer, y0, y1, strokes, order, count, mask, o);
 }
 
 }  // namespace vfd::painterly::detail

@@ -40,7 +40,7 @@ void AuthorGradient::resize(int width, int height) {
   lum_.resize(static_cast<size_t>(width) * height);
 }
 
-void AuthorGradient::fill(const ReferencePixels& ref, int y0, int y1) {
+void AuthorGradient::fill(const RgbPixels& ref, int y0, int y1) {
   for (size_t i = static_cast<size_t>(y0) * width_; i < static_cast<size_t>(y1) * width_; ++i) {
     float c[3];
     ref.load(i, c);
@@ -161,9 +161,10 @@ double authorError(const TraceInput& in, size_t i) {
     return e < 0 ? kAuthorBareError : std::sqrt(static_cast<double>(e));
   }
   if (!(in.flags[i] & kTouched)) return kAuthorBareError;
-  float r[3];
+  float r[3], c[3];
   in.ref.load(i, r);
-  return dist3d(r, in.canvas + 3 * i);
+  in.canvas.load(i, c);
+  return dist3d(r, c);
 }
 
 void authorErrors(const TraceInput& in, size_t begin, size_t end, std::int32_t* error) {
@@ -172,9 +173,9 @@ void authorErrors(const TraceInput& in, size_t begin, size_t end, std::int32_t* 
       error[i] = -1;
       continue;
     }
-    float r[3];
+    float r[3], c[3];
     in.ref.load(i, r);
-    const float* c = in.canvas + 3 * i;
+    in.canvas.load(i, c);
     const int d0 = static_cast<int>(r[0] - c[0]), d1 = static_cast<int>(r[1] - c[1]),
               d2 = static_cast<int>(r[2] - c[2]);
     error[i] = d0 * d0 + d1 * d1 + d2 * d2;
@@ -192,9 +193,10 @@ void tracePaper(const TraceInput& in, int x0, int y0, const std::array<float, 3>
     const int px = static_cast<int>(p.x()), py = static_cast<int>(p.y());
     const size_t pi = static_cast<size_t>(py) * in.width + px;
     if (i > st.min_length && (in.flags[pi] & kTouched)) {
-      float r[3];
+      float r[3], c[3];
       in.ref.load(pi, r);
-      if (dist3(r, in.canvas + 3 * pi) < dist3(r, color.data())) break;
+      in.canvas.load(pi, c);
+      if (dist3(r, c) < dist3(r, color.data())) break;
     }
     Vec2f d = Vec2f::Zero();
     if (!(*in.dir)(p, d)) break;

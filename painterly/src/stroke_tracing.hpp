@@ -17,22 +17,6 @@
 
 namespace vfd::painterly::detail {
 
-/// A layer's reference image, interleaved RGB on the 0-255 scale: floats, or
-/// bytes where every value is an 8-bit integer (the author's blur), a quarter
-/// of the memory (at 4K 75 MB less to fault in).
-struct ReferencePixels {
-  const float* floats = nullptr;
-  const std::uint8_t* bytes = nullptr;
-  /// The three samples of pixel i.
-  void load(size_t i, float out[3]) const {
-    if (bytes) {
-      for (int k = 0; k < 3; ++k) out[k] = bytes[3 * i + k];
-    } else {
-      for (int k = 0; k < 3; ++k) out[k] = floats[3 * i + k];
-    }
-  }
-};
-
 /// The author's gradient: Sobel of the integer luminance (30r + 59g + 11b)/100
 /// of the reference, zero outside the image.
 class AuthorGradient {
@@ -40,7 +24,7 @@ class AuthorGradient {
   /// `ref`: the reference (samples truncated to integers). Sizes the
   /// luminance; then fill(ref, y0, y1) computes rows [y0, y1) (in parallel).
   void resize(int width, int height);
-  void fill(const ReferencePixels& ref, int y0, int y1);
+  void fill(const RgbPixels& ref, int y0, int y1);
   /// The Sobel sums at pixel (x, y) (integers).
   Eigen::Vector2d at(int x, int y) const;
 
@@ -82,8 +66,8 @@ struct TraceInput {
   int width = 0, height = 0;
   float radius = 0;  // brush radius R
   const PaintStyle* style = nullptr;
-  ReferencePixels ref;
-  const float* canvas = nullptr;  // before the layer
+  RgbPixels ref;     // the layer's reference
+  RgbPixels canvas;  // before the layer
   const std::uint8_t* flags = nullptr;
   const DirectionSampler* dir = nullptr;
   bool author_filter = false;

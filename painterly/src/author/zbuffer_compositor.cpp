@@ -239,6 +239,14 @@ void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
 }
 
 void ZBufferCompositor::finish() {
+  if (canvas_.rgb8)
+    finishPixels(canvas_.rgb8);
+  else
+    finishPixels(canvas_.rgb);
+}
+
+template <class P>
+void ZBufferCompositor::finishPixels(P* rgb) {
   const State& z = z_;
   const int R = mask_.radius();
   const int keyLimit = R * R;
@@ -248,7 +256,7 @@ void ZBufferCompositor::finish() {
       int f = z.head[off + bx];
       if (f < 0) continue;
       const size_t i = static_cast<size_t>(y) * canvas_.width + x0_ + bx;
-      float* px = canvas_.rgb + 3 * i;
+      P* px = rgb + 3 * i;
       std::uint8_t& fl = canvas_.flags[i];
       float* relief = canvas_.relief ? canvas_.relief + i : nullptr;
       const int x = x0_ + bx;
@@ -257,7 +265,7 @@ void ZBufferCompositor::finish() {
         const Found& r = z.found[f];
         const float h = relief && r.height ? r.height->at(x, y) : 0.0f;
         if (!(fl & kTouched)) {
-          px[0] = r.color[0], px[1] = r.color[1], px[2] = r.color[2];
+          for (int ch = 0; ch < 3; ++ch) px[ch] = static_cast<P>(r.color[ch]);
           if (relief) *relief = h;
           fl |= kTouched | kCovered;
           continue;
@@ -265,14 +273,14 @@ void ZBufferCompositor::finish() {
         const double a = r.key == kFull ? 1.0 : r.key < keyLimit ? mask_.value(r.key) : 0.0;
         if (a <= 0) continue;
         if (a >= 1) {
-          px[0] = r.color[0], px[1] = r.color[1], px[2] = r.color[2];
+          for (int ch = 0; ch < 3; ++ch) px[ch] = static_cast<P>(r.color[ch]);
           if (relief) *relief = h;
           fl |= kCovered;
           continue;
         }
         const double b = 1 - a;
         for (int ch = 0; ch < 3; ++ch)
-          px[ch] = static_cast<float>(
+          px[ch] = static_cast<P>(
               static_cast<int>(a * r.color[ch] + b * static_cast<double>(px[ch])));  // >= 0: floor
         if (relief) *relief = static_cast<float>(a) * h + static_cast<float>(b) * *relief;
       }

@@ -44,6 +44,9 @@ class ZBufferCompositor {
   struct State;  // per thread, reused from block to block
   static State& threadState();
   bool tilesFinal(int xa, int xb, int ya, int yb) const;
+  /// finish() on the canvas colour `rgb` (canvas_.rgb or canvas_.rgb8).
+  template <class P>
+  void finishPixels(P* rgb);
   CanvasView canvas_;
   const StampMask& mask_;
   State& z_;
