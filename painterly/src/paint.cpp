@@ -683,18 +683,22 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
       chunkStart[c + 1] = chunkStart[c] + static_cast<int>(chunks[c].strokes.size());
       pointTotal += chunks[c].points.size();
     }
-    strokes.resize(chunkStart[kChunks]);
-    parallelFor(kChunks, [&](int c) {
-      const ChunkStrokes& r = chunks[c];
-      for (size_t i = 0; i < r.strokes.size(); ++i) {
-        const int pb = r.point_begin[i];
-        const int pe =
-            i + 1 < r.strokes.size() ? r.point_begin[i + 1] : static_cast<int>(r.points.size());
-        strokes[chunkStart[c] + i] = {r.strokes[i], r.segments.data(), r.points.data() + pb,
-                                      pe - pb};
-      }
-    });
-    const int nStrokes = static_cast<int>(strokes.size());
+    // The sequence and z-buffer compositors read their own copies (below):
+    // these are kept only for the texture and the recorded strokes there.
+    const bool strokeRefs = !sequenceCompositing || textured || options.record_strokes;
+    strokes.resize(strokeRefs ? chunkStart[kChunks] : 0);
+    if (strokeRefs)
+      parallelFor(kChunks, [&](int c) {
+        const ChunkStrokes& r = chunks[c];
+        for (size_t i = 0; i < r.strokes.size(); ++i) {
+          const int pb = r.point_begin[i];
+          const int pe =
+              i + 1 < r.strokes.size() ? r.point_begin[i + 1] : static_cast<int>(r.points.size());
+          strokes[chunkStart[c] + i] = {r.strokes[i], r.segments.data(), r.points.data() + pb,
+                                        pe - pb};
+        }
+      });
+    const int nStrokes = chunkStart[kChunks];
     if (textured) {
       // The height each stroke deposits: its texture along its control points
       // (the author's mask is centred half a pixel right of and below them).
@@ -789,6 +793,10 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
       parallelFor(kBinSlices, [&](int c) {
         const auto [k0, k1] = slice(c);
         for (int k = k0; k < k1; ++k) {
+          if (zbufferCompositing) {
+            paintBoxes[k] = sequence[binOrder[k]].box;
+            continue;
+          }
           const RasterStroke& s = strokes[binOrder[k]].stroke;
           paintBoxes[k] = {s.row_begin, s.row_end, s.col_begin, s.col_end};
         }
