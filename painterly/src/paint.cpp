@@ -526,7 +526,8 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
   // Stroke storage, per chunk of cells, reused from layer to layer.
   std::vector<ChunkStrokes> chunks(kChunks);
   // The author brush's stamp tables of the layer's strokes (all chunks).
-  detail::SlabArena<detail::StampRow> stampRowTables;
+  detail::SlabArena<detail::StampRow16> stampRowTables;
+  detail::SlabArena<detail::StampRow> wideStampRowTables;  // strokes too wide for 16 bits
   detail::SlabArena<std::int32_t> stampRunStarts;
   detail::SlabArena<detail::StampRun> stampRuns;
   LuminanceGradient luminanceGradient;    // Gradient and Blend, the paper's rule
@@ -632,15 +633,17 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
     const int units = columnMajor ? ncx : ncy;
     const int nChunks = rules.filter && style.curvature < 1 ? 1 : kChunks;
     stampRowTables.clear();
+    wideStampRowTables.clear();
     stampRunStarts.clear();
     stampRuns.clear();
     parallelFor(nChunks, [&](int c) {
       ChunkStrokes& r = chunks[c];
       r.clear();
-      detail::SlabArena<detail::StampRow>::Writer rowWriter(stampRowTables);
+      detail::SlabArena<detail::StampRow16>::Writer rowWriter(stampRowTables);
+      detail::SlabArena<detail::StampRow>::Writer wideRowWriter(wideStampRowTables);
       detail::SlabArena<std::int32_t>::Writer firstWriter(stampRunStarts);
       detail::SlabArena<detail::StampRun>::Writer runWriter(stampRuns);
-      r.stamp_writers = {&rowWriter, &firstWriter, &runWriter};
+      r.stamp_writers = {&rowWriter, &wideRowWriter, &firstWriter, &runWriter};
       const int u0 = static_cast<int>(static_cast<long long>(c) * units / nChunks);
       const int u1 = static_cast<int>(static_cast<long long>(c + 1) * units / nChunks);
       for (int u = u0; u < u1; ++u) {
@@ -853,7 +856,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
               __builtin_prefetch(ahead);
               __builtin_prefetch(ahead + sizeof(detail::SequenceStroke) - 1);
             }
-            if (k >= kPrefetch) __builtin_prefetch(sequence[bin[k - kPrefetch]].stamps.row);
+            if (k >= kPrefetch) __builtin_prefetch(sequence[bin[k - kPrefetch]].stamps.table());
             block.add(sequence[bin[k]], bin[k]);
           }
           block.finish();

@@ -7,7 +7,8 @@
 #include <random>
 #include <vector>
 
-#include "raster.hpp"  // internal (vfd_painterly_internal)
+#include "author/stamp_brush.hpp"  // internal (vfd_painterly_internal)
+#include "raster.hpp"              // internal
 
 using namespace vfd::painterly::detail;
 using V = Eigen::Vector2f;
@@ -102,5 +103,68 @@ TEST(Raster, BlockSplitDoesNotChangeTheBytes) {
       EXPECT_EQ(split.rgb, whole.rgb) << alpha << " " << rows << "x" << cols;
       EXPECT_EQ(split.flags, whole.flags) << alpha << " " << rows << "x" << cols;
     }
+  }
+}
+
+// The author brush's stamp rows are kept as 16-bit offsets from the stroke's
+// smallest stamp column; a stroke wider than that keeps 32-bit rows. Either
+// way a row reads back as the hull of its stamps, a row of several runs keeps
+// its runs, and the keys and claims come from them.
+TEST(Raster, StampRowsOfNarrowAndWideStrokes) {
+  for (const int width : {200, StampRow16::kMaxOffset, StampRow16::kMaxOffset + 1, 70000}) {
+    const int x0 = 5, x1 = x0 + width, R = 2;
+    std::vector<Stamp> stamps;
+    for (int x = x0; x <= x1; ++x) stamps.push_back({x, 10});  // row 10: one run
+    stamps.push_back({7, 12});                                 // row 12: two runs, 7..8 and x1
+    stamps.push_back({8, 12});
+    stamps.push_back({x1, 12});
+    SlabArena<StampRow16> rows16;
+    SlabArena<StampRow> rows32;
+    SlabArena<std::int32_t> firsts;
+    SlabArena<StampRun> runs;
+    SlabArena<StampRow16>::Writer w16(rows16);
+    SlabArena<StampRow>::Writer w32(rows32);
+    SlabArena<std::int32_t>::Writer wf(firsts);
+    SlabArena<StampRun>::Writer wr(runs);
+    StampScratch scratch;
+    const StampStrokeView v = buildStampRows(stamps, scratch, R, {&w16, &w32, &wf, &wr});
+    SCOPED_TRACE(width);
+    EXPECT_EQ(v.row16 != nullptr, width <= StampRow16::kMaxOffset);
+    EXPECT_EQ(v.row != nullptr, width > StampRow16::kMaxOffset);
+    EXPECT_EQ(v.rows.y_min, 10);
+    EXPECT_EQ(v.rows.y_max, 12);
+    EXPECT_EQ(v.rows.x_min, x0);
+    EXPECT_EQ(v.rows.x_max, x1);
+    EXPECT_FALSE(v.rows.simple);  // row 12's runs are more than 2R apart
+    EXPECT_EQ(v.at(0).x0, x0);
+    EXPECT_EQ(v.at(0).x1, x1);
+    EXPECT_EQ(v.at(1).x0, StampRow::kEmptyX0);  // row 11 has no stamps
+    EXPECT_EQ(v.at(1).x1, StampRow::kEmptyX1);
+    EXPECT_EQ(v.at(2).x0, 7);
+    EXPECT_EQ(v.at(2).x1, x1);
+    EXPECT_EQ(v.keptRuns(0), 0);
+    ASSERT_EQ(v.keptRuns(2), 2);
+    EXPECT_EQ(v.runs[v.first[2]].x0, 7);
+    EXPECT_EQ(v.runs[v.first[2]].x1, 8);
+    EXPECT_EQ(v.runs[v.first[2] + 1].x0, x1);
+    // Keys: a = x - clamp(x, run), b = y - row, K = a(a - 1) + b(b - 1).
+    const int limit = R * R;
+    EXPECT_EQ(smallestKey(v, R, x0 + width / 2, 10, limit, -1), 0);
+    EXPECT_EQ(smallestKey(v, R, x1 + 1, 11, limit, -1), 0);          // a = 1, b = 1
+    EXPECT_EQ(smallestKey(v, R, x1 + 2, 10, limit, -1), limit + 1);  // a = 2: outside
+    // (20, 12): row 12's runs are 12 columns off, row 10 is 2 rows off (b in [1 - R, R - 1]).
+    EXPECT_EQ(smallestKey(v, R, 20, 12, limit, -1), limit + 1);
+    // Row 12's claim: the squares (columns x - R .. x + R - 1) of the stamp
+    // rows that reach it (rows q with 12 - q in [-R, R - 1]: row 12 only).
+    std::vector<std::pair<int, int>> claim, work;
+    claimIntervals(v, R, 12, 0, x1 + 10, claim, work);
+    ASSERT_EQ(claim.size(), 2u);
+    EXPECT_EQ(claim[0], std::make_pair(7 - R, 8 + R - 1));
+    EXPECT_EQ(claim[1], std::make_pair(x1 - R, x1 + R - 1));
+    // Row 11's: rows 10 and 12, merged into one interval.
+    claim.clear();
+    claimIntervals(v, R, 11, 0, x1 + 10, claim, work);
+    ASSERT_EQ(claim.size(), 1u);
+    EXPECT_EQ(claim[0], std::make_pair(x0 - R, x1 + R - 1));
   }
 }

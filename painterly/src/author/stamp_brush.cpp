@@ -89,7 +89,12 @@ StampStrokeView buildStampRows(std::vector<Stamp>& stamps, StampScratch& scratch
   StampRows& r = view.rows;
   if (stamps.empty()) return view;  // no rows: y_max < y_min
   r.y_min = r.y_max = stamps.front().y;
-  for (const Stamp& s : stamps) r.y_min = std::min(r.y_min, s.y), r.y_max = std::max(r.y_max, s.y);
+  r.x_min = r.x_max = stamps.front().x;
+  for (const Stamp& s : stamps) {
+    r.y_min = std::min(r.y_min, s.y), r.y_max = std::max(r.y_max, s.y);
+    r.x_min = std::min(r.x_min, s.x), r.x_max = std::max(r.x_max, s.x);
+  }
+  const bool narrow = static_cast<long long>(r.x_max) - r.x_min <= StampRow16::kMaxOffset;
   // Counting sort by row (rows span a few radii), then by column within a row
   // (a path's stamps come nearly sorted there).
   const int rows = r.y_max - r.y_min + 1;
@@ -104,14 +109,21 @@ StampStrokeView buildStampRows(std::vector<Stamp>& stamps, StampScratch& scratch
     cursor.assign(start.begin(), start.end());
     for (const Stamp& s : stamps) sorted[cursor[s.y - r.y_min]++] = s;
   }
-  StampRow* table = out.rows->take(static_cast<size_t>(rows));
+  StampRow16* table16 = narrow ? out.rows16->take(static_cast<size_t>(rows)) : nullptr;
+  StampRow* table = narrow ? nullptr : out.rows->take(static_cast<size_t>(rows));
+  view.row16 = table16;
   view.row = table;
+  const auto setRow = [&](int i, int x0, int x1) {
+    if (narrow)
+      table16[i] = {static_cast<std::uint16_t>(x0 - r.x_min),
+                    static_cast<std::uint16_t>(x1 - r.x_min)};
+    else
+      table[i] = {x0, x1};
+  };
   std::vector<StampRun>& runs = scratch.runs;
   std::vector<std::int32_t>& first = scratch.first;
   runs.clear();
   first.resize(static_cast<size_t>(rows) + 1);
-  r.x_min = stamps.front().x;
-  r.x_max = stamps.front().x;
   r.simple = true;
   int prevX0 = 0, prevX1 = 0;
   bool havePrev = false;
@@ -126,8 +138,13 @@ StampStrokeView buildStampRows(std::vector<Stamp>& stamps, StampScratch& scratch
       a[k] = v;
     }
     first[i] = static_cast<std::int32_t>(runs.size());
-    table[i] = {StampRow::kEmptyX0, StampRow::kEmptyX1};
-    if (n == 0) continue;
+    if (n == 0) {
+      if (narrow)
+        table16[i] = StampRow16{};
+      else
+        table[i] = StampRow{};
+      continue;
+    }
     // The row's runs; only a row of two or more keeps them (one run is the hull).
     const size_t rowRuns = runs.size();
     int x0 = a[0].x, x1 = a[0].x;
@@ -143,9 +160,7 @@ StampStrokeView buildStampRows(std::vector<Stamp>& stamps, StampScratch& scratch
       x1 = e;
       j = k;
     }
-    table[i] = {x0, x1};
-    r.x_min = std::min(r.x_min, x0);
-    r.x_max = std::max(r.x_max, x1);
+    setRow(i, x0, x1);
     // Consecutive rows' squares must meet too.
     if (havePrev && (x0 > prevX1 + 2 * radius || prevX0 > x1 + 2 * radius)) r.simple = false;
     prevX0 = x0, prevX1 = x1, havePrev = true;
@@ -192,7 +207,7 @@ void claimIntervals(const StampStrokeView& s, int radius, int y, int c0, int c1,
   if (s.rows.simple) {
     int lo = std::numeric_limits<int>::max(), hi = std::numeric_limits<int>::min();
     for (int q = r0; q <= r1; ++q) {
-      const StampRow& h = s.row[q - s.rows.y_min];
+      const StampRow h = s.at(q - s.rows.y_min);
       if (h.x0 <= h.x1) lo = std::min(lo, h.x0), hi = std::max(hi, h.x1);
     }
     if (lo > hi) return;
@@ -207,7 +222,7 @@ void claimIntervals(const StampStrokeView& s, int radius, int y, int c0, int c1,
     if (a <= b) scratch.emplace_back(a, b);
   };
   for (int q = r0; q <= r1; ++q) {
-    const StampRow& h = s.row[q - s.rows.y_min];
+    const StampRow h = s.at(q - s.rows.y_min);
     const int i = q - s.rows.y_min;
     if (s.keptRuns(i) == 0) {
       if (h.x0 <= h.x1) add(h.x0, h.x1);

@@ -56,6 +56,14 @@ struct StampRow {
   std::int32_t x0 = kEmptyX0, x1 = kEmptyX1;
 };
 
+/// A stamp row as stored: its hull as 16-bit offsets from the stroke's
+/// smallest stamp column (x0 > x1 for a row without stamps), half the memory
+/// of StampRow; strokes wider than kMaxOffset columns keep StampRows.
+struct StampRow16 {
+  static constexpr int kMaxOffset = 0xFFFE;
+  std::uint16_t x0 = 0xFFFF, x1 = 0;
+};
+
 /// The stamps of one stroke as rows of runs: rows[y - y_min] for y in
 /// [y_min, y_max].
 struct StampRows {
@@ -84,7 +92,20 @@ class StampMask {
 
 /// One stroke's stamps as the compositor reads them.
 struct StampStrokeView {
-  const StampRow* row = nullptr;  // row[y - rows.y_min]
+  /// Row y's hull is at(y - rows.y_min): row16[i] + rows.x_min, or, for a
+  /// stroke too wide for 16-bit offsets, row[i].
+  const StampRow16* row16 = nullptr;
+  const StampRow* row = nullptr;
+  StampRow at(int i) const {
+    if (row16) {
+      const StampRow16 h = row16[i];
+      if (h.x0 > h.x1) return {};
+      return {rows.x_min + h.x0, rows.x_min + h.x1};
+    }
+    return row[i];
+  }
+  /// The start of the row table (for prefetching).
+  const void* table() const { return row16 ? static_cast<const void*>(row16) : row; }
   /// Null when no row has more than one run; else row y's runs are
   /// runs[first[i], first[i + 1]) with i = y - rows.y_min, none for a row of
   /// one run.
@@ -104,7 +125,8 @@ struct StampScratch {
 
 /// Where buildStampRows puts a stroke's tables.
 struct StampWriters {
-  SlabArena<StampRow>::Writer* rows = nullptr;
+  SlabArena<StampRow16>::Writer* rows16 = nullptr;
+  SlabArena<StampRow>::Writer* rows = nullptr;  // strokes too wide for rows16
   SlabArena<std::int32_t>::Writer* first = nullptr;
   SlabArena<StampRun>::Writer* runs = nullptr;
 };
@@ -125,7 +147,7 @@ inline int smallestKey(const StampStrokeView& s, int radius, int x, int y, int l
   // Key of the best stamp of row `row` (b = y - row, rowTerm = b(b-1)).
   const auto visit = [&](int row, int rowTerm) {
     if (row < y_min || row > y_max) return;
-    const StampRow& h = s.row[row - y_min];
+    const StampRow h = s.at(row - y_min);
     if (h.x0 > h.x1) return;
     const int count = s.keptRuns(row - y_min);
     if (count == 0) {  // one run: the hull

@@ -142,7 +142,7 @@ void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
           lo = StampRow::kEmptyX0, hi = StampRow::kEmptyX1;
           return;
         }
-        const StampRow& h = s.stamps.row[q - sr.y_min];
+        const StampRow h = s.stamps.at(q - sr.y_min);
         lo = h.x0, hi = h.x1;
       };
       // phase: t mod L, counted (a division per row cost more than the hull).
@@ -172,7 +172,7 @@ void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
         hi = std::max(sufHi[t], preHi[t + L - 1]);
       } else {
         for (int q = std::max(r0, y - R + 1); q <= std::min(r1, y + R); ++q) {
-          const StampRow& h = s.stamps.row[q - sr.y_min];
+          const StampRow h = s.stamps.at(q - sr.y_min);
           lo = std::min(lo, h.x0);  // an empty row has x0 > x1: no effect on the hull
           hi = std::max(hi, h.x1);
         }
@@ -201,7 +201,7 @@ void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
   std::uint64_t* pre = rm + static_cast<size_t>(T) * nw;
   std::uint64_t* suf = pre + static_cast<size_t>(T) * nw;
   for (int q = r0; q <= r1; ++q) {
-    const StampRow& h = s.stamps.row[q - sr.y_min];
+    const StampRow h = s.stamps.at(q - sr.y_min);
     if (h.x0 > h.x1) continue;
     std::uint64_t* row = rm + static_cast<size_t>(q - base) * nw;
     const auto add = [&](int x0, int x1) {
