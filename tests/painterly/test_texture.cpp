@@ -34,7 +34,7 @@ double luminance(const std::vector<float>& rgb) {
 TEST(PaintTexture, BristleGroovesRunAlongTheStroke) {
   const std::vector<Eigen::Vector2f> pts{
       {10.5f, 20.5f}, {18.5f, 20.5f}, {26.5f, 20.5f}, {34.5f, 20.5f}};
-  detail::StrokeHeight h;
+  painterly::detail::StrokeHeight h;
   h.points = pts.data();
   h.count = static_cast<int>(pts.size());
   h.radius = 8;
@@ -59,7 +59,7 @@ TEST(PaintTexture, BristleGroovesRunAlongTheStroke) {
   }
   EXPECT_GT(across, 5 * along);
   // The same stroke drawn as a dab has its grooves straight too, not rings.
-  detail::StrokeHeight dab = h;
+  painterly::detail::StrokeHeight dab = h;
   dab.count = 1;
   dab.wobble = 0;  // grooves along x
   double acrossDab = 0, alongDab = 0;
@@ -81,7 +81,7 @@ TEST(PaintTexture, LightingFollowsTheLight) {
   t.strength = 1;
   t.light_azimuth = 180;  // from the left
   t.light_elevation = 45;
-  detail::shadeRows(colour.data(), flatRelief.data(), W, H, 0, H, t);
+  painterly::detail::shadeRows(colour.data(), flatRelief.data(), W, H, 0, H, t);
   for (float c : colour) EXPECT_FLOAT_EQ(c, 100.0f);
 
   std::vector<float> bump(static_cast<size_t>(W) * H);
@@ -93,7 +93,7 @@ TEST(PaintTexture, LightingFollowsTheLight) {
     std::vector<float> c(3 * static_cast<size_t>(W) * H, 100.0f);
     PaintTexture l = t;
     l.light_azimuth = azimuth;
-    detail::shadeRows(c.data(), bump.data(), W, H, 0, H, l);
+    painterly::detail::shadeRows(c.data(), bump.data(), W, H, 0, H, l);
     return c[3 * (y * W + x)];
   };
   EXPECT_GT(lit(180, 17, 15), 100.0f);  // left slope, lit from the left
