@@ -200,8 +200,8 @@ struct LayerContext {
   int g = 1;
   int ncx = 0, ncy = 0;  // cells (grid points) across and down
   const PaintStyle* style = nullptr;
-  detail::ReferencePixels ref;
-  const float* canvas = nullptr;  // before the layer
+  detail::RgbPixels ref;
+  detail::RgbPixels canvas;  // before the layer
   const std::uint8_t* flags = nullptr;
   const DirectionSampler* dir = nullptr;
   std::uint64_t seed = 0;
@@ -303,9 +303,10 @@ void strokeOfPaperCell(const LayerContext& L, int cx, int cy, ChunkStrokes& out)
         }
         e = bareError;
       } else {
-        float r[3];
+        float r[3], c[3];
         L.ref.load(row + x, r);
-        e = dist3(r, L.canvas + 3 * (row + x));
+        L.canvas.load(row + x, c);
+        e = dist3(r, c);
       }
       sum += e;
       if (e > best) best = e, bx = x, by = y;
@@ -452,7 +453,6 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
     result.image.pixels =
         largeZeroVector<float>(N * outC, [](int n, auto&& body) { parallelFor(n, body); });
   float* const srcData = result.image.pixels.data();
-  LargeArray<float> canvas(3 * N);
   LargeArray<std::uint8_t> flags(N);
   // The photo as the painting reads it, rows found outside 0..255 (none for
   // an 8- or 16-bit file), set below.
@@ -472,12 +472,10 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
     for (int x = 0; x < W; ++x) {
       const float* s = photoData + (row + x) * C;  // is d when converted in place
       float* d = srcData + 3 * (row + x);
-      float* c = canvas.data() + 3 * (row + x);
       for (int k = 0; k < 3; ++k) {
         d[k] = 255.0f * (C >= 3 ? s[k] : s[0]);
         if (eightBitPhoto) d[k] = static_cast<float>(static_cast<int>(d[k] + 0.5f));  // >= 0
         outOfRange |= !(d[k] >= 0.0f && d[k] <= 255.0f);
-        c[k] = 255.0f * canvasColor[k];
       }
       flags[row + x] = 0;
       if (textured) relief[row + x] = 0.0f;
@@ -491,12 +489,45 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
       std::none_of(rowOutOfRange.begin(), rowOutOfRange.end(), [](std::uint8_t o) { return o; });
   LargeArray<float> refData(byteReference ? 0 : 3 * N);
   LargeArray<std::uint8_t> refBytes(byteReference ? 3 * N : 0);
+  // The canvas: with the author's 8-bit colour every painted value is an
+  // 8-bit integer, kept as bytes (without paint texture, whose lighting works
+  // on floats). A bare pixel's colour is the canvas colour itself (it is never
+  // blended: a bare pixel takes a stroke's colour), read as `bare` below.
+  const bool byteCanvas = rules.color && !textured;
+  const float bare[3] = {255.0f * canvasColor[0], 255.0f * canvasColor[1], 255.0f * canvasColor[2]};
+  LargeArray<float> canvas(byteCanvas ? 0 : 3 * N);
+  LargeArray<std::uint8_t> canvasBytes(byteCanvas ? 3 * N : 0);
+  parallelFor(H, [&](int y) {
+    const size_t row = static_cast<size_t>(y) * W;
+    if (byteCanvas) {
+      std::fill(canvasBytes.data() + 3 * row, canvasBytes.data() + 3 * (row + W), 0);
+      return;
+    }
+    for (int x = 0; x < W; ++x)
+      for (int k = 0; k < 3; ++k) canvas[3 * (row + x) + k] = bare[k];
+  });
+  detail::RgbPixels canvasPixels;
+  if (byteCanvas)
+    canvasPixels.bytes = canvasBytes.data();
+  else
+    canvasPixels.floats = canvas.data();
+  // Pixel i of the canvas.
+  const auto canvasAt = [&](size_t i, float out[3]) {
+    if (byteCanvas && !(flags[i] & detail::kTouched)) {
+      for (int k = 0; k < 3; ++k) out[k] = bare[k];
+      return;
+    }
+    canvasPixels.load(i, out);
+  };
   const cv::Mat src(H, W, CV_32FC3, srcData);
-  const CanvasView view{canvas.data(), flags.data(), W, H, textured ? relief.data() : nullptr};
+  CanvasView view{byteCanvas ? nullptr : canvas.data(), flags.data(), W, H,
+                  textured ? relief.data() : nullptr};
+  view.rgb8 = byteCanvas ? canvasBytes.data() : nullptr;
   // Stroke storage, per chunk of cells, reused from layer to layer.
   std::vector<ChunkStrokes> chunks(kChunks);
   // The author brush's stamp tables of the layer's strokes (all chunks).
-  detail::SlabArena<detail::StampRow> stampRowTables;
+  detail::SlabArena<detail::StampRow16> stampRowTables;
+  detail::SlabArena<detail::StampRow> wideStampRowTables;  // strokes too wide for 16 bits
   detail::SlabArena<std::int32_t> stampRunStarts;
   detail::SlabArena<detail::StampRun> stampRuns;
   LuminanceGradient luminanceGradient;    // Gradient and Blend, the paper's rule
@@ -540,7 +571,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
       } else
         ref = src;
     }
-    detail::ReferencePixels refPixels;
+    detail::RgbPixels refPixels;
     if (byteReference)
       refPixels.bytes = refBytes.data();
     else
@@ -570,7 +601,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
     L.ncy = (H + L.g - 1) / L.g;
     L.style = &style;
     L.ref = refPixels;
-    L.canvas = canvas.data();
+    L.canvas = canvasPixels;
     L.flags = flags.data();
     L.dir = &dir;
     L.seed = options.seed;
@@ -581,7 +612,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
     L.trace.radius = R;
     L.trace.style = &style;
     L.trace.ref = refPixels;
-    L.trace.canvas = canvas.data();
+    L.trace.canvas = canvasPixels;
     L.trace.flags = flags.data();
     L.trace.dir = &dir;
     L.trace.author_filter = rules.filter;
@@ -603,15 +634,17 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
     const int units = columnMajor ? ncx : ncy;
     const int nChunks = rules.filter && style.curvature < 1 ? 1 : kChunks;
     stampRowTables.clear();
+    wideStampRowTables.clear();
     stampRunStarts.clear();
     stampRuns.clear();
     parallelFor(nChunks, [&](int c) {
       ChunkStrokes& r = chunks[c];
       r.clear();
-      detail::SlabArena<detail::StampRow>::Writer rowWriter(stampRowTables);
+      detail::SlabArena<detail::StampRow16>::Writer rowWriter(stampRowTables);
+      detail::SlabArena<detail::StampRow>::Writer wideRowWriter(wideStampRowTables);
       detail::SlabArena<std::int32_t>::Writer firstWriter(stampRunStarts);
       detail::SlabArena<detail::StampRun>::Writer runWriter(stampRuns);
-      r.stamp_writers = {&rowWriter, &firstWriter, &runWriter};
+      r.stamp_writers = {&rowWriter, &wideRowWriter, &firstWriter, &runWriter};
       const int u0 = static_cast<int>(static_cast<long long>(c) * units / nChunks);
       const int u1 = static_cast<int>(static_cast<long long>(c + 1) * units / nChunks);
       for (int u = u0; u < u1 && !cancelRequested(options.cancel); ++u) {
@@ -655,18 +688,22 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
       chunkStart[c + 1] = chunkStart[c] + static_cast<int>(chunks[c].strokes.size());
       pointTotal += chunks[c].points.size();
     }
-    strokes.resize(chunkStart[kChunks]);
-    parallelFor(kChunks, [&](int c) {
-      const ChunkStrokes& r = chunks[c];
-      for (size_t i = 0; i < r.strokes.size(); ++i) {
-        const int pb = r.point_begin[i];
-        const int pe =
-            i + 1 < r.strokes.size() ? r.point_begin[i + 1] : static_cast<int>(r.points.size());
-        strokes[chunkStart[c] + i] = {r.strokes[i], r.segments.data(), r.points.data() + pb,
-                                      pe - pb};
-      }
-    });
-    const int nStrokes = static_cast<int>(strokes.size());
+    // The sequence and z-buffer compositors read their own copies (below):
+    // these are kept only for the texture and the recorded strokes there.
+    const bool strokeRefs = !sequenceCompositing || textured || options.record_strokes;
+    strokes.resize(strokeRefs ? chunkStart[kChunks] : 0);
+    if (strokeRefs)
+      parallelFor(kChunks, [&](int c) {
+        const ChunkStrokes& r = chunks[c];
+        for (size_t i = 0; i < r.strokes.size(); ++i) {
+          const int pb = r.point_begin[i];
+          const int pe =
+              i + 1 < r.strokes.size() ? r.point_begin[i + 1] : static_cast<int>(r.points.size());
+          strokes[chunkStart[c] + i] = {r.strokes[i], r.segments.data(), r.points.data() + pb,
+                                        pe - pb};
+        }
+      });
+    const int nStrokes = chunkStart[kChunks];
     if (textured) {
       // The height each stroke deposits: its texture along its control points
       // (the author's mask is centred half a pixel right of and below them).
@@ -761,6 +798,10 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
       parallelFor(kBinSlices, [&](int c) {
         const auto [k0, k1] = slice(c);
         for (int k = k0; k < k1; ++k) {
+          if (zbufferCompositing) {
+            paintBoxes[k] = sequence[binOrder[k]].box;
+            continue;
+          }
           const RasterStroke& s = strokes[binOrder[k]].stroke;
           paintBoxes[k] = {s.row_begin, s.row_end, s.col_begin, s.col_end};
         }
@@ -818,7 +859,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
               __builtin_prefetch(ahead);
               __builtin_prefetch(ahead + sizeof(detail::SequenceStroke) - 1);
             }
-            if (k >= kPrefetch) __builtin_prefetch(sequence[bin[k - kPrefetch]].stamps.row);
+            if (k >= kPrefetch) __builtin_prefetch(sequence[bin[k - kPrefetch]].stamps.table());
             block.add(sequence[bin[k]], bin[k]);
           }
           block.finish();
@@ -904,7 +945,9 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
         const float* s = src.ptr<float>(y);
         const size_t row = static_cast<size_t>(y) * W;
         for (int x = 0; x < W; ++x) {
-          e += dist3(s + 3 * x, canvas.data() + 3 * (row + x));
+          float c[3];
+          canvasAt(row + x, c);
+          e += dist3(s + 3 * x, c);
           u += !(flags[row + x] & detail::kCovered);
         }
       }
@@ -952,7 +995,9 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
     for (int x = 0; x < W; ++x) {
       const size_t i = row + x;
       float* d = srcData + i * outC;
-      for (int k = 0; k < 3; ++k) d[k] = std::clamp(canvas[3 * i + k] / 255.0f, 0.0f, 1.0f);
+      float c[3];
+      canvasAt(i, c);
+      for (int k = 0; k < 3; ++k) d[k] = std::clamp(c[k] / 255.0f, 0.0f, 1.0f);
       if (hasAlpha) d[3] = photoData[i * C + C - 1];  // (never in place)
     }
   });
