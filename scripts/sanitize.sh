@@ -53,7 +53,7 @@ command -v xvfb-run > /dev/null && runner=(xvfb-run -a -s "-screen 0 1280x1024x2
 # libLLVM and unloads it at exit, so the leak's module is unknown by then and cannot be
 # suppressed by name (every StudioCli test that opens a window must be named here). The studio's
 # headless tests run here as all the others.
-gl_tests='^StudioCli\.(PlaneScreenshotShowsTheFlowAndTheTopology|ScreenshotsHaveTheAskedSizeAndThePhotoShows|MeshScreenshotShowsTheFlowOnTheSurfaceOnly|AScriptedCancelIsSavedAndShown|AnAutosaveOutlivesAKilledProcess)$'
+gl_tests='^StudioCli\.(PlaneScreenshotShowsTheFlowAndTheTopology|ScreenshotsHaveTheAskedSizeAndThePhotoShows|MeshScreenshotShowsTheFlowOnTheSurfaceOnly|AScriptedCancelIsSavedAndShown|AnAutosaveOutlivesAKilledProcess|APreviewPaneShowsTheCommandsPicture)$'
 "${runner[@]}" ctest --test-dir "$build" -j"$jobs" --timeout 1200 --output-on-failure -E "$gl_tests" "$@" \
   > "$build/ctest.log" 2>&1 || status=$?
 grep -E 'tests passed|tests failed' "$build/ctest.log" || true
