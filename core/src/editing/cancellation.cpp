@@ -105,17 +105,41 @@ class PairFaces {
   std::vector<std::optional<FaceRegion>> capsules_;
 };
 
-// Disks of faces about the pair, for pairs the flow construction cannot
-// isolate: a pair a face or two apart (the extras of fields whose elements
-// crowd each other), where Omega(M) ∩ Omega^-1(N) degenerates to a face set
-// with holes or corners, or an orbit that leaves the disk the growth is held
-// to. Each candidate is the component of (capsule about the pair) ∩ allowed
-// holding both faces, holes without another singularity filled, checked by
-// the same Conley conditions and smoothed as the gamma search's candidates,
-// smallest first. Only tried when a separatrix joins the pair.
-detail::GammaResult pairDiskBlock(
-    const Mesh& m, const Singularity& sp, const Singularity& sm, const FaceRegion& allowed,
-    const PoincareIndexResult& idx, const std::function<ConleyCheck(const FaceRegion&)>& check,
+// The connecting orbit in field W (singularities ws): the incoming
+// separatrix of the saddle that, traced backward to its end, reaches the +1
+// singularity without leaving `allowed`, the faces the regions about the
+// pair may use (an orbit outside them cannot lie inside any R). Traced with
+// the caller's trace options only, not the shorter traceLength of N: an
+// orbit that spirals out of a focus is much longer than the pair's distance.
+std::optional<Trajectory> connectingOrbit(const VectorField& W, const std::vector<Singularity>& ws,
+                                          int plus, int saddle, const FaceRegion& allowed,
+                                          const CancelOptions& o) {
+  const StreamlineTracer tracer(W, ws, o.trace);
+  for (double sign : {1.0, -1.0}) {
+    Trajectory t =
+        detail::traceFromSaddle(tracer, W, ws[saddle], saddle, ws[saddle].incoming, sign, false);
+    if (t.end != Separatrix::End::Singularity || t.end_singularity != ws[plus].id) continue;
+    if (std::all_of(t.faces.begin(), t.faces.end(), [&](int f) { return allowed.contains(f); }))
+      return t;
+  }
+  return std::nullopt;
+}
+
+// Blocks about the pair, for pairs the flow construction cannot isolate: a
+// pair a face or two apart (the extras of fields whose elements crowd each
+// other), where Omega(M) ∩ Omega^-1(N) degenerates to a face set with holes
+// or corners, or an orbit that leaves the disk the growth is held to. The
+// candidates are disks about the pair (capsules, detail::capsuleFaces), then
+// tubes about the traced connecting orbit (detail::tubeFaces: a curved orbit
+// leaves disks centred on the straight segment), smallest first. Each is cut
+// to allowed, taken as the component holding both faces with holes without
+// another singularity filled, checked by the same Conley conditions and
+// smoothed as the gamma search's candidates. Only tried when the connecting
+// orbit exists.
+detail::GammaResult orbitBlock(
+    const Mesh& m, const Singularity& sp, const Singularity& sm, const Trajectory& orbit,
+    const FaceRegion& allowed, const PoincareIndexResult& idx, const CancelOptions& o,
+    const std::function<ConleyCheck(const FaceRegion&)>& check,
     const std::function<std::optional<VectorField>(const FaceRegion&)>& attempt) {
   detail::GammaResult out;
   const int fp = sp.point.face, fm = sm.point.face;
@@ -124,12 +148,20 @@ detail::GammaResult pairDiskBlock(
   std::vector<int> others;
   for (int f : idx.singular_faces)
     if (f != fp && f != fm) others.push_back(f);
+  const std::vector<double> disk_scales{0.75, 1.25, 2.0, 3.0};
+  const size_t count = disk_scales.size() + o.tube_radii.size();
   FaceRegion previous(m.numFaces());
-  for (double scale : {0.75, 1.25, 2.0, 3.0}) {
-    FaceRegion disk = detail::capsuleFaces(m, sp.position, sm.position, scale * pair);
-    disk.insert(fp);
-    disk.insert(fm);
-    FaceRegion r = connectedComponent(m, disk.intersection(allowed), fp);
+  for (size_t k = 0; k < count; ++k) {
+    FaceRegion candidate(m.numFaces());
+    if (k < disk_scales.size()) {
+      candidate = detail::capsuleFaces(m, sp.position, sm.position, disk_scales[k] * pair);
+      candidate.insert(fp);
+      candidate.insert(fm);
+    } else {
+      const double c = o.tube_radii[k - disk_scales.size()];
+      candidate = detail::tubeFaces(m, orbit, std::max(c * pair, 2 * h));
+    }
+    FaceRegion r = connectedComponent(m, candidate.intersection(allowed), fp);
     if (!r.contains(fm)) continue;
     r = fillHoles(m, r, others);
     if (r == previous) continue;
@@ -169,12 +201,10 @@ Attempt cancelRotated(const VectorField& V, const std::vector<Singularity>& sing
   topt.max_length = traceLength(m, o, (sp.position - sm.position).norm());
   const StreamlineTracer tracer(W, ws, topt);
   // Connecting orbit: an incoming separatrix of the saddle comes from s+.
-  for (double sign : {1.0, -1.0}) {
-    const Trajectory t = detail::traceFromSaddle(tracer, W, sm, saddle, sm.incoming, sign, false);
-    if (t.end == Separatrix::End::Singularity && t.end_singularity == sp.id) out.orbit = true;
-  }
-  const int fp = sp.point.face, fm = sm.point.face;
   const FaceRegion& allowed = faces.allowed();
+  const std::optional<Trajectory> orbit = connectingOrbit(W, ws, plus, saddle, allowed, o);
+  out.orbit = orbit.has_value();
+  const int fp = sp.point.face, fm = sm.point.face;
   const FlowRegionGrower grower(W, allowed);
   const FaceRegion omega = grower.grow({fp}, FlowDirection::Forward, allowed);
   const PoincareIndexResult idx = indicesOf(ws);
@@ -208,13 +238,16 @@ Attempt cancelRotated(const VectorField& V, const std::vector<Singularity>& sing
     e.gamma = g.gamma;
     return true;
   };
+  auto orbitBlocks = [&]() {
+    return orbitBlock(m, sp, sm, *orbit, allowed, idx, o, check_plain, attempt);
+  };
   if (!omega.contains(fm)) {
     out.reason = "the saddle is not in the forward image of the source (no connecting orbit)";
     // The traced orbit may leave the disk the growth is held to, or cross
-    // faces whose exit edges the growth does not follow: the disks below
-    // need neither.
+    // faces whose exit edges the growth does not follow: the blocks about
+    // the orbit need neither.
     if (out.orbit) {
-      const detail::GammaResult d = pairDiskBlock(m, sp, sm, allowed, idx, check_plain, attempt);
+      const detail::GammaResult d = orbitBlocks();
       if (d.ok) finish(d);
     }
     return out;
@@ -246,7 +279,7 @@ Attempt cancelRotated(const VectorField& V, const std::vector<Singularity>& sing
     if (g.ok) break;
     if (out.reason.empty()) out.reason = g.last_reason;
   }
-  if (!g.ok && out.orbit) g = pairDiskBlock(m, sp, sm, allowed, idx, check_plain, attempt);
+  if (!g.ok && out.orbit) g = orbitBlocks();
   if (!g.ok) return out;
   finish(g);
   return out;
@@ -347,16 +380,8 @@ bool hasConnectingOrbit(const VectorField& field, const std::vector<Singularity>
   const std::vector<Singularity> ws =
       detail::singularitiesAt(W, singularities, options.singularities);
   if (ws[saddle].type != SingularityType::Saddle) return false;
-  TraceOptions topt = options.trace;
-  topt.max_length =
-      traceLength(field.mesh(), options, (ws[plus].position - ws[saddle].position).norm());
-  const StreamlineTracer tracer(W, ws, topt);
-  for (double sign : {1.0, -1.0}) {
-    const Trajectory t =
-        detail::traceFromSaddle(tracer, W, ws[saddle], saddle, ws[saddle].incoming, sign, false);
-    if (t.end == Separatrix::End::Singularity && t.end_singularity == ws[plus].id) return true;
-  }
-  return false;
+  PairFaces faces(field.mesh(), singularities, plus, saddle, options);
+  return connectingOrbit(W, ws, plus, saddle, faces.allowed(), options).has_value();
 }
 
 }  // namespace vfd

@@ -1,6 +1,7 @@
 #include "editing/topological_editing.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace vfd::detail {
 
@@ -193,6 +194,49 @@ FaceRegion capsuleFaces(const Mesh& mesh, const Vec3& p, const Vec3& q, double r
     return r;
   }
   return planarDiskFaces(mesh, {centers[0], centers[1], centers[2]}, radius);
+}
+
+FaceRegion tubeFaces(const Mesh& mesh, const Trajectory& path, double radius) {
+  const int nf = mesh.numFaces();
+  if (!(radius > 0) || path.points.empty()) return FaceRegion(nf);
+  std::vector<Vec3> samples;
+  for (size_t i = 0; i < path.points.size(); ++i) {
+    if (i > 0) {
+      const Vec3& a = path.points[i - 1];
+      const Vec3& b = path.points[i];
+      const int steps = static_cast<int>(std::ceil((b - a).norm() / (0.5 * radius)));
+      for (int k = 1; k < steps; ++k) samples.push_back(a + (b - a) * (double(k) / steps));
+    }
+    samples.push_back(path.points[i]);
+  }
+  const double r2 = radius * radius;
+  auto near = [&](int f) {
+    const auto& t = mesh.face(f);
+    const Vec3 c = (mesh.position(t[0]) + mesh.position(t[1]) + mesh.position(t[2])) / 3.0;
+    return std::any_of(samples.begin(), samples.end(),
+                       [&](const Vec3& q) { return (c - q).squaredNorm() <= r2; });
+  };
+  std::vector<char> seen(nf, 0);
+  std::vector<int> faces, stack;
+  for (int f : path.faces)
+    if (f >= 0 && f < nf && !seen[f]) {
+      seen[f] = 1;
+      faces.push_back(f);
+      stack.push_back(f);
+    }
+  while (!stack.empty()) {
+    const int f = stack.back();
+    stack.pop_back();
+    for (int c = 0; c < 3; ++c) {
+      const int g = mesh.adjacentFace(3 * f + c);
+      if (g < 0 || seen[g]) continue;
+      seen[g] = 1;
+      if (!near(g)) continue;
+      faces.push_back(g);
+      stack.push_back(g);
+    }
+  }
+  return FaceRegion(nf, faces);
 }
 
 TopologicalEditResult failure(const VectorField& field, std::string message) {

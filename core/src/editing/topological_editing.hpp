@@ -95,6 +95,13 @@ Block blockWithStructure(const Mesh& mesh, const FlowRegionGrower& grower, const
 /// q, or of q (a capsule about the segment pq); empty for radius <= 0.
 FaceRegion capsuleFaces(const Mesh& mesh, const Vec3& p, const Vec3& q, double radius);
 
+/// The faces of a tube about a trajectory: the faces whose centroids lie
+/// within `radius` of its polyline (checked against points at most radius / 2
+/// apart along it), grown across edges from the faces it passes through, so
+/// that on a surface the tube stays on the sheet the trajectory runs on.
+/// Empty for radius <= 0 or an empty trajectory.
+FaceRegion tubeFaces(const Mesh& mesh, const Trajectory& path, double radius);
+
 /// The failed outcome: the field unchanged and the message.
 TopologicalEditResult failure(const VectorField& field, std::string message);
 

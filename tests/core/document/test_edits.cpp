@@ -7,8 +7,10 @@
 #include "vfd/core/analysis/analysis.hpp"
 #include "vfd/core/analysis/singularities.hpp"
 #include "vfd/core/document/design_field.hpp"
+#include "vfd/core/document/design_io.hpp"
 #include "vfd/core/document/edits.hpp"
 #include "vfd/core/document/report_io.hpp"
+#include "vfd/core/editing/cancellation.hpp"
 #include "vfd/core/mesh/io/mesh_io.hpp"
 #include "vfd/core/utilities/rotation.hpp"
 
@@ -218,6 +220,43 @@ TEST(Edits, SingularitiesKeptAcrossMeshEditsGiveTheSameReport) {
   EXPECT_EQ(incremental, from_scratch);
   EXPECT_GT(incremental.size(), 1000u);
   EXPECT_LT(kept.singularities->size(), s.size());
+}
+
+// The README tutorial's field (a source, a saddle, a ccw center and a regular
+// element on 600 x 400): the repelling focus at (127, 101) and the saddle at
+// (296, 241) are joined by a separatrix about 225 px long, longer than the
+// quarter diagonal (180 px) that N's separatrices are held to, and curved, so
+// that the disks about the straight pair do not hold it; cancelling them
+// must succeed (the tube about the traced orbit), as must the saddle with the
+// focus at (466, 69). Each leaves the other focus exactly where it was.
+TEST(Edits, TutorialPairsCancel) {
+  Design d = parseDesign(R"({
+    "version": 1,
+    "domain": {"kind": "plane", "size": [600, 400]},
+    "decay": 0.00005,
+    "elements": [
+      {"type": "source", "at": [120, 130]},
+      {"type": "saddle", "at": [300, 200], "rotation": 0.4},
+      {"type": "ccw_center", "at": [470, 100], "strength": 0.8},
+      {"type": "regular", "at": [130, 340], "vector": [1, -0.3]}
+    ]})");
+  const DesignedField df = buildDesignField(d);
+  const std::vector<Singularity> before = findSingularities(df.field);
+  ASSERT_EQ(before.size(), 3u);
+  const Vec3 source(127, 101, 0), saddle(296, 241, 0), focus(466, 69, 0);
+  for (const auto& [plus, kept] : {std::pair{source, focus}, std::pair{focus, source}}) {
+    d.edits = {cancel({plus, saddle})};
+    const AppliedEdits out = applyEdits(df.field, d);
+    ASSERT_EQ(out.results.size(), 1u);
+    EXPECT_TRUE(out.results[0].ok) << out.results[0].message;
+    const std::vector<Singularity> after = findSingularities(out.field);
+    ASSERT_EQ(after.size(), 1u);
+    const Singularity& k = before[nearestSingularity(before, kept)];
+    EXPECT_EQ(after[0].type, k.type);
+    EXPECT_EQ(after[0].point.face, k.point.face);
+    EXPECT_EQ(after[0].position, k.position);
+    EXPECT_GT(out.results[0].region_faces, 100);
+  }
 }
 
 }  // namespace

@@ -488,7 +488,10 @@ TEST(SmoothestField, CancellationOfConnectedPairs) {
     // orbits that leave the growth's disk), 87 of 94 (92.6 %) after, and 86 of
     // 90 (95.6 %) once elements whose hard rings touch are no longer phased
     // against each other (over 160 designs per mesh: 337 of 375, 89.9 %,
-    // before that; 330 of 352, 93.8 %, after).
+    // before that; 330 of 352, 93.8 %, after). Connecting orbits are traced
+    // to their end within the pair's growth disk rather than to 4 times the
+    // pair's distance: 24 more pairs count as connected (orbits spiralling
+    // out of a center or focus), 16 of them cancelled, 103 of 114 (90.4 %).
     for (int d = 0; d < 40; ++d) {
       std::vector<SurfaceElement> els;
       // A saddle and a source a few rings apart: a separatrix joins them.

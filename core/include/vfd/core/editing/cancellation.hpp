@@ -16,7 +16,9 @@
 // R must be simply connected, hold no other singularity and have the trivial
 // Conley index (line 9); then the interior of R is smoothed (Eq. 7) and the
 // result kept only when R is free of singularities, otherwise undone (lines
-// 12-15). gamma follows the paper's binary search. The kept values are
+// 12-15). gamma follows the paper's binary search. When no gamma gives such
+// an R but the connecting orbit exists, disks about the pair and then tubes
+// of faces about the traced orbit are checked and smoothed the same way. The kept values are
 // rotated back (the compensating rotation) into the interior vertices of R
 // only: every other vertex value stays bit-for-bit the same, so every other
 // singularity keeps its face, position and type.
@@ -43,10 +45,21 @@ struct CancelOptions {
   /// often sits on R's boundary and the old source still shows as a corner
   /// of radiating flow) at half the region of 0.8, which is the fallback.
   std::vector<double> capsule_radii{0.5, 0.8, 0.0};
-  /// Separatrices are traced at most this long (mesh units); 0 = a quarter
-  /// of the bounding-box diagonal or 4 times the distance between the pair,
-  /// whichever is shorter (longer ones only make R larger and slower).
+  /// The saddle's outgoing separatrices (N) are traced at most this long
+  /// (mesh units); 0 = a quarter of the bounding-box diagonal or 4 times the
+  /// distance between the pair, whichever is shorter (longer ones only make R
+  /// larger and slower). The connecting orbit is not held to it: it is traced
+  /// to its end (trace.max_length, 0 = 4 diagonals), since an orbit that
+  /// spirals out of a focus is much longer than the distance between the pair.
   double max_separatrix_length = 0.0;
+  /// Radii, relative to the distance between the pair (at least 2 mean edge
+  /// lengths), of the tubes of faces about the traced connecting orbit, tried
+  /// in order when the flow regions and the disks about the pair fail: a
+  /// curved orbit leaves those disks (they are centred on the straight
+  /// segment), while a tube holds it wherever it runs. (0.05 to 0.5: on the
+  /// surface test's random designs 3 radii cancel 102 of 114 connected
+  /// pairs, these 6 103.)
+  std::vector<double> tube_radii{0.05, 0.1, 0.15, 0.2, 0.3, 0.5};
   /// Region growing stays within this distance of the pair's midpoint,
   /// relative to the distance between the pair (at least 8 edges); 0 = no
   /// limit. Growth across exit edges leaks over separatrices, where the flow
@@ -86,8 +99,11 @@ TopologicalEditResult cancelWithPartner(const VectorField& field,
                                         const CancelOptions& options = {});
 
 /// Whether, after the rotation that turns the +1 singularity into a source,
-/// one of the saddle's incoming separatrices traced backward ends at it:
-/// the connecting orbit that pair cancellation relies on.
+/// one of the saddle's incoming separatrices traced backward (up to
+/// options.trace.max_length) ends at it without leaving the faces the
+/// regions about the pair may use (within max_region_radius of the pair's
+/// midpoint, no other singularity's face): the connecting orbit that pair
+/// cancellation relies on.
 bool hasConnectingOrbit(const VectorField& field, const std::vector<Singularity>& singularities,
                         int plus, int saddle, const CancelOptions& options = {});
 
