@@ -8,6 +8,7 @@
 
 #include "vfd/core/mesh/subdivision.hpp"
 #include "vfd/core/utilities/errors.hpp"
+#include "vfd/core/utilities/parallel.hpp"
 #include "vfd/core/utilities/rotation.hpp"
 
 namespace vfd {
@@ -17,19 +18,30 @@ Mesh makePlaneGrid(double width, double height, int nx, int ny) {
     throw InvalidInputError("plane grid: size " + std::to_string(width) + " x " +
                             std::to_string(height) + " with " + std::to_string(nx) + " x " +
                             std::to_string(ny) + " cells is not positive");
+  // Filled row by row in parallel (the values do not depend on the split).
+  const int row = nx + 1;
   std::vector<Vec3> pos;
-  reserveHuge(pos, static_cast<size_t>(nx + 1) * (ny + 1));
-  for (int j = 0; j <= ny; ++j)
-    for (int i = 0; i <= nx; ++i) pos.emplace_back(width * i / nx, height * j / ny, 0.0);
+  reserveHuge(pos, static_cast<size_t>(row) * (ny + 1));
+  pos.resize(static_cast<size_t>(row) * (ny + 1));
   std::vector<Eigen::Vector3i> tris;
   reserveHuge(tris, static_cast<size_t>(2) * nx * ny);
-  auto id = [nx](int i, int j) { return j * (nx + 1) + i; };
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const int v00 = id(i, j), v10 = id(i + 1, j), v01 = id(i, j + 1), v11 = id(i + 1, j + 1);
-      tris.emplace_back(v00, v01, v10);
-      tris.emplace_back(v10, v01, v11);
-    }
+  tris.resize(static_cast<size_t>(2) * nx * ny);
+  parallelChunks(
+      ny + 1, 0,
+      [&](long long jb, long long je, int) {
+        for (int j = static_cast<int>(jb); j < je; ++j) {
+          Vec3* p = pos.data() + static_cast<size_t>(j) * row;
+          for (int i = 0; i <= nx; ++i) p[i] = Vec3(width * i / nx, height * j / ny, 0.0);
+          if (j == ny) continue;
+          Eigen::Vector3i* t = tris.data() + static_cast<size_t>(2) * j * nx;
+          for (int i = 0; i < nx; ++i) {
+            const int v00 = j * row + i, v10 = v00 + 1, v01 = v00 + row, v11 = v01 + 1;
+            t[2 * i] = Eigen::Vector3i(v00, v01, v10);
+            t[2 * i + 1] = Eigen::Vector3i(v10, v01, v11);
+          }
+        }
+      },
+      16);
   return Mesh(Mesh::GridTag{}, std::move(pos), std::move(tris), nx, ny, MeshBuildOptions{});
 }
 

@@ -69,6 +69,29 @@ class FirstFailure {
   std::vector<long long> index_;
   std::vector<int> code_;
 };
+// The boundary loops through `boundary`, the boundary half-edges in
+// increasing order; each loop follows h -> first fan half-edge of head(h),
+// starting at its smallest half-edge.
+std::vector<std::vector<int>> walkBoundaryLoops(const Mesh& mesh,
+                                                const std::vector<int>& boundary) {
+  std::vector<std::vector<int>> loops;
+  std::vector<char> seen(boundary.size(), 0);
+  for (std::size_t first = 0; first < boundary.size(); ++first) {
+    if (seen[first]) continue;
+    std::vector<int> loop;
+    int g = boundary[first];
+    std::size_t k = first;
+    while (!seen[k]) {
+      seen[k] = 1;
+      loop.push_back(mesh.tail(g));
+      g = mesh.outgoing(mesh.head(g))[0];
+      k = static_cast<std::size_t>(std::lower_bound(boundary.begin(), boundary.end(), g) -
+                                   boundary.begin());
+    }
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
 }  // namespace
 
 Frame frameFromNormal(const Vec3& n) {
@@ -91,15 +114,17 @@ Mesh::Mesh(std::vector<Vec3> positions, std::vector<Eigen::Vector3i> triangles,
 Mesh::Mesh(GridTag, std::vector<Vec3> positions, std::vector<Eigen::Vector3i> triangles, int nx,
            int ny, const MeshBuildOptions& options)
     : positions_(std::move(positions)), faces_(std::move(triangles)) {
-  validate(options.threads);  // e.g. an infinite size gives non-finite positions
+  // The triangles are right by construction; the positions are checked (e.g.
+  // an infinite size gives non-finite ones).
+  validate(options.threads, false);
   buildGridAdjacency(nx, ny, options.threads);
-  buildGeometry(options);
+  if (!buildUniformGridGeometry(nx, ny, options)) buildGeometry(options);
   grid_nx_ = nx;
   grid_ny_ = ny;
 }
 
-void Mesh::validate(int threads) const {
-  const int n = numVertices(), m = numFaces();
+void Mesh::validate(int threads, bool check_faces) const {
+  const int n = numVertices(), m = check_faces ? numFaces() : 0;
   auto badFace = [&](int f) {
     const auto& t = faces_[f];
     for (int c = 0; c < 3; ++c)
@@ -288,37 +313,58 @@ void Mesh::buildGridAdjacency(int nx, int ny, int threads) {
   // (v10, v01, v11), so its half-edges 6q + k run
   //   0: v00->v01 (left)   1: v01->v10 (diagonal)   2: v10->v00 (bottom)
   //   3: v10->v01 (diag.)  4: v01->v11 (top)        5: v11->v10 (right).
+  // Edges are numbered in order of their first half-edge (the one without a
+  // twin or with the larger twin), as numberEdges does: cell q = (i, j) owns
+  // 1, 4 and 5, and 0 when i = 0 and 2 when j = 0, so the cells before it own
+  // 3 q + j + (i > 0) + (j == 0 ? i : nx) edges.
   twin_.resize(nh);
-  forChunks(static_cast<long long>(nx) * ny, threads, [&](long long qb, long long qe, int) {
-    for (long long ql = qb; ql < qe; ++ql) {
-      const int q = static_cast<int>(ql), i = q % nx, j = q / nx, h = 6 * q;
-      twin_[h + 0] = i > 0 ? 6 * (q - 1) + 5 : -1;
-      twin_[h + 1] = h + 3;
-      twin_[h + 2] = j > 0 ? 6 * (q - nx) + 4 : -1;
-      twin_[h + 3] = h + 1;
-      twin_[h + 4] = j + 1 < ny ? 6 * (q + nx) + 2 : -1;
-      twin_[h + 5] = i + 1 < nx ? 6 * (q + 1) + 0 : -1;
-    }
-  });
-  numberEdges(threads);
+  edge_of_.resize(nh);
+  num_edges_ = 3 * nx * ny + nx + ny;
+  edge_halfedge_.resize(num_edges_);
+  parallelChunks(
+      ny, threads,
+      [&](long long jb, long long je, int) {
+        for (int j = static_cast<int>(jb); j < je; ++j)
+          for (int i = 0; i < nx; ++i) {
+            const int q = j * nx + i, h = 6 * q;
+            twin_[h + 0] = i > 0 ? 6 * (q - 1) + 5 : -1;
+            twin_[h + 1] = h + 3;
+            twin_[h + 2] = j > 0 ? 6 * (q - nx) + 4 : -1;
+            twin_[h + 3] = h + 1;
+            twin_[h + 4] = j + 1 < ny ? 6 * (q + nx) + 2 : -1;
+            twin_[h + 5] = i + 1 < nx ? 6 * (q + 1) + 0 : -1;
+            int id = 3 * q + j + (i > 0) + (j == 0 ? i : nx);
+            auto own = [&](int g, int twin) {
+              edge_of_[g] = id;
+              if (twin >= 0) edge_of_[twin] = id;
+              edge_halfedge_[id++] = g;
+            };
+            if (i == 0) own(h + 0, -1);
+            own(h + 1, h + 3);
+            if (j == 0) own(h + 2, -1);
+            own(h + 4, j + 1 < ny ? 6 * (q + nx) + 2 : -1);
+            own(h + 5, i + 1 < nx ? 6 * (q + 1) + 0 : -1);
+          }
+      },
+      16);
 
-  // Fans: degree and one outgoing half-edge of vertex (i, j) in closed form,
-  // then the ccw order from the boundary half-edge or the smallest one, as
-  // the generic construction orders them.
+  // Fans. Vertices fall into nine classes (corners, sides, interior: i in
+  // {0, 1..nx-1, nx}, j likewise) whose fans are translated copies: half-edge
+  // h of the fan of (i, j) is 6 (j nx + i) + an offset of its class. One
+  // vertex per class walks its fan (ccw from the boundary half-edge or the
+  // smallest one, as the generic construction orders them); the rest copy.
   const int row = nx + 1;
-  fan_start_.resize(n + 1);
-  fan_start_[0] = 0;
-  for (int v = 0; v < n; ++v) {
-    const int i = v % row, j = v / row;
-    const int degree =
-        (i < nx && j < ny) + 2 * (i > 0 && j < ny) + 2 * (i < nx && j > 0) + (i > 0 && j > 0);
-    fan_start_[v + 1] = fan_start_[v] + degree;
-  }
-  fan_.resize(nh);
-  is_boundary_vertex_.resize(n);
-  forChunks(n, threads, [&](long long vb, long long ve, int) {
-    for (int v = static_cast<int>(vb); v < ve; ++v) {
-      const int i = v % row, j = v / row;
+  auto degree = [&](int i, int j) {
+    return (i < nx && j < ny) + 2 * (i > 0 && j < ny) + 2 * (i < nx && j > 0) + (i > 0 && j > 0);
+  };
+  auto classOf = [](int k, int last) { return k == 0 ? 0 : (k == last ? 2 : 1); };
+  std::vector<int> offsets[9];
+  bool class_boundary[9] = {};
+  const int is[3] = {0, std::min(1, nx - 1), nx}, js[3] = {0, std::min(1, ny - 1), ny};
+  for (int cj = 0; cj < 3; ++cj)
+    for (int ci = 0; ci < 3; ++ci) {
+      if ((ci == 1 && nx < 2) || (cj == 1 && ny < 2)) continue;
+      const int i = is[ci], j = js[cj];
       int any;
       if (i < nx && j < ny)
         any = 6 * (j * nx + i);  // v00 of cell (i, j)
@@ -336,15 +382,56 @@ void Mesh::buildGridAdjacency(int nx, int ny, int threads) {
         smallest = std::min(smallest, h);
       }
       const bool boundary = twin_[h] < 0;
-      is_boundary_vertex_[v] = boundary;
+      class_boundary[3 * cj + ci] = boundary;
       h = boundary ? h : smallest;
-      for (int k = fan_start_[v]; k < fan_start_[v + 1]; ++k) {
-        fan_[k] = h;
+      const int base = 6 * (j * nx + i);
+      for (int k = 0; k < degree(i, j); ++k) {
+        offsets[3 * cj + ci].push_back(h - base);
         h = twin_[prev(h)];
       }
     }
-  });
-  buildBoundaryLoops(threads);
+  // Each row's fans start after those of the rows below: 3 nx half-edges in
+  // the first and last row, 6 nx in the others.
+  fan_start_.resize(n + 1);
+  fan_.resize(nh);
+  is_boundary_vertex_.resize(n);
+  parallelChunks(
+      ny + 1, threads,
+      [&](long long jb, long long je, int) {
+        for (int j = static_cast<int>(jb); j < je; ++j) {
+          int start = j == 0 ? 0 : 3 * nx + 6 * nx * (j - 1);
+          const int cj = classOf(j, ny);
+          for (int i = 0; i <= nx; ++i) {
+            const int v = j * row + i, c = 3 * cj + classOf(i, nx);
+            const std::vector<int>& off = offsets[c];
+            const int base = 6 * (j * nx + i);
+            fan_start_[v] = start;
+            for (int k = 0; k < static_cast<int>(off.size()); ++k) fan_[start + k] = base + off[k];
+            start += static_cast<int>(off.size());
+            is_boundary_vertex_[v] = class_boundary[c];
+          }
+        }
+      },
+      16);
+  fan_start_[n] = nh;
+  // The boundary half-edges in increasing order: the bottom row's 2 (and the
+  // first cell's 0), then per row the left 0 and right 5, then the top row's
+  // 4 (and the last cell's 5 in each).
+  std::vector<int> boundary;
+  boundary.reserve(2 * (nx + ny));
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      if (j > 0 && j + 1 < ny && i > 0 && i + 1 < nx) {
+        i = nx - 2;  // jump to the row's last cell
+        continue;
+      }
+      const int h = 6 * (j * nx + i);
+      if (i == 0) boundary.push_back(h + 0);
+      if (j == 0) boundary.push_back(h + 2);
+      if (j + 1 == ny) boundary.push_back(h + 4);
+      if (i + 1 == nx) boundary.push_back(h + 5);
+    }
+  boundary_loops_ = walkBoundaryLoops(*this, boundary);
   num_components_ = m > 0 ? 1 : 0;
   reserveHuge(face_component_, m);
   face_component_.assign(m, 0);
@@ -378,8 +465,6 @@ void Mesh::numberEdges(int threads) {
 }
 
 void Mesh::buildBoundaryLoops(int threads) {
-  // Boundary half-edges in increasing order; each loop follows
-  // h -> first fan half-edge of head(h), starting at its smallest half-edge.
   const int nh = numHalfedges();
   std::vector<std::vector<int>> per_worker(chunkWorkers(nh, threads));
   forChunks(nh, threads, [&](long long b, long long e, int w) {
@@ -388,55 +473,117 @@ void Mesh::buildBoundaryLoops(int threads) {
   });
   std::vector<int> boundary;
   for (const auto& part : per_worker) boundary.insert(boundary.end(), part.begin(), part.end());
-  boundary_loops_.clear();
-  std::vector<char> seen(boundary.size(), 0);
-  for (std::size_t first = 0; first < boundary.size(); ++first) {
-    if (seen[first]) continue;
-    std::vector<int> loop;
-    int g = boundary[first];
-    std::size_t k = first;
-    while (!seen[k]) {
-      seen[k] = 1;
-      loop.push_back(tail(g));
-      g = fan_[fan_start_[head(g)]];
-      k = static_cast<std::size_t>(std::lower_bound(boundary.begin(), boundary.end(), g) -
-                                   boundary.begin());
+  boundary_loops_ = walkBoundaryLoops(*this, boundary);
+}
+
+void Mesh::computeBounds(int threads) {
+  const int n = numVertices();
+  const int workers = chunkWorkers(n, threads);
+  std::vector<Vec3> lo(workers), hi(workers);
+  std::vector<char> flat_z(workers, 1);
+  parallelChunks(n, workers, [&](long long b, long long e, int w) {
+    Vec3 l = positions_[b], u = positions_[b];
+    bool z = true;
+    for (long long v = b; v < e; ++v) {
+      const Vec3& p = positions_[v];
+      if (p.z() != 0.0) z = false;
+      l = l.cwiseMin(p);
+      u = u.cwiseMax(p);
     }
-    boundary_loops_.push_back(std::move(loop));
+    lo[w] = l;
+    hi[w] = u;
+    flat_z[w] = z;
+  });
+  planar_ = n > 0;
+  bbox_min_ = bbox_max_ = n > 0 ? positions_[0] : Vec3::Zero();
+  for (int w = 0; w < (n > 0 ? workers : 0); ++w) {
+    if (!flat_z[w]) planar_ = false;
+    bbox_min_ = bbox_min_.cwiseMin(lo[w]);
+    bbox_max_ = bbox_max_.cwiseMax(hi[w]);
   }
+}
+
+bool Mesh::computeFaceGeometry(int f) {
+  // Everything here is a function of the three edge vectors.
+  const auto& t = faces_[f];
+  const Vec3 &p0 = positions_[t[0]], &p1 = positions_[t[1]], &p2 = positions_[t[2]];
+  const Vec3 cr = (p1 - p0).cross(p2 - p0);
+  const double len = cr.norm();
+  if (!(len > 0.0)) return false;
+  const int s = faceSlot(f);
+  face_areas_[s] = 0.5 * len;
+  face_frames_[s] = frameFromNormal(cr / len);
+  const Frame& fr = face_frames_[s];
+  for (int c = 0; c < 3; ++c) {
+    const Vec3 a = positions_[t[(c + 1) % 3]] - positions_[t[c]];
+    const Vec3 b = positions_[t[(c + 2) % 3]] - positions_[t[c]];
+    corner_angles_[3 * s + c] = std::atan2(a.cross(b).norm(), a.dot(b));
+    corner_local_[3 * s + c] = fr.toLocal(positions_[t[c]] - positions_[t[0]]);
+    corner_transport_[3 * s + c] = a.norm();  // the edge length until the vertices are done
+  }
+  return true;
+}
+
+bool Mesh::computeVertexGeometry(int v, const MeshBuildOptions& options, double flat_tolerance,
+                                 std::vector<int>& scratch) {
+  const std::span<const int> fan = outgoing(v);
+  // Angle-weighted normal summed in half-edge (= face) order.
+  scratch.assign(fan.begin(), fan.end());
+  std::sort(scratch.begin(), scratch.end());
+  Vec3 normal = Vec3::Zero();
+  for (int h : scratch) normal += corner_angles_[halfedgeSlot(h)] * faceFrame(faceOf(h)).n;
+  const double len = normal.norm();
+  normal = len > 0 ? Vec3(normal / len) : Vec3(0, 0, 1);
+  Frame& fr = vertex_frames_[vertexSlot(v)];
+  fr = frameFromNormal(normal);
+  double total = 0;
+  for (int h : fan) total += corner_angles_[halfedgeSlot(h)];  // corner of tail(h) is h's corner
+  total_angles_[v] = total;
+  double& r = angle_scale_[vertexSlot(v)];
+  r = 1.0;
+  if (!isBoundaryVertex(v) && std::abs(total - kTwoPi) >= options.euclidean_tolerance)
+    r = total / kTwoPi;
+
+  bool flat = true;
+  for (int h : fan)
+    if (std::abs((positions_[head(h)] - positions_[v]).dot(fr.n)) > flat_tolerance) flat = false;
+  if (fan.empty()) return false;
+  bool nonzero_transport = false;
+  const Vec2 d0 = fr.toLocal(positions_[head(fan[0])] - positions_[v]);
+  double phi = std::atan2(d0.y(), d0.x());
+  for (int h : fan) {
+    const int s = halfedgeSlot(h);
+    const Frame& ff = faceFrame(faceOf(h));
+    const Vec3 edge = positions_[head(h)] - positions_[v];
+    if (flat && r == 1.0) {
+      const Vec2 d = fr.toLocal(edge);
+      halfedge_angles_[s] = std::atan2(d.y(), d.x());
+      // The same frame gives the same local edge: the transport is 0.
+      if (sameBits(ff.e1, fr.e1) && sameBits(ff.e2, fr.e2)) {
+        corner_transport_[s] = 0.0;
+        phi += corner_angles_[s] / r;
+        continue;
+      }
+    } else {
+      halfedge_angles_[s] = wrapAngle(phi);
+    }
+    phi += corner_angles_[s] / r;
+    const Vec2 d = ff.toLocal(edge);
+    const double transport = wrapAngle(std::atan2(d.y(), d.x()) - halfedge_angles_[s]);
+    corner_transport_[s] = transport;
+    if (transport != 0.0 || std::signbit(transport)) nonzero_transport = true;
+  }
+  return nonzero_transport;
 }
 
 void Mesh::buildGeometry(const MeshBuildOptions& options) {
   const int n = numVertices(), m = numFaces();
   const int threads = options.threads;
-  {
-    const int workers = chunkWorkers(n, threads);
-    std::vector<Vec3> lo(workers), hi(workers);
-    std::vector<char> flat_z(workers, 1);
-    parallelChunks(n, workers, [&](long long b, long long e, int w) {
-      Vec3 l = positions_[b], u = positions_[b];
-      bool z = true;
-      for (long long v = b; v < e; ++v) {
-        const Vec3& p = positions_[v];
-        if (p.z() != 0.0) z = false;
-        l = l.cwiseMin(p);
-        u = u.cwiseMax(p);
-      }
-      lo[w] = l;
-      hi[w] = u;
-      flat_z[w] = z;
-    });
-    planar_ = n > 0;
-    bbox_min_ = bbox_max_ = n > 0 ? positions_[0] : Vec3::Zero();
-    for (int w = 0; w < (n > 0 ? workers : 0); ++w) {
-      if (!flat_z[w]) planar_ = false;
-      bbox_min_ = bbox_min_.cwiseMin(lo[w]);
-      bbox_max_ = bbox_max_.cwiseMax(hi[w]);
-    }
-  }
+  face_mask_ = vertex_mask_ = -1;
+  computeBounds(threads);
 
-  // Faces. Everything here is a function of the three edge vectors, so a face
-  // that is a translated copy of the face two before it (grids) copies it.
+  // Faces. A face that is a translated copy of the face two before it (grids)
+  // copies it.
   face_areas_.resize(m);
   face_frames_.resize(m);
   corner_angles_.resize(3 * m);
@@ -464,22 +611,9 @@ void Mesh::buildGeometry(const MeshBuildOptions& options) {
       d[0] = p1 - p0;
       d[1] = p2 - p0;
       d[2] = p2 - p1;
-      const Vec3 cr = d[0].cross(d[1]);
-      const double len = cr.norm();
-      if (!(len > 0.0)) {
+      if (!computeFaceGeometry(f)) {
         zero_area.note(w, f);
         d[0] = Vec3::Constant(std::nan(""));  // never copied
-        continue;
-      }
-      face_areas_[f] = 0.5 * len;
-      face_frames_[f] = frameFromNormal(cr / len);
-      const Frame& fr = face_frames_[f];
-      for (int c = 0; c < 3; ++c) {
-        const Vec3 a = positions_[t[(c + 1) % 3]] - positions_[t[c]];
-        const Vec3 b = positions_[t[(c + 2) % 3]] - positions_[t[c]];
-        corner_angles_[3 * f + c] = std::atan2(a.cross(b).norm(), a.dot(b));
-        corner_local_[3 * f + c] = fr.toLocal(positions_[t[c]] - positions_[t[0]]);
-        corner_transport_[3 * f + c] = a.norm();
       }
     }
   });
@@ -497,55 +631,9 @@ void Mesh::buildGeometry(const MeshBuildOptions& options) {
   std::vector<char> nonzero_transport(chunkWorkers(n, threads), 0);
   const double tol = options.flat_tolerance * std::max(mean_edge_length_, 1e-300);
   forChunks(n, threads, [&](long long vb, long long ve, int worker) {
-    std::vector<int> by_halfedge;
-    for (int v = static_cast<int>(vb); v < ve; ++v) {
-      const std::span<const int> fan = outgoing(v);
-      // Angle-weighted normal summed in half-edge (= face) order.
-      by_halfedge.assign(fan.begin(), fan.end());
-      std::sort(by_halfedge.begin(), by_halfedge.end());
-      Vec3 normal = Vec3::Zero();
-      for (int h : by_halfedge) normal += corner_angles_[h] * face_frames_[faceOf(h)].n;
-      const double len = normal.norm();
-      normal = len > 0 ? Vec3(normal / len) : Vec3(0, 0, 1);
-      vertex_frames_[v] = frameFromNormal(normal);
-      const Frame& fr = vertex_frames_[v];
-      double total = 0;
-      for (int h : fan) total += corner_angles_[h];  // corner of tail(h) is h's corner
-      total_angles_[v] = total;
-      angle_scale_[v] = 1.0;
-      if (!isBoundaryVertex(v) && std::abs(total - kTwoPi) >= options.euclidean_tolerance)
-        angle_scale_[v] = total / kTwoPi;
-      const double r = angle_scale_[v];
-
-      bool flat = true;
-      for (int h : fan)
-        if (std::abs((positions_[head(h)] - positions_[v]).dot(fr.n)) > tol) flat = false;
-      if (fan.empty()) continue;
-      const Vec2 d0 = fr.toLocal(positions_[head(fan[0])] - positions_[v]);
-      double phi = std::atan2(d0.y(), d0.x());
-      for (int h : fan) {
-        const Frame& ff = face_frames_[faceOf(h)];
-        const Vec3 edge = positions_[head(h)] - positions_[v];
-        double transport;
-        if (flat && r == 1.0) {
-          const Vec2 d = fr.toLocal(edge);
-          halfedge_angles_[h] = std::atan2(d.y(), d.x());
-          // The same frame gives the same local edge: the transport is 0.
-          if (sameBits(ff.e1, fr.e1) && sameBits(ff.e2, fr.e2)) {
-            corner_transport_[h] = 0.0;
-            phi += corner_angles_[h] / r;
-            continue;
-          }
-        } else {
-          halfedge_angles_[h] = wrapAngle(phi);
-        }
-        phi += corner_angles_[h] / r;
-        const Vec2 d = ff.toLocal(edge);
-        transport = wrapAngle(std::atan2(d.y(), d.x()) - halfedge_angles_[h]);
-        corner_transport_[h] = transport;
-        if (transport != 0.0 || std::signbit(transport)) nonzero_transport[worker] = 1;
-      }
-    }
+    std::vector<int> scratch;
+    for (int v = static_cast<int>(vb); v < ve; ++v)
+      if (computeVertexGeometry(v, options, tol, scratch)) nonzero_transport[worker] = 1;
   });
   // Cached cos/sin, unless every transport is exactly +0 (then nothing is
   // stored and the accessors return 0, 1, 0).
@@ -564,13 +652,88 @@ void Mesh::buildGeometry(const MeshBuildOptions& options) {
   });
 }
 
+bool Mesh::buildUniformGridGeometry(int nx, int ny, const MeshBuildOptions& options) {
+  const int row = nx + 1, n = numVertices(), m = numFaces();
+  // Uniform: every cell has bit-identical edge vectors, so every face of one
+  // parity computes bit-identical quantities from them (computeFaceGeometry).
+  for (int i = 1; i < nx; ++i)
+    if (!sameBits(positions_[i + 1] - positions_[i], positions_[1] - positions_[0])) return false;
+  for (int j = 1; j < ny; ++j)
+    if (!sameBits(positions_[(j + 1) * row] - positions_[j * row], positions_[row] - positions_[0]))
+      return false;
+  computeBounds(options.threads);
+  if (!planar_) return false;
+  face_mask_ = 1;
+  vertex_mask_ = 0;
+  const int face_slots = std::min(m, 2);
+  face_areas_.resize(face_slots);
+  face_frames_.resize(face_slots);
+  corner_angles_.resize(3 * face_slots);
+  corner_local_.resize(3 * face_slots);
+  corner_transport_.resize(3 * face_slots);
+  halfedge_angles_.resize(3 * face_slots);
+  for (int f = 0; f < face_slots; ++f)
+    if (!computeFaceGeometry(f))
+      throw InvalidInputError("face " + std::to_string(f) + " has zero area");
+  // The plain sum of the edge lengths in half-edge order, as buildGeometry
+  // takes it (the same bits), over the repeating six.
+  double edge_sum = 0;
+  const double* len = corner_transport_.data();
+  for (int q = 0; q < m / 2; ++q)
+    for (int k = 0; k < 6; ++k) edge_sum += len[k];
+  mean_edge_length_ = m > 0 ? edge_sum / (3.0 * m) : 0.0;
+
+  // Vertices fall into nine classes (corners, sides, interior) whose fans are
+  // translated copies; one vertex of each computes the frame, the angle scale,
+  // the half-edge angles of its fan and the class's total angle. The shared
+  // slots hold only when every class agrees (a planar grid: one frame, r = 1,
+  // no transport); otherwise the general construction runs.
+  vertex_frames_.resize(1);
+  angle_scale_.resize(1);
+  total_angles_.resize(n);
+  const double tol = options.flat_tolerance * std::max(mean_edge_length_, 1e-300);
+  std::vector<int> scratch;
+  double class_total[9] = {};
+  bool have_frame = false;
+  Frame first;
+  const int is[3] = {0, std::min(1, nx - 1), nx}, js[3] = {0, std::min(1, ny - 1), ny};
+  for (int cj = 0; cj < 3; ++cj)
+    for (int ci = 0; ci < 3; ++ci) {
+      if ((ci == 1 && nx < 2) || (cj == 1 && ny < 2)) continue;
+      const int v = js[cj] * row + is[ci];
+      if (computeVertexGeometry(v, options, tol, scratch) || angle_scale_[0] != 1.0) return false;
+      const Frame& fr = vertex_frames_[0];
+      if (have_frame &&
+          !(sameBits(fr.e1, first.e1) && sameBits(fr.e2, first.e2) && sameBits(fr.n, first.n)))
+        return false;
+      first = fr;
+      have_frame = true;
+      class_total[3 * cj + ci] = total_angles_[v];
+    }
+  parallelChunks(
+      ny + 1, options.threads,
+      [&](long long jb, long long je, int) {
+        for (int j = static_cast<int>(jb); j < je; ++j) {
+          const int cj = j == 0 ? 0 : (j == ny ? 2 : 1);
+          double* out = total_angles_.data() + static_cast<std::size_t>(j) * row;
+          out[0] = class_total[3 * cj];
+          for (int i = 1; i < nx; ++i) out[i] = class_total[3 * cj + 1];
+          out[nx] = class_total[3 * cj + 2];
+        }
+      },
+      64);
+  zero_transport_ = true;
+  LargeArray<double>().swap(corner_transport_);
+  return true;
+}
+
 double Mesh::gaussianCurvature(int v) const {
   return isBoundaryVertex(v) ? 0.0 : kTwoPi - total_angles_[v];
 }
 
 bool Mesh::isLinearFace(int f) const {
   const auto& t = faces_[f];
-  return angle_scale_[t[0]] == 1.0 && angle_scale_[t[1]] == 1.0 && angle_scale_[t[2]] == 1.0;
+  return angleScale(t[0]) == 1.0 && angleScale(t[1]) == 1.0 && angleScale(t[2]) == 1.0;
 }
 
 Vec3 SurfacePoint::position(const Mesh& mesh) const {

@@ -58,15 +58,21 @@ TEST(Mesh, RejectsBadFaces) {
   EXPECT_THROW(Mesh(line, {Eigen::Vector3i(0, 1, 2)}), InvalidInputError);
 }
 
-// makePlaneGrid builds its adjacency in closed form; the generic
-// construction on the same arrays must give the identical mesh, including
-// sizes whose coordinates are not exact binary fractions.
+// makePlaneGrid builds its adjacency in closed form, and on a uniform grid
+// (bit-identical cell edges) keeps one copy of the geometry of each kind of
+// face, half-edge and vertex; the generic construction on the same arrays
+// must give the identical mesh, uniform or not (sizes whose coordinates are
+// not exact binary fractions), thin or wide, with several chunks per pass.
 TEST(PlaneGrid, ClosedFormAdjacencyEqualsGenericConstruction) {
   for (const auto& [w, h, nx, ny] :
        std::vector<std::tuple<double, double, int, int>>{{1, 1, 1, 1},
                                                          {3, 1, 5, 1},
                                                          {1, 7, 1, 6},
+                                                         {6, 1, 3, 1},
+                                                         {2, 12, 1, 3},
+                                                         {3, 2, 2, 2},
                                                          {512, 512, 16, 16},
+                                                         {512, 256, 128, 64},
                                                          {3.7, 1.3, 13, 9},
                                                          {640, 480, 101, 77}}) {
     SCOPED_TRACE(std::to_string(nx) + " x " + std::to_string(ny));

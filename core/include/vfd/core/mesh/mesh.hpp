@@ -111,27 +111,27 @@ class Mesh {
   Eigen::Vector2i gridCells() const { return {grid_nx_, grid_ny_}; }
 
   // ---- geometry
-  const Vec3& faceNormal(int f) const { return face_frames_[f].n; }
-  double faceArea(int f) const { return face_areas_[f]; }
-  const Frame& faceFrame(int f) const { return face_frames_[f]; }
-  const Vec3& vertexNormal(int v) const { return vertex_frames_[v].n; }
-  const Frame& vertexFrame(int v) const { return vertex_frames_[v]; }
+  const Vec3& faceNormal(int f) const { return face_frames_[faceSlot(f)].n; }
+  double faceArea(int f) const { return face_areas_[faceSlot(f)]; }
+  const Frame& faceFrame(int f) const { return face_frames_[faceSlot(f)]; }
+  const Vec3& vertexNormal(int v) const { return vertex_frames_[vertexSlot(v)].n; }
+  const Frame& vertexFrame(int v) const { return vertex_frames_[vertexSlot(v)]; }
   /// Interior angle of face f at corner c (radians).
-  double cornerAngle(int f, int c) const { return corner_angles_[3 * f + c]; }
+  double cornerAngle(int f, int c) const { return corner_angles_[3 * faceSlot(f) + c]; }
   /// Total vertex angle theta(v) (Definition 6.4).
   double totalAngle(int v) const { return total_angles_[v]; }
   /// r = theta / 2pi for interior vertices, exactly 1 for Euclidean (within
   /// tolerance) and boundary vertices (docs/design.md §4).
-  double angleScale(int v) const { return angle_scale_[v]; }
-  bool isEuclidean(int v) const { return angle_scale_[v] == 1.0; }
+  double angleScale(int v) const { return angle_scale_[vertexSlot(v)]; }
+  bool isEuclidean(int v) const { return angleScale(v) == 1.0; }
   /// Gaussian curvature 2pi - theta(v) (0 on the boundary: geodesic curvature
   /// is not counted here).
   double gaussianCurvature(int v) const;
   /// Normalized angle (Polthier-Schmies) of half-edge h in the tangent space of
   /// its tail vertex, measured counter-clockwise from the vertex frame's e1.
-  double halfedgeAngle(int h) const { return halfedge_angles_[h]; }
+  double halfedgeAngle(int h) const { return halfedge_angles_[halfedgeSlot(h)]; }
   /// Position of corner c of face f in the face frame (relative to corner 0).
-  const Vec2& cornerLocal(int f, int c) const { return corner_local_[3 * f + c]; }
+  const Vec2& cornerLocal(int f, int c) const { return corner_local_[3 * faceSlot(f) + c]; }
   /// Rotation angle (radians) that carries a vector from the tangent space of
   /// the vertex at corner c into the frame of face f along the corner's first
   /// edge (c -> c+1): the transport mu of Eq. 10 at Euclidean angle 0. Exactly
@@ -163,12 +163,28 @@ class Mesh {
   Mesh(GridTag, std::vector<Vec3> positions, std::vector<Eigen::Vector3i> triangles, int nx, int ny,
        const MeshBuildOptions& options);
 
-  void validate(int threads) const;
+  void validate(int threads, bool check_faces = true) const;
   void buildAdjacency(int threads);
   void buildGridAdjacency(int nx, int ny, int threads);
   void numberEdges(int threads);
   void buildBoundaryLoops(int threads);
   void buildGeometry(const MeshBuildOptions& options);
+  bool buildUniformGridGeometry(int nx, int ny, const MeshBuildOptions& options);
+  void computeBounds(int threads);
+  bool computeFaceGeometry(int f);
+  bool computeVertexGeometry(int v, const MeshBuildOptions& options, double flat_tolerance,
+                             std::vector<int>& scratch);
+
+  // Where the quantities of a face, half-edge or vertex are stored. Every
+  // element has its own slot, except on a uniform grid (makePlaneGrid with
+  // bit-identical cell edges), where all faces of one parity are translated
+  // copies of faces 0 and 1 and all vertices share one frame and angle scale:
+  // its per-face, per-half-edge and vertex-frame arrays then hold 2, 6 and 1
+  // entries (face_mask_ 1, vertex_mask_ 0), which saves most of the memory and
+  // time of a big grid. Masks of -1 (all bits) give every element its own.
+  int faceSlot(int f) const { return f & face_mask_; }
+  int halfedgeSlot(int h) const { return h - 3 * (faceOf(h) & ~face_mask_); }
+  int vertexSlot(int v) const { return v & vertex_mask_; }
 
   std::vector<Vec3> positions_;
   std::vector<Eigen::Vector3i> faces_;
@@ -181,7 +197,8 @@ class Mesh {
   int num_components_ = 0;
   std::vector<int> face_component_;
   bool planar_ = false;
-  int grid_nx_ = 0, grid_ny_ = 0;  // makePlaneGrid's cells, 0 otherwise
+  int grid_nx_ = 0, grid_ny_ = 0;          // makePlaneGrid's cells, 0 otherwise
+  int face_mask_ = -1, vertex_mask_ = -1;  // see faceSlot
 
   // Normals are the frames' n.
   LargeArray<double> face_areas_;
