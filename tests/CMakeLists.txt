@@ -58,6 +58,7 @@ vfd_test_executable(vfd_core_tests
   core/mesh/test_mesh.cpp
   core/mesh/test_subdivision.cpp
   core/numerical/test_multifrontal_cholesky.cpp
+  core/numerical/test_sparse_cholesky.cpp
   core/test_design_citations.cpp
   core/test_include_direction.cpp
   core/utilities/test_large_array.cpp

@@ -231,24 +231,91 @@ void SparseCholesky<Scalar>::backward(int part, Scalar* y) const {
 }
 
 template <class Scalar>
+void SparseCholesky<Scalar>::forwardColumns(int part, int k, Scalar* y, Scalar* outside) const {
+  std::vector<Scalar> yj(k);
+  std::vector<char> live(k);
+  for (int j : part_cols_[part]) {
+    bool any = false;
+    const int p0 = colptr_[j], pm = inside_end_[j], p1 = colptr_[j + 1];
+    for (int r = 0; r < k; ++r) {
+      Scalar& v = y[static_cast<size_t>(j) * k + r];
+      live[r] = v != Scalar(0);  // as forward(): zeros propagate nothing
+      if (!live[r]) continue;
+      any = true;
+      v /= values_[p0];
+      yj[r] = v;
+    }
+    if (!any) continue;
+    for (int p = p0 + 1; p < p1; ++p) {
+      Scalar* row = (p < pm ? y : outside) + static_cast<size_t>(rows_[p]) * k;
+      const Scalar l = values_[p];
+      for (int r = 0; r < k; ++r)
+        if (live[r]) row[r] -= l * yj[r];
+    }
+  }
+}
+
+template <class Scalar>
+void SparseCholesky<Scalar>::backwardColumns(int part, int k, Scalar* y) const {
+  std::vector<Scalar> s(k);
+  const std::vector<int>& cols = part_cols_[part];
+  for (auto it = cols.rbegin(); it != cols.rend(); ++it) {
+    const int j = *it;
+    const int p0 = colptr_[j], p1 = colptr_[j + 1];
+    Scalar* yj = y + static_cast<size_t>(j) * k;
+    for (int r = 0; r < k; ++r) s[r] = yj[r];
+    for (int p = p0 + 1; p < p1; ++p) {
+      const Scalar l = Eigen::numext::conj(values_[p]);
+      const Scalar* row = y + static_cast<size_t>(rows_[p]) * k;
+      for (int r = 0; r < k; ++r) s[r] -= l * row[r];
+    }
+    const Scalar d = Eigen::numext::conj(values_[p0]);
+    for (int r = 0; r < k; ++r) yj[r] = s[r] / d;
+  }
+}
+
+template <class Scalar>
+template <class Fn>
+void SparseCholesky<Scalar>::bothParts(const Fn& fn) const {
+  // Parts 1 and 2 are independent: the arithmetic is the same whether they
+  // run on one thread or two.
+  if (chunkWorkers(n_, threads_, 16384) > 1 && !part_cols_[2].empty()) {
+    std::thread second([&] { fn(2); });
+    fn(1);
+    second.join();
+  } else {
+    fn(1);
+    fn(2);
+  }
+}
+
+template <class Scalar>
+typename SparseCholesky<Scalar>::Block SparseCholesky<Scalar>::solveColumns(const Block& b) const {
+  const int k = static_cast<int>(b.cols());
+  std::vector<Scalar> y(static_cast<size_t>(n_) * k), outside(y.size(), Scalar(0));
+  for (int j = 0; j < n_; ++j)
+    for (int r = 0; r < k; ++r) y[static_cast<size_t>(j) * k + r] = b(perm_[j], r);
+  bothParts(
+      [&](int part) { forwardColumns(part, k, y.data(), part == 2 ? outside.data() : y.data()); });
+  for (int j : part_cols_[0])
+    for (int r = 0; r < k; ++r)
+      y[static_cast<size_t>(j) * k + r] += outside[static_cast<size_t>(j) * k + r];
+  forwardColumns(0, k, y.data(), y.data());
+  backwardColumns(0, k, y.data());
+  bothParts([&](int part) { backwardColumns(part, k, y.data()); });
+  Block x(n_, k);
+  for (int j = 0; j < n_; ++j)
+    for (int r = 0; r < k; ++r) x(perm_[j], r) = y[static_cast<size_t>(j) * k + r];
+  return x;
+}
+
+template <class Scalar>
 typename SparseCholesky<Scalar>::Vector SparseCholesky<Scalar>::solve(const Vector& b) const {
   Vector y(n_);
   for (int k = 0; k < n_; ++k) y[k] = b[perm_[k]];
-  // Parts 1 and 2 are independent; part 2's updates of the common ancestors
-  // go to their own buffer, added before part 0. The arithmetic is the same
-  // whether the parts run on one thread or two.
+  // Part 2's updates of the common ancestors go to their own buffer, added
+  // before part 0.
   Vector outside = Vector::Zero(n_);
-  const bool two = chunkWorkers(n_, threads_, 16384) > 1 && !part_cols_[2].empty();
-  auto bothParts = [&](auto&& fn) {
-    if (two) {
-      std::thread second([&] { fn(2); });
-      fn(1);
-      second.join();
-    } else {
-      fn(1);
-      fn(2);
-    }
-  };
   bothParts([&](int part) { forward(part, y.data(), part == 2 ? outside.data() : y.data()); });
   for (int j : part_cols_[0]) y[j] += outside[j];
   forward(0, y.data(), y.data());
