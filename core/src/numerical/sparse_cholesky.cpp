@@ -231,31 +231,6 @@ void SparseCholesky<Scalar>::backward(int part, Scalar* y) const {
 }
 
 template <class Scalar>
-void SparseCholesky<Scalar>::forwardColumns(int part, int k, Scalar* y, Scalar* outside) const {
-  std::vector<Scalar> yj(k);
-  std::vector<char> live(k);
-  for (int j : part_cols_[part]) {
-    bool any = false;
-    const int p0 = colptr_[j], pm = inside_end_[j], p1 = colptr_[j + 1];
-    for (int r = 0; r < k; ++r) {
-      Scalar& v = y[static_cast<size_t>(j) * k + r];
-      live[r] = v != Scalar(0);  // as forward(): zeros propagate nothing
-      if (!live[r]) continue;
-      any = true;
-      v /= values_[p0];
-      yj[r] = v;
-    }
-    if (!any) continue;
-    for (int p = p0 + 1; p < p1; ++p) {
-      Scalar* row = (p < pm ? y : outside) + static_cast<size_t>(rows_[p]) * k;
-      const Scalar l = values_[p];
-      for (int r = 0; r < k; ++r)
-        if (live[r]) row[r] -= l * yj[r];
-    }
-  }
-}
-
-template <class Scalar>
 void SparseCholesky<Scalar>::backwardColumns(int part, int k, Scalar* y) const {
   std::vector<Scalar> s(k);
   const std::vector<int>& cols = part_cols_[part];
@@ -292,15 +267,16 @@ void SparseCholesky<Scalar>::bothParts(const Fn& fn) const {
 template <class Scalar>
 typename SparseCholesky<Scalar>::Block SparseCholesky<Scalar>::solveColumns(const Block& b) const {
   const int k = static_cast<int>(b.cols());
-  std::vector<Scalar> y(static_cast<size_t>(n_) * k), outside(y.size(), Scalar(0));
-  for (int j = 0; j < n_; ++j)
-    for (int r = 0; r < k; ++r) y[static_cast<size_t>(j) * k + r] = b(perm_[j], r);
-  bothParts(
-      [&](int part) { forwardColumns(part, k, y.data(), part == 2 ? outside.data() : y.data()); });
-  for (int j : part_cols_[0])
-    for (int r = 0; r < k; ++r)
-      y[static_cast<size_t>(j) * k + r] += outside[static_cast<size_t>(j) * k + r];
-  forwardColumns(0, k, y.data(), y.data());
+  // The forward substitutions one column at a time (a sparse right-hand side
+  // touches only its elimination-tree paths), the backward ones together
+  // (every column is dense by then: L is read once for all of them).
+  std::vector<Scalar> y(static_cast<size_t>(n_) * k);
+  Vector c(n_), outside(n_);
+  for (int r = 0; r < k; ++r) {
+    for (int j = 0; j < n_; ++j) c[j] = b(perm_[j], r);
+    forwardAll(c.data(), outside);
+    for (int j = 0; j < n_; ++j) y[static_cast<size_t>(j) * k + r] = c[j];
+  }
   backwardColumns(0, k, y.data());
   bothParts([&](int part) { backwardColumns(part, k, y.data()); });
   Block x(n_, k);
@@ -310,15 +286,21 @@ typename SparseCholesky<Scalar>::Block SparseCholesky<Scalar>::solveColumns(cons
 }
 
 template <class Scalar>
+void SparseCholesky<Scalar>::forwardAll(Scalar* y, Vector& outside) const {
+  // Part 2's updates of the common ancestors go to their own buffer, added
+  // before part 0.
+  outside.setZero();
+  bothParts([&](int part) { forward(part, y, part == 2 ? outside.data() : y); });
+  for (int j : part_cols_[0]) y[j] += outside[j];
+  forward(0, y, y);
+}
+
+template <class Scalar>
 typename SparseCholesky<Scalar>::Vector SparseCholesky<Scalar>::solve(const Vector& b) const {
   Vector y(n_);
   for (int k = 0; k < n_; ++k) y[k] = b[perm_[k]];
-  // Part 2's updates of the common ancestors go to their own buffer, added
-  // before part 0.
-  Vector outside = Vector::Zero(n_);
-  bothParts([&](int part) { forward(part, y.data(), part == 2 ? outside.data() : y.data()); });
-  for (int j : part_cols_[0]) y[j] += outside[j];
-  forward(0, y.data(), y.data());
+  Vector outside(n_);
+  forwardAll(y.data(), outside);
   backward(0, y.data());
   bothParts([&](int part) { backward(part, y.data()); });
   Vector x(n_);

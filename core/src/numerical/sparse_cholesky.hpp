@@ -43,9 +43,10 @@ class SparseCholesky {
   // to y and of rows outside it (common ancestors) to outside.
   void forward(int part, Scalar* y, Scalar* outside) const;
   void backward(int part, Scalar* y) const;
-  // The same for k right-hand sides stored row by row (entry r of row j at
-  // y[j * k + r]), each column with the arithmetic of the single ones.
-  void forwardColumns(int part, int k, Scalar* y, Scalar* outside) const;
+  // The whole forward substitution of y (every part; outside: scratch of n).
+  void forwardAll(Scalar* y, Vector& outside) const;
+  // backward() for k right-hand sides stored row by row (entry r of row j at
+  // y[j * k + r]), each column with the arithmetic of the single one.
   void backwardColumns(int part, int k, Scalar* y) const;
   // Runs fn(1) and fn(2), on two threads when the solves may use them.
   template <class Fn>
