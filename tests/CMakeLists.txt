@@ -27,6 +27,7 @@ vfd_test_executable(vfd_core_tests
   core/analysis/test_surface_analysis.cpp
   core/analysis/test_vertex_singularity.cpp
   core/document/test_design_field.cpp
+  core/document/test_design_field_cache.cpp
   core/document/test_design_io.cpp
   core/document/test_edits.cpp
   core/document/test_planar_smoothest.cpp
