@@ -6,6 +6,8 @@
 #   VFD_FUZZ_TARGETS="mesh_obj design"         only these targets
 #   VFD_FUZZ_JOBS                              parallel build jobs (default: nproc)
 #   VFD_FUZZ_CORES                             cores the targets share while they run (default: nproc)
+#   VFD_FUZZ_BUDGET=cpu|wall                   SECONDS per target of CPU (default) or of wall time
+#                                              (all targets at once, sharing the cores: CI's choice)
 #   VFD_FUZZ_SEED                              libFuzzer's seed (default 1: a CI finding
 #                                              reproduces with the same seed and time)
 #
@@ -79,13 +81,17 @@ fuzz_one() {
 # targets than cores (VFD_FUZZ_CORES, default nproc) each gets its share of the cores for
 # proportionally longer, so every target still has about $seconds s of CPU, and the last round
 # does not leave a core idle (five targets on two cores: 150 s instead of three rounds, 180 s).
-# The per-input timeout stretches by the same factor.
+# With VFD_FUZZ_BUDGET=wall each runs $seconds s of wall time instead, with its share of the
+# cores (five on two: 60 s, about 24 s of CPU each). The per-input timeout (10 s of CPU) stretches
+# by the share either way.
 cores="${VFD_FUZZ_CORES:-$(nproc)}"
 n=${#targets[@]}
 wall=$seconds
 input_timeout=10
+budget="${VFD_FUZZ_BUDGET:-cpu}"
+[[ $budget == cpu || $budget == wall ]] || { echo "error: VFD_FUZZ_BUDGET must be cpu or wall, not '$budget'" >&2; exit 2; }
 if ((n > cores)); then
-  wall=$(((seconds * n + cores - 1) / cores))
+  [ "$budget" = cpu ] && wall=$(((seconds * n + cores - 1) / cores))
   input_timeout=$(((10 * n + cores - 1) / cores))
 fi
 pids=()
