@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "codec.hpp"
+#include "vfd/core/utilities/large_array.hpp"
 #include "vfd/core/utilities/parallel.hpp"
 
 namespace vfd::codec {
@@ -181,7 +182,9 @@ void paethRow(const std::uint8_t* row, const std::uint8_t* up, std::size_t n, in
 /// for the last band, by the final block. Its Adler-32 is of the filtered
 /// bytes, for adler32_combine.
 struct Band {
-  std::vector<std::uint8_t> deflated;
+  // Sized to zlib's bound before compressing: a LargeArray leaves it
+  // untouched, so only the pages the compressed bytes reach are faulted in.
+  LargeArray<std::uint8_t> deflated;
   uLong adler = 1;
   std::size_t raw_bytes = 0;
   bool ok = false;
