@@ -16,6 +16,7 @@ add_library(vfd_images
   src/jpeg_codec.cpp
   src/png_codec.cpp
   src/resize.cpp
+  src/thread_pools.cpp
 )
 target_include_directories(vfd_images PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vfd_images

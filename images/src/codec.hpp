@@ -65,9 +65,10 @@ Header decodePng(const std::uint8_t* data, std::size_t size, const DecodeLimits&
 
 /// Writes a PNG of header.bits-bit samples to `out`, recording
 /// header.encoding (an sRGB chunk, or gAMA 1.0 for linear): every row Paeth
-/// filtered, zlib level 1 with run-length matching, compressed in bands on up
-/// to resolveThreads(0) workers (utilities/parallel.hpp; `--threads` caps
-/// them). The pixels do not depend on the worker count. Throws EncodeError.
+/// filtered, zlib level 1 with run-length matching, compressed in bands of
+/// rows (their number set by the height) on up to resolveThreads(0) workers
+/// (utilities/parallel.hpp; `--threads` caps them). The file's bytes do not
+/// depend on the worker count. Throws EncodeError.
 void encodePng(std::FILE* out, const Header& header, RowSource source, void* context);
 
 /// Decodes a baseline or progressive JPEG (grey, YCbCr/RGB, or CMYK/YCCK

@@ -311,10 +311,12 @@ void encodePng(std::FILE* out, const Header& header, RowSource source, void* con
       h.height <= 0)
     throw EncodeError("unsupported layout");
   // Bands of at least kBandRows rows (each costs a flush and a fresh window),
-  // one per worker: deflate is sequential within a stream, but pieces ended
-  // by a sync flush concatenate into one valid stream.
-  constexpr int kBandRows = 64;
-  const int bands = chunkWorkers(h.height, 0, kBandRows);
+  // at most kMaxBands, compressed on the workers: deflate is sequential within
+  // a stream, but pieces ended by a sync flush concatenate into one valid
+  // stream. The bands depend on the height alone, so the file's bytes do not
+  // depend on the worker count.
+  constexpr int kBandRows = 64, kMaxBands = 16;
+  const int bands = std::clamp((h.height + kBandRows - 1) / kBandRows, 1, kMaxBands);
   std::vector<Band> parts(bands);
   parallelChunks(
       bands, 0,
