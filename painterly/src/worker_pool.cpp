@@ -25,16 +25,26 @@ class InsideBody {
 WorkerPool::WorkerPool(int threads) {
   const int n = resolveThreads(threads);
   threads_.reserve(n > 1 ? n - 1 : 0);
-  for (int i = 1; i < n; ++i) threads_.emplace_back([this] { workerLoop(); });
+  try {
+    for (int i = 1; i < n; ++i) threads_.emplace_back([this] { workerLoop(); });
+  } catch (...) {  // no thread to be had: the ones started are stopped first
+    stopAll();
+    throw;
+  }
 }
 
 WorkerPool::~WorkerPool() {
+  stopAll();
+}
+
+void WorkerPool::stopAll() {
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     stop_ = true;
   }
   wake_.notify_all();
   for (std::thread& t : threads_) t.join();
+  threads_.clear();
 }
 
 bool WorkerPool::insideBody() {

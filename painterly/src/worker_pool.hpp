@@ -24,6 +24,7 @@ class WorkerPool {
  public:
   /// `threads` workers, the calling thread included (0: resolveThreads(0),
   /// all cores under the process's thread limit); 1 starts no thread.
+  /// Throws std::system_error when a thread cannot be started.
   explicit WorkerPool(int threads);
   ~WorkerPool();
   WorkerPool(const WorkerPool&) = delete;
@@ -54,6 +55,7 @@ class WorkerPool {
   void runErased(int n, void* context, Body body);
   void work();  // one thread's share of the current loop
   void workerLoop();
+  void stopAll();  // stops and joins the threads
 
   std::vector<std::thread> threads_;
   std::mutex mutex_;
