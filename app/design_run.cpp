@@ -64,6 +64,7 @@ DesignedField meshDomainOnly(const Design& design, std::vector<std::string>& war
 DesignedField buildField(const Design& design, const DesignRunOptions& options) {
   DesignFieldOptions field_options;
   field_options.threads = options.threads;
+  field_options.cache = options.field_cache;
   field_options.image_size = [](const fs::path& photo) {
     const ImageFileSpec spec = readImageSpec(photo);
     return Vec2(spec.width, spec.height);

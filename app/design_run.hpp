@@ -9,6 +9,7 @@
 
 #include "vfd/core/document/design.hpp"
 #include "vfd/core/document/design_field.hpp"
+#include "vfd/core/document/design_field_cache.hpp"
 #include "vfd/core/document/report.hpp"
 #include "vfd/core/editing/region.hpp"
 #include "vfd/core/mesh/mesh.hpp"
@@ -53,6 +54,9 @@ struct DesignRunOptions {
   /// only); the studio reuses it on every drag.
   std::shared_ptr<const Mesh> domain_mesh = nullptr;
   Vec2 domain_size = Vec2::Zero();
+  /// Optional: polar maps and factorisations kept across runs on domain_mesh
+  /// (DesignFieldOptions::cache); the studio keeps one per worker.
+  DesignFieldCache* field_cache = nullptr;
 };
 
 struct DesignRun {

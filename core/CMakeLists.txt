@@ -30,6 +30,7 @@ add_library(vfd_core
   src/analysis/surface_singularity.cpp
   src/document/design.cpp
   src/document/design_field.cpp
+  src/document/design_field_cache.cpp
   src/document/design_io.cpp
   src/document/edits.cpp
   src/document/report.cpp

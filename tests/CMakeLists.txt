@@ -27,6 +27,7 @@ vfd_test_executable(vfd_core_tests
   core/analysis/test_surface_analysis.cpp
   core/analysis/test_vertex_singularity.cpp
   core/document/test_design_field.cpp
+  core/document/test_design_field_cache.cpp
   core/document/test_design_io.cpp
   core/document/test_edits.cpp
   core/document/test_planar_smoothest.cpp
@@ -58,6 +59,7 @@ vfd_test_executable(vfd_core_tests
   core/mesh/test_mesh.cpp
   core/mesh/test_subdivision.cpp
   core/numerical/test_multifrontal_cholesky.cpp
+  core/numerical/test_sparse_cholesky.cpp
   core/test_design_citations.cpp
   core/test_include_direction.cpp
   core/utilities/test_large_array.cpp

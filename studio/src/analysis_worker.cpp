@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "vfd/core/document/design_field_cache.hpp"
 #include "vfd/core/field/sample_grid.hpp"
 
 namespace vfd::studio {
@@ -78,6 +79,9 @@ bool AnalysisWorker::busy() const {
 
 void AnalysisWorker::loop() {
   std::shared_ptr<const cli::DesignRun> previous;  // its domain mesh is reused
+  // The unchanged elements' polar maps and the smoothest factorisation of
+  // that mesh, kept across drags (the same field as without).
+  DesignFieldCache cache;
   for (;;) {
     Request request;
     {
@@ -99,6 +103,7 @@ void AnalysisWorker::loop() {
         options.domain_mesh = previous->designed.mesh;
         options.domain_size = previous->designed.size;
       }
+      options.field_cache = &cache;
       snapshot->run = std::make_shared<const cli::DesignRun>(
           cli::runDesign(request.design, request.file, options));
       const auto grid_start = std::chrono::steady_clock::now();

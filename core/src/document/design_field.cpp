@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "vfd/core/document/design_field_cache.hpp"
 #include "vfd/core/field/smoothest_field.hpp"
 #include "vfd/core/field/surface_basis.hpp"
 #include "vfd/core/mesh/generators.hpp"
@@ -91,8 +92,10 @@ SmoothestOptions smoothestOptionsOf(const Design& design, const DesignFieldOptio
 // The smoothest field of the elements on `out.mesh`; records the blends.
 void designSmoothest(DesignedField& out, const std::vector<SurfaceElement>& elements,
                      const Design& design, const DesignFieldOptions& options) {
+  const SmoothestOptions smooth = smoothestOptionsOf(design, options);
   const SmoothestResult r =
-      SmoothestDesigner(out.mesh, smoothestOptionsOf(design, options)).design(elements);
+      options.cache ? options.cache->smoothestDesigner(out.mesh, smooth).design(elements)
+                    : SmoothestDesigner(out.mesh, smooth).design(elements);
   out.field = r.field;
   out.blend_dropped.clear();
   for (size_t i = 0; i < r.blend_dropped.size(); ++i)
@@ -256,6 +259,13 @@ DesignedField buildMeshDesignField(const Design& design, std::shared_ptr<const M
     polar.method = *design.transport == Transport::VectorHeat ? PolarMapMethod::VectorHeat
                                                               : PolarMapMethod::TwoRegion;
   if (polar.threads == 0) polar.threads = options.threads;  // the caller's budget
+  if (options.cache) {
+    std::vector<SurfacePoint> points;
+    for (const SurfaceElement& e : elements) points.push_back(e.at);
+    out.field = surfaceDesignField(mesh, options.cache->polarMaps(mesh, polar, points), elements,
+                                   polar.threads);
+    return out;
+  }
   PolarMapper mapper(mesh, polar);
   out.field = surfaceDesignField(mapper, elements);
   return out;

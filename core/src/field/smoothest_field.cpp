@@ -310,7 +310,7 @@ SmoothestResult SmoothestDesigner::design(const std::vector<SurfaceElement>& ele
   }
 
   // 2. The trivial connection and its parallel face field.
-  std::vector<double> u = solver_->solve(prescription);
+  std::vector<double> u;
   const std::vector<int>& order = solver_->treeOrder();
   std::vector<double> phi(nf, 0.0);
   std::vector<Vec2> values(n, Vec2::Zero());
@@ -343,20 +343,18 @@ SmoothestResult SmoothestDesigner::design(const std::vector<SurfaceElement>& ele
     for (Vec2& v : values)
       if (v.squaredNorm() > 0) v.normalize();
   };
-  propagatePhi();
 
-  // 3. Phases: twist the connection so every element sees the first one's offset.
+  // 3. Phases: twist the connection so every element sees the first one's
+  // offset. The twist's chains depend on the supports only, so they are
+  // solved together with the connection (solveTwisted); their angles need
+  // the untwisted field on the supports.
   const int rings = 1 + options_.support_rings;
   std::vector<ElementSupport> supports;
   for (const SurfaceElement& e : elements) supports.push_back(elementSupport(m, e, rings));
   separateSupports(m, elements, supports);
-  // The phases need the field on the supports only.
-  for (const ElementSupport& sup : supports)
-    for (int v : sup.vertices) values[v] = vertexValue(v);
+  std::vector<DualChain> paths;
+  std::vector<size_t> phased_elements;  // the element of each path
   if (elements.size() > 1) {
-    const double d0 = phaseOffset(supports[0], values);
-    std::vector<DualChain> paths;
-    std::vector<double> angles;
     const int f0 = elements[0].at.face;
     // Elements whose supports end on the same faces (two elements in one
     // face, where the supports cannot be separated) share one phase: a second
@@ -374,13 +372,24 @@ SmoothestResult SmoothestDesigner::design(const std::vector<SurfaceElement>& ele
       addMeanPath(*solver_, f0, supports[i].outer_faces, 1.0, chain);
       addMeanPath(*solver_, f0, supports[0].outer_faces, -1.0, chain);
       paths.push_back(std::move(chain));
-      angles.push_back(-wrapToPi(phaseOffset(supports[i], values) - d0));
-    }
-    if (!paths.empty()) {
-      u = solver_->twist(std::move(u), paths, angles);
-      propagatePhi();
+      phased_elements.push_back(i);
     }
   }
+  auto angles = [&](const std::vector<double>& untwisted) {
+    u = untwisted;
+    propagatePhi();
+    // The phases need the field on the supports only.
+    for (const ElementSupport& sup : supports)
+      for (int v : sup.vertices) values[v] = vertexValue(v);
+    std::vector<double> result;
+    if (paths.empty()) return result;
+    const double d0 = phaseOffset(supports[0], values);
+    for (size_t i : phased_elements)
+      result.push_back(-wrapToPi(phaseOffset(supports[i], values) - d0));
+    return result;
+  };
+  u = solver_->solveTwisted(prescription, paths, angles);
+  if (!paths.empty()) propagatePhi();
   averageAll();
   for (double a : u) out.max_adjustment = std::max(out.max_adjustment, std::abs(a));
 

@@ -52,6 +52,10 @@ BasisTerms basisTerms(const PolarMap& map, const SurfaceElement& element, int th
   return out;
 }
 
+// The sum of the elements' terms in element order (surfaceDesignField).
+VectorField sumBasisTerms(std::shared_ptr<const Mesh> mesh, const std::vector<BasisTerms>& fields,
+                          int threads);
+
 }  // namespace
 
 std::vector<Vec2> surfaceBasisField(const PolarMap& map, const SurfaceElement& element,
@@ -112,6 +116,32 @@ VectorField surfaceDesignField(const PolarMapper& mapper,
     for (auto& t : pool) t.join();
   }
   if (failure) std::rethrow_exception(failure);
+  return sumBasisTerms(mapper.meshPtr(), fields, threads);
+}
+
+VectorField surfaceDesignField(std::shared_ptr<const Mesh> mesh,
+                               const std::vector<const PolarMap*>& maps,
+                               const std::vector<SurfaceElement>& elements, int threads) {
+  if (!mesh) throw InvalidInputError("surface design: null mesh");
+  if (maps.size() != elements.size())
+    throw InvalidInputError("surface design: " + std::to_string(maps.size()) + " polar maps for " +
+                            std::to_string(elements.size()) + " elements");
+  std::vector<BasisTerms> fields;
+  fields.reserve(elements.size());
+  for (size_t i = 0; i < elements.size(); ++i) {
+    if (!maps[i] || maps[i]->radius.size() != static_cast<size_t>(mesh->numVertices()))
+      throw InvalidInputError("surface design: the polar map of element " + std::to_string(i) +
+                              " is not one of this mesh");
+    fields.push_back(basisTerms(*maps[i], elements[i], threads));
+  }
+  return sumBasisTerms(std::move(mesh), fields, threads);
+}
+
+namespace {
+
+VectorField sumBasisTerms(std::shared_ptr<const Mesh> mesh, const std::vector<BasisTerms>& fields,
+                          int threads) {
+  const Mesh& m = *mesh;
   // Where the largest weight is at least exp(-kMaxDecayExponent) the sum is
   // the plain sum of the weighted basis fields (exactly surfaceBasisField's
   // values added in element order). Beyond, every weight may underflow (to
@@ -139,8 +169,10 @@ VectorField surfaceDesignField(const PolarMapper& mapper,
       sum[v] = s;
     }
   });
-  return VectorField(mapper.meshPtr(), std::move(sum));
+  return VectorField(std::move(mesh), std::move(sum));
 }
+
+}  // namespace
 
 namespace {
 // Closest point to p on triangle abc, as barycentric coordinates.

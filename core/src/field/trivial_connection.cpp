@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <numeric>
@@ -230,41 +231,63 @@ DualPath TrivialConnectionSolver::treePath(int from_face, int to_face) const {
   return up;
 }
 
-std::vector<double> TrivialConnectionSolver::rowCoefficients(const DualChain& chain) const {
-  std::vector<double> coef(mesh_->numEdges(), 0.0);
-  for (const auto& [h, w] : chain) {
-    if (mesh_->twin(h) < 0) continue;
-    const int e = mesh_->edgeOf(h);
-    coef[e] += mesh_->edgeHalfedge(e) == h ? w : -w;
+std::vector<std::pair<int, double>> TrivialConnectionSolver::rowCoefficients(
+    const DualChain& chain) const {
+  // (edge, position in the chain): summed per edge in chain order, as a
+  // dense accumulation would.
+  std::vector<std::pair<int, int>> order;
+  order.reserve(chain.size());
+  for (size_t i = 0; i < chain.size(); ++i)
+    if (mesh_->twin(chain[i].first) >= 0)
+      order.emplace_back(mesh_->edgeOf(chain[i].first), static_cast<int>(i));
+  std::sort(order.begin(), order.end());
+  std::vector<std::pair<int, double>> coef;
+  for (size_t i = 0; i < order.size();) {
+    const int e = order[i].first;
+    double c = 0.0;
+    for (; i < order.size() && order[i].first == e; ++i) {
+      const auto& [h, w] = chain[order[i].second];
+      c += mesh_->edgeHalfedge(e) == h ? w : -w;
+    }
+    if (c != 0.0) coef.emplace_back(e, c);
   }
   return coef;
 }
 
-TrivialConnectionSolver::PathColumn TrivialConnectionSolver::column(const DualChain& chain) const {
+Eigen::VectorXd TrivialConnectionSolver::columnRhs(
+    const std::vector<std::pair<int, double>>& coef) const {
   const Mesh& m = *mesh_;
-  const std::vector<double> coef = rowCoefficients(chain);
-  PathColumn col;
-  col.z.assign(m.numEdges(), 0.0);
-  Eigen::VectorXd y;
-  if (factor_) {
-    Eigen::VectorXd q = Eigen::VectorXd::Zero(rows_);
-    for (int e = 0; e < m.numEdges(); ++e) {
-      if (coef[e] == 0.0) continue;
-      const int h = m.edgeHalfedge(e);
-      const int x = unknown_[m.tail(h)], yv = unknown_[m.head(h)];
-      if (yv >= 0) q[yv] += weights_[e] * coef[e];
-      if (x >= 0) q[x] -= weights_[e] * coef[e];
-    }
-    y = factor_->solve(q);
-  }
-  for (int e = 0; e < m.numEdges(); ++e) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(rows_);
+  for (const auto& [e, c] : coef) {
     const int h = m.edgeHalfedge(e);
-    if (m.twin(h) < 0) continue;
     const int x = unknown_[m.tail(h)], yv = unknown_[m.head(h)];
-    const double cy = (yv >= 0 ? y[yv] : 0.0) - (x >= 0 ? y[x] : 0.0);
-    col.z[e] = weights_[e] * (coef[e] - cy);
+    if (yv >= 0) q[yv] += weights_[e] * c;
+    if (x >= 0) q[x] -= weights_[e] * c;
+  }
+  return q;
+}
+
+TrivialConnectionSolver::PathColumn TrivialConnectionSolver::columnFrom(
+    const std::vector<std::pair<int, double>>& coef, const Eigen::VectorXd* y) const {
+  const int ne = mesh_->numEdges();
+  PathColumn col;
+  col.z.assign(ne, 0.0);
+  size_t next = 0;
+  for (int e = 0; e < ne; ++e) {
+    const double c = next < coef.size() && coef[next].first == e ? coef[next++].second : 0.0;
+    const int x = edge_tail_unknown_[e], yv = edge_head_unknown_[e];
+    if (x == kNoRow) continue;  // boundary edge (then yv is kNoRow too)
+    const double cy = y ? (yv >= 0 ? (*y)[yv] : 0.0) - (x >= 0 ? (*y)[x] : 0.0) : 0.0;
+    col.z[e] = weights_[e] * (c - cy);
   }
   return col;
+}
+
+TrivialConnectionSolver::PathColumn TrivialConnectionSolver::column(const DualChain& chain) const {
+  const std::vector<std::pair<int, double>> coef = rowCoefficients(chain);
+  if (!factor_) return columnFrom(coef, nullptr);
+  const Eigen::VectorXd y = factor_->solve(columnRhs(coef));
+  return columnFrom(coef, &y);
 }
 
 std::vector<double> TrivialConnectionSolver::applyConstraints(
@@ -274,11 +297,10 @@ std::vector<double> TrivialConnectionSolver::applyConstraints(
   if (k == 0) return u;
   Eigen::MatrixXd S(k, k);
   for (int i = 0; i < k; ++i) {
-    const std::vector<double> coef = rowCoefficients(rows[i]);
+    const std::vector<std::pair<int, double>> coef = rowCoefficients(rows[i]);
     for (int j = 0; j < k; ++j) {
       double s = 0;
-      for (size_t e = 0; e < coef.size(); ++e)
-        if (coef[e] != 0.0) s += coef[e] * columns[j]->z[e];
+      for (const auto& [e, c] : coef) s += c * columns[j]->z[e];
       S(i, j) = s;
     }
   }
@@ -293,7 +315,8 @@ std::vector<double> TrivialConnectionSolver::applyConstraints(
   return u;
 }
 
-std::vector<double> TrivialConnectionSolver::solve(const IndexPrescription& prescription) const {
+Eigen::VectorXd TrivialConnectionSolver::prescriptionRhs(
+    const IndexPrescription& prescription) const {
   const Mesh& m = *mesh_;
   const int n = m.numVertices();
   std::vector<int> k(n, 0);
@@ -313,16 +336,20 @@ std::vector<double> TrivialConnectionSolver::solve(const IndexPrescription& pres
                               std::to_string(c) + " sum to " + std::to_string(sums[c]) +
                               ", but its Euler characteristic is " +
                               std::to_string(component_euler_[c]));
+  Eigen::VectorXd b(rows_);
+  for (int v = 0; v < n; ++v)
+    if (unknown_[v] >= 0) b[unknown_[v]] = kTwoPiTc * k[v] - m.gaussianCurvature(v);
+  return b;
+}
+
+std::vector<double> TrivialConnectionSolver::connectionFrom(const Eigen::VectorXd* lambda) const {
+  const Mesh& m = *mesh_;
   std::vector<double> u(m.numEdges(), 0.0);
-  if (factor_) {
-    Eigen::VectorXd b(rows_);
-    for (int v = 0; v < n; ++v)
-      if (unknown_[v] >= 0) b[unknown_[v]] = kTwoPiTc * k[v] - m.gaussianCurvature(v);
-    const Eigen::VectorXd lambda = factor_->solve(b);
+  if (lambda) {
     for (int e = 0; e < m.numEdges(); ++e) {
       const int x = edge_tail_unknown_[e], y = edge_head_unknown_[e];
       if (x == kNoRow && y == kNoRow) continue;
-      u[e] = weights_[e] * ((y >= 0 ? lambda[y] : 0.0) - (x >= 0 ? lambda[x] : 0.0));
+      u[e] = weights_[e] * ((y >= 0 ? (*lambda)[y] : 0.0) - (x >= 0 ? (*lambda)[x] : 0.0));
     }
   }
   // Generators: the nearest multiple of 2 pi (the least change).
@@ -336,6 +363,43 @@ std::vector<double> TrivialConnectionSolver::solve(const IndexPrescription& pres
   std::vector<DualChain> rows;
   for (const DualPath& g : generators_) rows.push_back(chainOf(g));
   return applyConstraints(std::move(u), rows, cols, changes);
+}
+
+std::vector<double> TrivialConnectionSolver::solve(const IndexPrescription& prescription) const {
+  const Eigen::VectorXd b = prescriptionRhs(prescription);
+  if (!factor_) return connectionFrom(nullptr);
+  const Eigen::VectorXd lambda = factor_->solve(b);
+  return connectionFrom(&lambda);
+}
+
+std::vector<double> TrivialConnectionSolver::solveTwisted(
+    const IndexPrescription& prescription, const std::vector<DualChain>& chains,
+    const std::function<std::vector<double>(const std::vector<double>&)>& angles) const {
+  if (chains.empty()) {
+    std::vector<double> u = solve(prescription);
+    return twist(std::move(u), chains, angles(u));
+  }
+  const Eigen::VectorXd b = prescriptionRhs(prescription);
+  std::vector<std::vector<std::pair<int, double>>> coefs;
+  for (const DualChain& c : chains) coefs.push_back(rowCoefficients(c));
+  std::vector<PathColumn> columns;
+  std::vector<double> u;
+  if (factor_) {
+    Eigen::MatrixXd B(rows_, 1 + static_cast<Eigen::Index>(chains.size()));
+    B.col(0) = b;
+    for (size_t i = 0; i < chains.size(); ++i) B.col(1 + i) = columnRhs(coefs[i]);
+    const Eigen::MatrixXd Y = factor_->solveColumns(B);
+    const Eigen::VectorXd lambda = Y.col(0);
+    u = connectionFrom(&lambda);
+    for (size_t i = 0; i < chains.size(); ++i) {
+      const Eigen::VectorXd y = Y.col(1 + i);
+      columns.push_back(columnFrom(coefs[i], &y));
+    }
+  } else {
+    u = connectionFrom(nullptr);
+    for (const auto& c : coefs) columns.push_back(columnFrom(c, nullptr));
+  }
+  return twistWith(std::move(u), chains, columns, angles(u));
 }
 
 std::vector<double> TrivialConnectionSolver::sourcePotential(
@@ -378,6 +442,18 @@ std::vector<double> TrivialConnectionSolver::twist(std::vector<double> u,
 std::vector<double> TrivialConnectionSolver::twist(std::vector<double> u,
                                                    const std::vector<DualChain>& paths,
                                                    const std::vector<double>& angles) const {
+  std::vector<PathColumn> extra;
+  if (paths.size() == angles.size() && u.size() == static_cast<size_t>(mesh_->numEdges())) {
+    extra.reserve(paths.size());
+    for (const DualChain& p : paths) extra.push_back(column(p));
+  }
+  return twistWith(std::move(u), paths, extra, angles);
+}
+
+std::vector<double> TrivialConnectionSolver::twistWith(std::vector<double> u,
+                                                       const std::vector<DualChain>& paths,
+                                                       const std::vector<PathColumn>& columns,
+                                                       const std::vector<double>& angles) const {
   if (paths.size() != angles.size())
     throw InvalidInputError("trivial connection: " + std::to_string(paths.size()) + " paths but " +
                             std::to_string(angles.size()) + " angles");
@@ -390,14 +466,11 @@ std::vector<double> TrivialConnectionSolver::twist(std::vector<double> u,
   std::vector<const PathColumn*> cols;
   std::vector<double> changes(generators_.size(), 0.0);
   for (const PathColumn& c : generator_columns_) cols.push_back(&c);
-  std::vector<PathColumn> extra;
-  extra.reserve(paths.size());
   for (size_t i = 0; i < paths.size(); ++i) {
-    extra.push_back(column(paths[i]));
     rows.push_back(paths[i]);
     changes.push_back(angles[i]);
+    cols.push_back(&columns[i]);
   }
-  for (const PathColumn& c : extra) cols.push_back(&c);
   return applyConstraints(std::move(u), rows, cols, changes);
 }
 

@@ -231,27 +231,76 @@ void SparseCholesky<Scalar>::backward(int part, Scalar* y) const {
 }
 
 template <class Scalar>
+void SparseCholesky<Scalar>::backwardColumns(int part, int k, Scalar* y) const {
+  std::vector<Scalar> s(k);
+  const std::vector<int>& cols = part_cols_[part];
+  for (auto it = cols.rbegin(); it != cols.rend(); ++it) {
+    const int j = *it;
+    const int p0 = colptr_[j], p1 = colptr_[j + 1];
+    Scalar* yj = y + static_cast<size_t>(j) * k;
+    for (int r = 0; r < k; ++r) s[r] = yj[r];
+    for (int p = p0 + 1; p < p1; ++p) {
+      const Scalar l = Eigen::numext::conj(values_[p]);
+      const Scalar* row = y + static_cast<size_t>(rows_[p]) * k;
+      for (int r = 0; r < k; ++r) s[r] -= l * row[r];
+    }
+    const Scalar d = Eigen::numext::conj(values_[p0]);
+    for (int r = 0; r < k; ++r) yj[r] = s[r] / d;
+  }
+}
+
+template <class Scalar>
+template <class Fn>
+void SparseCholesky<Scalar>::bothParts(const Fn& fn) const {
+  // Parts 1 and 2 are independent: the arithmetic is the same whether they
+  // run on one thread or two.
+  if (chunkWorkers(n_, threads_, 16384) > 1 && !part_cols_[2].empty()) {
+    std::thread second([&] { fn(2); });
+    fn(1);
+    second.join();
+  } else {
+    fn(1);
+    fn(2);
+  }
+}
+
+template <class Scalar>
+typename SparseCholesky<Scalar>::Block SparseCholesky<Scalar>::solveColumns(const Block& b) const {
+  const int k = static_cast<int>(b.cols());
+  // The forward substitutions one column at a time (a sparse right-hand side
+  // touches only its elimination-tree paths), the backward ones together
+  // (every column is dense by then: L is read once for all of them).
+  std::vector<Scalar> y(static_cast<size_t>(n_) * k);
+  Vector c(n_), outside(n_);
+  for (int r = 0; r < k; ++r) {
+    for (int j = 0; j < n_; ++j) c[j] = b(perm_[j], r);
+    forwardAll(c.data(), outside);
+    for (int j = 0; j < n_; ++j) y[static_cast<size_t>(j) * k + r] = c[j];
+  }
+  backwardColumns(0, k, y.data());
+  bothParts([&](int part) { backwardColumns(part, k, y.data()); });
+  Block x(n_, k);
+  for (int j = 0; j < n_; ++j)
+    for (int r = 0; r < k; ++r) x(perm_[j], r) = y[static_cast<size_t>(j) * k + r];
+  return x;
+}
+
+template <class Scalar>
+void SparseCholesky<Scalar>::forwardAll(Scalar* y, Vector& outside) const {
+  // Part 2's updates of the common ancestors go to their own buffer, added
+  // before part 0.
+  outside.setZero();
+  bothParts([&](int part) { forward(part, y, part == 2 ? outside.data() : y); });
+  for (int j : part_cols_[0]) y[j] += outside[j];
+  forward(0, y, y);
+}
+
+template <class Scalar>
 typename SparseCholesky<Scalar>::Vector SparseCholesky<Scalar>::solve(const Vector& b) const {
   Vector y(n_);
   for (int k = 0; k < n_; ++k) y[k] = b[perm_[k]];
-  // Parts 1 and 2 are independent; part 2's updates of the common ancestors
-  // go to their own buffer, added before part 0. The arithmetic is the same
-  // whether the parts run on one thread or two.
-  Vector outside = Vector::Zero(n_);
-  const bool two = chunkWorkers(n_, threads_, 16384) > 1 && !part_cols_[2].empty();
-  auto bothParts = [&](auto&& fn) {
-    if (two) {
-      std::thread second([&] { fn(2); });
-      fn(1);
-      second.join();
-    } else {
-      fn(1);
-      fn(2);
-    }
-  };
-  bothParts([&](int part) { forward(part, y.data(), part == 2 ? outside.data() : y.data()); });
-  for (int j : part_cols_[0]) y[j] += outside[j];
-  forward(0, y.data(), y.data());
+  Vector outside(n_);
+  forwardAll(y.data(), outside);
   backward(0, y.data());
   bothParts([&](int part) { backward(part, y.data()); });
   Vector x(n_);

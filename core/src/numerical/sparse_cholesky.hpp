@@ -19,6 +19,7 @@ class SparseCholesky {
  public:
   using Matrix = Eigen::SparseMatrix<Scalar>;
   using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+  using Block = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
 
   /// Factorises a (both triangles stored; the lower one is read). threads:
   /// workers for the solves (0 = all hardware threads; at most two are used).
@@ -30,6 +31,11 @@ class SparseCholesky {
   long long factorNonZeros() const { return static_cast<long long>(values_.size()); }
   /// Solves a x = b. Safe to call from several threads.
   Vector solve(const Vector& b) const;
+  /// Solves a X = B for every column of B (n x k) in one pass over the
+  /// factor: each column gets exactly the arithmetic of solve() (the same
+  /// bits), but L is read once for all of them, which is what the solves'
+  /// time goes to. Safe to call from several threads.
+  Block solveColumns(const Block& b) const;
 
  private:
   // Substitutions over one part's columns (increasing for forward,
@@ -37,6 +43,14 @@ class SparseCholesky {
   // to y and of rows outside it (common ancestors) to outside.
   void forward(int part, Scalar* y, Scalar* outside) const;
   void backward(int part, Scalar* y) const;
+  // The whole forward substitution of y (every part; outside: scratch of n).
+  void forwardAll(Scalar* y, Vector& outside) const;
+  // backward() for k right-hand sides stored row by row (entry r of row j at
+  // y[j * k + r]), each column with the arithmetic of the single one.
+  void backwardColumns(int part, int k, Scalar* y) const;
+  // Runs fn(1) and fn(2), on two threads when the solves may use them.
+  template <class Fn>
+  void bothParts(const Fn& fn) const;
 
   int n_ = 0;
   int threads_ = 0;

@@ -178,5 +178,33 @@ TEST(TrivialConnection, TwistKeepsTheSingularities) {
   EXPECT_THROW(s.twist(u, {a, a}, {0.1, 0.2}), InvalidInputError);
 }
 
+// solveTwisted solves the prescription and the chains' columns in one pass
+// over the factor: the same u, bit for bit, as solve() then twist() with the
+// angles it computes from the untwisted u; on a torus (generators) and on a
+// disk (boundary).
+TEST(TrivialConnection, SolveTwistedIsSolveThenTwist) {
+  for (const auto& mesh : {std::make_shared<const Mesh>(makeTorus(1.0, 0.35, 48, 24)),
+                           std::make_shared<const Mesh>(makePlaneGrid(1.0, 1.0, 24, 24))}) {
+    TrivialConnectionSolver s(mesh);
+    const int n = mesh->numVertices(), nf = mesh->numFaces();
+    const IndexPrescription p{{{n / 3 + 5, 1}, {n / 2 + 7, -1}}};
+    std::vector<DualChain> chains{chainOf(s.treePath(3, nf / 2)), chainOf(s.treePath(7, nf / 3))};
+    // A weighted chain with repeated crossings (as the mean of paths is).
+    for (int h : s.treePath(5, nf - 9)) chains[1].emplace_back(h, 0.25);
+    auto angles = [&](const std::vector<double>& u) {
+      return std::vector<double>{0.3 + 0.1 * s.transport(u, chains[0]),
+                                 -0.8 + 0.05 * s.transport(u, chains[1])};
+    };
+    const std::vector<double> u = s.solve(p);
+    const std::vector<double> twisted = s.twist(u, chains, angles(u));
+    const std::vector<double> together = s.solveTwisted(p, chains, angles);
+    ASSERT_EQ(together.size(), twisted.size());
+    for (size_t e = 0; e < twisted.size(); ++e) ASSERT_EQ(together[e], twisted[e]) << e;
+    EXPECT_NEAR(s.transport(together, chains[0]) - s.transport(u, chains[0]), angles(u)[0], 1e-9);
+    EXPECT_EQ(
+        s.solveTwisted(p, {}, [](const std::vector<double>&) { return std::vector<double>{}; }), u);
+  }
+}
+
 }  // namespace
 }  // namespace vfd

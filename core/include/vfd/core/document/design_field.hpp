@@ -27,6 +27,8 @@
 
 namespace vfd {
 
+class DesignFieldCache;
+
 struct DesignFieldOptions {
   /// Image domains: returns the photo's size (width, height) in pixels for
   /// the resolved path. Required for image domains; may throw IoError.
@@ -36,6 +38,10 @@ struct DesignFieldOptions {
   /// Mesh domains: how the geodesic polar maps are computed (method, disk
   /// share, seed of the random angles where tracing fails).
   PolarMapOptions polar_map;
+  /// Optional: the polar maps and the smoothest factorisation of earlier
+  /// builds on the same mesh, reused and updated (design_field_cache.hpp);
+  /// the field is the same as without it. Null: nothing kept.
+  DesignFieldCache* cache = nullptr;
 };
 
 struct DesignedField {

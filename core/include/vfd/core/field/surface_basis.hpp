@@ -2,6 +2,7 @@
 // Surface basis vector fields (paper §6.1): W(p) = f_dp V(alpha_d(p)), the
 // planar element field of Eq. 3/4 evaluated at the geodesic polar
 // coordinates of p and parallel transported from the element to p.
+#include <memory>
 #include <vector>
 
 #include "vfd/core/field/vector_field.hpp"
@@ -43,6 +44,16 @@ std::vector<Vec2> surfaceBasisField(const PolarMap& map, const SurfaceElement& e
 VectorField surfaceDesignField(const PolarMapper& mapper,
                                const std::vector<SurfaceElement>& elements,
                                const ProgressFn& progress = {});
+
+/// The same sum with the elements' polar maps given (maps[i] about
+/// elements[i].at, e.g. kept from an earlier build on the same mesh with the
+/// same polar map options): bit for bit surfaceDesignField's field, without
+/// computing the maps. Vertices are split over `threads` workers (0: all
+/// hardware threads). Throws InvalidInputError when the sizes differ, a map
+/// is null or not of the mesh's size, or for a negative decay.
+VectorField surfaceDesignField(std::shared_ptr<const Mesh> mesh,
+                               const std::vector<const PolarMap*>& maps,
+                               const std::vector<SurfaceElement>& elements, int threads = 0);
 
 /// Nearest point of the mesh surface to a 3D point (exact closest point over
 /// all faces). Throws InvalidInputError for an empty mesh or a non-finite point.

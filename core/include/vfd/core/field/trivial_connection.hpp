@@ -15,6 +15,8 @@
 // costs one solve. The generators are imposed through a capacitance matrix
 // whose columns are computed in the constructor; further dual-path
 // constraints (element phases) go through twist(), one solve per path.
+#include <Eigen/Core>
+#include <functional>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -86,6 +88,15 @@ class TrivialConnectionSolver {
   std::vector<double> twist(std::vector<double> u, const std::vector<DualChain>& chains,
                             const std::vector<double>& angles) const;
 
+  /// solve(prescription), then twist(u, chains, angles(u)): the same u, bit
+  /// for bit, but the prescription's right-hand side and the chains' columns
+  /// are solved together, in one pass over the factor (the chains do not
+  /// depend on u, only their angles do). angles gets the untwisted u and
+  /// returns one angle per chain. Throws as solve() and twist().
+  std::vector<double> solveTwisted(
+      const IndexPrescription& prescription, const std::vector<DualChain>& chains,
+      const std::function<std::vector<double>(const std::vector<double>&)>& angles) const;
+
   /// The potential of unit sources at the given vertices (several entries
   /// add): the solution of L phi = sum delta_v - mean on each closed
   /// component (phi = 0 at the pinned vertex), with phi = 0 on the boundary
@@ -129,7 +140,22 @@ class TrivialConnectionSolver {
     std::vector<double> z;  // W (G^T - C^T A^-1 C W G^T), per edge
   };
   PathColumn column(const DualChain& chain) const;
-  std::vector<double> rowCoefficients(const DualChain& chain) const;
+  // The column's right-hand side (vertex rows of C W G^T) and, from its
+  // solution y, the column itself.
+  Eigen::VectorXd columnRhs(const std::vector<std::pair<int, double>>& coef) const;
+  PathColumn columnFrom(const std::vector<std::pair<int, double>>& coef,
+                        const Eigen::VectorXd* y) const;
+  // The chain's coefficient per edge, as (edge, coefficient) sorted by edge
+  // with repeated edges summed (zeros dropped).
+  std::vector<std::pair<int, double>> rowCoefficients(const DualChain& chain) const;
+  // solve()'s right-hand side after checking the prescription, and u from
+  // the solution lambda (null: no factor) with the generators imposed.
+  Eigen::VectorXd prescriptionRhs(const IndexPrescription& prescription) const;
+  std::vector<double> connectionFrom(const Eigen::VectorXd* lambda) const;
+  // twist() with the chains' columns given.
+  std::vector<double> twistWith(std::vector<double> u, const std::vector<DualChain>& chains,
+                                const std::vector<PathColumn>& columns,
+                                const std::vector<double>& angles) const;
   std::vector<double> applyConstraints(std::vector<double> u, const std::vector<DualChain>& rows,
                                        const std::vector<const PathColumn*>& columns,
                                        const std::vector<double>& changes) const;
