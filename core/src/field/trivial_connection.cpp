@@ -377,7 +377,8 @@ std::vector<double> TrivialConnectionSolver::solveTwisted(
     const std::function<std::vector<double>(const std::vector<double>&)>& angles) const {
   if (chains.empty()) {
     std::vector<double> u = solve(prescription);
-    return twist(std::move(u), chains, angles(u));
+    const std::vector<double> a = angles(u);  // before u is moved (argument order is unspecified)
+    return twist(std::move(u), chains, a);
   }
   const Eigen::VectorXd b = prescriptionRhs(prescription);
   std::vector<std::vector<std::pair<int, double>>> coefs;
@@ -399,7 +400,10 @@ std::vector<double> TrivialConnectionSolver::solveTwisted(
     u = connectionFrom(nullptr);
     for (const auto& c : coefs) columns.push_back(columnFrom(c, nullptr));
   }
-  return twistWith(std::move(u), chains, columns, angles(u));
+  // The angles first: in one call with std::move(u) the parameter may be
+  // moved into before angles(u) runs (clang evaluates left to right).
+  const std::vector<double> a = angles(u);
+  return twistWith(std::move(u), chains, columns, a);
 }
 
 std::vector<double> TrivialConnectionSolver::sourcePotential(
