@@ -5,6 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 mode="${1:-demo}"
 
+# ninja-build: the build's generator (scripts/lib/generator.sh says why).
 # libopenblas-dev: the BLAS of CHOLMOD's supernodal factorisation, which bench_editing
 # compares with the multifrontal Cholesky of region smoothing.
 # openimageio-tools: Debian 12's OpenImageIO CMake package (libopenimageio-dev)
@@ -17,7 +18,7 @@ packages=(build-essential cmake pkg-config libeigen3-dev nlohmann-json3-dev libc
           libopencv-dev libopenimageio-dev openimageio-tools libpng-dev libjpeg-dev
           libgtest-dev libgmock-dev libbenchmark-dev libglfw3-dev libimgui-dev libgl-dev
           libopengl-dev xvfb xauth python3 python3-jsonschema libsuitesparse-dev clang-format clang-tidy
-          libopenblas-dev libstb-dev fonts-dejavu-core)
+          libopenblas-dev libstb-dev fonts-dejavu-core ninja-build)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -30,7 +31,9 @@ if ((${#missing[@]})); then
 fi
 
 build="${VFD_BUILD_DIR:-build}"
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DVFD_BUILD_TESTS=ON >/dev/null
+source scripts/lib/generator.sh
+vfd_generator "$build"
+cmake -S . -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release -DVFD_BUILD_TESTS=ON >/dev/null
 cmake --build "$build" -j"$(nproc)"
 
 case "$mode" in
