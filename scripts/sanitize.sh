@@ -21,6 +21,12 @@ jobs="${VFD_SANITIZE_JOBS:-$(nproc)}"
 flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1"
 # Eigen's small operators inlined as in Release (see the header for why and what it costs).
 flags+=" -include $root/scripts/sanitizers/eigen_always_inline.hpp"
+# The test drivers (tests/, VFD_TEST_DRIVER_OPTIONS) keep ASan and LSan but not UBSan. UBSan
+# instruments all the code under test: every library, plugin and command module and the vfd
+# executable. In the drivers it would check only GoogleTest's and the assertions' own
+# arithmetic, and it costs 28 % of their compile (core's first test batch, clang 14 -O2:
+# 82 CPU-s with it, 59 without; the drivers are half of this build), which .ci/run's 25 minutes
+# cannot spare (issue 18).
 start=$(date +%s)
 # clang where it is installed (.ci/run installs it for the fuzzers): it compiles the tree in
 # about three quarters of GCC's time. Its sanitizer runtime lives in the executables, hence
@@ -30,8 +36,11 @@ start=$(date +%s)
 # names every frame, inlined ones included.
 compiler=()
 command -v clang++ > /dev/null && compiler=(-DCMAKE_CXX_COMPILER=clang++ -DVFD_MODULE_NO_UNDEFINED=OFF)
-cmake -S . -B "$build" "${compiler[@]}" -DCMAKE_BUILD_TYPE=Release -DVFD_BUILD_TESTS=ON -DVFD_BUILD_BENCH=OFF \
+source scripts/lib/generator.sh
+vfd_generator "$build"
+cmake -S . -B "$build" "${generator[@]}" "${compiler[@]}" -DCMAKE_BUILD_TYPE=Release -DVFD_BUILD_TESTS=ON -DVFD_BUILD_BENCH=OFF \
   -DCMAKE_CXX_FLAGS_RELEASE="${VFD_SANITIZE_OPT:--O2} -DNDEBUG" -DCMAKE_CXX_FLAGS="$flags" \
+  -DVFD_TEST_DRIVER_OPTIONS="-fno-sanitize=undefined" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCMAKE_MODULE_LINKER_FLAGS="-fsanitize=address,undefined" > /dev/null

@@ -4,6 +4,14 @@ include(GoogleTest)
 # need it skip with a message when it is absent (a fresh machine has none).
 set(VFD_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "vfdesign shared test data")
 
+# Compile options of the test drivers alone (tests/), after the build's own flags. A Release
+# build compiles them at -O1: their code is GoogleTest's assertions and small checks, -O1
+# compiles a batch of them in 16 % less CPU than -O3 (GCC 12, core's first test batch) and the
+# code under test keeps the build's flags. scripts/sanitize.sh sets its own value (CI time,
+# issue 18).
+set(VFD_TEST_DRIVER_OPTIONS "$<$<CONFIG:Release>:-O1>" CACHE STRING
+    "Compile options of the test drivers (not of the code they test)")
+
 # vfd_test_executable(<name> sources... [PROPERTIES <CTest properties of every test>])
 function(vfd_test_executable name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "PROPERTIES")
@@ -15,6 +23,7 @@ function(vfd_test_executable name)
     VFD_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   target_link_libraries(${name} PRIVATE GTest::gtest_main)
   vfd_warnings(${name})
+  target_compile_options(${name} PRIVATE ${VFD_TEST_DRIVER_OPTIONS})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ${arg_PROPERTIES})
 endfunction()
 
