@@ -14,7 +14,6 @@
 #include "cli_parse.hpp"
 #include "vfd/core/utilities/atomic_file.hpp"
 #include "vfd/core/utilities/thread_limit.hpp"
-#include "vfd/images/thread_pools.hpp"
 
 namespace vfd::cli {
 
@@ -162,10 +161,10 @@ int run(int argc, char** argv) {
   for (size_t i = 0; i < actions.size(); ++i) {
     auto& [sub, action] = actions[i];
     if (!sub->parsed()) continue;
-    // --threads N caps every thread count core resolves, the defaults too,
-    // and OpenCV's pool (OpenImageIO's is capped per file from the limit).
+    // --threads N caps every thread count core resolves, the defaults too
+    // (painterly's workers and OpenCV's pool in its paper filters are sized
+    // from it, OpenImageIO's pools are capped per file).
     setThreadLimit(common[i].threads);
-    if (common[i].threads > 0) limitImageThreads(common[i].threads);
     try {
       action();
       return kExitOk;

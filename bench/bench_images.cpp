@@ -6,6 +6,7 @@
 #include <unistd.h>
 #include <filesystem>
 
+#include "vfd/core/utilities/thread_limit.hpp"
 #include "vfd/images/colour.hpp"
 #include "vfd/images/image_io.hpp"
 #include "vfd/images/resize.hpp"
@@ -58,6 +59,21 @@ void BM_WriteExrHalf(benchmark::State& s) {
   writeBench(s, "w.exr", vfd::BitDepth::Half, true);
 }
 BENCHMARK(BM_WritePng8)->Unit(benchmark::kMillisecond);
+
+// The PNG `vfd paint` writes at 1280x850 (the bundled still life resized, as
+// bench/startup.sh paints it) on 1 and 2 workers: the encoder compresses bands
+// of rows in parallel.
+void BM_WritePng1280x850(benchmark::State& state) {
+  static const vfd::Image photo = vfd::resize(
+      vfd::readImage(fs::path(VFD_SOURCE_DIR) / "images" / "samples" / "still_life_coffee.jpg"),
+      1280, 850);
+  vfd::setThreadLimit(static_cast<int>(state.range(0)));
+  const fs::path out = scratch("w1280.png");
+  for (auto _ : state) vfd::writeImage(out, photo, {});
+  vfd::setThreadLimit(0);
+  fs::remove(out);
+}
+BENCHMARK(BM_WritePng1280x850)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_WriteJpeg)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WriteExrHalf)->Unit(benchmark::kMillisecond);
 

@@ -98,14 +98,21 @@ target_link_libraries(vfd_core_internal INTERFACE vfd_core)
 
 # CHOLMOD (SuiteSparse) factors and solves the heat-method systems several
 # times faster than Eigen's SimplicialLDLT; without it vfd_core falls back to
-# Eigen so that it still builds with Eigen alone.
+# Eigen so that it still builds with Eigen alone. CHOLMOD is called through the
+# plugin libvfd_core_cholmod.so (src/numerical/cholmod_plugin.hpp), loaded on
+# the first factorisation: its BLAS, LAPACK, METIS and OpenMP cost a program
+# nothing until then.
 find_path(VFD_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
 find_library(VFD_CHOLMOD_LIBRARY cholmod)
 if(VFD_CHOLMOD_INCLUDE_DIR AND VFD_CHOLMOD_LIBRARY)
   message(STATUS "CHOLMOD: ${VFD_CHOLMOD_LIBRARY}")
-  target_include_directories(vfd_core PRIVATE ${VFD_CHOLMOD_INCLUDE_DIR})
-  target_link_libraries(vfd_core PRIVATE ${VFD_CHOLMOD_LIBRARY})
   target_compile_definitions(vfd_core PRIVATE VFD_HAVE_CHOLMOD)
+  vfd_module(vfd_core_cholmod src/numerical/cholmod_plugin.cpp)
+  target_include_directories(vfd_core_cholmod PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_include_directories(vfd_core_cholmod SYSTEM PRIVATE ${VFD_CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(vfd_core_cholmod PRIVATE ${VFD_CHOLMOD_LIBRARY})
+  # Whatever uses vfd_core gets the plugin built too.
+  add_dependencies(vfd_core vfd_core_cholmod)
 else()
   message(STATUS "CHOLMOD not found: heat-method solves use Eigen (apt-get install libsuitesparse-dev)")
 endif()

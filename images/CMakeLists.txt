@@ -23,6 +23,11 @@ target_link_libraries(vfd_images
   PUBLIC vfd_core opencv_core
   PRIVATE PNG::PNG JPEG::JPEG opencv_imgproc)
 vfd_warnings(vfd_images)
+# The OpenCV users stay objects of their own in a unity build: batched with
+# image_io.cpp they would make every program that reads an image load OpenCV
+# (tests/app/check_front_libraries.sh checks `vfd paint`'s module).
+set_source_files_properties(src/cv_bridge.cpp src/resize.cpp src/thread_pools.cpp PROPERTIES
+                            SKIP_UNITY_BUILD_INCLUSION ON)
 
 # Internal headers for the tests and fuzzers that use the codecs' entry points
 # (src/image_io_internal.hpp), included by name: images' one internal folder.

@@ -30,7 +30,9 @@ struct Header {
 /// the library's error handling: it must not throw.
 using RowSink = void (*)(void* context, int y, const void* row);
 
-/// Fills row y for an encoder (layout as for RowSink). Must not throw.
+/// Fills row y for an encoder (layout as for RowSink). Must not throw. The PNG
+/// encoder calls it from several threads at once (for different rows, some
+/// rows twice): it must only read shared state.
 using RowSource = void (*)(void* context, int y, void* row);
 
 /// Limits a decoder enforces before it decodes.
@@ -62,7 +64,11 @@ Header decodePng(const std::uint8_t* data, std::size_t size, const DecodeLimits&
                  RowSink sink, void* context);
 
 /// Writes a PNG of header.bits-bit samples to `out`, recording
-/// header.encoding (an sRGB chunk, or gAMA 1.0 for linear). Throws EncodeError.
+/// header.encoding (an sRGB chunk, or gAMA 1.0 for linear): every row Paeth
+/// filtered, zlib level 1 with run-length matching, compressed in bands of
+/// rows (their number set by the height) on up to resolveThreads(0) workers
+/// (utilities/parallel.hpp; `--threads` caps them). The file's bytes do not
+/// depend on the worker count. Throws EncodeError.
 void encodePng(std::FILE* out, const Header& header, RowSource source, void* context);
 
 /// Decodes a baseline or progressive JPEG (grey, YCbCr/RGB, or CMYK/YCCK

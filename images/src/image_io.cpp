@@ -436,13 +436,17 @@ bool isBuiltin(Format f) {
   return f == Format::PNG || f == Format::JPEG;
 }
 
-/// Quantises [0, 1] samples to unsigned integers, rounding to nearest.
+/// Quantises [0, 1] samples to unsigned integers, rounding to nearest (half
+/// away from zero, as std::lround, inline rather than a libm call per sample:
+/// x - trunc(x) is exact for a float x >= 0).
 template <typename T>
 T quantiseSample(float v) {
   constexpr float kMax = static_cast<float>(std::numeric_limits<T>::max());
   if (!(v > 0.0f)) return T(0);  // also NaN
   if (v >= 1.0f) return static_cast<T>(kMax);
-  return static_cast<T>(std::lround(v * kMax));
+  const float x = v * kMax;
+  const int t = static_cast<int>(x);
+  return static_cast<T>(t + (x - static_cast<float>(t) >= 0.5f ? 1 : 0));
 }
 
 template <typename T>

@@ -1,6 +1,10 @@
-// PNG through libpng. Decoding applies the transformations OpenImageIO's PNG
-// reader applies (png_set_expand, 16-bit samples in native byte order), so
-// the samples are those OpenImageIO gave (tests/images/test_codec_parity.cpp).
+// PNG. Decoding goes through libpng and applies the transformations
+// OpenImageIO's PNG reader applies (png_set_expand, 16-bit samples in native
+// byte order), so the samples are those OpenImageIO gave
+// (tests/images/test_codec_parity.cpp). Encoding is done here with zlib: the
+// rows are filtered and compressed in bands on the process's workers (a
+// deflate stream is sequential, but bands ended by a sync flush concatenate
+// into one stream), which libpng's row-at-a-time writer cannot do.
 //
 // libpng reports errors by longjmp. Every function below that calls setjmp
 // keeps only trivially destructible locals and calls only libpng and the
@@ -9,13 +13,19 @@
 #include <png.h>
 #include <zlib.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <csetjmp>
+#include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
 
 #include "codec.hpp"
+#include "vfd/core/utilities/large_array.hpp"
+#include "vfd/core/utilities/parallel.hpp"
 
 namespace vfd::codec {
 
@@ -114,40 +124,113 @@ class PngReadGuard {
 
 // ---------------------------------------------------------------- writing
 
-struct WriteState {
-  png_structp png = nullptr;
-  png_infop info = nullptr;
-  char message[200] = {};
+/// The file as it is written: PNG chunks with their CRCs, to `out`; the first
+/// failure is kept (and the rest skipped) for encodePng to report.
+class ChunkWriter {
+ public:
+  explicit ChunkWriter(std::FILE* out) : out_(out) {}
+  void bytes(const void* data, std::size_t n) {
+    if (!failed_ && n > 0 && std::fwrite(data, 1, n, out_) != n) failed_ = true;
+  }
+  void chunk(const char type[4], const std::uint8_t* data, std::size_t n) {
+    std::uint8_t head[8];
+    put32(head, static_cast<std::uint32_t>(n));
+    std::memcpy(head + 4, type, 4);
+    uLong crc = crc32(0L, head + 4, 4);
+    // crc32 takes at most UINT_MAX bytes a call.
+    for (std::size_t at = 0; at < n;) {
+      const std::size_t part = std::min<std::size_t>(n - at, 1u << 30);
+      crc = crc32(crc, data + at, static_cast<uInt>(part));
+      at += part;
+    }
+    std::uint8_t tail[4];
+    put32(tail, static_cast<std::uint32_t>(crc));
+    bytes(head, 8);
+    bytes(data, n);
+    bytes(tail, 4);
+  }
+  bool failed() const { return failed_; }
+  static void put32(std::uint8_t* p, std::uint32_t v) {
+    p[0] = static_cast<std::uint8_t>(v >> 24);
+    p[1] = static_cast<std::uint8_t>(v >> 16);
+    p[2] = static_cast<std::uint8_t>(v >> 8);
+    p[3] = static_cast<std::uint8_t>(v);
+  }
+
+ private:
+  std::FILE* out_;
+  bool failed_ = false;
 };
 
-int writeAll(WriteState* s, std::FILE* out, const Header* h, png_bytep row, RowSource source,
-             void* context) {
-  if (setjmp(png_jmpbuf(s->png))) return 1;
-  png_init_io(s->png, out);  // libpng's fwrite callback fails with "Write Error"
-  static constexpr int kColorType[] = {PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA,
-                                       PNG_COLOR_TYPE_RGB, PNG_COLOR_TYPE_RGB_ALPHA};
-  png_set_IHDR(s->png, s->info, static_cast<png_uint_32>(h->width),
-               static_cast<png_uint_32>(h->height), h->bits, kColorType[h->channels - 1],
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  if (h->encoding == Encoding::Linear)
-    png_set_gAMA(s->png, s->info, 1.0);
-  else
-    png_set_sRGB_gAMA_and_cHRM(s->png, s->info, PNG_sRGB_INTENT_PERCEPTUAL);
-  // Paeth prediction with zlib's run-length strategy: on a 1280 x 850
-  // painting about 25% faster than OpenImageIO's choice (no filter, zlib
-  // level 6) for a file ~8% larger, and on a photo twice as fast for a file
-  // ~40% smaller; libpng's adaptive filtering at level 6 is 3-4 times slower.
-  png_set_filter(s->png, PNG_FILTER_TYPE_BASE, PNG_FILTER_PAETH);
-  png_set_compression_strategy(s->png, Z_RLE);
-  png_set_compression_level(s->png, 1);
-  png_write_info(s->png, s->info);
-  if (h->bits == 16) png_set_swap(s->png);  // our samples are native (little) endian
-  for (int y = 0; y < h->height; ++y) {
-    source(context, y, row);
-    png_write_row(s->png, row);
+/// Paeth prediction (PNG filter type 4) of one row of `n` bytes, `bpp` bytes a
+/// pixel, against the row above (`up`, all zeros for the first row).
+void paethRow(const std::uint8_t* row, const std::uint8_t* up, std::size_t n, int bpp,
+              std::uint8_t* out) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const int a = i >= static_cast<std::size_t>(bpp) ? row[i - bpp] : 0;
+    const int b = up[i];
+    const int c = i >= static_cast<std::size_t>(bpp) ? up[i - bpp] : 0;
+    const int p = b - c, q = a - c;  // the predictor's distances |pa|, |pb|, |pc|
+    const int pa = std::abs(p), pb = std::abs(q), pc = std::abs(p + q);
+    const int pred = pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+    out[i] = static_cast<std::uint8_t>(row[i] - pred);
   }
-  png_write_end(s->png, nullptr);
-  return 0;
+}
+
+/// One band of rows [y0, y1) filtered and compressed as a piece of the
+/// image's deflate stream: ended by a sync flush (byte-aligned, not final) or,
+/// for the last band, by the final block. Its Adler-32 is of the filtered
+/// bytes, for adler32_combine.
+struct Band {
+  // Sized to zlib's bound before compressing: a LargeArray leaves it
+  // untouched, so only the pages the compressed bytes reach are faulted in.
+  LargeArray<std::uint8_t> deflated;
+  uLong adler = 1;
+  std::size_t raw_bytes = 0;
+  bool ok = false;
+};
+
+Band compressBand(const Header& h, RowSource source, void* context, int y0, int y1, bool last) {
+  Band band;
+  const std::size_t rowBytes = std::size_t(h.width) * h.channels * (h.bits / 8);
+  const int bpp = h.channels * (h.bits / 8);
+  std::vector<std::uint8_t> rows(2 * rowBytes, 0), filtered(1 + rowBytes);
+  std::uint8_t* row = rows.data();
+  std::uint8_t* up = rows.data() + rowBytes;
+  // The row above the band (zeros above the first row).
+  if (y0 > 0) source(context, y0 - 1, up);
+  const auto toFileOrder = [&](std::uint8_t* r) {
+    if (h.bits != 16) return;
+    for (std::size_t i = 0; i + 1 < rowBytes; i += 2) std::swap(r[i], r[i + 1]);  // big endian
+  };
+  toFileOrder(up);
+  z_stream z{};
+  // Raw deflate: the zlib header and the whole image's Adler-32 are written
+  // around the bands. Level 1 with run-length matching, as paethRow's output
+  // is mostly small repeated differences.
+  if (deflateInit2(&z, 1, Z_DEFLATED, -15, 8, Z_RLE) != Z_OK) return band;
+  band.raw_bytes = std::size_t(y1 - y0) * (1 + rowBytes);
+  band.deflated.resize(deflateBound(&z, static_cast<uLong>(band.raw_bytes)) + 64);
+  z.next_out = band.deflated.data();
+  z.avail_out = static_cast<uInt>(band.deflated.size());
+  bool ok = true;
+  for (int y = y0; y < y1 && ok; ++y) {
+    source(context, y, row);
+    toFileOrder(row);
+    filtered[0] = 4;  // Paeth
+    paethRow(row, up, rowBytes, bpp, filtered.data() + 1);
+    band.adler = adler32(band.adler, filtered.data(), static_cast<uInt>(filtered.size()));
+    z.next_in = filtered.data();
+    z.avail_in = static_cast<uInt>(filtered.size());
+    const int flush = y + 1 < y1 ? Z_NO_FLUSH : last ? Z_FINISH : Z_SYNC_FLUSH;
+    const int r = deflate(&z, flush);
+    ok = z.avail_in == 0 && (flush == Z_FINISH ? r == Z_STREAM_END : r == Z_OK);
+    std::swap(row, up);
+  }
+  band.deflated.resize(band.deflated.size() - z.avail_out);
+  deflateEnd(&z);
+  band.ok = ok;
+  return band;
 }
 
 }  // namespace
@@ -223,16 +306,83 @@ Header decodePng(const std::uint8_t* data, std::size_t size, const DecodeLimits&
 }
 
 void encodePng(std::FILE* out, const Header& header, RowSource source, void* context) {
-  if (header.channels < 1 || header.channels > 4 || (header.bits != 8 && header.bits != 16))
+  const Header& h = header;
+  if (h.channels < 1 || h.channels > 4 || (h.bits != 8 && h.bits != 16) || h.width <= 0 ||
+      h.height <= 0)
     throw EncodeError("unsupported layout");
-  std::vector<png_byte> row(std::size_t(header.width) * header.channels * (header.bits / 8));
-  WriteState s;
-  s.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, s.message, onError, onWarning);
-  if (s.png) s.info = png_create_info_struct(s.png);
-  const int failed = s.png && s.info ? writeAll(&s, out, &header, row.data(), source, context) : -1;
-  png_destroy_write_struct(&s.png, s.info ? &s.info : nullptr);
-  if (failed < 0) throw EncodeError("out of memory");
-  if (failed) throw EncodeError(s.message);
+  // Bands of at least kBandRows rows (each costs a flush and a fresh window),
+  // at most kMaxBands, compressed on the workers: deflate is sequential within
+  // a stream, but pieces ended by a sync flush concatenate into one valid
+  // stream. The bands depend on the height alone, so the file's bytes do not
+  // depend on the worker count.
+  constexpr int kBandRows = 64, kMaxBands = 16;
+  const int bands = std::clamp((h.height + kBandRows - 1) / kBandRows, 1, kMaxBands);
+  std::vector<Band> parts(bands);
+  parallelChunks(
+      bands, 0,
+      [&](long long b0, long long b1, int) {
+        for (long long b = b0; b < b1; ++b) {
+          const int y0 = static_cast<int>(h.height * b / bands);
+          const int y1 = static_cast<int>(h.height * (b + 1) / bands);
+          parts[b] = compressBand(h, source, context, y0, y1, b + 1 == bands);
+        }
+      },
+      1);
+  for (const Band& b : parts)
+    if (!b.ok) throw EncodeError("zlib failed to compress the pixels");
+
+  ChunkWriter w(out);
+  static constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  w.bytes(kSignature, 8);
+  static constexpr std::uint8_t kColorType[] = {0, 4, 2, 6};  // grey, grey+alpha, RGB, RGBA
+  std::uint8_t ihdr[13];
+  ChunkWriter::put32(ihdr, static_cast<std::uint32_t>(h.width));
+  ChunkWriter::put32(ihdr + 4, static_cast<std::uint32_t>(h.height));
+  ihdr[8] = static_cast<std::uint8_t>(h.bits);
+  ihdr[9] = kColorType[h.channels - 1];
+  ihdr[10] = ihdr[11] = ihdr[12] = 0;  // deflate, adaptive filtering, not interlaced
+  w.chunk("IHDR", ihdr, 13);
+  // The colour space as libpng's png_set_sRGB_gAMA_and_cHRM records it: gAMA
+  // 1/2.2 and the sRGB primaries beside the sRGB chunk; linear is gAMA 1.0.
+  std::uint8_t gama[4];
+  ChunkWriter::put32(gama, h.encoding == Encoding::Linear ? 100000 : 45455);
+  w.chunk("gAMA", gama, 4);
+  if (h.encoding != Encoding::Linear) {
+    static constexpr std::uint32_t kPrimaries[8] = {31270, 32900, 64000, 33000,
+                                                    30000, 60000, 15000, 6000};
+    std::uint8_t chrm[32];
+    for (int i = 0; i < 8; ++i) ChunkWriter::put32(chrm + 4 * i, kPrimaries[i]);
+    w.chunk("cHRM", chrm, 32);
+    const std::uint8_t intent = 0;  // perceptual
+    w.chunk("sRGB", &intent, 1);
+  }
+  // One zlib stream: its header (deflate, 32 KiB window, fastest level), the
+  // bands, the Adler-32 of everything; in IDAT chunks of at most kIdatBytes.
+  constexpr std::size_t kIdatBytes = std::size_t(1) << 20;
+  std::vector<std::uint8_t> idat;
+  idat.reserve(kIdatBytes);
+  const auto add = [&](const std::uint8_t* p, std::size_t n) {
+    while (n > 0) {
+      const std::size_t part = std::min(n, kIdatBytes - idat.size());
+      idat.insert(idat.end(), p, p + part);
+      p += part, n -= part;
+      if (idat.size() == kIdatBytes) w.chunk("IDAT", idat.data(), idat.size()), idat.clear();
+    }
+  };
+  static constexpr std::uint8_t kZlibHeader[2] = {0x78, 0x01};
+  add(kZlibHeader, 2);
+  uLong adler = parts[0].adler;
+  for (int b = 0; b < bands; ++b) {
+    add(parts[b].deflated.data(), parts[b].deflated.size());
+    if (b > 0)
+      adler = adler32_combine(adler, parts[b].adler, static_cast<z_off_t>(parts[b].raw_bytes));
+  }
+  std::uint8_t trailer[4];
+  ChunkWriter::put32(trailer, static_cast<std::uint32_t>(adler));
+  add(trailer, 4);
+  if (!idat.empty()) w.chunk("IDAT", idat.data(), idat.size());
+  w.chunk("IEND", nullptr, 0);
+  if (w.failed()) throw EncodeError(std::string("Write Error (") + std::strerror(errno) + ")");
 }
 
 }  // namespace vfd::codec

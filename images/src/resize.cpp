@@ -6,7 +6,9 @@
 #include <string>
 
 #include "vfd/core/utilities/errors.hpp"
+#include "vfd/core/utilities/thread_limit.hpp"
 #include "vfd/images/colour.hpp"
+#include "vfd/images/thread_pools.hpp"
 
 namespace vfd {
 
@@ -53,6 +55,7 @@ Image resize(const Image& image, int width, int height, const ResizeOptions& opt
       for (int c = 0; c < colour; ++c) work.pixels[p * n + c] *= work.pixels[p * n + colour];
 
   const cv::Mat src(work.height, work.width, CV_MAKETYPE(CV_32F, n), work.pixels.data());
+  limitImageThreads(threadLimit());  // --threads caps OpenCV's pool too
   const cv::Mat dst = resampled(src, width, height);
 
   Image out(width, height, n, work.encoding);

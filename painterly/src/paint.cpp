@@ -9,14 +9,12 @@
 #include <string>
 #include <utility>
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include "author/author_blur.hpp"
 #include "author/java_color.hpp"
 #include "author/java_random.hpp"
 #include "author/stamp_brush.hpp"
 #include "author/zbuffer_compositor.hpp"
+#include "paper_filters.hpp"
 #include "random.hpp"
 #include "raster.hpp"
 #include "sequence_compositor.hpp"
@@ -24,6 +22,7 @@
 #include "stroke_tracing.hpp"
 #include "vfd/core/utilities/errors.hpp"
 #include "vfd/core/utilities/large_array.hpp"
+#include "worker_pool.hpp"
 
 namespace vfd::painterly {
 using detail::CanvasView;
@@ -31,6 +30,7 @@ using detail::DirectionSampler;
 using detail::RasterStroke;
 using detail::Rng;
 using detail::Segment;
+using detail::WorkerPool;
 
 const char* toString(Direction d) {
   switch (d) {
@@ -54,35 +54,6 @@ Direction directionFromString(const std::string& name) {
 namespace {
 
 using Vec2f = Eigen::Vector2f;
-
-/// Sets OpenCV's worker count for the lifetime of the object.
-class ThreadScope {
- public:
-  explicit ThreadScope(int threads)
-      : saved_(cv::getNumThreads()), active_(threads > 0 && threads != saved_) {
-    if (active_) cv::setNumThreads(threads);
-  }
-  ~ThreadScope() {
-    if (active_) cv::setNumThreads(saved_);
-  }
-  ThreadScope(const ThreadScope&) = delete;
-  ThreadScope& operator=(const ThreadScope&) = delete;
-
- private:
-  int saved_;
-  bool active_;
-};
-
-template <class F>
-void parallelFor(int n, F&& body) {
-  if (n <= 0) return;
-  cv::parallel_for_(
-      cv::Range(0, n),
-      [&](const cv::Range& r) {
-        for (int i = r.start; i < r.end; ++i) body(i);
-      },
-      n);
-}
 
 // ---- colour -------------------------------------------------------------
 
@@ -139,26 +110,29 @@ inline float dist3(const float* a, const float* b) {
   return std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
 }
 
-/// The Sobel gradient of a reference's luminance, in buffers reused from
-/// layer to layer (a 4K layer would otherwise fault in ~175 MB afresh).
+/// The Sobel gradient of a reference's luminance (the paper's rule, through
+/// paper_filters.hpp), in buffers reused from layer to layer (a 4K layer
+/// would otherwise fault in ~175 MB afresh).
 class LuminanceGradient {
  public:
-  /// The gradient of `ref` (CV_32FC3, 0-255), valid until the next call.
-  const FieldGrid& operator()(const cv::Mat& ref) {
-    cv::transform(ref, lum_, cv::Matx13f(0.299f, 0.587f, 0.114f));
-    cv::Sobel(lum_, gx_, CV_32F, 1, 0, 3, 1.0 / 8, 0, cv::BORDER_REPLICATE);
-    cv::Sobel(lum_, gy_, CV_32F, 0, 1, 3, 1.0 / 8, 0, cv::BORDER_REPLICATE);
-    if (grid_.width != ref.cols || grid_.height != ref.rows) grid_ = FieldGrid(ref.cols, ref.rows);
-    parallelFor(ref.rows, [&](int y) {
-      const float* px = gx_.ptr<float>(y);
-      const float* py = gy_.ptr<float>(y);
-      for (int x = 0; x < ref.cols; ++x) grid_.at(x, y) = Vec2f(px[x], py[x]);
+  /// The gradient of `ref` (width x height pixels of 3 floats, 0-255), valid
+  /// until the next call.
+  const FieldGrid& operator()(const float* ref, int width, int height, WorkerPool& pool) {
+    const size_t n = static_cast<size_t>(width) * height;
+    if (lum_.size() != n) lum_.resize(n), gx_.resize(n), gy_.resize(n);
+    paper_filters::api().luminance_gradient(ref, width, height, lum_.data(), gx_.data(), gy_.data(),
+                                            pool.size());
+    if (grid_.width != width || grid_.height != height) grid_ = FieldGrid(width, height);
+    pool.run(height, [&](int y) {
+      const float* px = gx_.data() + static_cast<size_t>(y) * width;
+      const float* py = gy_.data() + static_cast<size_t>(y) * width;
+      for (int x = 0; x < width; ++x) grid_.at(x, y) = Vec2f(px[x], py[x]);
     });
     return grid_;
   }
 
  private:
-  cv::Mat lum_, gx_, gy_;
+  LargeArray<float> lum_, gx_, gy_;
   FieldGrid grid_;
 };
 
@@ -426,7 +400,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
     throw InvalidInputError("paint: the blend weight has " + std::to_string(guide.weight.size()) +
                             " values for a " + std::to_string(W) + "x" + std::to_string(H) +
                             " photo");
-  ThreadScope threadScope(options.threads);
+  WorkerPool pool(options.threads);
   const ReferenceRules& rules = options.rules;
   // The author reads 8-bit pictures: his rules that work on 8-bit values see the photo so.
   const bool eightBitPhoto = rules.blur || rules.color;
@@ -451,7 +425,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
     result.image.pixels = std::move(*storage);
   else
     result.image.pixels =
-        largeZeroVector<float>(N * outC, [](int n, auto&& body) { parallelFor(n, body); });
+        largeZeroVector<float>(N * outC, [&pool](int n, auto&& body) { pool.run(n, body); });
   float* const srcData = result.image.pixels.data();
   LargeArray<std::uint8_t> flags(N);
   // The photo as the painting reads it, rows found outside 0..255 (none for
@@ -466,7 +440,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
   LargeArray<std::int32_t> authorErrorImage(errorImage ? N : 0);
   // The paint's height field (texture only): 0 is the bare canvas.
   LargeArray<float> relief(textured ? N : 0);
-  parallelFor(H, [&](int y) {
+  pool.run(H, [&](int y) {
     const size_t row = static_cast<size_t>(y) * W;
     bool outOfRange = false;
     for (int x = 0; x < W; ++x) {
@@ -497,7 +471,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
   const float bare[3] = {255.0f * canvasColor[0], 255.0f * canvasColor[1], 255.0f * canvasColor[2]};
   LargeArray<float> canvas(byteCanvas ? 0 : 3 * N);
   LargeArray<std::uint8_t> canvasBytes(byteCanvas ? 3 * N : 0);
-  parallelFor(H, [&](int y) {
+  pool.run(H, [&](int y) {
     const size_t row = static_cast<size_t>(y) * W;
     if (byteCanvas) {
       std::fill(canvasBytes.data() + 3 * row, canvasBytes.data() + 3 * (row + W), 0);
@@ -519,7 +493,6 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
     }
     canvasPixels.load(i, out);
   };
-  const cv::Mat src(H, W, CV_32FC3, srcData);
   CanvasView view{byteCanvas ? nullptr : canvas.data(), flags.data(), W, H,
                   textured ? relief.data() : nullptr};
   view.rgb8 = byteCanvas ? canvasBytes.data() : nullptr;
@@ -531,6 +504,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
   detail::SlabArena<std::int32_t> stampRunStarts;
   detail::SlabArena<detail::StampRun> stampRuns;
   LuminanceGradient luminanceGradient;    // Gradient and Blend, the paper's rule
+  LargeArray<float> refBytesAsFloats;     // its input in a rule mix (below)
   detail::AuthorGradient authorGradient;  // Gradient and Blend, the author's rule
   // Per block, the strokes touching it in painting order:
   // binned[binStart[b], binStart[b + 1]); binOffset is scratch of the binning.
@@ -553,40 +527,48 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
     throwIfCancelled(options.cancel, "paint");
     report(options.progress, 0.0, stage);
 
-    cv::Mat ref;  // the float reference (unless byteReference)
-    const auto rowsInParallel = [](int n, auto&& body) { parallelFor(n, body); };
+    const float* refFloats = nullptr;  // the float reference (unless byteReference)
+    const auto rowsInParallel = [&pool](int n, auto&& body) { pool.run(n, body); };
     if (byteReference) {
       detail::authorBlur(srcData, refBytes.data(), blurScratch.data(), W, H, style.blur * R,
                          rowsInParallel);
     } else if (rules.blur) {
-      ref = cv::Mat(H, W, CV_32FC3, refData.data());
       detail::authorBlur(srcData, refData.data(), blurScratch.data(), W, H, style.blur * R,
                          rowsInParallel);
+      refFloats = refData.data();
     } else {
-      ref = cv::Mat(H, W, CV_32FC3, refData.data());
       const double sigma = style.blur * R;
       if (sigma > 0) {
         const int k = 2 * static_cast<int>(std::ceil(3 * sigma)) + 1;  // +-3 sigma
-        cv::GaussianBlur(src, ref, cv::Size(k, k), sigma, sigma, cv::BORDER_REFLECT_101);
-      } else
-        ref = src;
+        paper_filters::api().gaussian_blur(srcData, refData.data(), W, H, k, sigma, pool.size());
+        refFloats = refData.data();
+      } else {
+        refFloats = srcData;
+      }
     }
     detail::RgbPixels refPixels;
     if (byteReference)
       refPixels.bytes = refBytes.data();
     else
-      refPixels.floats = ref.ptr<float>(0);
+      refPixels.floats = refFloats;
     const bool needGradient = guide.direction != Direction::Field;
     const FieldGrid* gradient = nullptr;
     if (needGradient && !rules.gradient) {
-      cv::Mat floats = ref;
-      if (byteReference)  // a rule mix: the paper's gradient of the author's blur
-        cv::Mat(H, W, CV_8UC3, refBytes.data()).convertTo(floats, CV_32F);
-      gradient = &luminanceGradient(floats);
+      const float* floats = refFloats;
+      if (byteReference) {  // a rule mix: the paper's gradient of the author's blur
+        refBytesAsFloats.resize(3 * N);
+        pool.run(H, [&](int y) {
+          const size_t row = 3 * static_cast<size_t>(y) * W;
+          for (size_t i = row; i < row + 3 * static_cast<size_t>(W); ++i)
+            refBytesAsFloats[i] = static_cast<float>(refBytes[i]);
+        });
+        floats = refBytesAsFloats.data();
+      }
+      gradient = &luminanceGradient(floats, W, H, pool);
     }
     if (needGradient && rules.gradient) {
       authorGradient.resize(W, H);
-      parallelFor(H, [&](int y) { authorGradient.fill(refPixels, y, y + 1); });
+      pool.run(H, [&](int y) { authorGradient.fill(refPixels, y, y + 1); });
     }
     const DirectionSampler dir(guide, gradient,
                                needGradient && rules.gradient ? &authorGradient : nullptr, R);
@@ -617,7 +599,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
     L.trace.dir = &dir;
     L.trace.author_filter = rules.filter;
     if (errorImage) {
-      parallelFor(H, [&](int y) {
+      pool.run(H, [&](int y) {
         detail::authorErrors(L.trace, static_cast<size_t>(y) * W, static_cast<size_t>(y + 1) * W,
                              authorErrorImage.data());
       });
@@ -637,7 +619,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
     wideStampRowTables.clear();
     stampRunStarts.clear();
     stampRuns.clear();
-    parallelFor(nChunks, [&](int c) {
+    pool.run(nChunks, [&](int c) {
       ChunkStrokes& r = chunks[c];
       r.clear();
       detail::SlabArena<detail::StampRow16>::Writer rowWriter(stampRowTables);
@@ -693,7 +675,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
     const bool strokeRefs = !sequenceCompositing || textured || options.record_strokes;
     strokes.resize(strokeRefs ? chunkStart[kChunks] : 0);
     if (strokeRefs)
-      parallelFor(kChunks, [&](int c) {
+      pool.run(kChunks, [&](int c) {
         const ChunkStrokes& r = chunks[c];
         for (size_t i = 0; i < r.strokes.size(); ++i) {
           const int pb = r.point_begin[i];
@@ -708,7 +690,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
       // The height each stroke deposits: its texture along its control points
       // (the author's mask is centred half a pixel right of and below them).
       heights.resize(nStrokes);
-      parallelFor(kChunks, [&](int c) {
+      pool.run(kChunks, [&](int c) {
         for (int i = chunkStart[c]; i < chunkStart[c + 1]; ++i) {
           const StrokeRef& sr = strokes[i];
           detail::StrokeHeight& h = heights[i];
@@ -742,7 +724,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
         for (auto& v : cellZ) v = z.nextInt();
       }
       sequence.resize(nStrokes);
-      parallelFor(kChunks, [&](int c) {
+      pool.run(kChunks, [&](int c) {
         const ChunkStrokes& r = chunks[c];
         for (size_t i = 0; i < r.strokes.size(); ++i) {
           detail::SequenceStroke& q = sequence[chunkStart[c] + i];
@@ -767,7 +749,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
     if (zbufferCompositing) {
       // By z descending, ties by cell order, as one integer key per stroke.
       zKeys.resize(nStrokes);
-      parallelFor(kChunks, [&](int c) {
+      pool.run(kChunks, [&](int c) {
         for (int i = chunkStart[c]; i < chunkStart[c + 1]; ++i) {
           const std::uint32_t zDesc =
               0x7FFFFFFFu - static_cast<std::uint32_t>(sequence[i].z);  // wraps
@@ -795,7 +777,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
       };
       // The boxes in painting order.
       paintBoxes.resize(nStrokes);
-      parallelFor(kBinSlices, [&](int c) {
+      pool.run(kBinSlices, [&](int c) {
         const auto [k0, k1] = slice(c);
         for (int k = k0; k < k1; ++k) {
           if (zbufferCompositing) {
@@ -816,7 +798,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
             f(by * nBlockCols + bx);
       };
       binOffset.assign(static_cast<size_t>(kBinSlices) * nBlocks, 0);
-      parallelFor(kBinSlices, [&](int c) {
+      pool.run(kBinSlices, [&](int c) {
         int* count = binOffset.data() + static_cast<size_t>(c) * nBlocks;
         const auto [k0, k1] = slice(c);
         for (int k = k0; k < k1; ++k) forBlocksOf(k, [&](int b) { ++count[b]; });
@@ -833,14 +815,14 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
         binStart[b + 1] = total;
       }
       binned.resize(binStart[nBlocks]);
-      parallelFor(kBinSlices, [&](int c) {
+      pool.run(kBinSlices, [&](int c) {
         int* at = binOffset.data() + static_cast<size_t>(c) * nBlocks;
         const auto [k0, k1] = slice(c);
         for (int k = k0; k < k1; ++k) forBlocksOf(k, [&](int b) { binned[at[b]++] = binOrder[k]; });
       });
       std::mutex progressMutex;
       int blocksDone = 0;
-      parallelFor(nBlocks, [&](int b) {
+      pool.run(nBlocks, [&](int b) {
         if (cancelRequested(options.cancel)) return;
         detail::PixelBox box;
         box.row_begin = (b / nBlockCols) * kBlockRows;
@@ -887,7 +869,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
       });
     } else {
       if (rules.order)
-        parallelFor(H, [&](int y) {
+        pool.run(H, [&](int y) {
           std::fill(zbuffer.data() + static_cast<size_t>(y) * W,
                     zbuffer.data() + static_cast<size_t>(y + 1) * W,
                     std::numeric_limits<std::int32_t>::max());
@@ -921,7 +903,7 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
       so.opacity = style.opacity;
       std::mutex progressMutex;
       int bandsDone = 0;
-      parallelFor(nBands, [&](int b) {
+      pool.run(nBands, [&](int b) {
         if (cancelRequested(options.cancel)) return;
         const int y0 = b * kSequenceBandRows, y1 = std::min(H, y0 + kSequenceBandRows);
         detail::compositeBand(view, zbuffer.data(), y0, y1, sequence.data(),
@@ -937,12 +919,12 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
     const int nBands = (H + kBandRows - 1) / kBandRows;
     std::vector<double> errSum(nBands, 0.0);
     std::vector<long long> uncovered(nBands, 0);
-    parallelFor(nBands, [&](int b) {
+    pool.run(nBands, [&](int b) {
       const int y0 = b * kBandRows, y1 = std::min(H, y0 + kBandRows);
       double e = 0;
       long long u = 0;
       for (int y = y0; y < y1; ++y) {
-        const float* s = src.ptr<float>(y);
+        const float* s = srcData + 3 * static_cast<size_t>(y) * W;
         const size_t row = static_cast<size_t>(y) * W;
         for (int x = 0; x < W; ++x) {
           float c[3];
@@ -983,14 +965,14 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
   // Paint texture: the painting lit as its height field.
   if (textured) {
     const int nBands = (H + kBandRows - 1) / kBandRows;
-    parallelFor(nBands, [&](int b) {
+    pool.run(nBands, [&](int b) {
       detail::shadeRows(canvas.data(), relief.data(), W, H, b * kBandRows,
                         std::min(H, (b + 1) * kBandRows), options.texture);
     });
   }
 
   // The canvas into the output (the photo it held is no longer needed).
-  parallelFor(H, [&](int y) {
+  pool.run(H, [&](int y) {
     const size_t row = static_cast<size_t>(y) * W;
     for (int x = 0; x < W; ++x) {
       const size_t i = row + x;

@@ -131,9 +131,9 @@ TEST(CliThreads, ThreadsOneMeansOneWorkerAtMostAndTheSameReportAsTwo) {
   EXPECT_EQ(reports[1], reports[2]);
 }
 
-// The image commands at --threads 1: OpenCV's pool (limitImageThreads), ours
-// and OpenBLAS's (loaded with the solvers of the design) start no worker
-// beside the main thread's one at most. Bundled inputs only.
+// The image commands at --threads 1: painterly's workers, ours and
+// OpenBLAS's (loaded with the solvers of the design) start no worker beside
+// the main thread's one at most. Bundled inputs only.
 TEST(CliThreads, PaintHatchAndTexsynthAtThreadsOneStartOneWorkerAtMost) {
   const TempDir dir("threads_images");
   const fs::path photo = sourceDir() / "images/samples/cat_chelsea.png";

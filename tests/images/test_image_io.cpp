@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -103,6 +104,34 @@ TEST(ExactRoundTrip, ExrUnderAThreadLimit) {
   const auto [threads, exr_threads] = images_detail::openImageIoThreads();
   EXPECT_GE(threads, 1);
   EXPECT_EQ(exr_threads, 0);
+}
+
+// The PNG writer compresses bands of rows on the process's workers: the file is the same
+// bytes under any thread limit (8- and 16-bit, every layout, a height of several bands and of
+// one short band), and reads back exactly.
+TEST(ImageIoWrite, PngBytesDoNotDependOnTheThreadLimit) {
+  const TempDir dir;
+  for (const auto& [channels, depth, height] :
+       std::vector<std::tuple<int, BitDepth, int>>{{1, BitDepth::U8, 300},
+                                                   {2, BitDepth::U16, 130},
+                                                   {3, BitDepth::U8, 1100},
+                                                   {4, BitDepth::U16, 7}}) {
+    const Image img = test::quantisedNoise(97, height, channels,
+                                           depth == BitDepth::U8 ? 255 : 65535, 7, Encoding::SRGB);
+    WriteOptions o;
+    o.depth = depth;
+    std::vector<std::string> files;
+    for (int n : {1, 2, 3}) {
+      setThreadLimit(n);
+      const std::filesystem::path p = dir / ("t" + std::to_string(n) + ".png");
+      writeImage(p, img, o);
+      files.push_back(test::readText(p));
+      EXPECT_EQ(readImage(p).pixels, img.pixels) << channels << " channels, limit " << n;
+    }
+    setThreadLimit(0);
+    EXPECT_EQ(files[0], files[1]) << channels << " channels";
+    EXPECT_EQ(files[0], files[2]) << channels << " channels";
+  }
 }
 
 /// Smooth colour image: JPEG's target content.

@@ -3,38 +3,33 @@
 #include <algorithm>
 #include <complex>
 #include <thread>
+#include <type_traits>
 
+#include "numerical/cholmod_plugin.hpp"
 #include "vfd/core/utilities/parallel.hpp"
 
 #ifdef VFD_HAVE_CHOLMOD
-#include <cholmod.h>
+#include "vfd/core/utilities/module_loader.hpp"
 #else
 #include <Eigen/SparseCholesky>
 #endif
 
 namespace vfd {
 
-namespace {
-template <class Scalar>
-struct CholmodType;
 #ifdef VFD_HAVE_CHOLMOD
-template <>
-struct CholmodType<double> {
-  static constexpr int kXtype = CHOLMOD_REAL;
-};
-template <>
-struct CholmodType<std::complex<double>> {
-  static constexpr int kXtype = CHOLMOD_COMPLEX;
-};
+const cholmod_plugin::Api& cholmod_plugin::api() {
+  using Entry = const Api* (*)();
+  static const Api* const loaded =
+      reinterpret_cast<Entry>(moduleSymbol("libvfd_core_cholmod.so", "vfd_core_cholmod_api"))();
+  return *loaded;
+}
 #endif
+
+namespace {
 
 // Factor in compressed columns (diagonal first) and its permutation.
 template <class Scalar>
-struct Factor {
-  bool ok = false;
-  std::vector<int> perm, colptr, rows;
-  std::vector<Scalar> values;
-};
+using Factor = cholmod_plugin::Factor<Scalar>;
 
 template <class Scalar>
 Factor<Scalar> factorise(const Eigen::SparseMatrix<Scalar>& a) {
@@ -43,50 +38,12 @@ Factor<Scalar> factorise(const Eigen::SparseMatrix<Scalar>& a) {
 #ifdef VFD_HAVE_CHOLMOD
   Eigen::SparseMatrix<Scalar> lower = a.template triangularView<Eigen::Lower>();
   lower.makeCompressed();
-  cholmod_common c;
-  cholmod_start(&c);
-  c.nmethods = 1;
-  c.method[0].ordering = CHOLMOD_METIS;  // 5.0M entries in L on the bunny x4, 6.6M with AMD
-  c.supernodal = CHOLMOD_SIMPLICIAL;
-  c.final_ll = 1;
-  c.print = 0;
-  cholmod_sparse A{};
-  A.nrow = A.ncol = static_cast<size_t>(n);
-  A.nzmax = static_cast<size_t>(lower.nonZeros());
-  A.p = lower.outerIndexPtr();
-  A.i = lower.innerIndexPtr();
-  A.x = lower.valuePtr();
-  A.stype = -1;
-  A.itype = CHOLMOD_INT;
-  A.xtype = CholmodType<Scalar>::kXtype;
-  A.dtype = CHOLMOD_DOUBLE;
-  A.sorted = 1;
-  A.packed = 1;
-  cholmod_factor* L = cholmod_analyze(&A, &c);
-  if (L) {
-    cholmod_factorize(&A, L, &c);
-    if (c.status == CHOLMOD_OK && L->minor == static_cast<size_t>(n) &&
-        cholmod_change_factor(L->xtype, 1, 0, 1, 1, L, &c)) {
-      const int* p = static_cast<const int*>(L->p);
-      const int* nz = static_cast<const int*>(L->nz);
-      const int* i = static_cast<const int*>(L->i);
-      const Scalar* x = static_cast<const Scalar*>(L->x);
-      const int* perm = static_cast<const int*>(L->Perm);
-      out.perm.assign(perm, perm + n);
-      out.colptr.resize(n + 1);
-      out.colptr[0] = 0;
-      for (int j = 0; j < n; ++j) out.colptr[j + 1] = out.colptr[j] + nz[j];
-      out.rows.resize(out.colptr[n]);
-      out.values.resize(out.colptr[n]);
-      for (int j = 0; j < n; ++j) {
-        std::copy(i + p[j], i + p[j] + nz[j], out.rows.begin() + out.colptr[j]);
-        std::copy(x + p[j], x + p[j] + nz[j], out.values.begin() + out.colptr[j]);
-      }
-      out.ok = true;
-    }
-    cholmod_free_factor(&L, &c);
-  }
-  cholmod_finish(&c);
+  const cholmod_plugin::LowerTriangle<Scalar> triangle{n, lower.outerIndexPtr(),
+                                                       lower.innerIndexPtr(), lower.valuePtr()};
+  if constexpr (std::is_same_v<Scalar, double>)
+    out = cholmod_plugin::api().factorise_real(triangle);
+  else
+    out = cholmod_plugin::api().factorise_complex(triangle);
 #else
   Eigen::SimplicialLLT<Eigen::SparseMatrix<Scalar>, Eigen::Lower> llt(a);
   if (llt.info() != Eigen::Success) return out;
