@@ -48,7 +48,9 @@ seeds_of() {  # the bad-input corpus files that suit a target
   esac
 }
 
-export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=0"
+# intercept_tls_get_addr=0: see scripts/sanitize.sh (the leak check's dynamic-TLS guess can
+# read an ASan chunk header as a glibc one and crash once the image target loads OpenImageIO).
+export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=0:intercept_tls_get_addr=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/scripts/sanitizers/lsan.supp"
 # One target: fuzz it for $wall s, then write its one-line summary (and the first lines of any

@@ -43,7 +43,17 @@ built=$(date +%s)
 # on the same build), which .ci/run's 25 minutes cannot spare. What it alone would find, a pointer
 # kept to a returned function's locals, the compilers' -Wreturn-stack-address / -Wreturn-local-addr
 # catch in the direct cases. Every other check stays on.
-export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:strict_string_checks=1:check_initialization_order=1:detect_odr_violation=1"
+# intercept_tls_get_addr=0: LeakSanitizer then does not scan the dynamic TLS blocks of dlopen()ed
+# libraries (OpenImageIO's and its dependencies', loaded with the TIFF/EXR plugin, among them),
+# which with Debian 12's clang 14 runtime and glibc 2.36 it cannot find anyway: glibc 2.36
+# mallocs those blocks, and the runtime sizes a block only when it saw it memalign()ed or when it
+# starts 16 bytes into a page (taken for glibc 2.19's header before it); any other block it
+# scans as empty. A block that ASan's malloc places 16 bytes into a page has ASan's chunk header
+# before it, read as such a header, and the leak check at exit scans from a made-up address:
+# "Tracer caught signal 11: addr=0x1e40" after ExactRoundTrip.ExrUnderAThreadLimit had passed
+# (libOpenImageIO_Util's block). Which run hits it depends only on how many small allocations
+# came before. No root that was scanned before is lost: stacks, static TLS, globals, registers.
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:strict_string_checks=1:check_initialization_order=1:detect_odr_violation=1:intercept_tls_get_addr=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/scripts/sanitizers/lsan.supp:print_suppressions=1"
 status=0
