@@ -1,6 +1,7 @@
 // The multifrontal Cholesky behind region smoothing (internal header): it
 // must solve SPD systems to rounding whatever the points look like, refuse
-// indefinite ones, and give the same bits on one thread as on two.
+// indefinite ones, give the same bits on one thread as on two, and the same
+// solutions as the simplicial factorisation of the surface solvers (issue 16).
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
@@ -8,6 +9,7 @@
 #include <random>
 
 #include "numerical/multifrontal_cholesky.hpp"
+#include "numerical/sparse_cholesky.hpp"
 
 namespace vfd {
 namespace {
@@ -124,6 +126,33 @@ TEST(MultifrontalCholesky, PointsInSpace) {
   const MultifrontalCholesky c(s.a, s.points);
   ASSERT_TRUE(c.ok());
   EXPECT_LT(errorAgainstDense(s, c, Eigen::MatrixXd::Random(c.size(), 1)), 1e-10);
+}
+
+// The two factorisations of the core: the supernodal one (dense fronts over
+// a geometric nested dissection, region smoothing) and the simplicial one
+// (SparseCholesky: CHOLMOD's simplicial LL^T with METIS, or Eigen's; the heat
+// method and the trivial connections). On the same systems their solutions
+// agree to 1e-10 relative, column by column, and both solve the system.
+TEST(MultifrontalCholesky, SameSolutionsAsTheSimplicialFactorisation) {
+  System grid = gridSystem(150, 120, 1e-4, 21u);  // 18,000 unknowns, badly conditioned
+  System cylinder = gridSystem(90, 60, 1e-2, 22u, 0.0);
+  for (auto& p : cylinder.points) {
+    const double a = 2 * 3.14159265358979 * p.x() / 90.0;
+    p = Vec3(14 * std::cos(a), 14 * std::sin(a), p.y());
+  }
+  for (const System* s : {&grid, &cylinder}) {
+    const MultifrontalCholesky supernodal(s->a, s->points);
+    const SparseCholesky<double> simplicial(s->a, 1);
+    ASSERT_TRUE(supernodal.ok() && simplicial.ok());
+    const Eigen::MatrixXd b = Eigen::MatrixXd::Random(supernodal.size(), 3);
+    const Eigen::MatrixXd x = supernodal.solve(b);
+    for (int k = 0; k < b.cols(); ++k) {
+      const Eigen::VectorXd y = simplicial.solve(b.col(k));
+      EXPECT_LT((x.col(k) - y).norm() / y.norm(), 1e-10) << "column " << k;
+      EXPECT_LT((s->a * x.col(k) - b.col(k)).norm() / b.col(k).norm(), 1e-12);
+      EXPECT_LT((s->a * y - b.col(k)).norm() / b.col(k).norm(), 1e-12);
+    }
+  }
 }
 
 TEST(MultifrontalCholesky, RefusesIndefiniteAndMismatchedInput) {
