@@ -227,7 +227,7 @@ MultifrontalCholesky::MultifrontalCholesky(const Eigen::SparseMatrix<double>& a,
     size_t offset;
   };
   struct Worker {
-    std::unique_ptr<double[]> front;  // not zeroed: each node zeroes its m x m front
+    std::unique_ptr<double[]> front;  // not zeroed: each node zeroes its lower triangle
     std::vector<double> stack;
     std::vector<Update> updates;
     std::vector<int> local;  // position -> row of the current front
@@ -241,7 +241,11 @@ MultifrontalCholesky::MultifrontalCholesky(const Eigen::SparseMatrix<double>& a,
     for (int p = node.begin; p < node.end; ++p) w.local[p] = p - node.begin;
     for (int k = 0; k < b; ++k) w.local[bnd_[node.bnd_begin + k]] = s + k;
     DenseMap F(w.front.get(), m, m);
-    F.setZero();
+    // Only the lower triangle of a front is ever read: assembly, extend-add,
+    // the LLT of F11, the solve for F21 and the rank update of F22 all work
+    // below the diagonal, and the panel and the update are taken from there.
+    // Zeroing the upper part too was 10 % of a 256^2 cancellation's work.
+    for (int j = 0; j < m; ++j) F.col(j).tail(m - j).setZero();
     // A's lower triangle (in elimination order) in the own columns.
     for (int p = node.begin; p < node.end; ++p) {
       const int col = p - node.begin;
@@ -296,8 +300,10 @@ MultifrontalCholesky::MultifrontalCholesky(const Eigen::SparseMatrix<double>& a,
       if (b > 0) {
         const size_t off = w.stack.size();
         w.stack.resize(off + static_cast<size_t>(b) * b);
-        DenseMap(w.stack.data() + off, b, b) =
-            DenseMap(w.front.get(), s + b, s + b).bottomRightCorner(b, b);
+        // The update's lower triangle (all the parent's extend-add reads).
+        DenseMap U(w.stack.data() + off, b, b);
+        const auto F22 = DenseMap(w.front.get(), s + b, s + b).bottomRightCorner(b, b);
+        for (int j = 0; j < b; ++j) U.col(j).tail(b - j) = F22.col(j).tail(b - j);
         w.updates.push_back({t, off});
       }
     }
