@@ -92,6 +92,10 @@ StreamlineTracer::StreamlineTracer(const VectorField& field,
   for (size_t i = 0; i < sings_.size(); ++i)
     face_sing_.emplace_back(sings_[i].point.face, static_cast<int>(i));
   std::sort(face_sing_.begin(), face_sing_.end());
+  // The trace looks up 4 faces per step: a table instead of a binary search.
+  face_first_sing_.assign(m.numFaces(), -1);
+  for (size_t q = face_sing_.size(); q-- > 0;)
+    face_first_sing_[face_sing_[q].first] = static_cast<int>(q);
 }
 
 Vec3 StreamlineTracer::world(int f, const Vec2& x) const {
@@ -158,12 +162,11 @@ Trajectory StreamlineTracer::trace(int f, const Vec2& x0, bool forward, int igno
   // Per directed half-edge: last crossing parameter and the gap to the one
   // before (-1: none yet).
   std::unordered_map<int, std::pair<double, double>> crossings;
+  Vec2 k1 = Vec2::Zero();  // the first stage at (f, x) while k1_valid
+  bool k1_valid = false, k1_ok = true;
 
   auto singularityIn = [&](int face, int& first) {
-    auto it = std::lower_bound(face_sing_.begin(), face_sing_.end(), std::make_pair(face, -1));
-    first = (it != face_sing_.end() && it->first == face)
-                ? static_cast<int>(it - face_sing_.begin())
-                : -1;
+    first = face_first_sing_[face];
     return first >= 0;
   };
   auto finish = [&](Separatrix::End e, int s) {
@@ -204,10 +207,16 @@ Trajectory StreamlineTracer::trace(int f, const Vec2& x0, bool forward, int igno
         return out;
       }
     }
-    // One Cash-Karp step of length hu.
+    // One Cash-Karp step of length hu. Its first stage is the direction at
+    // the step's start: a step retried from the same point (rejected, or
+    // shortened to end on the face's edge) reuses it.
     const double hu = std::min(h, cap);
-    bool ok = true;
-    const Vec2 k1 = direction(f, x, sign, ok);
+    if (!k1_valid) {
+      k1_ok = true;
+      k1 = direction(f, x, sign, k1_ok);
+      k1_valid = true;
+    }
+    bool ok = k1_ok;
     const Vec2 k2 = direction(f, x + hu * kA21 * k1, sign, ok);
     const Vec2 k3 = direction(f, x + hu * (kA31 * k1 + kA32 * k2), sign, ok);
     const Vec2 k4 = direction(f, x + hu * (kA41 * k1 + kA42 * k2 + kA43 * k3), sign, ok);
@@ -240,6 +249,7 @@ Trajectory StreamlineTracer::trace(int f, const Vec2& x0, bool forward, int igno
       out.max_error = std::max(out.max_error, err);
       out.length += (y - x).norm();
       x = y;
+      k1_valid = false;
       moved = true;
       out.points.push_back(world(f, x));
       out.faces.push_back(f);
@@ -275,6 +285,7 @@ Trajectory StreamlineTracer::trace(int f, const Vec2& x0, bool forward, int igno
     moved = false;
     out.length += (q - x).norm();
     x = q;
+    k1_valid = false;
     if (to_edge > snap) {
       out.points.push_back(world(f, x));
       out.faces.push_back(f);

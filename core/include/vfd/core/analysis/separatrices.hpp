@@ -103,6 +103,7 @@ class StreamlineTracer {
   TraceOptions opt_;
   double edge_ = 1.0, tol_ = 1e-5, max_length_ = 0.0, stall_ = 0.0;
   std::vector<std::pair<int, int>> face_sing_;  // sorted (face, singularity id)
+  std::vector<int> face_first_sing_;            // per face: its first entry of face_sing_, or -1
 };
 
 struct SeparatrixOptions {
