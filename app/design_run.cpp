@@ -89,6 +89,14 @@ std::vector<EditRecord> unappliedEdits(const Design& design, const std::string& 
   return results;
 }
 
+// The elements on the domain: a mesh build's snapped points are not snapped
+// again (the same positions).
+std::vector<PlacedElement> placed(const Design& design, const DesignedField& designed) {
+  if (designed.element_points.size() == design.elements.size())
+    return placeElements(design, *designed.mesh, designed.element_points);
+  return placeElements(design, *designed.mesh);
+}
+
 }  // namespace
 
 DesignRun runDesign(const Design& design, const fs::path& file, const DesignRunOptions& options) {
@@ -143,7 +151,7 @@ DesignRun runDesign(const Design& design, const fs::path& file, const DesignRunO
       const double radius = defaultDesignedRadius(m, roles.decay);
       run.report.roles = classifySingularities(
           m, run.report.topology.singularities,
-          followEdits(placeElements(design, m), design, run.report.edits, m, radius), roles);
+          followEdits(placed(design, run.designed), design, run.report.edits, m, radius), roles);
     }
     report(options.progress, 1.0, "done");
   });

@@ -1,5 +1,6 @@
 #include "vfd/core/document/design_field.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -212,6 +213,16 @@ DesignedField buildMeshDesignField(const Design& design, std::shared_ptr<const M
   if (design.decay && (!std::isfinite(*design.decay) || !(*design.decay > 0)))
     throw InvalidInputError("decay: " + num(*design.decay) + " must be a positive number");
   out.decay = design.decay ? *design.decay : defaultDecay(m.bboxDiagonal());
+  // With a cache, the elements that did not move are not snapped again (only
+  // when every position is finite: otherwise the loop reports the first bad
+  // element as without one).
+  std::vector<SurfacePoint> snapped;
+  if (options.cache && std::all_of(design.elements.begin(), design.elements.end(),
+                                   [](const Element& e) { return e.at.allFinite(); })) {
+    std::vector<Vec3> positions;
+    for (const Element& el : design.elements) positions.push_back(el.at);
+    snapped = options.cache->closestPoints(mesh, positions);
+  }
   std::vector<SurfaceElement> elements;
   for (size_t i = 0; i < design.elements.size(); ++i) {
     const Element& el = design.elements[i];
@@ -223,7 +234,7 @@ DesignedField buildMeshDesignField(const Design& design, std::shared_ptr<const M
                               " is not a finite number");
     if (el.decay) requirePositive(*el.decay, i, "decay");
     SurfaceElement se;
-    se.at = closestSurfacePoint(m, el.at);
+    se.at = snapped.empty() ? closestSurfacePoint(m, el.at) : snapped[i];
     se.decay = el.decay ? *el.decay : out.decay;
     Vec2 vec = Vec2::Zero();
     if (el.type == ElementType::Regular) {
@@ -250,6 +261,7 @@ DesignedField buildMeshDesignField(const Design& design, std::shared_ptr<const M
   out.mesh = mesh;
   out.frame = Frame{};
   out.size = Vec2::Zero();
+  for (const SurfaceElement& e : elements) out.element_points.push_back(e.at);
   if (design.method == Method::Smoothest) {
     designSmoothest(out, elements, design, options);
     return out;

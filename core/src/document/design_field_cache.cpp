@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <utility>
 
+#include "vfd/core/field/surface_basis.hpp"
+
 namespace vfd {
 
 namespace {
@@ -63,6 +65,34 @@ std::vector<const PolarMap*> DesignFieldCache::polarMaps(const std::shared_ptr<c
     out.push_back(kept.back().map.get());
   }
   maps_ = std::move(kept);
+  return out;
+}
+
+std::vector<SurfacePoint> DesignFieldCache::closestPoints(const std::shared_ptr<const Mesh>& mesh,
+                                                          const std::vector<Vec3>& positions) {
+  if (snapped_mesh_ != mesh) {
+    snapped_.clear();
+    snapped_mesh_ = mesh;
+  }
+  std::vector<std::pair<Vec3, SurfacePoint>> kept;
+  std::vector<SurfacePoint> out;
+  for (const Vec3& x : positions) {
+    auto same = [&](const std::pair<Vec3, SurfacePoint>& e) { return e.first == x; };
+    if (auto k = std::find_if(kept.begin(), kept.end(), same); k != kept.end()) {
+      out.push_back(k->second);
+      ++points_reused_;
+      continue;
+    }
+    if (auto old = std::find_if(snapped_.begin(), snapped_.end(), same); old != snapped_.end()) {
+      kept.push_back(*old);
+      ++points_reused_;
+    } else {
+      kept.emplace_back(x, closestSurfacePoint(*mesh, x));
+      ++points_snapped_;
+    }
+    out.push_back(kept.back().second);
+  }
+  snapped_ = std::move(kept);
   return out;
 }
 

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <string>
 #include <tuple>
 
 #include "vfd/core/field/surface_basis.hpp"
+#include "vfd/core/utilities/errors.hpp"
 
 namespace vfd {
 
@@ -52,6 +54,20 @@ std::vector<PlacedElement> placeElements(const Design& design, const Mesh& mesh)
     const Element& e = design.elements[i];
     out.push_back({onDomain(mesh, e.at), elementIndex(e.type), static_cast<int>(i)});
   }
+  return out;
+}
+
+std::vector<PlacedElement> placeElements(const Design& design, const Mesh& mesh,
+                                         const std::vector<SurfacePoint>& snapped) {
+  if (snapped.size() != design.elements.size())
+    throw InvalidInputError("place elements: " + std::to_string(snapped.size()) +
+                            " surface points for " + std::to_string(design.elements.size()) +
+                            " elements");
+  if (mesh.isPlanar()) return placeElements(design, mesh);  // document points, not snapped ones
+  std::vector<PlacedElement> out;
+  for (size_t i = 0; i < design.elements.size(); ++i)
+    out.push_back(
+        {snapped[i].position(mesh), elementIndex(design.elements[i].type), static_cast<int>(i)});
   return out;
 }
 

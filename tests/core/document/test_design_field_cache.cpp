@@ -2,7 +2,8 @@
 // polar maps of unchanged elements and the smoothest factorisation gives the
 // field of a build without the cache, bit for bit, through a sequence of
 // drags, turns, additions and removals; and it computes maps only for the
-// points it has not seen.
+// points it has not seen and snaps only the element positions it has not
+// seen.
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -12,6 +13,7 @@
 
 #include "vfd/core/document/design_field.hpp"
 #include "vfd/core/document/design_field_cache.hpp"
+#include "vfd/core/field/surface_basis.hpp"
 #include "vfd/core/mesh/generators.hpp"
 #include "vfd/core/mesh/subdivision.hpp"
 
@@ -65,7 +67,20 @@ void expectSameFields(Method method, std::optional<Transport> transport, const c
       ASSERT_EQ(kept.field.value(v), plain.field.value(v)) << "vertex " << v;
     EXPECT_EQ(kept.blend_dropped, plain.blend_dropped);
     EXPECT_EQ(kept.max_blend_angle, plain.max_blend_angle);
+    ASSERT_EQ(kept.element_points.size(), d.elements.size());
+    ASSERT_EQ(plain.element_points.size(), d.elements.size());
+    for (size_t i = 0; i < d.elements.size(); ++i) {
+      const SurfacePoint fresh = closestSurfacePoint(*mesh, d.elements[i].at);
+      EXPECT_EQ(kept.element_points[i].face, fresh.face) << "element " << i;
+      EXPECT_EQ(kept.element_points[i].bary, fresh.bary) << "element " << i;
+      EXPECT_EQ(plain.element_points[i].face, fresh.face) << "element " << i;
+      EXPECT_EQ(plain.element_points[i].bary, fresh.bary) << "element " << i;
+    }
   }
+  // Positions: 3 snapped, then 1 (the drag), 0 (the turn), 1 (back), 1 (the
+  // sink), 0; the same for both methods.
+  EXPECT_EQ(cache.pointsSnapped(), 6);
+  EXPECT_EQ(cache.pointsReused(), 2 + 3 + 2 + 3 + 3);
   if (method == Method::Paper) {
     // 3 maps, then 1 (the drag), 0 (the turn), 1 (back), 1 (the sink), 0.
     EXPECT_EQ(cache.mapsComputed(), 6);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "vfd/core/document/singularity_roles.hpp"
 #include "vfd/core/mesh/generators.hpp"
 #include "vfd/core/mesh/io/mesh_io.hpp"
+#include "vfd/core/utilities/errors.hpp"
 
 namespace vfd {
 namespace {
@@ -242,6 +244,35 @@ TEST(SingularityRoles, BundledMeshes) {
     EXPECT_EQ(r.roles.extra_count, c.extra);
     EXPECT_EQ(r.roles.forced_extra, c.forced);
   }
+}
+
+// A mesh build's snapped element points place the elements exactly where
+// snapping them again would (runDesign uses them instead of a second linear
+// scan per element); a count that does not match the elements is refused.
+TEST(SingularityRoles, SnappedPointsPlaceAsSnappingAgain) {
+  Design d;
+  d.domain.kind = Domain::Kind::Mesh;
+  d.elements = {element(ElementType::Source, Vec3(1.1, 0.1, 0.2)),
+                element(ElementType::Saddle, Vec3(-0.2, 0.9, 0.1)),
+                element(ElementType::Regular, Vec3(0.1, -0.3, 1.2))};
+  const auto mesh = std::make_shared<const Mesh>(makeIcosphere(1.0, 3));
+  const DesignedField f = buildMeshDesignField(d, mesh);
+  ASSERT_EQ(f.element_points.size(), d.elements.size());
+  const std::vector<PlacedElement> again = placeElements(d, *mesh);
+  const std::vector<PlacedElement> reused = placeElements(d, *mesh, f.element_points);
+  ASSERT_EQ(reused.size(), again.size());
+  for (size_t i = 0; i < again.size(); ++i) {
+    EXPECT_EQ(reused[i].position, again[i].position) << i;
+    EXPECT_EQ(reused[i].index, again[i].index) << i;
+    EXPECT_EQ(reused[i].element, again[i].element) << i;
+  }
+  EXPECT_EQ(reused[1].index, -1);
+  EXPECT_EQ(reused[2].index, 0);
+  EXPECT_THROW(placeElements(d, *mesh, {f.element_points[0]}), InvalidInputError);
+  // Planes keep the document points: no surface points are recorded.
+  Design p = plane();
+  p.elements = {element(ElementType::Source, Vec3(100, 200, 0))};
+  EXPECT_TRUE(buildDesignField(p).element_points.empty());
 }
 
 }  // namespace

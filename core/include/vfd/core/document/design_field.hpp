@@ -58,6 +58,9 @@ struct DesignedField {
   /// order (editing code can re-evaluate them anywhere). The field is their
   /// sum only for method paper.
   std::vector<BasisField> basis;
+  /// Mesh: the surface point each element snapped to (document order), as
+  /// closestSurfacePoint gives it; empty for planes and images.
+  std::vector<SurfacePoint> element_points;
   /// Method smoothest: the elements (document order) whose blend into the
   /// smooth field was dropped (the two fields were pi/2 or more apart on a
   /// blend ring: only the hard 1-ring carries the element's own field), and

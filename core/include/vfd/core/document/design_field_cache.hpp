@@ -9,7 +9,9 @@
 //     it has not seen (a dragged element), a turned or rescaled element
 //     reuses its map;
 //   smoothest method: the SmoothestDesigner (the cotan Laplacian's
-//     factorisation) of the mesh.
+//     factorisation) of the mesh;
+//   both: the surface point each element position snapped to (a linear scan
+//     over the faces per element), for the positions of the last build.
 //
 // A build with a cache gives exactly the field of a build without one (the
 // same maps and factors, the same sums in the same order): buildDesignField
@@ -19,6 +21,7 @@
 // replace them. Not thread-safe: one build at a time per cache.
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "vfd/core/field/smoothest_field.hpp"
@@ -41,6 +44,12 @@ class DesignFieldCache {
                                          const PolarMapOptions& options,
                                          const std::vector<SurfacePoint>& points);
 
+  /// closestSurfacePoint(*mesh, x) for each x: positions of the previous
+  /// call (equal bit for bit) reuse its result, the others are snapped; the
+  /// rest are dropped. Throws as closestSurfacePoint.
+  std::vector<SurfacePoint> closestPoints(const std::shared_ptr<const Mesh>& mesh,
+                                          const std::vector<Vec3>& positions);
+
   /// The smoothest designer of mesh with options (made on first use, kept
   /// while the mesh and the options are the same). Throws as
   /// SmoothestDesigner.
@@ -51,6 +60,9 @@ class DesignFieldCache {
   /// benchmarks).
   int mapsComputed() const { return maps_computed_; }
   int mapsReused() const { return maps_reused_; }
+  /// Positions snapped and reused by closestPoints since the cache was made.
+  int pointsSnapped() const { return points_snapped_; }
+  int pointsReused() const { return points_reused_; }
 
  private:
   struct Map {
@@ -64,7 +76,9 @@ class DesignFieldCache {
   std::shared_ptr<const Mesh> designer_mesh_;
   std::optional<SmoothestOptions> designer_options_;
   std::unique_ptr<SmoothestDesigner> designer_;
-  int maps_computed_ = 0, maps_reused_ = 0;
+  std::shared_ptr<const Mesh> snapped_mesh_;
+  std::vector<std::pair<Vec3, SurfacePoint>> snapped_;
+  int maps_computed_ = 0, maps_reused_ = 0, points_snapped_ = 0, points_reused_ = 0;
 };
 
 }  // namespace vfd

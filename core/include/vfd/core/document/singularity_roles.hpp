@@ -45,6 +45,13 @@ struct PlacedElement {
 /// The elements of `design` on `mesh` (the domain mesh the field lives on).
 std::vector<PlacedElement> placeElements(const Design& design, const Mesh& mesh);
 
+/// The same, with the elements' surface points already known (snapped: one
+/// per element, e.g. DesignedField::element_points): exactly the result of
+/// placeElements(design, mesh) without snapping again. Throws
+/// InvalidInputError when the counts differ.
+std::vector<PlacedElement> placeElements(const Design& design, const Mesh& mesh,
+                                         const std::vector<SurfacePoint>& snapped);
+
 /// The default radius within which a singularity counts as designed:
 /// max(3 mean edge lengths, 0.03 D, 0.3 / sqrt(decay)) for the domain's
 /// bounding-box diagonal D and the document's decay (0: the last term is
