@@ -76,6 +76,51 @@ int segmentExit(const Vec3& bx, const Vec3& by, double& tau) {
   return exit;
 }
 
+// Distance from corner i of face f to the line of the opposite edge.
+double altitudeOf(const Mesh& m, int f, int i) {
+  const Vec2& pi = m.cornerLocal(f, i);
+  const Vec2& pj = m.cornerLocal(f, (i + 1) % 3);
+  const Vec2& pk = m.cornerLocal(f, (i + 2) % 3);
+  const Vec2 e = pk - pj, w = pi - pj;
+  return std::abs(e.x() * w.y() - e.y() * w.x()) / e.norm();
+}
+
+// The step length at which a step ends on the edge approached: the root of
+// the edge's barycentric coordinate g (positive inside) along the step
+// length, by regula falsi between the longest length found inside (s_in,
+// g_in >= 0) and the shortest beyond (s_out, g_out < 0), with the Illinois
+// rule (an end kept twice in a row has its g halved) so that neither end
+// stalls.
+struct EdgeLanding {
+  int corner = -1;  // corner opposite the edge approached; -1: none
+  int kept = 0;     // the end moved last: -1 beyond, 1 inside
+  double s_in = 0, g_in = 0, s_out = 0, g_out = 0;
+  double next() const { return s_out - g_out * (s_out - s_in) / (g_out - g_in); }
+  // A step of length s ended beyond the edge of corner i with coordinate g
+  // there; g0: the coordinate at the step's start.
+  double beyond(int i, double s, double g, double g0) {
+    if (corner != i) {
+      corner = i;
+      s_in = 0.0;
+      g_in = g0;
+      kept = 0;
+    } else if (kept == -1) {
+      g_in *= 0.5;
+    }
+    kept = -1;
+    s_out = s;
+    g_out = g;
+    return next();
+  }
+  double inside(double s, double g) {
+    if (kept == 1) g_out *= 0.5;
+    kept = 1;
+    s_in = s;
+    g_in = g;
+    return next();
+  }
+};
+
 }  // namespace
 
 StreamlineTracer::StreamlineTracer(const VectorField& field,
@@ -85,6 +130,7 @@ StreamlineTracer::StreamlineTracer(const VectorField& field,
   const Mesh& m = field.mesh();
   edge_ = m.meanEdgeLength() > 0 ? m.meanEdgeLength() : 1.0;
   tol_ = opt_.tolerance * edge_;
+  landing_ = opt_.edge_landing * edge_;
   max_length_ = opt_.max_length > 0 ? opt_.max_length : 4.0 * m.bboxDiagonal();
   double vmax = 0;
   for (const auto& v : field.values()) vmax = std::max(vmax, v.norm());
@@ -164,6 +210,7 @@ Trajectory StreamlineTracer::trace(int f, const Vec2& x0, bool forward, int igno
   std::unordered_map<int, std::pair<double, double>> crossings;
   Vec2 k1 = Vec2::Zero();  // the first stage at (f, x) while k1_valid
   bool k1_valid = false, k1_ok = true;
+  EdgeLanding landing;
 
   auto singularityIn = [&](int face, int& first) {
     first = face_first_sing_[face];
@@ -238,11 +285,27 @@ Trajectory StreamlineTracer::trace(int f, const Vec2& x0, bool forward, int igno
       }
       h = std::max(hmin, hu * std::max(0.2, 0.9 * std::pow(tol_ / err, 0.25)));
       cap = std::numeric_limits<double>::infinity();
+      landing = EdgeLanding{};
       continue;
     }
     const Vec3 bx = barycentricOf(m, f, x), by = barycentricOf(m, f, y);
     double tau;
-    const int exit = by.minCoeff() >= -1e-12 ? -1 : segmentExit(bx, by, tau);
+    int exit = by.minCoeff() >= -1e-12 ? -1 : segmentExit(bx, by, tau);
+    // A shortened step that stopped short of the edge it approaches: within
+    // edge_landing it is on the edge (the point is moved onto it); else the
+    // edge lies between this length and the overshooting one.
+    bool landed = false;
+    if (exit < 0 && landing.corner >= 0) {  // (never with edge_landing 0)
+      const double gap = by[landing.corner] * altitudeOf(m, f, landing.corner);
+      if (gap <= landing_) {
+        landed = true;
+        exit = landing.corner;
+      } else if (approach < 8) {
+        cap = landing.inside(hu, by[landing.corner]);
+        ++approach;
+        continue;
+      }
+    }
     if (exit < 0) {
       // Accepted inside the face.
       ++out.accepted_steps;
@@ -257,18 +320,22 @@ Trajectory StreamlineTracer::trace(int f, const Vec2& x0, bool forward, int igno
         h = std::min(hmax, h * std::min(5.0, 0.9 * std::pow(tol_ / std::max(err, 1e-300), 0.2)));
       cap = std::numeric_limits<double>::infinity();
       approach = 0;
+      landing = EdgeLanding{};
       immediate = 0;
       continue;
     }
-    const double to_edge = tau * (y - x).norm();
-    if (to_edge > snap && approach < 8) {
-      // Shorten the step to end on the edge.
-      cap = hu * tau;
+    const double to_edge = landed ? (y - x).norm() : tau * (y - x).norm();
+    if (!landed && to_edge > snap && approach < 8 &&
+        (landing_ <= 0.0 || -by[exit] * altitudeOf(m, f, exit) > landing_)) {
+      // Shorten the step to end on the edge (within edge_landing; with 0, the
+      // chord's fraction to the edge, accepting the steps that stop short,
+      // until the step's start is on the edge).
+      cap = landing_ > 0.0 ? landing.beyond(exit, hu, by[exit], bx[exit]) : hu * tau;
       ++approach;
       continue;
     }
-    // At the edge: snap the exit point onto it and cross.
-    const EdgePoint ep = edgePointOpposite(f, exit, bx + tau * (by - bx));
+    // At the edge: put the exit point onto it and cross.
+    const EdgePoint ep = edgePointOpposite(f, exit, landed ? by : Vec3(bx + tau * (by - bx)));
     const Vec2 q = edgeLocal(m, ep.halfedge, ep.t);
     if (to_edge > snap) {
       ++out.accepted_steps;
@@ -292,6 +359,7 @@ Trajectory StreamlineTracer::trace(int f, const Vec2& x0, bool forward, int igno
     }
     cap = std::numeric_limits<double>::infinity();
     approach = 0;
+    landing = EdgeLanding{};
     const int tw = m.twin(ep.halfedge);
     if (tw < 0) {
       if (to_edge <= snap) {

@@ -1,14 +1,19 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include "core/linear_field.hpp"
 #include "vfd/core/analysis/analysis.hpp"
 #include "vfd/core/analysis/separatrices.hpp"
 #include "vfd/core/document/design_field.hpp"
+#include "vfd/core/document/design_io.hpp"
 #include "vfd/core/mesh/generators.hpp"
 
 namespace vfd {
@@ -195,6 +200,66 @@ TEST(Separatrices, TraceCrossesAFoldByUnfolding) {
   bool crossed = false;
   for (const Vec3& p : t.points) crossed |= p.z() > 0.5;
   EXPECT_TRUE(crossed);
+}
+
+// The point at fraction t of a polyline's arc length.
+Vec3 alongPolyline(const std::vector<Vec3>& p, double t) {
+  double total = 0;
+  for (size_t i = 1; i < p.size(); ++i) total += (p[i] - p[i - 1]).norm();
+  double want = t * total;
+  for (size_t i = 1; i < p.size(); ++i) {
+    const double l = (p[i] - p[i - 1]).norm();
+    if (want <= l && l > 0) return p[i - 1] + (want / l) * (p[i] - p[i - 1]);
+    want -= l;
+  }
+  return p.back();
+}
+
+// Landing on an edge by regula falsi (edge_landing, the default) against the
+// earlier rule (edge_landing 0, which shortens to the chord's fraction and
+// accepts the steps that stop short, until the step starts within 1e-9 of
+// the edge): on the studio's cow design (the bundled cow subdivided once, 116
+// separatrices) every separatrix ends at the same singularity the same way,
+// with the same length within a hundredth of an edge and the same course
+// within a twentieth (measured: 0.0027 and 0.013; the two are traces of one
+// orbit within the step tolerance, the course apart most where separatrices
+// pass saddles), and with fewer than 60 % of the points (measured 47 %: the
+// short steps in front of every edge are gone).
+TEST(Separatrices, EdgeLandingKeepsTheEarlierTraces) {
+  Design d = loadDesign(std::string(VFD_SOURCE_DIR) + "/tests/studio/designs/cow_mesh.json");
+  d.domain.subdivide = 1;
+  const DesignedField f = buildDesignField(d);
+  const std::vector<Singularity> sings = findSingularities(f.field);
+  SeparatrixOptions falsi, earlier;
+  earlier.trace.edge_landing = 0.0;
+  const std::vector<Separatrix> a = traceSeparatrices(f.field, sings, falsi);
+  const std::vector<Separatrix> b = traceSeparatrices(f.field, sings, earlier);
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_GT(a.size(), 40u);
+  const double edge = f.mesh->meanEdgeLength();
+  size_t points_a = 0, points_b = 0;
+  double worst_length = 0, worst_course = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    SCOPED_TRACE("separatrix " + std::to_string(i));
+    EXPECT_EQ(a[i].saddle, b[i].saddle);
+    EXPECT_EQ(a[i].end, b[i].end);
+    EXPECT_EQ(a[i].end_singularity, b[i].end_singularity);
+    worst_length = std::max(worst_length, std::abs(a[i].length - b[i].length) / edge);
+    for (int k = 0; k <= 20; ++k)
+      worst_course = std::max(
+          worst_course,
+          (alongPolyline(a[i].points, k / 20.0) - alongPolyline(b[i].points, k / 20.0)).norm() /
+              edge);
+    points_a += a[i].points.size();
+    points_b += b[i].points.size();
+  }
+  std::printf(
+      "[ landing ] %zu separatrices: %zu points (earlier rule %zu); length within %.2g, "
+      "course within %.2g mean edges\n",
+      a.size(), points_a, points_b, worst_length, worst_course);
+  EXPECT_LT(worst_length, 0.01);
+  EXPECT_LT(worst_course, 0.05);
+  EXPECT_LT(static_cast<double>(points_a), 0.6 * static_cast<double>(points_b));
 }
 
 // A limit cycle: V = (1 - |p|^2 / R^2) p + J p around c, sampled on the grid.

@@ -60,6 +60,14 @@ struct TraceOptions {
   /// Distance (mean edge lengths) at which a trace is captured by a
   /// singularity it does not end at by entering its face (saddles).
   double capture_radius = 0.05;
+  /// A step that leaves its face is shortened (regula falsi on its length)
+  /// until it ends within this distance (mean edge lengths) of the edge,
+  /// before or beyond it; the end is then put on the edge. A tenth of the
+  /// step tolerance: the position moves by at most that. 0: the earlier rule
+  /// (shorten to the chord's fraction, accept the steps that stop short, until
+  /// the step starts within 1e-9 of the edge), which takes about twice the
+  /// field evaluations per edge crossed; kept to compare against.
+  double edge_landing = 1e-6;
 };
 
 /// A traced trajectory.
@@ -101,7 +109,7 @@ class StreamlineTracer {
   const VectorField& field_;
   const std::vector<Singularity>& sings_;
   TraceOptions opt_;
-  double edge_ = 1.0, tol_ = 1e-5, max_length_ = 0.0, stall_ = 0.0;
+  double edge_ = 1.0, tol_ = 1e-5, landing_ = 1e-6, max_length_ = 0.0, stall_ = 0.0;
   std::vector<std::pair<int, int>> face_sing_;  // sorted (face, singularity id)
   std::vector<int> face_first_sing_;            // per face: its first entry of face_sing_, or -1
 };
