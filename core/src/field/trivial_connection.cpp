@@ -233,24 +233,23 @@ DualPath TrivialConnectionSolver::treePath(int from_face, int to_face) const {
 
 std::vector<std::pair<int, double>> TrivialConnectionSolver::rowCoefficients(
     const DualChain& chain) const {
-  // (edge, position in the chain): summed per edge in chain order, as a
-  // dense accumulation would.
-  std::vector<std::pair<int, int>> order;
-  order.reserve(chain.size());
-  for (size_t i = 0; i < chain.size(); ++i)
-    if (mesh_->twin(chain[i].first) >= 0)
-      order.emplace_back(mesh_->edgeOf(chain[i].first), static_cast<int>(i));
-  std::sort(order.begin(), order.end());
+  // Summed per edge in chain order, in a dense accumulator; then only the
+  // distinct edges are sorted (a mean of tree paths from one face repeats
+  // the shared part of the paths once per path).
+  std::vector<int> slot(mesh_->numEdges(), -1);  // edge -> its entry in coef
   std::vector<std::pair<int, double>> coef;
-  for (size_t i = 0; i < order.size();) {
-    const int e = order[i].first;
-    double c = 0.0;
-    for (; i < order.size() && order[i].first == e; ++i) {
-      const auto& [h, w] = chain[order[i].second];
-      c += mesh_->edgeHalfedge(e) == h ? w : -w;
+  for (const auto& [h, w] : chain) {
+    if (mesh_->twin(h) < 0) continue;
+    const int e = mesh_->edgeOf(h);
+    if (slot[e] < 0) {
+      slot[e] = static_cast<int>(coef.size());
+      coef.emplace_back(e, 0.0);
     }
-    if (c != 0.0) coef.emplace_back(e, c);
+    coef[slot[e]].second += mesh_->edgeHalfedge(e) == h ? w : -w;
   }
+  std::sort(coef.begin(), coef.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::erase_if(coef, [](const auto& c) { return c.second == 0.0; });
   return coef;
 }
 
@@ -271,6 +270,7 @@ TrivialConnectionSolver::PathColumn TrivialConnectionSolver::columnFrom(
     const std::vector<std::pair<int, double>>& coef, const Eigen::VectorXd* y) const {
   const int ne = mesh_->numEdges();
   PathColumn col;
+  col.coef = coef;
   col.z.assign(ne, 0.0);
   size_t next = 0;
   for (int e = 0; e < ne; ++e) {
@@ -291,16 +291,15 @@ TrivialConnectionSolver::PathColumn TrivialConnectionSolver::column(const DualCh
 }
 
 std::vector<double> TrivialConnectionSolver::applyConstraints(
-    std::vector<double> u, const std::vector<DualChain>& rows,
-    const std::vector<const PathColumn*>& columns, const std::vector<double>& changes) const {
-  const int k = static_cast<int>(rows.size());
+    std::vector<double> u, const std::vector<const PathColumn*>& columns,
+    const std::vector<double>& changes) const {
+  const int k = static_cast<int>(columns.size());
   if (k == 0) return u;
   Eigen::MatrixXd S(k, k);
   for (int i = 0; i < k; ++i) {
-    const std::vector<std::pair<int, double>> coef = rowCoefficients(rows[i]);
     for (int j = 0; j < k; ++j) {
       double s = 0;
-      for (const auto& [e, c] : coef) s += c * columns[j]->z[e];
+      for (const auto& [e, c] : columns[i]->coef) s += c * columns[j]->z[e];
       S(i, j) = s;
     }
   }
@@ -360,9 +359,7 @@ std::vector<double> TrivialConnectionSolver::connectionFrom(const Eigen::VectorX
     changes.push_back(kTwoPiTc * std::round(hol / kTwoPiTc) - hol);
     cols.push_back(&generator_columns_[g]);
   }
-  std::vector<DualChain> rows;
-  for (const DualPath& g : generators_) rows.push_back(chainOf(g));
-  return applyConstraints(std::move(u), rows, cols, changes);
+  return applyConstraints(std::move(u), cols, changes);
 }
 
 std::vector<double> TrivialConnectionSolver::solve(const IndexPrescription& prescription) const {
@@ -465,17 +462,14 @@ std::vector<double> TrivialConnectionSolver::twistWith(std::vector<double> u,
     throw InvalidInputError("trivial connection: u has " + std::to_string(u.size()) +
                             " entries, the mesh " + std::to_string(mesh_->numEdges()) + " edges");
   if (paths.empty()) return u;
-  std::vector<DualChain> rows;
-  for (const DualPath& g : generators_) rows.push_back(chainOf(g));
   std::vector<const PathColumn*> cols;
   std::vector<double> changes(generators_.size(), 0.0);
   for (const PathColumn& c : generator_columns_) cols.push_back(&c);
   for (size_t i = 0; i < paths.size(); ++i) {
-    rows.push_back(paths[i]);
     changes.push_back(angles[i]);
     cols.push_back(&columns[i]);
   }
-  return applyConstraints(std::move(u), rows, cols, changes);
+  return applyConstraints(std::move(u), cols, changes);
 }
 
 }  // namespace vfd

@@ -138,6 +138,8 @@ class TrivialConnectionSolver {
   // Vertex rows of C W G^T for a path, solved: the capacitance column.
   struct PathColumn {
     std::vector<double> z;  // W (G^T - C^T A^-1 C W G^T), per edge
+    // The path's row: its coefficient per edge (rowCoefficients).
+    std::vector<std::pair<int, double>> coef;
   };
   PathColumn column(const DualChain& chain) const;
   // The column's right-hand side (vertex rows of C W G^T) and, from its
@@ -156,7 +158,8 @@ class TrivialConnectionSolver {
   std::vector<double> twistWith(std::vector<double> u, const std::vector<DualChain>& chains,
                                 const std::vector<PathColumn>& columns,
                                 const std::vector<double>& angles) const;
-  std::vector<double> applyConstraints(std::vector<double> u, const std::vector<DualChain>& rows,
+  // Imposes transport change changes[i] along the path of columns[i].
+  std::vector<double> applyConstraints(std::vector<double> u,
                                        const std::vector<const PathColumn*>& columns,
                                        const std::vector<double>& changes) const;
 
