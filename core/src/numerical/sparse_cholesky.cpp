@@ -1,6 +1,7 @@
 #include "numerical/sparse_cholesky.hpp"
 
 #include <algorithm>
+#include <array>
 #include <complex>
 #include <thread>
 
@@ -230,23 +231,47 @@ void SparseCholesky<Scalar>::backward(int part, Scalar* y) const {
   }
 }
 
-template <class Scalar>
-void SparseCholesky<Scalar>::backwardColumns(int part, int k, Scalar* y) const {
-  std::vector<Scalar> s(k);
-  const std::vector<int>& cols = part_cols_[part];
+namespace {
+
+// backwardColumns' loop for K right-hand sides (K > 0: a compile-time count,
+// so the partial sums stay in registers instead of being stored and reloaded
+// on every entry of L, which they would be when they might alias y; 0: k).
+// Each column gets exactly the operations of the single backward().
+template <int K, class Scalar>
+void backwardColumnsOf(const std::vector<int>& cols, const std::vector<int>& colptr,
+                       const std::vector<int>& rows, const std::vector<Scalar>& values, int k,
+                       Scalar* y) {
+  constexpr int kFixed = K > 0 ? K : 1;
+  const int n = K > 0 ? K : k;
+  std::array<Scalar, kFixed> fixed{};
+  std::vector<Scalar> dynamic(K > 0 ? 0 : k);
+  Scalar* s = K > 0 ? fixed.data() : dynamic.data();
   for (auto it = cols.rbegin(); it != cols.rend(); ++it) {
     const int j = *it;
-    const int p0 = colptr_[j], p1 = colptr_[j + 1];
-    Scalar* yj = y + static_cast<size_t>(j) * k;
-    for (int r = 0; r < k; ++r) s[r] = yj[r];
+    const int p0 = colptr[j], p1 = colptr[j + 1];
+    Scalar* yj = y + static_cast<size_t>(j) * n;
+    for (int r = 0; r < n; ++r) s[r] = yj[r];
     for (int p = p0 + 1; p < p1; ++p) {
-      const Scalar l = Eigen::numext::conj(values_[p]);
-      const Scalar* row = y + static_cast<size_t>(rows_[p]) * k;
-      for (int r = 0; r < k; ++r) s[r] -= l * row[r];
+      const Scalar l = Eigen::numext::conj(values[p]);
+      const Scalar* row = y + static_cast<size_t>(rows[p]) * n;
+      for (int r = 0; r < n; ++r) s[r] -= l * row[r];
     }
-    const Scalar d = Eigen::numext::conj(values_[p0]);
-    for (int r = 0; r < k; ++r) yj[r] = s[r] / d;
+    const Scalar d = Eigen::numext::conj(values[p0]);
+    for (int r = 0; r < n; ++r) yj[r] = s[r] / d;
   }
+}
+
+}  // namespace
+
+template <class Scalar>
+void SparseCholesky<Scalar>::backwardColumns(int part, int k, Scalar* y) const {
+  using Loop = void (*)(const std::vector<int>&, const std::vector<int>&, const std::vector<int>&,
+                        const std::vector<Scalar>&, int, Scalar*);
+  static constexpr Loop kLoops[] = {
+      &backwardColumnsOf<0, Scalar>, &backwardColumnsOf<1, Scalar>, &backwardColumnsOf<2, Scalar>,
+      &backwardColumnsOf<3, Scalar>, &backwardColumnsOf<4, Scalar>, &backwardColumnsOf<5, Scalar>,
+      &backwardColumnsOf<6, Scalar>, &backwardColumnsOf<7, Scalar>, &backwardColumnsOf<8, Scalar>};
+  kLoops[k >= 1 && k <= 8 ? k : 0](part_cols_[part], colptr_, rows_, values_, k, y);
 }
 
 template <class Scalar>

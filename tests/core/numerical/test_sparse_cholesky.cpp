@@ -7,6 +7,7 @@
 
 #include <complex>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "numerical/sparse_cholesky.hpp"
@@ -44,24 +45,39 @@ Eigen::SparseMatrix<Scalar> gridMatrix(int nx, int ny, unsigned seed) {
   return a;
 }
 
+// k columns in four kinds (dense, a point, two points, every third entry);
+// k = 1 to 8 take the backward pass with a compile-time count, 9 the general
+// one.
 template <class Scalar>
-void expectColumnsAsSingleSolves(int threads) {
+void expectColumnsAsSingleSolves(int threads, int k) {
+  SCOPED_TRACE("threads " + std::to_string(threads) + ", " + std::to_string(k) + " columns");
   const auto a = gridMatrix<Scalar>(200, 170, 3);
   const SparseCholesky<Scalar> factor(a, threads);
   ASSERT_TRUE(factor.ok());
   const int n = static_cast<int>(a.rows());
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1, 1);
-  typename SparseCholesky<Scalar>::Block b = SparseCholesky<Scalar>::Block::Zero(n, 4);
-  for (int i = 0; i < n; ++i) b(i, 0) = Scalar(u(rng));
-  b(n / 3, 1) = Scalar(1.0);  // a point source: most of the forward pass skips zeros
-  b(5, 2) = Scalar(-2.0);
-  b(n - 7, 2) = Scalar(0.5);
-  for (int i = 0; i < n; i += 3) b(i, 3) = Scalar(u(rng));
+  typename SparseCholesky<Scalar>::Block b = SparseCholesky<Scalar>::Block::Zero(n, k);
+  for (int c = 0; c < k; ++c) {
+    switch (c % 4) {
+      case 0:
+        for (int i = 0; i < n; ++i) b(i, c) = Scalar(u(rng));
+        break;
+      case 1:  // a point source: most of the forward pass skips zeros
+        b((n / 3 + 17 * c) % n, c) = Scalar(1.0);
+        break;
+      case 2:
+        b(5 + c, c) = Scalar(-2.0);
+        b(n - 7 - c, c) = Scalar(0.5);
+        break;
+      default:
+        for (int i = c % 3; i < n; i += 3) b(i, c) = Scalar(u(rng));
+    }
+  }
   const auto x = factor.solveColumns(b);
   ASSERT_EQ(x.rows(), n);
-  ASSERT_EQ(x.cols(), 4);
-  for (int c = 0; c < 4; ++c) {
+  ASSERT_EQ(x.cols(), k);
+  for (int c = 0; c < k; ++c) {
     const typename SparseCholesky<Scalar>::Vector single = factor.solve(b.col(c));
     for (int i = 0; i < n; ++i) ASSERT_EQ(x(i, c), single[i]) << "column " << c << " row " << i;
     // And it solves the system.
@@ -70,13 +86,17 @@ void expectColumnsAsSingleSolves(int threads) {
 }
 
 TEST(SparseCholesky, SolveColumnsGivesTheBitsOfSolveReal) {
-  expectColumnsAsSingleSolves<double>(1);
-  expectColumnsAsSingleSolves<double>(2);
+  for (int k : {1, 4, 9}) {
+    expectColumnsAsSingleSolves<double>(1, k);
+    expectColumnsAsSingleSolves<double>(2, k);
+  }
 }
 
 TEST(SparseCholesky, SolveColumnsGivesTheBitsOfSolveComplex) {
-  expectColumnsAsSingleSolves<std::complex<double>>(1);
-  expectColumnsAsSingleSolves<std::complex<double>>(2);
+  for (int k : {3, 9}) {
+    expectColumnsAsSingleSolves<std::complex<double>>(1, k);
+    expectColumnsAsSingleSolves<std::complex<double>>(2, k);
+  }
 }
 
 }  // namespace
