@@ -87,36 +87,46 @@ double altitudeOf(const Mesh& m, int f, int i) {
 
 // The step length at which a step ends on the edge approached: the root of
 // the edge's barycentric coordinate g (positive inside) along the step
-// length, by regula falsi between the longest length found inside (s_in,
-// g_in >= 0) and the shortest beyond (s_out, g_out < 0), with the Illinois
-// rule (an end kept twice in a row has its g halved) so that neither end
-// stalls.
+// length. The secant through the last two lengths tried converges fastest
+// where g is smooth; g has kinks where a stage's point leaves the face (the
+// field beyond it is extrapolated), so a secant step that leaves the bracket
+// (the longest length found inside, s_in, g_in >= 0, and the shortest beyond,
+// s_out, g_out < 0) is replaced by regula falsi within it.
 struct EdgeLanding {
   int corner = -1;  // corner opposite the edge approached; -1: none
-  int kept = 0;     // the end moved last: -1 beyond, 1 inside
   double s_in = 0, g_in = 0, s_out = 0, g_out = 0;
-  double next() const { return s_out - g_out * (s_out - s_in) / (g_out - g_in); }
+  double s_last = 0, g_last = 0, s_prev = 0, g_prev = 0;  // the last two tried
+  double next() const {
+    const double s = s_last - g_last * (s_last - s_prev) / (g_last - g_prev);
+    if (s > s_in && s < s_out) return s;
+    return s_out - g_out * (s_out - s_in) / (g_out - g_in);
+  }
+  void tried(double s, double g) {
+    s_prev = s_last;
+    g_prev = g_last;
+    s_last = s;
+    g_last = g;
+  }
   // A step of length s ended beyond the edge of corner i with coordinate g
-  // there; g0: the coordinate at the step's start.
+  // there; g0: the coordinate at the step's start. Returns the next length.
   double beyond(int i, double s, double g, double g0) {
     if (corner != i) {
       corner = i;
       s_in = 0.0;
       g_in = g0;
-      kept = 0;
-    } else if (kept == -1) {
-      g_in *= 0.5;
+      s_last = 0.0;
+      g_last = g0;
     }
-    kept = -1;
     s_out = s;
     g_out = g;
+    tried(s, g);
     return next();
   }
+  // A step of length s ended inside, with coordinate g > 0.
   double inside(double s, double g) {
-    if (kept == 1) g_out *= 0.5;
-    kept = 1;
     s_in = s;
     g_in = g;
+    tried(s, g);
     return next();
   }
 };

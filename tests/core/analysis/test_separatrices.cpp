@@ -215,7 +215,7 @@ Vec3 alongPolyline(const std::vector<Vec3>& p, double t) {
   return p.back();
 }
 
-// Landing on an edge by regula falsi (edge_landing, the default) against the
+// Landing on an edge by the secant (edge_landing, the default) against the
 // earlier rule (edge_landing 0, which shortens to the chord's fraction and
 // accepts the steps that stop short, until the step starts within 1e-9 of
 // the edge): on the studio's cow design (the bundled cow subdivided once, 116

@@ -60,7 +60,7 @@ struct TraceOptions {
   /// Distance (mean edge lengths) at which a trace is captured by a
   /// singularity it does not end at by entering its face (saddles).
   double capture_radius = 0.05;
-  /// A step that leaves its face is shortened (regula falsi on its length)
+  /// A step that leaves its face is shortened (secant on its length)
   /// until it ends within this distance (mean edge lengths) of the edge,
   /// before or beyond it; the end is then put on the edge. A tenth of the
   /// step tolerance: the position moves by at most that. 0: the earlier rule
