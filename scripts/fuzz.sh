@@ -28,7 +28,9 @@ command -v clang++ > /dev/null || { echo "error: clang++ not found (apt-get inst
 
 start=$(date +%s)
 flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1"
-cmake -S . -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Release \
+source scripts/lib/generator.sh
+vfd_generator "$build"
+cmake -S . -B "$build" "${generator[@]}" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCMAKE_MODULE_LINKER_FLAGS="-fsanitize=address,undefined" \
@@ -48,7 +50,9 @@ seeds_of() {  # the bad-input corpus files that suit a target
   esac
 }
 
-export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=0"
+# intercept_tls_get_addr=0: see scripts/sanitize.sh (the leak check's dynamic-TLS guess can
+# read an ASan chunk header as a glibc one and crash once the image target loads OpenImageIO).
+export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=0:intercept_tls_get_addr=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/scripts/sanitizers/lsan.supp"
 # One target: fuzz it for $wall s, then write its one-line summary (and the first lines of any

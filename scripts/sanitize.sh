@@ -21,6 +21,12 @@ jobs="${VFD_SANITIZE_JOBS:-$(nproc)}"
 flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1"
 # Eigen's small operators inlined as in Release (see the header for why and what it costs).
 flags+=" -include $root/scripts/sanitizers/eigen_always_inline.hpp"
+# The test drivers (tests/, VFD_TEST_DRIVER_OPTIONS) keep ASan and LSan but not UBSan. UBSan
+# instruments all the code under test: every library, plugin and command module and the vfd
+# executable. In the drivers it would check only GoogleTest's and the assertions' own
+# arithmetic, and it costs 28 % of their compile (core's first test batch, clang 14 -O2:
+# 82 CPU-s with it, 59 without; the drivers are half of this build), which .ci/run's 25 minutes
+# cannot spare (issue 18).
 start=$(date +%s)
 # clang where it is installed (.ci/run installs it for the fuzzers): it compiles the tree in
 # about three quarters of GCC's time. Its sanitizer runtime lives in the executables, hence
@@ -30,8 +36,11 @@ start=$(date +%s)
 # names every frame, inlined ones included.
 compiler=()
 command -v clang++ > /dev/null && compiler=(-DCMAKE_CXX_COMPILER=clang++ -DVFD_MODULE_NO_UNDEFINED=OFF)
-cmake -S . -B "$build" "${compiler[@]}" -DCMAKE_BUILD_TYPE=Release -DVFD_BUILD_TESTS=ON -DVFD_BUILD_BENCH=OFF \
+source scripts/lib/generator.sh
+vfd_generator "$build"
+cmake -S . -B "$build" "${generator[@]}" "${compiler[@]}" -DCMAKE_BUILD_TYPE=Release -DVFD_BUILD_TESTS=ON -DVFD_BUILD_BENCH=OFF \
   -DCMAKE_CXX_FLAGS_RELEASE="${VFD_SANITIZE_OPT:--O2} -DNDEBUG" -DCMAKE_CXX_FLAGS="$flags" \
+  -DVFD_TEST_DRIVER_OPTIONS="-fno-sanitize=undefined" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCMAKE_MODULE_LINKER_FLAGS="-fsanitize=address,undefined" > /dev/null
@@ -43,7 +52,17 @@ built=$(date +%s)
 # on the same build), which .ci/run's 25 minutes cannot spare. What it alone would find, a pointer
 # kept to a returned function's locals, the compilers' -Wreturn-stack-address / -Wreturn-local-addr
 # catch in the direct cases. Every other check stays on.
-export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:strict_string_checks=1:check_initialization_order=1:detect_odr_violation=1"
+# intercept_tls_get_addr=0: LeakSanitizer then does not scan the dynamic TLS blocks of dlopen()ed
+# libraries (OpenImageIO's and its dependencies', loaded with the TIFF/EXR plugin, among them),
+# which with Debian 12's clang 14 runtime and glibc 2.36 it cannot find anyway: glibc 2.36
+# mallocs those blocks, and the runtime sizes a block only when it saw it memalign()ed or when it
+# starts 16 bytes into a page (taken for glibc 2.19's header before it); any other block it
+# scans as empty. A block that ASan's malloc places 16 bytes into a page has ASan's chunk header
+# before it, read as such a header, and the leak check at exit scans from a made-up address:
+# "Tracer caught signal 11: addr=0x1e40" after ExactRoundTrip.ExrUnderAThreadLimit had passed
+# (libOpenImageIO_Util's block). Which run hits it depends only on how many small allocations
+# came before. No root that was scanned before is lost: stacks, static TLS, globals, registers.
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:strict_string_checks=1:check_initialization_order=1:detect_odr_violation=1:intercept_tls_get_addr=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/scripts/sanitizers/lsan.supp:print_suppressions=1"
 status=0
