@@ -76,6 +76,61 @@ int segmentExit(const Vec3& bx, const Vec3& by, double& tau) {
   return exit;
 }
 
+// Distance from corner i of face f to the line of the opposite edge.
+double altitudeOf(const Mesh& m, int f, int i) {
+  const Vec2& pi = m.cornerLocal(f, i);
+  const Vec2& pj = m.cornerLocal(f, (i + 1) % 3);
+  const Vec2& pk = m.cornerLocal(f, (i + 2) % 3);
+  const Vec2 e = pk - pj, w = pi - pj;
+  return std::abs(e.x() * w.y() - e.y() * w.x()) / e.norm();
+}
+
+// The step length at which a step ends on the edge approached: the root of
+// the edge's barycentric coordinate g (positive inside) along the step
+// length. The secant through the last two lengths tried converges fastest
+// where g is smooth; g has kinks where a stage's point leaves the face (the
+// field beyond it is extrapolated), so a secant step that leaves the bracket
+// (the longest length found inside, s_in, g_in >= 0, and the shortest beyond,
+// s_out, g_out < 0) is replaced by regula falsi within it.
+struct EdgeLanding {
+  int corner = -1;  // corner opposite the edge approached; -1: none
+  double s_in = 0, g_in = 0, s_out = 0, g_out = 0;
+  double s_last = 0, g_last = 0, s_prev = 0, g_prev = 0;  // the last two tried
+  double next() const {
+    const double s = s_last - g_last * (s_last - s_prev) / (g_last - g_prev);
+    if (s > s_in && s < s_out) return s;
+    return s_out - g_out * (s_out - s_in) / (g_out - g_in);
+  }
+  void tried(double s, double g) {
+    s_prev = s_last;
+    g_prev = g_last;
+    s_last = s;
+    g_last = g;
+  }
+  // A step of length s ended beyond the edge of corner i with coordinate g
+  // there; g0: the coordinate at the step's start. Returns the next length.
+  double beyond(int i, double s, double g, double g0) {
+    if (corner != i) {
+      corner = i;
+      s_in = 0.0;
+      g_in = g0;
+      s_last = 0.0;
+      g_last = g0;
+    }
+    s_out = s;
+    g_out = g;
+    tried(s, g);
+    return next();
+  }
+  // A step of length s ended inside, with coordinate g > 0.
+  double inside(double s, double g) {
+    s_in = s;
+    g_in = g;
+    tried(s, g);
+    return next();
+  }
+};
+
 }  // namespace
 
 StreamlineTracer::StreamlineTracer(const VectorField& field,
@@ -85,6 +140,7 @@ StreamlineTracer::StreamlineTracer(const VectorField& field,
   const Mesh& m = field.mesh();
   edge_ = m.meanEdgeLength() > 0 ? m.meanEdgeLength() : 1.0;
   tol_ = opt_.tolerance * edge_;
+  landing_ = opt_.edge_landing * edge_;
   max_length_ = opt_.max_length > 0 ? opt_.max_length : 4.0 * m.bboxDiagonal();
   double vmax = 0;
   for (const auto& v : field.values()) vmax = std::max(vmax, v.norm());
@@ -92,6 +148,10 @@ StreamlineTracer::StreamlineTracer(const VectorField& field,
   for (size_t i = 0; i < sings_.size(); ++i)
     face_sing_.emplace_back(sings_[i].point.face, static_cast<int>(i));
   std::sort(face_sing_.begin(), face_sing_.end());
+  // The trace looks up 4 faces per step: a table instead of a binary search.
+  face_first_sing_.assign(m.numFaces(), -1);
+  for (size_t q = face_sing_.size(); q-- > 0;)
+    face_first_sing_[face_sing_[q].first] = static_cast<int>(q);
 }
 
 Vec3 StreamlineTracer::world(int f, const Vec2& x) const {
@@ -158,12 +218,12 @@ Trajectory StreamlineTracer::trace(int f, const Vec2& x0, bool forward, int igno
   // Per directed half-edge: last crossing parameter and the gap to the one
   // before (-1: none yet).
   std::unordered_map<int, std::pair<double, double>> crossings;
+  Vec2 k1 = Vec2::Zero();  // the first stage at (f, x) while k1_valid
+  bool k1_valid = false, k1_ok = true;
+  EdgeLanding landing;
 
   auto singularityIn = [&](int face, int& first) {
-    auto it = std::lower_bound(face_sing_.begin(), face_sing_.end(), std::make_pair(face, -1));
-    first = (it != face_sing_.end() && it->first == face)
-                ? static_cast<int>(it - face_sing_.begin())
-                : -1;
+    first = face_first_sing_[face];
     return first >= 0;
   };
   auto finish = [&](Separatrix::End e, int s) {
@@ -204,10 +264,16 @@ Trajectory StreamlineTracer::trace(int f, const Vec2& x0, bool forward, int igno
         return out;
       }
     }
-    // One Cash-Karp step of length hu.
+    // One Cash-Karp step of length hu. Its first stage is the direction at
+    // the step's start: a step retried from the same point (rejected, or
+    // shortened to end on the face's edge) reuses it.
     const double hu = std::min(h, cap);
-    bool ok = true;
-    const Vec2 k1 = direction(f, x, sign, ok);
+    if (!k1_valid) {
+      k1_ok = true;
+      k1 = direction(f, x, sign, k1_ok);
+      k1_valid = true;
+    }
+    bool ok = k1_ok;
     const Vec2 k2 = direction(f, x + hu * kA21 * k1, sign, ok);
     const Vec2 k3 = direction(f, x + hu * (kA31 * k1 + kA32 * k2), sign, ok);
     const Vec2 k4 = direction(f, x + hu * (kA41 * k1 + kA42 * k2 + kA43 * k3), sign, ok);
@@ -229,17 +295,34 @@ Trajectory StreamlineTracer::trace(int f, const Vec2& x0, bool forward, int igno
       }
       h = std::max(hmin, hu * std::max(0.2, 0.9 * std::pow(tol_ / err, 0.25)));
       cap = std::numeric_limits<double>::infinity();
+      landing = EdgeLanding{};
       continue;
     }
     const Vec3 bx = barycentricOf(m, f, x), by = barycentricOf(m, f, y);
     double tau;
-    const int exit = by.minCoeff() >= -1e-12 ? -1 : segmentExit(bx, by, tau);
+    int exit = by.minCoeff() >= -1e-12 ? -1 : segmentExit(bx, by, tau);
+    // A shortened step that stopped short of the edge it approaches: within
+    // edge_landing it is on the edge (the point is moved onto it); else the
+    // edge lies between this length and the overshooting one.
+    bool landed = false;
+    if (exit < 0 && landing.corner >= 0) {  // (never with edge_landing 0)
+      const double gap = by[landing.corner] * altitudeOf(m, f, landing.corner);
+      if (gap <= landing_) {
+        landed = true;
+        exit = landing.corner;
+      } else if (approach < 8) {
+        cap = landing.inside(hu, by[landing.corner]);
+        ++approach;
+        continue;
+      }
+    }
     if (exit < 0) {
       // Accepted inside the face.
       ++out.accepted_steps;
       out.max_error = std::max(out.max_error, err);
       out.length += (y - x).norm();
       x = y;
+      k1_valid = false;
       moved = true;
       out.points.push_back(world(f, x));
       out.faces.push_back(f);
@@ -247,18 +330,22 @@ Trajectory StreamlineTracer::trace(int f, const Vec2& x0, bool forward, int igno
         h = std::min(hmax, h * std::min(5.0, 0.9 * std::pow(tol_ / std::max(err, 1e-300), 0.2)));
       cap = std::numeric_limits<double>::infinity();
       approach = 0;
+      landing = EdgeLanding{};
       immediate = 0;
       continue;
     }
-    const double to_edge = tau * (y - x).norm();
-    if (to_edge > snap && approach < 8) {
-      // Shorten the step to end on the edge.
-      cap = hu * tau;
+    const double to_edge = landed ? (y - x).norm() : tau * (y - x).norm();
+    if (!landed && to_edge > snap && approach < 8 &&
+        (landing_ <= 0.0 || -by[exit] * altitudeOf(m, f, exit) > landing_)) {
+      // Shorten the step to end on the edge (within edge_landing; with 0, the
+      // chord's fraction to the edge, accepting the steps that stop short,
+      // until the step's start is on the edge).
+      cap = landing_ > 0.0 ? landing.beyond(exit, hu, by[exit], bx[exit]) : hu * tau;
       ++approach;
       continue;
     }
-    // At the edge: snap the exit point onto it and cross.
-    const EdgePoint ep = edgePointOpposite(f, exit, bx + tau * (by - bx));
+    // At the edge: put the exit point onto it and cross.
+    const EdgePoint ep = edgePointOpposite(f, exit, landed ? by : Vec3(bx + tau * (by - bx)));
     const Vec2 q = edgeLocal(m, ep.halfedge, ep.t);
     if (to_edge > snap) {
       ++out.accepted_steps;
@@ -275,12 +362,14 @@ Trajectory StreamlineTracer::trace(int f, const Vec2& x0, bool forward, int igno
     moved = false;
     out.length += (q - x).norm();
     x = q;
+    k1_valid = false;
     if (to_edge > snap) {
       out.points.push_back(world(f, x));
       out.faces.push_back(f);
     }
     cap = std::numeric_limits<double>::infinity();
     approach = 0;
+    landing = EdgeLanding{};
     const int tw = m.twin(ep.halfedge);
     if (tw < 0) {
       if (to_edge <= snap) {
