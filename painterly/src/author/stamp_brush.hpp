@@ -137,38 +137,50 @@ struct StampWriters {
 StampStrokeView buildStampRows(std::vector<Stamp>& stamps, StampScratch& scratch, int radius,
                                const StampWriters& out);
 
-/// The smallest key of the stamps whose square holds pixel (x, y), restricted
-/// to keys of offsets a, b in [1 - R, R - 1] (the mask is 0 elsewhere); a value
-/// above `limit` when there is none. Stops early once the key is <= `stopAt`.
-// Inline: called per pixel from the compositors.
-inline int smallestKey(const StampStrokeView& s, int radius, int x, int y, int limit, int stopAt) {
+/// The loop of smallestKey over the stamp rows that can hold pixel (x, y), in
+/// order of their row term b(b-1) (b = -j and b = j + 1 share j(j + 1)), each
+/// row read through `visitRow(row, rowTerm, best)`, which lowers `best` to the
+/// smallest key of that row's stamps. Shared by smallestKey and the
+/// compositors that keep the rows near a block in a table of their own.
+template <class VisitRow>
+int smallestKeyOver(int radius, int y, int limit, int stopAt, VisitRow&& visitRow) {
   int best = limit + 1;
-  const int y_min = s.rows.y_min, y_max = s.rows.y_max;
-  // Key of the best stamp of row `row` (b = y - row, rowTerm = b(b-1)).
-  const auto visit = [&](int row, int rowTerm) {
-    if (row < y_min || row > y_max) return;
-    const StampRow h = s.at(row - y_min);
-    if (h.x0 > h.x1) return;
-    const int count = s.keptRuns(row - y_min);
-    if (count == 0) {  // one run: the hull
-      const int a = x - std::clamp(x, h.x0, h.x1);
-      if (a >= 1 - radius && a <= radius - 1) best = std::min(best, a * (a - 1) + rowTerm);
-      return;
-    }
-    for (int i = s.first[row - y_min]; i < s.first[row - y_min + 1]; ++i) {
-      const int a = x - std::clamp(x, s.runs[i].x0, s.runs[i].x1);
-      if (a >= 1 - radius && a <= radius - 1) best = std::min(best, a * (a - 1) + rowTerm);
-    }
-  };
-  // Rows in order of their term b(b-1): b = -j and b = j + 1 share j(j + 1).
   for (int j = 0; j < radius; ++j) {
     const int rowTerm = j * (j + 1);
     if (rowTerm >= best) break;
-    visit(y + j, rowTerm);
-    if (j + 1 <= radius - 1) visit(y - j - 1, rowTerm);
+    visitRow(y + j, rowTerm, best);
+    if (j + 1 <= radius - 1) visitRow(y - j - 1, rowTerm, best);
     if (best <= stopAt) return best;
   }
   return best;
+}
+
+/// Lowers `best` to the key a(a - 1) + rowTerm of pixel column x against one
+/// run of stamps [x0, x1] (a = x - clamp(x, x0, x1)) where a is within the
+/// mask, [1 - R, R - 1].
+inline void lowerKey(int x, int x0, int x1, int radius, int rowTerm, int& best) {
+  const int a = x - std::clamp(x, x0, x1);
+  if (a >= 1 - radius && a <= radius - 1) best = std::min(best, a * (a - 1) + rowTerm);
+}
+
+/// The smallest key of the stamps whose square holds pixel (x, y), restricted
+/// to keys of offsets a, b in [1 - R, R - 1] (the mask is 0 elsewhere); a value
+/// above `limit` when there is none. Stops early once the key is <= `stopAt`
+/// (any value <= stopAt may come back then).
+// Inline: called per pixel from the compositors.
+inline int smallestKey(const StampStrokeView& s, int radius, int x, int y, int limit, int stopAt) {
+  const int y_min = s.rows.y_min, y_max = s.rows.y_max;
+  return smallestKeyOver(radius, y, limit, stopAt, [&](int row, int rowTerm, int& best) {
+    if (row < y_min || row > y_max) return;
+    const StampRow h = s.at(row - y_min);
+    if (h.x0 > h.x1) return;
+    if (s.keptRuns(row - y_min) == 0) {  // one run: the hull
+      lowerKey(x, h.x0, h.x1, radius, rowTerm, best);
+      return;
+    }
+    for (int i = s.first[row - y_min]; i < s.first[row - y_min + 1]; ++i)
+      lowerKey(x, s.runs[i].x0, s.runs[i].x1, radius, rowTerm, best);
+  });
 }
 
 /// Appends to `out` the pixel intervals [x0, x1] of row y covered by the
