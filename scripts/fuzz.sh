@@ -48,8 +48,10 @@ seeds_of() {  # the bad-input corpus files that suit a target
   esac
 }
 
-# intercept_tls_get_addr=0: see scripts/sanitize.sh (the leak check's dynamic-TLS guess can
-# read an ASan chunk header as a glibc one and crash once the image target loads OpenImageIO).
+# intercept_tls_get_addr=0: as in scripts/sanitize.sh, whose comment says why (the leak check's
+# guess at the dynamic TLS of dlopen()ed libraries can read an ASan chunk header as a glibc one
+# and crash). No fuzz target loads a plugin today (the image target decodes PNG and JPEG only);
+# the option keeps the two scripts' leak checks alike.
 export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=0:intercept_tls_get_addr=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/scripts/sanitizers/lsan.supp"
