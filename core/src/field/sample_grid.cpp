@@ -146,6 +146,13 @@ FieldGrid sampleFieldGrid(const VectorField& field, int width, int height,
   parallelChunks(
       height, options.threads,
       [&](long long j0, long long j1, int) {
+        // Consecutive pixels mostly fall in the face of the one before: in a
+        // linear face (every face of a plane) the three transported corner
+        // values are kept for it, and the sample is evaluateWorld's sum of
+        // them, the same operations in the same order (bit-identical).
+        int cached = -1;
+        Vec2 corner[3];
+        const Frame* frame = nullptr;
         for (long long j = j0; j < j1; ++j)
           for (int i = 0; i < width; ++i) {
             const SurfacePoint p = loc.locate(lo.x() + (i + 0.5) * sx, lo.y() + (j + 0.5) * sy);
@@ -154,7 +161,19 @@ FieldGrid sampleFieldGrid(const VectorField& field, int width, int height,
               grid.valid[k] = 0;
               continue;
             }
-            const Vec3 w = field.evaluateWorld(p);
+            if (p.face != cached && m.isLinearFace(p.face)) {
+              cached = p.face;
+              for (int c = 0; c < 3; ++c) corner[c] = field.transported(p.face, c, 0.0);
+              frame = &m.faceFrame(p.face);
+            }
+            Vec3 w;
+            if (p.face == cached) {
+              Vec2 v = Vec2::Zero();
+              for (int c = 0; c < 3; ++c) v += p.bary[c] * corner[c];
+              w = frame->toWorld(v);
+            } else {
+              w = field.evaluateWorld(p);
+            }
             grid.data[k] =
                 Eigen::Vector2f(static_cast<float>(w.x() * px), static_cast<float>(w.y() * py));
           }

@@ -70,6 +70,41 @@ TEST(SampleGrid, GeneralMeshAndThreadsGiveTheSameSamples) {
     }
 }
 
+// Each sample is VectorField::evaluateWorld at the pixel centre, scaled to
+// pixels, bit for bit (the sampler keeps a face's corner values from pixel to
+// pixel), on the grid layout and on a shuffled mesh, for a field that is not
+// linear (random vertex values) and a pixel size that is not the cell size.
+TEST(SampleGrid, SamplesAreEvaluateWorldBitForBit) {
+  const Mesh grid = makePlaneGrid(64, 48, 16, 12);
+  std::vector<Eigen::Vector3i> tris = grid.faces();
+  std::mt19937 rng(7);
+  std::shuffle(tris.begin(), tris.end(), rng);
+  const std::shared_ptr<const Mesh> meshes[] = {
+      std::make_shared<const Mesh>(makePlaneGrid(64, 48, 16, 12)),
+      std::make_shared<const Mesh>(grid.positions(), tris)};
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  for (const auto& mesh : meshes) {
+    VectorField f(mesh);
+    for (int v = 0; v < mesh->numVertices(); ++v) f.setValue(v, Vec2(u(rng), u(rng)));
+    const int W = 101, H = 77;
+    const FieldGrid g = sampleFieldGrid(f, W, H);
+    const PlanarLocator loc(*mesh);
+    const double sx = 64.0 / W, sy = 48.0 / H;
+    int compared = 0;
+    for (int j = 0; j < H; ++j)
+      for (int i = 0; i < W; ++i) {
+        const SurfacePoint p = loc.locate((i + 0.5) * sx, (j + 0.5) * sy);
+        ASSERT_GE(p.face, 0);
+        const Vec3 w = f.evaluateWorld(p);
+        const Eigen::Vector2f e(static_cast<float>(w.x() * (1.0 / sx)),
+                                static_cast<float>(w.y() * (1.0 / sy)));
+        ASSERT_EQ(g.at(i, j), e) << i << "," << j;
+        ++compared;
+      }
+    EXPECT_EQ(compared, W * H);
+  }
+}
+
 // Points outside the mesh (a single triangle over half its bounding box) are
 // invalid and zero.
 TEST(SampleGrid, OutsidePointsAreInvalid) {
