@@ -518,6 +518,16 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
   LargeArray<std::uint64_t> zKeys;           // scratch of the z sort
   LargeArray<detail::StrokeHeight> heights;  // paint texture: per stroke in cell order
 
+  // The designed field's largest squared norm (the same for every layer).
+  float fieldMax2 = 0;
+  if (guide.direction != Direction::Gradient) {
+    std::vector<float> rowMax(H, 0.0f);
+    pool.run(H, [&](int y) {
+      rowMax[y] = DirectionSampler::fieldMaxSquaredNorm(guide.field, y, y + 1);
+    });
+    for (const float m : rowMax) fieldMax2 = std::max(fieldMax2, m);
+  }
+
   const int nLayers = static_cast<int>(style.brushes.size());
   for (int layer = 0; layer < nLayers; ++layer) {
     const auto t0 = Clock::now();
@@ -570,8 +580,8 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
       authorGradient.resize(W, H);
       pool.run(H, [&](int y) { authorGradient.fill(refPixels, y, y + 1); });
     }
-    const DirectionSampler dir(guide, gradient,
-                               needGradient && rules.gradient ? &authorGradient : nullptr, R);
+    const DirectionSampler dir(
+        guide, gradient, needGradient && rules.gradient ? &authorGradient : nullptr, R, fieldMax2);
 
     LayerContext L;
     L.width = W;

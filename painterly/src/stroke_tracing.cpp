@@ -72,13 +72,19 @@ Vec2d AuthorGradient::at(int x, int y) const {
 // ---- directions ------------------------------------------------------------
 
 DirectionSampler::DirectionSampler(const StrokeGuide& guide, const FieldGrid* gradient,
-                                   const AuthorGradient* author, double R)
+                                   const AuthorGradient* author, double R, float field_max2)
     : guide_(guide), gradient_(gradient), author_(author), radius_(R) {
-  if (guide.direction != Direction::Gradient) {
-    float mx = 0;
-    for (const auto& v : guide.field.data) mx = std::max(mx, v.squaredNorm());
-    field_eps2_ = std::max(1e-12f * mx, std::numeric_limits<float>::min());
-  }
+  if (guide.direction != Direction::Gradient)
+    field_eps2_ = std::max(1e-12f * field_max2, std::numeric_limits<float>::min());
+}
+
+float DirectionSampler::fieldMaxSquaredNorm(const FieldGrid& field, int y0, int y1) {
+  float mx = 0;
+  const Vec2f* v = field.data.data();
+  for (size_t i = static_cast<size_t>(y0) * field.width; i < static_cast<size_t>(y1) * field.width;
+       ++i)
+    mx = std::max(mx, v[i].squaredNorm());  // std::max(mx, NaN) is mx
+  return mx;
 }
 
 bool DirectionSampler::field(const Vec2f& p, Vec2f& d) const {

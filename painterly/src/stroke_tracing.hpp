@@ -37,9 +37,16 @@ class AuthorGradient {
 class DirectionSampler {
  public:
   /// `gradient`: the paper's gradient (Gradient and Blend with the paper's
-  /// rule); `author`: the author's (with his rule), R the brush radius.
+  /// rule); `author`: the author's (with his rule), R the brush radius;
+  /// `field_max2` the largest squared norm of guide.field's vectors (the
+  /// field vanishes below 1e-12 of it; unused for Direction::Gradient),
+  /// found once per painting by fieldMaxSquaredNorm.
   DirectionSampler(const StrokeGuide& guide, const FieldGrid* gradient,
-                   const AuthorGradient* author, double R);
+                   const AuthorGradient* author, double R, float field_max2);
+  /// The largest squared norm of the vectors of field rows [y0, y1) (0 for
+  /// none; NaN vectors are skipped, so maxima of row ranges combine in any
+  /// order to the same value).
+  static float fieldMaxSquaredNorm(const FieldGrid& field, int y0, int y1);
 
   /// Unit direction at continuous p (paper tracing).
   bool operator()(const Eigen::Vector2f& p, Eigen::Vector2f& d) const;
