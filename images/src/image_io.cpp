@@ -14,6 +14,10 @@
 #include <optional>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "codec.hpp"
 #include "image_io_internal.hpp"
 #include "oiio_plugin.hpp"
@@ -463,12 +467,37 @@ struct QuantisedRows {
   int bits;
 };
 
+/// quantiseSample<std::uint8_t> of in[0, n), 16 samples at a time where
+/// SSE2 is there (x86-64 always): max(v, 0) and min(v, 1) as maxps/minps keep
+/// its NaN -> 0 and v >= 1 -> 255, and the rest is the same float arithmetic
+/// (truncation, the fraction compared with 0.5), so the same bytes. GCC does
+/// not vectorise the scalar form (its branches on NaN).
+void quantiseRow8(const float* in, std::uint8_t* out, std::size_t n) {
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f), scale = _mm_set1_ps(255.0f),
+               half = _mm_set1_ps(0.5f);
+  const auto four = [&](const float* p) {
+    const __m128 v = _mm_min_ps(_mm_max_ps(_mm_loadu_ps(p), zero), one);
+    const __m128 x = _mm_mul_ps(v, scale);
+    const __m128i t = _mm_cvttps_epi32(x);
+    const __m128 up = _mm_cmpge_ps(_mm_sub_ps(x, _mm_cvtepi32_ps(t)), half);
+    return _mm_sub_epi32(t, _mm_castps_si128(up));  // the mask is -1 where rounding up
+  };
+  for (; i + 16 <= n; i += 16) {
+    const __m128i a = _mm_packs_epi32(four(in + i), four(in + i + 4));
+    const __m128i b = _mm_packs_epi32(four(in + i + 8), four(in + i + 12));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i), _mm_packus_epi16(a, b));
+  }
+#endif
+  for (; i < n; ++i) out[i] = quantiseSample<std::uint8_t>(in[i]);
+}
+
 void quantiseRow(void* context, int y, void* row) {
   const auto* s = static_cast<const QuantisedRows*>(context);
   const float* in = s->samples + std::size_t(y) * s->row_samples;
   if (s->bits == 8) {
-    auto* out = static_cast<std::uint8_t*>(row);
-    for (std::size_t i = 0; i < s->row_samples; ++i) out[i] = quantiseSample<std::uint8_t>(in[i]);
+    quantiseRow8(in, static_cast<std::uint8_t*>(row), s->row_samples);
   } else {
     auto* out = static_cast<std::uint16_t*>(row);
     for (std::size_t i = 0; i < s->row_samples; ++i) out[i] = quantiseSample<std::uint16_t>(in[i]);

@@ -2,8 +2,11 @@
 // reads, encoding tags, and the atomic, validated writer.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
+#include <random>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -278,6 +281,30 @@ TEST(ImageIo, QuantisationRoundsAndClamps) {
   writeImage(dir / "q.png", img);
   const Image back = readImage(dir / "q.png");
   EXPECT_EQ(back.pixels, (std::vector<float>{0.0f, 0.0f, 1.0f / 255.0f, 1.0f, 0.0f}));
+}
+
+// Rows long enough for the writer's 16-sample blocks and a tail: every
+// sample is lround(255 v) of v clamped to [0, 1], NaN 0, whichever part of
+// the row it is in.
+TEST(ImageIo, QuantisationOfLongRowsRoundsAndClamps) {
+  const float inf = std::numeric_limits<float>::infinity();
+  std::vector<float> v = {std::nanf(""), -0.0f,       -inf, inf,  -1e-30f, 1e-30f,
+                          1.0f,          0.99999994f, 2.0f, 0.5f, -0.5f};
+  for (int k = 0; k < 255; k += 9) v.push_back((k + 0.5f) / 255.0f);  // halves round up
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(-0.1f, 1.1f);
+  while (v.size() < 3 * 47) v.push_back(u(rng));
+  TempDir dir;
+  Image img(47, 1, 3, Encoding::SRGB);
+  img.pixels = v;
+  writeImage(dir / "q.png", img);
+  const Image back = readImage(dir / "q.png");
+  ASSERT_EQ(back.pixels.size(), v.size());
+  for (size_t i = 0; i < v.size(); ++i) {
+    const float c = v[i] > 0.0f ? std::min(v[i], 1.0f) : 0.0f;
+    const long q = std::lround(c * 255.0f);
+    EXPECT_EQ(back.pixels[i], static_cast<float>(q) / 255.0f) << i << ": " << v[i];
+  }
 }
 
 // ---- writer validation and atomicity --------------------------------------
