@@ -73,6 +73,7 @@ add_library(vfd_core
   src/utilities/large_array.cpp
   src/utilities/module_loader.cpp
   src/utilities/process_memory.cpp
+  src/utilities/repeated_sum.cpp
   src/utilities/rotation.cpp
   src/utilities/thread_limit.cpp
 )

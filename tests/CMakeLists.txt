@@ -73,6 +73,7 @@ vfd_test_executable(vfd_core_tests
   core/test_include_direction.cpp
   core/utilities/test_large_array.cpp
   core/utilities/test_parallel.cpp
+  core/utilities/test_repeated_sum.cpp
   core/utilities/test_thread_limit.cpp
 )
 # Internal headers (solvers, editing helpers) through the one documented

@@ -125,12 +125,14 @@ inline void expectIdenticalMeshes(const Mesh& a, const Mesh& b) {
   }
   for (int v = 0; v < a.numVertices(); ++v) {
     const auto fa = a.outgoing(v), fb = b.outgoing(v);
-    const bool ok = std::equal(fa.begin(), fa.end(), fb.begin(), fb.end()) &&
-                    a.isBoundaryVertex(v) == b.isBoundaryVertex(v) &&
-                    sameFrame(a.vertexFrame(v), b.vertexFrame(v)) &&
-                    same3(a.vertexNormal(v), b.vertexNormal(v)) &&
-                    same(a.totalAngle(v), b.totalAngle(v)) &&
-                    same(a.angleScale(v), b.angleScale(v));
+    const bool ok =
+        std::equal(fa.begin(), fa.end(), fb.begin(), fb.end()) && fa.size() == fb.size() &&
+        (fa.empty() || (fa.front() == fb.front() && fa.back() == fb.back() &&
+                        fa[fa.size() / 2] == fb[fb.size() / 2])) &&
+        a.isBoundaryVertex(v) == b.isBoundaryVertex(v) &&
+        sameFrame(a.vertexFrame(v), b.vertexFrame(v)) &&
+        same3(a.vertexNormal(v), b.vertexNormal(v)) && same(a.totalAngle(v), b.totalAngle(v)) &&
+        same(a.angleScale(v), b.angleScale(v));
     if (!ok && ++mismatches <= 5) ADD_FAILURE() << "vertex " << v << " differs";
   }
   EXPECT_EQ(mismatches, 0);

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "utilities/repeated_sum.hpp"
 #include "vfd/core/utilities/errors.hpp"
 #include "vfd/core/utilities/parallel.hpp"
 #include "vfd/core/utilities/rotation.hpp"
@@ -115,12 +116,16 @@ Mesh::Mesh(GridTag, std::vector<Vec3> positions, std::vector<Eigen::Vector3i> tr
            int ny, const MeshBuildOptions& options)
     : positions_(std::move(positions)), faces_(std::move(triangles)) {
   // The triangles are right by construction; the positions are checked (e.g.
-  // an infinite size gives non-finite ones).
-  validate(options.threads, false);
-  buildGridAdjacency(nx, ny, options.threads);
-  if (!buildUniformGridGeometry(nx, ny, options)) buildGeometry(options);
-  grid_nx_ = nx;
-  grid_ny_ = ny;
+  // an infinite size gives non-finite ones). Coordinates w i / nx grow with i
+  // (and h j / ny with j), so when the last vertex is finite every one is;
+  // otherwise the scan names the first that is not.
+  if (!positions_.back().allFinite()) validate(options.threads, false);
+  buildGridAdjacency(nx, ny);
+  // For the same reason the bounds are the first and the last vertex; z is 0.
+  planar_ = true;
+  bbox_min_ = positions_.front();
+  bbox_max_ = positions_.back();
+  if (!buildUniformGridGeometry(nx, ny, options)) buildGeometry(options, false);
 }
 
 void Mesh::validate(int threads, bool check_faces) const {
@@ -307,59 +312,19 @@ void Mesh::buildAdjacency(int threads) {
   }
 }
 
-void Mesh::buildGridAdjacency(int nx, int ny, int threads) {
-  const int n = numVertices(), m = numFaces(), nh = numHalfedges();
-  // Cell q = j * nx + i holds faces 2q (v00, v01, v10) and 2q + 1
-  // (v10, v01, v11), so its half-edges 6q + k run
-  //   0: v00->v01 (left)   1: v01->v10 (diagonal)   2: v10->v00 (bottom)
-  //   3: v10->v01 (diag.)  4: v01->v11 (top)        5: v11->v10 (right).
-  // Edges are numbered in order of their first half-edge (the one without a
-  // twin or with the larger twin), as numberEdges does: cell q = (i, j) owns
-  // 1, 4 and 5, and 0 when i = 0 and 2 when j = 0, so the cells before it own
-  // 3 q + j + (i > 0) + (j == 0 ? i : nx) edges.
-  twin_.resize(nh);
-  edge_of_.resize(nh);
+void Mesh::buildGridAdjacency(int nx, int ny) {
+  // Twins, edge ids and fans are the closed forms of gridTwin and the others
+  // (mesh.hpp); here only the fans of the nine vertex classes (corners, sides,
+  // interior: i in {0, 1..nx-1, nx}, j likewise) are walked, once each, ccw
+  // from the boundary half-edge or the smallest one, as the generic
+  // construction orders them.
+  const int m = numFaces();
+  grid_nx_ = nx;
+  grid_ny_ = ny;
   num_edges_ = 3 * nx * ny + nx + ny;
-  edge_halfedge_.resize(num_edges_);
-  parallelChunks(
-      ny, threads,
-      [&](long long jb, long long je, int) {
-        for (int j = static_cast<int>(jb); j < je; ++j)
-          for (int i = 0; i < nx; ++i) {
-            const int q = j * nx + i, h = 6 * q;
-            twin_[h + 0] = i > 0 ? 6 * (q - 1) + 5 : -1;
-            twin_[h + 1] = h + 3;
-            twin_[h + 2] = j > 0 ? 6 * (q - nx) + 4 : -1;
-            twin_[h + 3] = h + 1;
-            twin_[h + 4] = j + 1 < ny ? 6 * (q + nx) + 2 : -1;
-            twin_[h + 5] = i + 1 < nx ? 6 * (q + 1) + 0 : -1;
-            int id = 3 * q + j + (i > 0) + (j == 0 ? i : nx);
-            auto own = [&](int g, int twin) {
-              edge_of_[g] = id;
-              if (twin >= 0) edge_of_[twin] = id;
-              edge_halfedge_[id++] = g;
-            };
-            if (i == 0) own(h + 0, -1);
-            own(h + 1, h + 3);
-            if (j == 0) own(h + 2, -1);
-            own(h + 4, j + 1 < ny ? 6 * (q + nx) + 2 : -1);
-            own(h + 5, i + 1 < nx ? 6 * (q + 1) + 0 : -1);
-          }
-      },
-      16);
-
-  // Fans. Vertices fall into nine classes (corners, sides, interior: i in
-  // {0, 1..nx-1, nx}, j likewise) whose fans are translated copies: half-edge
-  // h of the fan of (i, j) is 6 (j nx + i) + an offset of its class. One
-  // vertex per class walks its fan (ccw from the boundary half-edge or the
-  // smallest one, as the generic construction orders them); the rest copy.
-  const int row = nx + 1;
   auto degree = [&](int i, int j) {
     return (i < nx && j < ny) + 2 * (i > 0 && j < ny) + 2 * (i < nx && j > 0) + (i > 0 && j > 0);
   };
-  auto classOf = [](int k, int last) { return k == 0 ? 0 : (k == last ? 2 : 1); };
-  std::vector<int> offsets[9];
-  bool class_boundary[9] = {};
   const int is[3] = {0, std::min(1, nx - 1), nx}, js[3] = {0, std::min(1, ny - 1), ny};
   for (int cj = 0; cj < 3; ++cj)
     for (int ci = 0; ci < 3; ++ci) {
@@ -376,44 +341,19 @@ void Mesh::buildGridAdjacency(int nx, int ny, int threads) {
         any = 6 * ((j - 1) * nx + i - 1) + 5;  // v11 of cell (i-1, j-1)
       // Clockwise (h -> next(twin(h))) to the boundary, or once around.
       int h = any, smallest = any;
-      while (twin_[h] >= 0) {
-        h = next(twin_[h]);
+      while (twin(h) >= 0) {
+        h = next(twin(h));
         if (h == any) break;
         smallest = std::min(smallest, h);
       }
-      const bool boundary = twin_[h] < 0;
-      class_boundary[3 * cj + ci] = boundary;
-      h = boundary ? h : smallest;
-      const int base = 6 * (j * nx + i);
-      for (int k = 0; k < degree(i, j); ++k) {
-        offsets[3 * cj + ci].push_back(h - base);
-        h = twin_[prev(h)];
+      h = twin(h) < 0 ? h : smallest;
+      const int c = 3 * cj + ci, base = 6 * (j * nx + i);
+      grid_fan_sizes_[c] = degree(i, j);
+      for (int k = 0; k < grid_fan_sizes_[c]; ++k) {
+        grid_fans_[c][k] = h - base;
+        h = twin(prev(h));
       }
     }
-  // Each row's fans start after those of the rows below: 3 nx half-edges in
-  // the first and last row, 6 nx in the others.
-  fan_start_.resize(n + 1);
-  fan_.resize(nh);
-  is_boundary_vertex_.resize(n);
-  parallelChunks(
-      ny + 1, threads,
-      [&](long long jb, long long je, int) {
-        for (int j = static_cast<int>(jb); j < je; ++j) {
-          int start = j == 0 ? 0 : 3 * nx + 6 * nx * (j - 1);
-          const int cj = classOf(j, ny);
-          for (int i = 0; i <= nx; ++i) {
-            const int v = j * row + i, c = 3 * cj + classOf(i, nx);
-            const std::vector<int>& off = offsets[c];
-            const int base = 6 * (j * nx + i);
-            fan_start_[v] = start;
-            for (int k = 0; k < static_cast<int>(off.size()); ++k) fan_[start + k] = base + off[k];
-            start += static_cast<int>(off.size());
-            is_boundary_vertex_[v] = class_boundary[c];
-          }
-        }
-      },
-      16);
-  fan_start_[n] = nh;
   // The boundary half-edges in increasing order: the bottom row's 2 (and the
   // first cell's 0), then per row the left 0 and right 5, then the top row's
   // 4 (and the last cell's 5 in each).
@@ -526,7 +466,7 @@ bool Mesh::computeFaceGeometry(int f) {
 
 bool Mesh::computeVertexGeometry(int v, const MeshBuildOptions& options, double flat_tolerance,
                                  std::vector<int>& scratch) {
-  const std::span<const int> fan = outgoing(v);
+  const VertexFan fan = outgoing(v);
   // Angle-weighted normal summed in half-edge (= face) order.
   scratch.assign(fan.begin(), fan.end());
   std::sort(scratch.begin(), scratch.end());
@@ -538,7 +478,7 @@ bool Mesh::computeVertexGeometry(int v, const MeshBuildOptions& options, double 
   fr = frameFromNormal(normal);
   double total = 0;
   for (int h : fan) total += corner_angles_[halfedgeSlot(h)];  // corner of tail(h) is h's corner
-  total_angles_[v] = total;
+  total_angles_[vertexSlot(v)] = total;  // one slot per class on a uniform grid
   double& r = angle_scale_[vertexSlot(v)];
   r = 1.0;
   if (!isBoundaryVertex(v) && std::abs(total - kTwoPi) >= options.euclidean_tolerance)
@@ -576,11 +516,11 @@ bool Mesh::computeVertexGeometry(int v, const MeshBuildOptions& options, double 
   return nonzero_transport;
 }
 
-void Mesh::buildGeometry(const MeshBuildOptions& options) {
+void Mesh::buildGeometry(const MeshBuildOptions& options, bool bounds) {
   const int n = numVertices(), m = numFaces();
   const int threads = options.threads;
   face_mask_ = vertex_mask_ = -1;
-  computeBounds(threads);
+  if (bounds) computeBounds(threads);
 
   // Faces. A face that is a translated copy of the face two before it (grids)
   // copies it.
@@ -653,7 +593,7 @@ void Mesh::buildGeometry(const MeshBuildOptions& options) {
 }
 
 bool Mesh::buildUniformGridGeometry(int nx, int ny, const MeshBuildOptions& options) {
-  const int row = nx + 1, n = numVertices(), m = numFaces();
+  const int row = nx + 1, m = numFaces();
   // Uniform: every cell has bit-identical edge vectors, so every face of one
   // parity computes bit-identical quantities from them (computeFaceGeometry).
   for (int i = 1; i < nx; ++i)
@@ -661,8 +601,6 @@ bool Mesh::buildUniformGridGeometry(int nx, int ny, const MeshBuildOptions& opti
   for (int j = 1; j < ny; ++j)
     if (!sameBits(positions_[(j + 1) * row] - positions_[j * row], positions_[row] - positions_[0]))
       return false;
-  computeBounds(options.threads);
-  if (!planar_) return false;
   face_mask_ = 1;
   vertex_mask_ = 0;
   const int face_slots = std::min(m, 2);
@@ -677,10 +615,7 @@ bool Mesh::buildUniformGridGeometry(int nx, int ny, const MeshBuildOptions& opti
       throw InvalidInputError("face " + std::to_string(f) + " has zero area");
   // The plain sum of the edge lengths in half-edge order, as buildGeometry
   // takes it (the same bits), over the repeating six.
-  double edge_sum = 0;
-  const double* len = corner_transport_.data();
-  for (int q = 0; q < m / 2; ++q)
-    for (int k = 0; k < 6; ++k) edge_sum += len[k];
+  const double edge_sum = repeatedSum({corner_transport_.data(), 6}, m / 2);
   mean_edge_length_ = m > 0 ? edge_sum / (3.0 * m) : 0.0;
 
   // Vertices fall into nine classes (corners, sides, interior) whose fans are
@@ -690,7 +625,7 @@ bool Mesh::buildUniformGridGeometry(int nx, int ny, const MeshBuildOptions& opti
   // no transport); otherwise the general construction runs.
   vertex_frames_.resize(1);
   angle_scale_.resize(1);
-  total_angles_.resize(n);
+  total_angles_.resize(1);
   const double tol = options.flat_tolerance * std::max(mean_edge_length_, 1e-300);
   std::vector<int> scratch;
   double class_total[9] = {};
@@ -708,27 +643,16 @@ bool Mesh::buildUniformGridGeometry(int nx, int ny, const MeshBuildOptions& opti
         return false;
       first = fr;
       have_frame = true;
-      class_total[3 * cj + ci] = total_angles_[v];
+      class_total[3 * cj + ci] = total_angles_[0];
     }
-  parallelChunks(
-      ny + 1, options.threads,
-      [&](long long jb, long long je, int) {
-        for (int j = static_cast<int>(jb); j < je; ++j) {
-          const int cj = j == 0 ? 0 : (j == ny ? 2 : 1);
-          double* out = total_angles_.data() + static_cast<std::size_t>(j) * row;
-          out[0] = class_total[3 * cj];
-          for (int i = 1; i < nx; ++i) out[i] = class_total[3 * cj + 1];
-          out[nx] = class_total[3 * cj + 2];
-        }
-      },
-      64);
+  std::copy(std::begin(class_total), std::end(class_total), grid_class_totals_.begin());
   zero_transport_ = true;
   LargeArray<double>().swap(corner_transport_);
   return true;
 }
 
 double Mesh::gaussianCurvature(int v) const {
-  return isBoundaryVertex(v) ? 0.0 : kTwoPi - total_angles_[v];
+  return isBoundaryVertex(v) ? 0.0 : kTwoPi - totalAngle(v);
 }
 
 bool Mesh::isLinearFace(int f) const {

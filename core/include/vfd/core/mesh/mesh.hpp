@@ -5,11 +5,12 @@
 // then exactly e1 = +x, e2 = n x e1 = -y, and every local 2D computation is
 // right-handed about the normal for planes and surfaces alike.
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
-#include <span>
 #include <string>
 #include <vector>
 
+#include "vfd/core/mesh/vertex_fan.hpp"
 #include "vfd/core/utilities/large_array.hpp"
 #include "vfd/core/utilities/types.hpp"
 
@@ -75,24 +76,38 @@ class Mesh {
   static int prev(int h) { return 3 * (h / 3) + (h % 3 + 2) % 3; }
   int tail(int h) const { return faces_[h / 3][h % 3]; }
   int head(int h) const { return faces_[h / 3][(h % 3 + 1) % 3]; }
+  // On a plane grid (makePlaneGrid) the adjacency is computed from the ids
+  // (gridTwin and the others below) instead of read from arrays: a 1025^2 grid
+  // would otherwise write ~100 MB of twins, edge ids and fans. Both give the
+  // same answers (tests/core/mesh/test_mesh.cpp compares every accessor with
+  // the generic construction).
+
   /// Opposite half-edge, or -1 on the boundary.
-  int twin(int h) const { return twin_[h]; }
+  int twin(int h) const { return grid_nx_ > 0 ? gridTwin(h) : twin_[h]; }
   /// Undirected edge id of a half-edge (0..numEdges-1).
-  int edgeOf(int h) const { return edge_of_[h]; }
+  int edgeOf(int h) const { return grid_nx_ > 0 ? gridEdgeOf(h) : edge_of_[h]; }
   /// One half-edge of an edge (the one with a face; its twin may be -1).
-  int edgeHalfedge(int e) const { return edge_halfedge_[e]; }
-  bool isBoundaryEdge(int e) const { return twin_[edge_halfedge_[e]] < 0; }
+  int edgeHalfedge(int e) const { return grid_nx_ > 0 ? gridEdgeHalfedge(e) : edge_halfedge_[e]; }
+  bool isBoundaryEdge(int e) const { return twin(edgeHalfedge(e)) < 0; }
   /// Neighbouring face across the edge of half-edge h, or -1.
-  int adjacentFace(int h) const { return twin_[h] < 0 ? -1 : twin_[h] / 3; }
+  int adjacentFace(int h) const {
+    const int t = twin(h);
+    return t < 0 ? -1 : t / 3;
+  }
 
   // ---- vertex 1-rings
-  bool isBoundaryVertex(int v) const { return is_boundary_vertex_[v] != 0; }
+  bool isBoundaryVertex(int v) const {
+    return grid_nx_ > 0 ? gridBoundaryVertex(v) : is_boundary_vertex_[v] != 0;
+  }
   /// Outgoing half-edges of v in counter-clockwise order (about the normal).
   /// For a boundary vertex the fan starts at the boundary half-edge whose
   /// face is first in ccw order; the last entry's prev() ends on the boundary.
-  std::span<const int> outgoing(int v) const {
-    return {fan_.data() + fan_start_[v],
-            static_cast<std::size_t>(fan_start_[v + 1] - fan_start_[v])};
+  VertexFan outgoing(int v) const {
+    if (grid_nx_ > 0) {
+      const int c = gridVertexClass(v), j = v / (grid_nx_ + 1), i = v - j * (grid_nx_ + 1);
+      return {grid_fans_[c].data(), grid_fan_sizes_[c], 6 * (j * grid_nx_ + i)};
+    }
+    return {fan_.data() + fan_start_[v], fan_start_[v + 1] - fan_start_[v], 0};
   }
 
   // ---- topology
@@ -119,7 +134,9 @@ class Mesh {
   /// Interior angle of face f at corner c (radians).
   double cornerAngle(int f, int c) const { return corner_angles_[3 * faceSlot(f) + c]; }
   /// Total vertex angle theta(v) (Definition 6.4).
-  double totalAngle(int v) const { return total_angles_[v]; }
+  double totalAngle(int v) const {
+    return vertex_mask_ == 0 ? grid_class_totals_[gridVertexClass(v)] : total_angles_[v];
+  }
   /// r = theta / 2pi for interior vertices, exactly 1 for Euclidean (within
   /// tolerance) and boundary vertices (docs/design.md §4).
   double angleScale(int v) const { return angle_scale_[vertexSlot(v)]; }
@@ -165,10 +182,11 @@ class Mesh {
 
   void validate(int threads, bool check_faces = true) const;
   void buildAdjacency(int threads);
-  void buildGridAdjacency(int nx, int ny, int threads);
+  void buildGridAdjacency(int nx, int ny);
   void numberEdges(int threads);
   void buildBoundaryLoops(int threads);
-  void buildGeometry(const MeshBuildOptions& options);
+  // bounds = false: bbox_min_, bbox_max_ and planar_ are set already.
+  void buildGeometry(const MeshBuildOptions& options, bool bounds = true);
   bool buildUniformGridGeometry(int nx, int ny, const MeshBuildOptions& options);
   void computeBounds(int threads);
   bool computeFaceGeometry(int f);
@@ -186,6 +204,98 @@ class Mesh {
   int halfedgeSlot(int h) const { return h - 3 * (faceOf(h) & ~face_mask_); }
   int vertexSlot(int v) const { return v & vertex_mask_; }
 
+  // The closed-form adjacency of a plane grid of nx x ny cells (grid_nx_ > 0).
+  // Cell q = j nx + i holds faces 2q (v00, v01, v10) and 2q + 1 (v10, v01,
+  // v11), so its half-edges 6q + k run
+  //   0: v00->v01 (left)   1: v01->v10 (diagonal)   2: v10->v00 (bottom)
+  //   3: v10->v01 (diag.)  4: v01->v11 (top)        5: v11->v10 (right).
+  int gridTwin(int h) const {
+    const int q = h / 6, nx = grid_nx_;
+    switch (h - 6 * q) {
+      case 0:
+        return q % nx != 0 ? h - 1 : -1;
+      case 1:
+        return h + 2;
+      case 2:
+        return q >= nx ? h - 6 * nx + 2 : -1;
+      case 3:
+        return h - 2;
+      case 4:
+        return q < nx * (grid_ny_ - 1) ? h + 6 * nx - 2 : -1;
+      default:
+        return (q + 1) % nx != 0 ? h + 1 : -1;
+    }
+  }
+  // Edges are numbered in order of their first half-edge (the one without a
+  // twin or with the larger twin), as the generic construction numbers them:
+  // cell (i, j) owns its half-edges 1, 4 and 5, and 0 when i = 0 and 2 when
+  // j = 0, so the cells before it own 3 q + j + (i > 0) + (j == 0 ? i : nx).
+  int gridEdgeOf(int h) const {
+    const int nx = grid_nx_;
+    int q = h / 6, k = h - 6 * q;
+    if (k == 3) {
+      k = 1;  // the diagonal's first half-edge
+    } else if (k == 0 && q % nx != 0) {
+      --q;  // the right side of the cell to the left
+      k = 5;
+    } else if (k == 2 && q >= nx) {
+      q -= nx;  // the top of the cell below
+      k = 4;
+    }
+    const int j = q / nx, i = q - j * nx;
+    const int first = 3 * q + j + (i > 0) + (j == 0 ? i : nx), left = i == 0;
+    switch (k) {
+      case 0:
+        return first;
+      case 1:
+        return first + left;
+      case 2:
+        return first + left + 1;
+      case 4:
+        return first + left + 1 + (j == 0);
+      default:
+        return first + left + 2 + (j == 0);
+    }
+  }
+  // The inverse: the first row's cells own 5 (the first) and 4 edges, the
+  // other rows' 4 and 3.
+  int gridEdgeHalfedge(int e) const {
+    const int nx = grid_nx_, first_row = 4 * nx + 1;
+    int j, i, k;
+    if (e < first_row) {
+      j = 0;
+      if (e < 5) {
+        i = 0;
+        k = e < 2 ? e : e + 1 - (e == 2);  // 0 1 2 4 5
+      } else {
+        i = 1 + (e - 5) / 4;
+        const int r = (e - 5) % 4;
+        k = r < 2 ? r + 1 : r + 2;  // 1 2 4 5
+      }
+    } else {
+      const int t = e - first_row, row = 3 * nx + 1;
+      j = 1 + t / row;
+      const int r = t % row;
+      if (r < 4) {
+        i = 0;
+        k = r < 2 ? r : r + 2;  // 0 1 4 5
+      } else {
+        i = 1 + (r - 4) / 3;
+        const int s = (r - 4) % 3;
+        k = s == 0 ? 1 : s + 3;  // 1 4 5
+      }
+    }
+    return 6 * (j * nx + i) + k;
+  }
+  // Vertex (i, j) = j (nx + 1) + i is of class 3 cj + ci, ci = 0 at i = 0,
+  // 2 at i = nx and 1 between (cj likewise): the fans of one class are
+  // translated copies of each other.
+  int gridVertexClass(int v) const {
+    const int row = grid_nx_ + 1, j = v / row, i = v - j * row;
+    return 3 * (j == 0 ? 0 : (j == grid_ny_ ? 2 : 1)) + (i == 0 ? 0 : (i == grid_nx_ ? 2 : 1));
+  }
+  bool gridBoundaryVertex(int v) const { return gridVertexClass(v) != 4; }
+
   std::vector<Vec3> positions_;
   std::vector<Eigen::Vector3i> faces_;
   LargeArray<int> twin_, edge_of_, edge_halfedge_;
@@ -197,7 +307,12 @@ class Mesh {
   int num_components_ = 0;
   std::vector<int> face_component_;
   bool planar_ = false;
-  int grid_nx_ = 0, grid_ny_ = 0;          // makePlaneGrid's cells, 0 otherwise
+  int grid_nx_ = 0, grid_ny_ = 0;  // makePlaneGrid's cells, 0 otherwise
+  // A grid's fans per vertex class, relative to the vertex's 6 (j nx + i).
+  std::array<std::array<int, 6>, 9> grid_fans_{};
+  std::array<int, 9> grid_fan_sizes_{};
+  // A uniform grid's total angle per vertex class (vertex_mask_ == 0).
+  std::array<double, 9> grid_class_totals_{};
   int face_mask_ = -1, vertex_mask_ = -1;  // see faceSlot
 
   // Normals are the frames' n.
