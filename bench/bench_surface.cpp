@@ -108,6 +108,87 @@ BENCHMARK(BM_BunnyPolarMapAndBasisField)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
 
+// The first field on a new mesh (issue 16, item 1): every one-time cost of
+// one method, from the built Mesh, on the closed bunny (arg 0: 37.7K
+// vertices) or its 1-to-4 subdivision (arg 1: 150.8K). The side-by-side
+// rows against geometry-central's FMMDistance, HeatMethodDistanceSolver and
+// VectorHeatMethodSolver::computeLogMap (which start from its geometry).
+std::shared_ptr<const Mesh> bunnyLevel(int level) {
+  static const std::shared_ptr<const Mesh> closed = [] {
+    const std::filesystem::path p =
+        std::filesystem::path(VFD_SHARED_DATA) / "meshes" / "bunny_closed.obj";
+    if (!std::filesystem::exists(p)) return std::shared_ptr<const Mesh>();
+    return std::make_shared<const Mesh>(loadMesh(p).mesh);
+  }();
+  return level == 0 ? closed : bunny();
+}
+
+#define VFD_NEED_BUNNY_LEVEL(state, m)                                       \
+  const auto m = bunnyLevel(static_cast<int>(state.range(0)));               \
+  if (!m) {                                                                  \
+    state.SkipWithError("../shared/data/meshes/bunny_closed.obj not found"); \
+    return;                                                                  \
+  }
+
+// Fast marching: the per-face set-up and the first distance.
+void BM_FirstFieldFastMarching(benchmark::State& state) {
+  VFD_NEED_BUNNY_LEVEL(state, m);
+  int k = 0;
+  for (auto _ : state) {
+    const FastMarching fmm(m);
+    const auto d = fmm.distance(site(*m, k++ % 8));
+    benchmark::DoNotOptimize(d.data());
+  }
+  state.counters["vertices"] = m->numVertices();
+}
+BENCHMARK(BM_FirstFieldFastMarching)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
+// The heat method: Laplacian and mass assembly, both factorisations.
+void BM_FirstFieldHeatSolver(benchmark::State& state) {
+  VFD_NEED_BUNNY_LEVEL(state, m);
+  for (auto _ : state) {
+    const HeatGeodesics heat(m);
+    benchmark::DoNotOptimize(heat.time());
+  }
+  state.counters["vertices"] = m->numVertices();
+}
+BENCHMARK(BM_FirstFieldHeatSolver)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
+// The vector heat method's polar map: its set-up (assembly, factorisations)
+// and the first polar map and basis field.
+void BM_FirstFieldVectorHeatPolarMap(benchmark::State& state) {
+  VFD_NEED_BUNNY_LEVEL(state, m);
+  PolarMapOptions o;
+  o.method = PolarMapMethod::VectorHeat;
+  SurfaceElement e;
+  e.matrix = elementMatrix(ElementType::CcwCenter, 1.0);
+  e.decay = 16.0 / (m->bboxDiagonal() * m->bboxDiagonal());
+  int k = 0;
+  for (auto _ : state) {
+    const PolarMapper mapper(m, o);
+    e.at = site(*m, k++ % 8);
+    const auto w = surfaceBasisField(mapper.compute(e.at), e);
+    benchmark::DoNotOptimize(w.data());
+  }
+  state.counters["vertices"] = m->numVertices();
+}
+BENCHMARK(BM_FirstFieldVectorHeatPolarMap)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
 void BM_BunnyHeatFactorisation(benchmark::State& state) {
   VFD_NEED_BUNNY(state, m);
   for (auto _ : state) {
