@@ -2,6 +2,7 @@
 add_library(vfd_render
   src/field_picture.cpp
   src/mesh_picture.cpp
+  src/display_field.cpp
   src/rasterizer.cpp
   src/region_outline.cpp
   src/vertex_color_picture.cpp

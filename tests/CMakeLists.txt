@@ -157,6 +157,7 @@ endif()
 
 if(TARGET vfd_render)
   vfd_test_executable(vfd_render_tests
+    render/test_display_field.cpp
     render/test_field_picture.cpp
     render/test_rasterizer.cpp
   )

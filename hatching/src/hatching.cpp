@@ -9,6 +9,7 @@
 #include "vfd/core/utilities/parallel.hpp"
 #include "vfd/hatching/feature_lines.hpp"
 #include "vfd/hatching/paper_grain.hpp"
+#include "vfd/render/display_field.hpp"
 
 namespace vfd {
 
@@ -108,13 +109,17 @@ struct Hatcher::State {
   }
 };
 
-Hatcher::Hatcher(const VectorField& field, const HatchOptions& o) : s_(std::make_unique<State>()) {
+Hatcher::Hatcher(const VectorField& designed, const HatchOptions& o)
+    : s_(std::make_unique<State>()) {
   if (o.width <= 0 || o.height <= 0)
     throw InvalidInputError("hatch: size " + std::to_string(o.width) + "x" +
                             std::to_string(o.height) + " must be positive");
   if (o.steps < 0)
     throw InvalidInputError("hatch: steps " + std::to_string(o.steps) + " must not be negative");
-  if (field.mesh().numFaces() == 0) throw InvalidInputError("hatch: the mesh has no faces");
+  if (designed.mesh().numFaces() == 0) throw InvalidInputError("hatch: the mesh has no faces");
+  // Streaks follow the direction; only the field's zeros slow them
+  // (render/display_field.hpp).
+  const VectorField field = displayField(designed);
   State& s = *s_;
   s.options = o;
   s.style = o.style;

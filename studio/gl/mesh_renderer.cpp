@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "vfd/core/utilities/errors.hpp"
+#include "vfd/render/display_field.hpp"
 
 namespace vfd::studio {
 
@@ -278,7 +279,10 @@ void MeshRenderer::setMesh(const Mesh& mesh) {
   geometry_stale_ = true;
 }
 
-void MeshRenderer::setField(const VectorField& field) {
+void MeshRenderer::setField(const VectorField& designed) {
+  // The flow follows the direction; only the field's zeros slow it
+  // (render/display_field.hpp).
+  const VectorField field = displayField(designed);
   const int n = field.size();
   std::vector<float> vectors(3 * static_cast<std::size_t>(n));
   std::vector<float> lengths;

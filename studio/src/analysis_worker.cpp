@@ -9,6 +9,7 @@
 
 #include "vfd/core/document/design_field_cache.hpp"
 #include "vfd/core/field/sample_grid.hpp"
+#include "vfd/render/display_field.hpp"
 
 namespace vfd::studio {
 
@@ -31,7 +32,9 @@ void sampleFlowGrid(Snapshot& s, int threads) {
       std::max(1, static_cast<int>(std::lround(Snapshot::kFlowGridSize * size.y() / longer)));
   SampleGridOptions options;
   options.threads = threads;
-  s.grid = sampleFieldGrid(run.designed.field, w, h, options);
+  // The flow follows the direction; only the field's zeros slow it
+  // (render/display_field.hpp).
+  s.grid = sampleFieldGrid(displayField(run.designed.field), w, h, options);
   std::vector<float> lengths;
   lengths.reserve(s.grid.data.size());
   for (std::size_t k = 0; k < s.grid.data.size(); ++k)
