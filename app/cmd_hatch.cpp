@@ -1,4 +1,5 @@
-// vfd hatch [MESH] --design D.json -o OUT.png [--size WxH] [--view az,el[,dist]] [--steps N]
+// vfd hatch [MESH] --design D.json (a mesh, plane or photo domain) -o OUT.png [--size WxH] [--view
+// az,el[,dist]] [--steps N]
 //           [--preset pencil|ink|charcoal] [--cross] [--frames DIR --count N]
 #include <iostream>
 #include <map>
@@ -43,9 +44,14 @@ Action setupHatch(CLI::App& sub, const CommonOptions& common) {
   auto a = std::make_shared<HatchArgs>();
   HatchRequest& r = a->request;
   sub.add_option("MESH", r.mesh, "Mesh to hatch (replaces the design's domain mesh)");
-  sub.add_option("--design", r.design, "Design document (JSON) with a mesh domain")->required();
+  sub.add_option("--design", r.design,
+                 "Design document (JSON); a plane or photo domain is hatched flat")
+      ->required();
   sub.add_option("-o,--output", r.output, "The still picture (.png)");
-  sub.add_option("--size", a->size, "Picture size WxH in pixels")->default_str("1024x1024");
+  sub.add_option("--size", a->size,
+                 "Picture size WxH in pixels (a plane: default 1024 on its longer side, in its "
+                 "aspect; the plane fits in the picture, centred)")
+      ->default_str("1024x1024");
   sub.add_option("--view", a->view,
                  "The view as azimuth,elevation[,distance] (degrees about +y from +z, above the "
                  "xz-plane; distance in bounding-box diagonals; default 0,0: down -z, fit)");
@@ -67,10 +73,13 @@ Action setupHatch(CLI::App& sub, const CommonOptions& common) {
       "Hatches the mesh along the designed field (its edits applied) by image based flow\n"
       "visualisation on the surface (van Wijk 2002, 2003): tone from a key light at the\n"
       "upper left, silhouette and crease lines, paper grain (paper \xc2\xa7"
-      "7.2, Fig. 21).");
-  return [a, &common] {
+      "7.2, Fig. 21). A plane or photo domain is hatched flat, seen from above, filling\n"
+      "the picture; streaks run on past its edges as if the field went on beyond them.");
+  return [a, &common, &sub] {
     HatchRequest req = a->request;
     parseSize(a->size, req.options);
+    req.default_size = sub.count("--size") == 0;
+    req.view_given = !a->view.empty();
     if (!a->view.empty()) req.options.camera = parseView(a->view);
     req.options.style = hatchStyle(req.preset);
     req.seed = common.seed;

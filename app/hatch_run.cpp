@@ -2,10 +2,13 @@
 
 #include <cctype>
 #include <cstdio>
+#include <functional>
+#include <memory>
 #include <sstream>
 
 #include "cli_common.hpp"
 #include "design_run.hpp"
+#include "vfd/hatching/plane_hatching.hpp"
 #include "vfd/images/image_io.hpp"
 
 namespace vfd::cli {
@@ -41,8 +44,13 @@ HatchSummary runHatch(const HatchRequest& r) {
     throw InvalidInputError("--steps: " + std::to_string(r.options.steps) +
                             " must not be negative");
   Design design = loadDesignInput(r.design);
-  if (design.domain.kind != Domain::Kind::Mesh)
-    throw InvalidInputError(r.design.string() + ": vfd hatch needs a mesh domain");
+  const bool flat = design.domain.kind != Domain::Kind::Mesh;
+  if (flat && !r.mesh.empty())
+    throw InvalidInputError(r.mesh.string() + ": MESH replaces a mesh domain's mesh, and " +
+                            r.design.string() + " is a plane");
+  if (flat && r.view_given)
+    throw InvalidInputError(r.design.string() +
+                            ": --view is for mesh domains (a plane is hatched flat)");
   if (!r.mesh.empty()) {
     requireInputFile(r.mesh);
     design.domain.path = fs::absolute(r.mesh).string();
@@ -72,25 +80,43 @@ HatchSummary runHatch(const HatchRequest& r) {
   HatchOptions options = r.options;
   options.seed = static_cast<std::uint32_t>(r.seed);
   options.threads = r.threads;
+  if (flat && r.default_size) {
+    const Eigen::Vector2i size =
+        planePictureSize(design.domain.size.x(), design.domain.size.y(), options.width);
+    options.width = size.x();
+    options.height = size.y();
+  }
   const double frames_share = r.frames.empty() ? 0.0 : (r.output.empty() ? 0.6 : 0.3);
   HatchSummary summary;
   std::ostringstream line;
-  line << design.resolvedPath().string() << ": " << run.designed.mesh->numFaces() << " faces, "
-       << options.width << "x" << options.height << " " << toString(r.preset)
-       << (options.cross ? " cross-hatched" : "") << ", " << options.steps << " steps";
+  line << (flat ? r.design.string() + ": plane" : design.resolvedPath().string()) << ": "
+       << run.designed.mesh->numFaces() << " faces, " << options.width << "x" << options.height
+       << " " << toString(r.preset) << (options.cross ? " cross-hatched" : "") << ", "
+       << options.steps << " steps";
   withFile(r.design, {design.resolvedPath()}, [&] {
     options.progress = [&](double f, const std::string& what) {
       if (progress) progress(0.4 + (0.6 - frames_share) * f, what);
     };
-    Hatcher hatcher(run.designed.field, options);
+    // A plane or photo domain is hatched flat, filling the picture.
+    std::unique_ptr<Hatcher> on_mesh;
+    std::unique_ptr<PlaneHatcher> on_plane;
+    if (flat)
+      on_plane = std::make_unique<PlaneHatcher>(run.designed.field, options);
+    else
+      on_mesh = std::make_unique<Hatcher>(run.designed.field, options);
     if (!r.output.empty()) {
-      writeImage(r.output, hatcher.still());
+      writeImage(r.output, flat ? on_plane->still() : on_mesh->still());
       line << ": still " << r.output.string();
     }
     if (!r.frames.empty()) {
       fs::create_directories(r.frames);
-      options.progress = {};
-      hatcher.frames(r.count, [&](int i, const Image& picture) {
+      const auto frames = [&](int count, const std::function<void(int, const Image&)>& f) {
+        if (flat)
+          on_plane->frames(count, f);
+        else
+          on_mesh->frames(count, f);
+      };
+      frames(r.count, [&](int i, const Image& picture) {
         writeImage(framePath(r.frames, i), picture);
         if (progress) progress(1.0 - frames_share * (1.0 - double(i + 1) / r.count), "frames");
       });

@@ -12,9 +12,10 @@
 namespace vfd::cli {
 
 struct HatchRequest {
-  /// The design document (a mesh domain).
+  /// The design document: a mesh domain, or a plane or photo domain, which
+  /// is hatched flat (plane_hatching.hpp).
   std::filesystem::path design;
-  /// Replaces the domain's mesh path when given.
+  /// Replaces a mesh domain's mesh path when given (refused for a plane).
   std::filesystem::path mesh;
   /// The still (.png); empty: not written.
   std::filesystem::path output;
@@ -25,6 +26,11 @@ struct HatchRequest {
   /// progress are set from the fields below).
   HatchOptions options;
   HatchPreset preset = HatchPreset::Pencil;
+  /// --size was not given: a plane's picture takes the plane's aspect, with
+  /// options.width pixels on its longer side.
+  bool default_size = false;
+  /// --view was given (refused for a plane).
+  bool view_given = false;
   std::uint64_t seed = 1;
   int threads = 0;
   bool quiet = false;
@@ -35,7 +41,7 @@ struct HatchSummary {
   std::string line;
 };
 
-/// Checks every input and output first (design, domain kind, mesh, output
+/// Checks every input and output first (design, domain kind, mesh, view, output
 /// names, --frames with --count), then runs. Throws InvalidInputError/IoError
 /// naming the file (nothing is written then), or the run-time errors of the
 /// modules.

@@ -6,6 +6,7 @@ add_library(vfd_hatching
   src/hatching.cpp
   src/ibfv.cpp
   src/paper_grain.cpp
+  src/plane_hatching.cpp
   src/tone.cpp
 )
 target_include_directories(vfd_hatching PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -169,6 +169,7 @@ if(TARGET vfd_hatching)
     hatching/test_hatch_cancel.cpp
     hatching/test_hatching.cpp
     hatching/test_ibfv.cpp
+    hatching/test_plane_hatching.cpp
   )
   target_link_libraries(vfd_hatching_tests PRIVATE vfd_hatching)
   # `vfd hatch` end to end, when the CLI is built.

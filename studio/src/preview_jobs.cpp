@@ -12,6 +12,7 @@
 #include "vfd/core/field/sample_grid.hpp"
 #include "vfd/core/utilities/errors.hpp"
 #include "vfd/hatching/hatching.hpp"
+#include "vfd/hatching/plane_hatching.hpp"
 #include "vfd/images/image_io.hpp"
 #include "vfd/painterly/paint.hpp"
 #include "vfd/painterly/reference.hpp"
@@ -42,17 +43,6 @@ Image cropToPreviewAspect(const Image& photo, double width, double height) {
   for (int y = 0; y < h; ++y)
     std::copy_n(&photo.pixels[(static_cast<size_t>(y0 + y) * photo.width + x0) * c],
                 static_cast<size_t>(w) * c, &out.pixels[static_cast<size_t>(y) * w * c]);
-  return out;
-}
-
-/// The picture upside down: plane documents are y down, the hatching camera
-/// looks down -z with +y up.
-Image flippedRows(const Image& image) {
-  Image out(image.width, image.height, image.channels, image.encoding);
-  const size_t row = static_cast<size_t>(image.width) * image.channels;
-  for (int y = 0; y < image.height; ++y)
-    std::copy_n(&image.pixels[static_cast<size_t>(y) * row], row,
-                &out.pixels[static_cast<size_t>(image.height - 1 - y) * row]);
   return out;
 }
 
@@ -109,9 +99,10 @@ Image hatchPreview(const cli::DesignRun& run, const PreviewSettings& s, const Pr
   o.threads = s.threads;
   o.progress = progress;
   o.cancel = cancel;
-  Hatcher hatcher(run.designed.field, o);
-  Image still = hatcher.still();
-  return mesh ? still : flippedRows(still);
+  // A plane or photo is hatched flat, filling the picture (plane_hatching.hpp),
+  // as `vfd hatch` hatches it.
+  if (!mesh) return PlaneHatcher(run.designed.field, o).still();
+  return Hatcher(run.designed.field, o).still();
 }
 
 Image texsynthPreview(const cli::DesignRun& run, const PreviewSettings& s,

@@ -12,6 +12,7 @@
 
 #include "app/cli_runner.hpp"
 #include "test_support.hpp"
+#include "vfd/images/image_io.hpp"
 
 namespace vfd::test {
 namespace {
@@ -82,6 +83,42 @@ TEST(CmdHatch, AppliesTheDesignsEdits) {
   EXPECT_NE(readFile(dir / "plain.png"), readFile(dir / "edited.png"));
 }
 
+// A plane design is hatched flat: by default in the plane's aspect, 1024
+// pixels on its longer side; with --size the plane fits in, centred.
+TEST(CmdHatch, APlaneIsHatchedFlatInItsAspect) {
+  const TempDir dir("hatch_plane");
+  writeFile(dir / "p.json", R"({"version": 1, "domain": {"kind": "plane", "size": [600, 400],
+      "resolution": 48}, "elements": [{"type": "source", "at": [200, 200]},
+      {"type": "regular", "at": [450, 100], "vector": [0, 1]}]})");
+  const CliResult r =
+      runVfd({"hatch", "--design", "p.json", "-o", "a.png", "--steps", "8"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("p.json: plane"), std::string::npos) << r.out;
+  const Image a = readImage(dir / "a.png");
+  EXPECT_EQ(a.width, 1024);
+  EXPECT_EQ(a.height, 683);
+  const CliResult sized = runVfd(
+      {"hatch", "--design", "p.json", "-o", "b.png", "--size", "90x90", "--steps", "8", "--quiet"},
+      dir.path());
+  ASSERT_EQ(sized.exit_code, 0) << sized.err;
+  const Image b = readImage(dir / "b.png");
+  EXPECT_EQ(b.width, 90);
+  EXPECT_EQ(b.height, 90);
+  // 90 x 60 of plane, centred: rows 0-14 and 75-89 are all the paper's one
+  // colour, the rows between are hatched.
+  int differ_outside = 0, differ_inside = 0;
+  for (int y = 0; y < 90; ++y)
+    for (int x = 0; x < 90; ++x) {
+      const bool paper = b.at(x, y, 0) == b.at(0, 0, 0) && b.at(x, y, 1) == b.at(0, 0, 1);
+      if (y < 15 || y >= 75)
+        differ_outside += !paper;
+      else
+        differ_inside += !paper;
+    }
+  EXPECT_EQ(differ_outside, 0);
+  EXPECT_GT(differ_inside, 90 * 60 / 4);
+}
+
 TEST(CmdHatch, BadInputExit2OneErrorLineNoOutput) {
   const TempDir dir("hatch_bad");
   writeFile(dir / "d.json", bunnyDesign(false).dump());
@@ -102,7 +139,8 @@ TEST(CmdHatch, BadInputExit2OneErrorLineNoOutput) {
       {"--design", "d.json"},
       {"--design", "d.json", "--frames", "seq"},
       {"--design", "bad_mesh.json", "-o", "o.png"},
-      {"--design", "plane.json", "-o", "o.png"},
+      {"--design", "plane.json", "-o", "o.png", "--view", "0,10"},
+      {"broken.obj", "--design", "plane.json", "-o", "o.png"},
       {"--design", "garbage.json", "-o", "o.png"},
       {"--design", "missing.json", "-o", "o.png"},
       {"broken.obj", "--design", "d.json", "-o", "o.png"},

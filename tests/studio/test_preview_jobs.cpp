@@ -78,6 +78,25 @@ TEST(PreviewJobs, HatchIsTheBytesOfVfdHatch) {
   EXPECT_TRUE(previewBytes(r, dir / "preview.png") == readFile(dir / "cli.png"));
 }
 
+// A plane is hatched flat (plane_hatching.hpp); the pane's size need not be
+// the plane's aspect.
+TEST(PreviewJobs, PlaneHatchIsTheBytesOfVfdHatch) {
+  const TempDir dir("preview_plane_hatch");
+  const auto design = studioDesign("plane_topology.json");
+  const CliResult cli =
+      runVfd({"hatch", "--design", design.string(), "-o", (dir / "cli.png").string(), "--size",
+              "180x120", "--steps", "24", "--seed", "3", "--threads", "1", "--quiet"});
+  ASSERT_EQ(cli.exit_code, 0) << cli.err;
+  PreviewRequest r;
+  r.run = previewRun(design);
+  r.settings.kind = PreviewKind::Hatch;
+  r.settings.width = 180;
+  r.settings.height = 120;
+  r.settings.steps = 24;
+  r.settings.seed = 3;
+  EXPECT_TRUE(previewBytes(r, dir / "preview.png") == readFile(dir / "cli.png"));
+}
+
 TEST(PreviewJobs, PlanarTexsynthIsTheBytesOfVfdTexsynth) {
   const TempDir dir("preview_texsynth");
   const auto exemplar = dir / "stripes.png";
