@@ -21,12 +21,14 @@ jobs="${VFD_SANITIZE_JOBS:-$(nproc)}"
 flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1"
 # Eigen's small operators inlined as in Release (see the header for why and what it costs).
 flags+=" -include $root/scripts/sanitizers/eigen_always_inline.hpp"
-# The test drivers (tests/, VFD_TEST_DRIVER_OPTIONS) keep ASan and LSan but not UBSan. UBSan
-# instruments all the code under test: every library, plugin and command module and the vfd
-# executable. In the drivers it would check only GoogleTest's and the assertions' own
+# The test drivers (tests/, VFD_TEST_DRIVER_OPTIONS) keep ASan and LSan but not UBSan, at -O1.
+# UBSan instruments all the code under test: every library, plugin and command module and the
+# vfd executable. In the drivers it would check only GoogleTest's and the assertions' own
 # arithmetic, and it costs 28 % of their compile (core's first test batch, clang 14 -O2:
-# 82 CPU-s with it, 59 without; the drivers are half of this build), which .ci/run's 25 minutes
-# cannot spare (issue 18).
+# 82 CPU-s with it, 59 without; the drivers are 40 % of this build), which .ci/run's 25 minutes
+# cannot spare (issue 18). -O1 compiles that batch in 11 % less CPU than -O2 (46.7 / 52.7 s);
+# -O0 would save 60 %, but drivers that compute in their own code then run up to 30 times
+# slower (DesignRun.ShowRegionsOutlinesTheRegionOfEachEdit: 1.3 s at -O2, 175 s at -O0).
 start=$(date +%s)
 # clang where it is installed (.ci/run installs it for the fuzzers): it compiles the tree in
 # about three quarters of GCC's time. Its sanitizer runtime lives in the executables, hence
@@ -40,7 +42,7 @@ source scripts/lib/generator.sh
 vfd_generator "$build"
 cmake -S . -B "$build" "${generator[@]}" "${compiler[@]}" -DCMAKE_BUILD_TYPE=Release -DVFD_BUILD_TESTS=ON -DVFD_BUILD_BENCH=OFF \
   -DCMAKE_CXX_FLAGS_RELEASE="${VFD_SANITIZE_OPT:--O2} -DNDEBUG" -DCMAKE_CXX_FLAGS="$flags" \
-  -DVFD_TEST_DRIVER_OPTIONS="-fno-sanitize=undefined" \
+  -DVFD_TEST_DRIVER_OPTIONS="-O1;-fno-sanitize=undefined" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCMAKE_MODULE_LINKER_FLAGS="-fsanitize=address,undefined" > /dev/null
