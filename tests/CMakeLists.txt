@@ -92,10 +92,14 @@ if(TARGET vfd_images)
   # PNG/JPEG: the codec parity test writes its variants with libpng/libjpeg.
   target_link_libraries(vfd_images_tests PRIVATE vfd_images vfd_images_internal opencv_imgproc
                                                  PNG::PNG JPEG::JPEG)
-  # Cross-checks against OpenCV's own codecs (part of libopencv-dev).
+  # Cross-checks against OpenCV's own codecs (part of libopencv-dev), in their own
+  # executable: libopencv_imgcodecs loads 140 shared libraries, which every test process of
+  # vfd_images_tests paid at start-up for these two tests (0.29 s of CPU per process under
+  # the sanitizers, 54 processes; issue 18, CI time).
   if(TARGET opencv_imgcodecs)
-    target_sources(vfd_images_tests PRIVATE images/test_interop.cpp)
-    target_link_libraries(vfd_images_tests PRIVATE opencv_imgcodecs)
+    vfd_test_executable(vfd_images_interop_tests images/test_interop.cpp)
+    target_link_libraries(vfd_images_interop_tests PRIVATE vfd_images vfd_images_internal
+                                                           opencv_imgproc opencv_imgcodecs)
   endif()
 endif()
 
