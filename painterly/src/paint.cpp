@@ -347,6 +347,33 @@ void strokeOfAuthorCell(const LayerContext& L, int ix, int iy, ChunkStrokes& out
     makeStroke(L, cx, cy, cellId, z_index, out);
 }
 
+/// `keys` sorted by their high 32 bits, stably (three passes of 11 bits; the
+/// low words ride along): when the low words come in increasing order this is
+/// the order std::sort gives the whole keys, at a few instructions per key.
+/// Returns the sorted keys, which are in `scratch` (reused storage); `keys` is
+/// overwritten.
+const std::uint64_t* sortByHighWord(LargeArray<std::uint64_t>& keys,
+                                    LargeArray<std::uint64_t>& scratch) {
+  constexpr int kBits = 11, kBuckets = 1 << kBits;
+  const size_t n = keys.size();
+  scratch.resize(n);
+  std::uint64_t* from = keys.data();
+  std::uint64_t* to = scratch.data();
+  std::vector<size_t> start(kBuckets);
+  for (const int shift : {32, 32 + kBits, 32 + 2 * kBits}) {
+    std::fill(start.begin(), start.end(), 0);
+    for (size_t i = 0; i < n; ++i) ++start[(from[i] >> shift) & (kBuckets - 1)];
+    for (size_t b = 0, total = 0; b < kBuckets; ++b) {
+      const size_t c = start[b];
+      start[b] = total;
+      total += c;
+    }
+    for (size_t i = 0; i < n; ++i) to[start[(from[i] >> shift) & (kBuckets - 1)]++] = from[i];
+    std::swap(from, to);
+  }
+  return from;  // scratch: three passes
+}
+
 /// Rows of the bands the figures are summed over.
 constexpr int kBandRows = 32;
 
@@ -514,9 +541,9 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
   LargeArray<StrokeRef> strokes;                // the layer's strokes in cell order
   LargeArray<detail::SequenceStroke> sequence;  // the same for the sequence compositor
   LargeArray<std::int32_t> cellZ;               // order rule: z per column-major cell
-  LargeArray<int> order, zOrder;             // painting order; the z-buffer's front-to-back order
-  LargeArray<std::uint64_t> zKeys;           // scratch of the z sort
-  LargeArray<detail::StrokeHeight> heights;  // paint texture: per stroke in cell order
+  LargeArray<int> order, zOrder;  // painting order; the z-buffer's front-to-back order
+  LargeArray<std::uint64_t> zKeys, zSortScratch;  // scratch of the z sort
+  LargeArray<detail::StrokeHeight> heights;       // paint texture: per stroke in cell order
 
   // The designed field's largest squared norm (the same for every layer).
   float fieldMax2 = 0;
@@ -766,9 +793,9 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
           zKeys[i] = (static_cast<std::uint64_t>(zDesc) << 32) | static_cast<std::uint32_t>(i);
         }
       });
-      std::sort(zKeys.begin(), zKeys.end());
+      const std::uint64_t* sorted = sortByHighWord(zKeys, zSortScratch);
       zOrder.resize(nStrokes);
-      for (int k = 0; k < nStrokes; ++k) zOrder[k] = static_cast<int>(zKeys[k] & 0xFFFFFFFFu);
+      for (int k = 0; k < nStrokes; ++k) zOrder[k] = static_cast<int>(sorted[k] & 0xFFFFFFFFu);
     }
 
     const float opacity = static_cast<float>(style.opacity);
