@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <future>
 #include <iostream>
 #include <sstream>
 
@@ -12,6 +13,7 @@
 #include "design_run.hpp"
 #include "vfd/core/field/sample_grid.hpp"
 #include "vfd/core/utilities/atomic_file.hpp"
+#include "vfd/core/utilities/parallel.hpp"
 #include "vfd/images/image_io.hpp"
 #include "vfd/painterly/blend_weight.hpp"
 #include "vfd/painterly/painting_json.hpp"
@@ -82,20 +84,42 @@ PaintSummary runPaint(const PaintRequest& req) {
   checkOutputs({req.output, req.strokes, req.report}, inputs);
 
   const ImageFileSpec spec = withFile(req.photo, {}, [&] { return readImageSpec(req.photo); });
-  ReadOptions ro;
-  ro.encoding = Encoding::SRGB;  // Hertzmann's thresholds are on the sRGB 0-255 scale
-  Image photo = withFile(req.photo, {}, [&] { return readImage(req.photo, ro); });
-  const int W = photo.width, H = photo.height;
+  const int W = spec.width, H = spec.height;
   const std::string ext = lowerExtension(req.output);
-  const bool alpha = photo.channels == 2 || photo.channels == 4;
+  const bool alpha = spec.channels == 2 || spec.channels == 4;
   if (alpha && (ext == ".jpg" || ext == ".jpeg"))
     throw InvalidInputError(req.output.string() +
                             ": JPEG cannot keep the photo's alpha; write .png, .tif or .exr");
+  ReadOptions ro;
+  ro.encoding = Encoding::SRGB;  // Hertzmann's thresholds are on the sRGB 0-255 scale
+  const auto decode = [&] {
+    return withFile(req.photo, {}, [&] { return readImage(req.photo, ro); });
+  };
 
+  // The photo and the design's field: the field needs only the photo's size,
+  // so with more than one thread the photo is decoded on a thread of its own
+  // meanwhile (the decode is serial; the field's loops keep their threads, and
+  // the system shares the cores among all of them). A bad photo is reported
+  // before a bad design, as when they are taken one after the other.
   StrokeGuide guide;
   guide.direction = req.direction;
-  if (!req.design.empty())
-    guide = designStrokeGuide(design, req.design, req.photo, W, H, req.direction, req.threads);
+  Image photo;
+  if (!req.design.empty() && resolveThreads(req.threads) > 1) {
+    std::future<Image> decoded = std::async(std::launch::async, decode);
+    try {
+      guide = designStrokeGuide(design, req.design, req.photo, W, H, req.direction, req.threads);
+    } catch (...) {
+      decoded.get();  // its error first
+      throw;
+    }
+    photo = decoded.get();
+  } else {
+    photo = decode();
+    if (!req.design.empty())
+      guide = designStrokeGuide(design, req.design, req.photo, W, H, req.direction, req.threads);
+  }
+  if (photo.width != W || photo.height != H)
+    throw IoError(req.photo.string() + ": the file changed while it was read");
 
   PaintOptions options;
   options.style = req.style;

@@ -165,6 +165,19 @@ TEST(PaintCli, BadInputGivesExit2AndNoOutput) {
     expectBadInput(runVfd(paintArgs(bad / f, design)), out);
   }
   expectBadInput(runVfd(paintArgs(dir / "missing.png", design)), out);
+  // A damaged photo and a design that does not fit it: the photo is reported
+  // at any thread count (with two, it is decoded beside the design's field).
+  const fs::path tall = writeCenterDesign(dir, "tall.json", 10, 300, 5, 5);
+  for (const char* threads : {"1", "2"}) {
+    SCOPED_TRACE(threads);
+    std::vector<std::string> a = paintArgs(bad / "corrupt_data.png", tall);
+    a.insert(a.end(), {"--threads", threads});
+    const CliResult both = runVfd(a);
+    expectBadInput(both, out);
+    EXPECT_NE(both.err.find("corrupt_data.png: cannot read the pixel data"), std::string::npos)
+        << both.err;
+    EXPECT_EQ(both.err.find("tall.json"), std::string::npos) << both.err;
+  }
 
   // A plane of another aspect ratio.
   expectBadInput(runVfd(paintArgs(photo, writeCenterDesign(dir, "wide.json", 300, 80, 60, 40))),
