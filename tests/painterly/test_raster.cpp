@@ -168,3 +168,64 @@ TEST(Raster, StampRowsOfNarrowAndWideStrokes) {
     EXPECT_EQ(claim[0], std::make_pair(x0 - R, x1 + R - 1));
   }
 }
+
+// The stamp tables from the bitmap of a stroke's box and from sorting its
+// stamps are the same, row for row and run for run (random paths with
+// repeats, gaps and revisits, boxes of one to four 64-column words).
+TEST(Raster, StampRowsFromTheBitmapEqualTheSortedOnes) {
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 400; ++trial) {
+    const int R = 1 + trial % 8, span = 1 + static_cast<int>(rng() % 250);
+    std::vector<Stamp> stamps;
+    int x = 1000 + static_cast<int>(rng() % 50), y = 40;
+    const int n = 1 + static_cast<int>(rng() % 300);
+    for (int k = 0; k < n; ++k) {
+      const int step = static_cast<int>(rng() % 16);
+      if (step < 8)
+        x += step % 3 - 1;  // a walk
+      else if (step < 10)
+        y += step % 2 ? 1 : -1;
+      else if (step < 11)
+        x = 1000 + static_cast<int>(rng() % span);  // a jump in its row
+      else if (step < 12)
+        y = 40 + static_cast<int>(rng() % 12);
+      stamps.push_back({x, y});
+    }
+    StampStrokeView views[2];
+    SlabArena<StampRow16> rows16[2];
+    SlabArena<StampRow> rows32[2];
+    SlabArena<std::int32_t> firsts[2];
+    SlabArena<StampRun> runs[2];
+    std::vector<SlabArena<StampRow16>::Writer> w16;
+    std::vector<SlabArena<StampRow>::Writer> w32;
+    std::vector<SlabArena<std::int32_t>::Writer> wf;
+    std::vector<SlabArena<StampRun>::Writer> wr;
+    for (int m = 0; m < 2; ++m) {
+      w16.emplace_back(rows16[m]), w32.emplace_back(rows32[m]);
+      wf.emplace_back(firsts[m]), wr.emplace_back(runs[m]);
+    }
+    for (int m = 0; m < 2; ++m) {
+      StampScratch scratch;
+      if (m == 1) scratch.max_bitmap_words = 0;  // sorted
+      std::vector<Stamp> copy = stamps;
+      views[m] = buildStampRows(copy, scratch, R, {&w16[m], &w32[m], &wf[m], &wr[m]});
+    }
+    const StampStrokeView &a = views[0], &b = views[1];
+    SCOPED_TRACE(trial);
+    ASSERT_EQ(a.rows.y_min, b.rows.y_min);
+    ASSERT_EQ(a.rows.y_max, b.rows.y_max);
+    ASSERT_EQ(a.rows.x_min, b.rows.x_min);
+    ASSERT_EQ(a.rows.x_max, b.rows.x_max);
+    EXPECT_EQ(a.rows.simple, b.rows.simple);
+    ASSERT_EQ(a.first == nullptr, b.first == nullptr);
+    for (int i = 0; i <= a.rows.y_max - a.rows.y_min; ++i) {
+      ASSERT_EQ(a.at(i).x0, b.at(i).x0) << i;
+      ASSERT_EQ(a.at(i).x1, b.at(i).x1) << i;
+      ASSERT_EQ(a.keptRuns(i), b.keptRuns(i)) << i;
+      for (int k = 0; k < a.keptRuns(i); ++k) {
+        EXPECT_EQ(a.runs[a.first[i] + k].x0, b.runs[b.first[i] + k].x0);
+        EXPECT_EQ(a.runs[a.first[i] + k].x1, b.runs[b.first[i] + k].x1);
+      }
+    }
+  }
+}

@@ -83,6 +83,95 @@ void appendStamps(const V* limit, int n, std::vector<Stamp>& out) {
   }
 }
 
+namespace {
+
+/// buildStampRows through a bitmap of the stroke's box (view.rows holds its
+/// bounds): one bit per stamp, each row's runs then read off as runs of set
+/// bits, in place of sorting the stamps. The same tables and flags as the
+/// sorted path, decision for decision.
+StampStrokeView bitmapStampRows(const std::vector<Stamp>& stamps, StampScratch& scratch, int radius,
+                                const StampWriters& out, StampStrokeView view) {
+  StampRows& r = view.rows;
+  const int rows = r.y_max - r.y_min + 1;
+  const int words = ((r.x_max - r.x_min) >> 6) + 1;
+  std::vector<std::uint64_t>& bits = scratch.bits;
+  bits.assign(static_cast<size_t>(rows) * words, 0);
+  for (const Stamp& s : stamps) {
+    const int dx = s.x - r.x_min;
+    bits[static_cast<size_t>(s.y - r.y_min) * words + (dx >> 6)] |= 1ull << (dx & 63);
+  }
+  const bool narrow = r.x_max - r.x_min <= StampRow16::kMaxOffset;
+  StampRow16* table16 = narrow ? out.rows16->take(static_cast<size_t>(rows)) : nullptr;
+  StampRow* table = narrow ? nullptr : out.rows->take(static_cast<size_t>(rows));
+  view.row16 = table16;
+  view.row = table;
+  std::vector<StampRun>& runs = scratch.runs;
+  std::vector<std::int32_t>& first = scratch.first;
+  runs.clear();
+  first.resize(static_cast<size_t>(rows) + 1);
+  r.simple = true;
+  int prevX0 = 0, prevX1 = 0;
+  bool havePrev = false;
+  const int end = words << 6;  // bits past the box's last column are clear
+  for (int i = 0; i < rows; ++i) {
+    first[i] = static_cast<std::int32_t>(runs.size());
+    const std::uint64_t* b = bits.data() + static_cast<size_t>(i) * words;
+    // The first bit >= p that is set (flip = 0) or clear (flip = ~0), else `end`.
+    const auto next = [&](int p, std::uint64_t flip) {
+      int w = p >> 6;
+      if (w >= words) return end;
+      std::uint64_t m = (b[w] ^ flip) & (~0ull << (p & 63));
+      while (!m) {
+        if (++w == words) return end;
+        m = b[w] ^ flip;
+      }
+      return (w << 6) + __builtin_ctzll(m);
+    };
+    const size_t rowRuns = runs.size();
+    int x0 = 0, x1 = 0, count = 0;
+    for (int p = next(0, 0); p < end; ++count) {
+      const int e = next(p, ~0ull) - 1;  // the run's last column
+      const int a = r.x_min + p, z = r.x_min + e;
+      if (count == 0) {
+        x0 = a;
+      } else {
+        if (a - x1 > 2 * radius) r.simple = false;
+        if (runs.size() == rowRuns) runs.push_back({x0, x1});  // the first run, deferred
+        runs.push_back({a, z});
+      }
+      x1 = z;
+      p = next(e + 1, 0);
+    }
+    if (count == 0) {
+      if (narrow)
+        table16[i] = StampRow16{};
+      else
+        table[i] = StampRow{};
+      continue;
+    }
+    if (narrow)
+      table16[i] = {static_cast<std::uint16_t>(x0 - r.x_min),
+                    static_cast<std::uint16_t>(x1 - r.x_min)};
+    else
+      table[i] = {x0, x1};
+    // Consecutive rows' squares must meet too.
+    if (havePrev && (x0 > prevX1 + 2 * radius || prevX0 > x1 + 2 * radius)) r.simple = false;
+    prevX0 = x0, prevX1 = x1, havePrev = true;
+  }
+  first[rows] = static_cast<std::int32_t>(runs.size());
+  if (!runs.empty()) {
+    StampRun* keptRuns = out.runs->take(runs.size());
+    std::copy(runs.begin(), runs.end(), keptRuns);
+    std::int32_t* keptFirst = out.first->take(first.size());
+    std::copy(first.begin(), first.end(), keptFirst);
+    view.runs = keptRuns;
+    view.first = keptFirst;
+  }
+  return view;
+}
+
+}  // namespace
+
 StampStrokeView buildStampRows(std::vector<Stamp>& stamps, StampScratch& scratch, int radius,
                                const StampWriters& out) {
   StampStrokeView view;
@@ -95,9 +184,12 @@ StampStrokeView buildStampRows(std::vector<Stamp>& stamps, StampScratch& scratch
     r.x_min = std::min(r.x_min, s.x), r.x_max = std::max(r.x_max, s.x);
   }
   const bool narrow = static_cast<long long>(r.x_max) - r.x_min <= StampRow16::kMaxOffset;
+  const int rows = r.y_max - r.y_min + 1;
+  const long long words = ((static_cast<long long>(r.x_max) - r.x_min) >> 6) + 1;
+  if (rows * words <= scratch.max_bitmap_words)
+    return bitmapStampRows(stamps, scratch, radius, out, view);
   // Counting sort by row (rows span a few radii), then by column within a row
   // (a path's stamps come nearly sorted there).
-  const int rows = r.y_max - r.y_min + 1;
   std::vector<std::int32_t>& start = scratch.counts;
   start.assign(static_cast<size_t>(rows) + 1, 0);
   for (const Stamp& s : stamps) ++start[s.y - r.y_min + 1];

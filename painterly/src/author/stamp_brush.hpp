@@ -121,6 +121,11 @@ struct StampScratch {
   std::vector<Stamp> stamps;
   std::vector<StampRun> runs;
   std::vector<std::int32_t> counts, first;
+  std::vector<std::uint64_t> bits;
+  /// The largest bitmap (rows x 64-column words of the stroke's box) that
+  /// buildStampRows sets its stamps' bits in; a stroke whose box needs more is
+  /// sorted instead (0: always sorted). The tables are the same either way.
+  int max_bitmap_words = 4096;
 };
 
 /// Where buildStampRows puts a stroke's tables.
@@ -131,9 +136,9 @@ struct StampWriters {
   SlabArena<StampRun>::Writer* runs = nullptr;
 };
 
-/// Sorts and merges `stamps` (reordered in place) into the stroke's row table
-/// and runs, taken from `out`. `radius` is the brush radius (for
-/// StampRows::simple).
+/// Merges `stamps` into the stroke's row table and runs, taken from `out`:
+/// each row's stamp columns as their maximal runs of consecutive columns.
+/// `radius` is the brush radius (for StampRows::simple).
 StampStrokeView buildStampRows(std::vector<Stamp>& stamps, StampScratch& scratch, int radius,
                                const StampWriters& out);
 
