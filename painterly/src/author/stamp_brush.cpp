@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace vfd::painterly::detail {
 
@@ -85,93 +86,118 @@ void appendStamps(const V* limit, int n, std::vector<Stamp>& out) {
 
 namespace {
 
-/// A stroke's row table and kept runs, from each row's runs of stamps (rows in
-/// order, a row's runs in increasing column order, each a maximal run of
-/// consecutive columns); shared by the bitmap and the sorted path of
-/// buildStampRows. view.rows holds the stroke's bounds.
-class StampRowTable {
- public:
-  StampRowTable(StampStrokeView& view, StampScratch& scratch, int radius, const StampWriters& out)
-      : view_(view),
-        r_(view.rows),
-        runs_(scratch.runs),
-        first_(scratch.first),
-        out_(out),
-        radius_(radius),
-        rows_(r_.y_max - r_.y_min + 1),
-        narrow_(static_cast<long long>(r_.x_max) - r_.x_min <= StampRow16::kMaxOffset) {
-    table16_ = narrow_ ? out.rows16->take(static_cast<size_t>(rows_)) : nullptr;
-    table_ = narrow_ ? nullptr : out.rows->take(static_cast<size_t>(rows_));
-    view.row16 = table16_;
-    view.row = table_;
-    runs_.clear();
-    first_.resize(static_cast<size_t>(rows_) + 1);
-    r_.simple = true;
-  }
-  void beginRow(int i) {
-    i_ = i;
-    count_ = 0;
-    row_runs_ = runs_.size();
-    first_[i] = static_cast<std::int32_t>(runs_.size());
-  }
-  /// The row's next run [a, z]; only a row of two or more keeps them (one run
-  /// is the hull).
-  void addRun(int a, int z) {
-    if (count_++ == 0) {
-      x0_ = a;
-    } else {
-      if (a - x1_ > 2 * radius_) r_.simple = false;
-      if (runs_.size() == row_runs_) runs_.push_back({x0_, x1_});  // the first run, deferred
-      runs_.push_back({a, z});
-    }
-    x1_ = z;
-  }
-  void endRow() {
-    if (count_ == 0) {
-      if (narrow_)
-        table16_[i_] = StampRow16{};
-      else
-        table_[i_] = StampRow{};
-      return;
-    }
-    if (narrow_)
-      table16_[i_] = {static_cast<std::uint16_t>(x0_ - r_.x_min),
-                      static_cast<std::uint16_t>(x1_ - r_.x_min)};
+/// Row i of a stroke's table: its hull [x0, x1], or a row without stamps
+/// (x0 > x1), as 16-bit offsets from x_min when table16 is given.
+void setStampRow(StampRow16* table16, StampRow* table, int x_min, int i, int x0, int x1) {
+  if (x0 > x1) {
+    if (table16)
+      table16[i] = StampRow16{};
     else
-      table_[i_] = {x0_, x1_};
-    // Consecutive rows' squares must meet too.
-    if (have_prev_ && (x0_ > prev_x1_ + 2 * radius_ || prev_x0_ > x1_ + 2 * radius_))
-      r_.simple = false;
-    prev_x0_ = x0_, prev_x1_ = x1_, have_prev_ = true;
+      table[i] = StampRow{};
+  } else if (table16) {
+    table16[i] = {static_cast<std::uint16_t>(x0 - x_min), static_cast<std::uint16_t>(x1 - x_min)};
+  } else {
+    table[i] = {x0, x1};
   }
-  /// Keeps the runs (if any row has several) and returns the view.
-  StampStrokeView finish() {
-    first_[rows_] = static_cast<std::int32_t>(runs_.size());
-    if (!runs_.empty()) {
-      StampRun* keptRuns = out_.runs->take(runs_.size());
-      std::copy(runs_.begin(), runs_.end(), keptRuns);
-      std::int32_t* keptFirst = out_.first->take(first_.size());
-      std::copy(first_.begin(), first_.end(), keptFirst);
-      view_.runs = keptRuns;
-      view_.first = keptFirst;
-    }
-    return view_;
-  }
+}
 
- private:
-  StampStrokeView& view_;
-  StampRows& r_;
-  std::vector<StampRun>& runs_;
-  std::vector<std::int32_t>& first_;
-  const StampWriters& out_;
-  int radius_, rows_;
-  bool narrow_;
-  StampRow16* table16_;
-  StampRow* table_;
-  int i_ = 0, count_ = 0, x0_ = 0, x1_ = 0, prev_x0_ = 0, prev_x1_ = 0;
-  size_t row_runs_ = 0;
-  bool have_prev_ = false;
-};
+/// Takes the row table of the stroke whose bounds view.rows holds from `out`
+/// (16-bit offsets where its columns allow), empties scratch.runs, sizes
+/// scratch.first and starts view.rows.simple as true. Returns the table (one
+/// of the two pointers is null), for setStampRow.
+std::pair<StampRow16*, StampRow*> startStampTable(StampStrokeView& view, StampScratch& scratch,
+                                                  const StampWriters& out) {
+  const StampRows& r = view.rows;
+  const size_t rows = static_cast<size_t>(r.y_max - r.y_min + 1);
+  const bool narrow = static_cast<long long>(r.x_max) - r.x_min <= StampRow16::kMaxOffset;
+  StampRow16* table16 = narrow ? out.rows16->take(rows) : nullptr;
+  StampRow* table = narrow ? nullptr : out.rows->take(rows);
+  view.row16 = table16;
+  view.row = table;
+  scratch.runs.clear();
+  scratch.first.resize(rows + 1);
+  view.rows.simple = true;
+  return {table16, table};
+}
+
+/// Closes the runs of a stroke's `rows` rows (scratch.runs, scratch.first)
+/// and, when some row has several, keeps them in `out` for the view.
+void keepStampRuns(StampStrokeView& view, StampScratch& scratch, int rows,
+                   const StampWriters& out) {
+  std::vector<StampRun>& runs = scratch.runs;
+  std::vector<std::int32_t>& first = scratch.first;
+  first[rows] = static_cast<std::int32_t>(runs.size());
+  if (runs.empty()) return;
+  StampRun* keptRuns = out.runs->take(runs.size());
+  std::copy(runs.begin(), runs.end(), keptRuns);
+  std::int32_t* keptFirst = out.first->take(first.size());
+  std::copy(first.begin(), first.end(), keptFirst);
+  view.runs = keptRuns;
+  view.first = keptFirst;
+}
+
+/// buildStampRows through a bitmap of the stroke's box (view.rows holds its
+/// bounds): one bit per stamp, each row's runs then read off as runs of set
+/// bits, in place of sorting the stamps. The same tables and flags as the
+/// sorted path, decision for decision.
+StampStrokeView bitmapStampRows(const std::vector<Stamp>& stamps, StampScratch& scratch, int radius,
+                                const StampWriters& out, StampStrokeView view) {
+  StampRows& r = view.rows;
+  const int rows = r.y_max - r.y_min + 1;
+  const int words = ((r.x_max - r.x_min) >> 6) + 1;
+  std::vector<std::uint64_t>& bits = scratch.bits;
+  bits.assign(static_cast<size_t>(rows) * words, 0);
+  for (const Stamp& s : stamps) {
+    const int dx = s.x - r.x_min;
+    bits[static_cast<size_t>(s.y - r.y_min) * words + (dx >> 6)] |= 1ull << (dx & 63);
+  }
+  const auto [table16, table] = startStampTable(view, scratch, out);
+  std::vector<StampRun>& runs = scratch.runs;
+  std::vector<std::int32_t>& first = scratch.first;
+  int prevX0 = 0, prevX1 = 0;
+  bool havePrev = false;
+  const int end = words << 6;  // bits past the box's last column are clear
+  for (int i = 0; i < rows; ++i) {
+    first[i] = static_cast<std::int32_t>(runs.size());
+    const std::uint64_t* b = bits.data() + static_cast<size_t>(i) * words;
+    // The first bit >= p that is set (flip = 0) or clear (flip = ~0), else `end`.
+    const auto next = [&](int p, std::uint64_t flip) {
+      int w = p >> 6;
+      if (w >= words) return end;
+      std::uint64_t m = (b[w] ^ flip) & (~0ull << (p & 63));
+      while (!m) {
+        if (++w == words) return end;
+        m = b[w] ^ flip;
+      }
+      return (w << 6) + __builtin_ctzll(m);
+    };
+    const size_t rowRuns = runs.size();
+    int x0 = 0, x1 = 0, count = 0;
+    for (int p = next(0, 0); p < end; ++count) {
+      const int e = next(p, ~0ull) - 1;  // the run's last column
+      const int a = r.x_min + p, z = r.x_min + e;
+      if (count == 0) {
+        x0 = a;
+      } else {
+        if (a - x1 > 2 * radius) r.simple = false;
+        if (runs.size() == rowRuns) runs.push_back({x0, x1});  // the first run, deferred
+        runs.push_back({a, z});
+      }
+      x1 = z;
+      p = next(e + 1, 0);
+    }
+    if (count == 0) {
+      setStampRow(table16, table, r.x_min, i, 1, 0);
+      continue;
+    }
+    setStampRow(table16, table, r.x_min, i, x0, x1);
+    // Consecutive rows' squares must meet too.
+    if (havePrev && (x0 > prevX1 + 2 * radius || prevX0 > x1 + 2 * radius)) r.simple = false;
+    prevX0 = x0, prevX1 = x1, havePrev = true;
+  }
+  keepStampRuns(view, scratch, rows, out);
+  return view;
+}
 
 }  // namespace
 
@@ -188,43 +214,10 @@ StampStrokeView buildStampRows(std::vector<Stamp>& stamps, StampScratch& scratch
   }
   const int rows = r.y_max - r.y_min + 1;
   const long long words = ((static_cast<long long>(r.x_max) - r.x_min) >> 6) + 1;
-  if (rows * words <= scratch.max_bitmap_words) {
-    // A bitmap of the stroke's box: one bit per stamp, each row's runs then
-    // read off as runs of set bits.
-    const int nw = static_cast<int>(words);
-    std::vector<std::uint64_t>& bits = scratch.bits;
-    bits.assign(static_cast<size_t>(rows) * nw, 0);
-    for (const Stamp& s : stamps) {
-      const int dx = s.x - r.x_min;
-      bits[static_cast<size_t>(s.y - r.y_min) * nw + (dx >> 6)] |= 1ull << (dx & 63);
-    }
-    StampRowTable table(view, scratch, radius, out);
-    const int end = nw << 6;  // bits past the box's last column are clear
-    for (int i = 0; i < rows; ++i) {
-      table.beginRow(i);
-      const std::uint64_t* b = bits.data() + static_cast<size_t>(i) * nw;
-      // The first bit >= p that is set (flip = 0) or clear (flip = ~0), else `end`.
-      const auto next = [&](int p, std::uint64_t flip) {
-        int w = p >> 6;
-        if (w >= nw) return end;
-        std::uint64_t m = (b[w] ^ flip) & (~0ull << (p & 63));
-        while (!m) {
-          if (++w == nw) return end;
-          m = b[w] ^ flip;
-        }
-        return (w << 6) + __builtin_ctzll(m);
-      };
-      for (int p = next(0, 0); p < end;) {
-        const int e = next(p, ~0ull) - 1;  // the run's last column
-        table.addRun(r.x_min + p, r.x_min + e);
-        p = next(e + 1, 0);
-      }
-      table.endRow();
-    }
-    return table.finish();
-  }
-  // Otherwise a counting sort by row (rows span a few radii), then by column
-  // within a row (a path's stamps come nearly sorted there).
+  if (rows * words <= scratch.max_bitmap_words)
+    return bitmapStampRows(stamps, scratch, radius, out, view);
+  // Counting sort by row (rows span a few radii), then by column within a row
+  // (a path's stamps come nearly sorted there).
   std::vector<std::int32_t>& start = scratch.counts;
   start.assign(static_cast<size_t>(rows) + 1, 0);
   for (const Stamp& s : stamps) ++start[s.y - r.y_min + 1];
@@ -232,11 +225,15 @@ StampStrokeView buildStampRows(std::vector<Stamp>& stamps, StampScratch& scratch
   std::vector<Stamp>& sorted = scratch.stamps;
   sorted.resize(stamps.size());
   {
-    std::vector<std::int32_t>& cursor = scratch.first;  // borrowed until the table
+    std::vector<std::int32_t>& cursor = scratch.first;  // borrowed until the runs
     cursor.assign(start.begin(), start.end());
     for (const Stamp& s : stamps) sorted[cursor[s.y - r.y_min]++] = s;
   }
-  StampRowTable table(view, scratch, radius, out);
+  const auto [table16, table] = startStampTable(view, scratch, out);
+  std::vector<StampRun>& runs = scratch.runs;
+  std::vector<std::int32_t>& first = scratch.first;
+  int prevX0 = 0, prevX1 = 0;
+  bool havePrev = false;
   for (int i = 0; i < rows; ++i) {
     const int begin = start[i], end = start[i + 1];
     Stamp* a = sorted.data() + begin;
@@ -247,17 +244,33 @@ StampStrokeView buildStampRows(std::vector<Stamp>& stamps, StampScratch& scratch
       for (; k > 0 && a[k - 1].x > v.x; --k) a[k] = a[k - 1];
       a[k] = v;
     }
-    table.beginRow(i);
+    first[i] = static_cast<std::int32_t>(runs.size());
+    if (n == 0) {
+      setStampRow(table16, table, r.x_min, i, 1, 0);
+      continue;
+    }
+    // The row's runs; only a row of two or more keeps them (one run is the hull).
+    const size_t rowRuns = runs.size();
+    int x0 = a[0].x, x1 = a[0].x;
     for (int j = 0; j < n;) {
       int e = a[j].x;
       int k = j + 1;
       while (k < n && a[k].x <= e + 1) e = std::max(e, a[k++].x);
-      table.addRun(a[j].x, e);
+      if (j > 0) {
+        if (a[j].x - x1 > 2 * radius) r.simple = false;
+        if (runs.size() == rowRuns) runs.push_back({x0, x1});  // the first run, deferred
+        runs.push_back({a[j].x, e});
+      }
+      x1 = e;
       j = k;
     }
-    table.endRow();
+    setStampRow(table16, table, r.x_min, i, x0, x1);
+    // Consecutive rows' squares must meet too.
+    if (havePrev && (x0 > prevX1 + 2 * radius || prevX0 > x1 + 2 * radius)) r.simple = false;
+    prevX0 = x0, prevX1 = x1, havePrev = true;
   }
-  return table.finish();
+  keepStampRuns(view, scratch, rows, out);
+  return view;
 }
 
 StampMask::StampMask(int radius, double opacity) : radius_(radius), opacity_(opacity) {
