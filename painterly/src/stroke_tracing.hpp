@@ -29,7 +29,7 @@ class AuthorGradient {
   Eigen::Vector2d at(int x, int y) const;
 
  private:
-  std::vector<std::int16_t> lum_;
+  LargeArray<std::int16_t> lum_;  // not zero-filled: fill() writes every row
   int width_ = 0, height_ = 0;
 };
 
