@@ -281,9 +281,12 @@ StampMask::StampMask(int radius, double opacity) : radius_(radius), opacity_(opa
   inner2_ = f * f;
   // Keys K have squared distance K + 1/2 to the mask centre.
   for (int k = 0; k + 0.5 <= inner2_; ++k) inner_key_ = k;
+  const long long keys = std::min<long long>(static_cast<long long>(radius) * radius, kTableKeys);
+  table_.resize(static_cast<size_t>(std::max(0LL, keys)));
+  for (int k = 0; k < static_cast<int>(table_.size()); ++k) table_[k] = compute(k);
 }
 
-double StampMask::value(int key) const {
+double StampMask::compute(int key) const {
   const double d = key + 0.5;
   if (d > static_cast<double>(radius_) * radius_) return 0.0;
   double v = 1.0;

@@ -79,15 +79,21 @@ class StampMask {
  public:
   StampMask(int radius, double opacity);
   int radius() const { return radius_; }
-  /// Mask value times alpha at key K.
-  double value(int key) const;
+  /// Mask value times alpha at key K (from a table of the keys below R^2, up
+  /// to kTableKeys of them: the compositors read it per pixel).
+  double value(int key) const {
+    return key >= 0 && key < static_cast<int>(table_.size()) ? table_[key] : compute(key);
+  }
   /// The largest key of mask value 1 (before alpha); -1 if there is none.
   int innerKey() const { return inner_key_; }
 
  private:
+  static constexpr int kTableKeys = 1 << 16;
+  double compute(int key) const;
   int radius_;
   double opacity_, falloff_, inner2_;
   int inner_key_ = -1;
+  std::vector<double> table_;  // compute(k) for k < min(R^2, kTableKeys)
 };
 
 /// One stroke's stamps as the compositor reads them.
