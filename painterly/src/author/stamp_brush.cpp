@@ -20,7 +20,9 @@ bool limitDone(const std::vector<V>& l) {
     const double dx = l[i].x() - l[i - 1].x(), dy = l[i].y() - l[i - 1].y();
     // atan2(dy, dy): pi/4, -3pi/4 or 0 (dy is never -0 here).
     const double theta = dy > 0 ? kPi / 4 : dy < 0 ? -3 * kPi / 4 : 0.0;
-    const double diff = std::fmod(std::fabs(theta - lastTheta), kPi);
+    // fmod(d, pi) is d itself below pi (exactly): the libm call only above.
+    const double d = std::fabs(theta - lastTheta);
+    const double diff = d < kPi ? d : std::fmod(d, kPi);
     if ((dx >= 2 || dy >= 2) && diff > 0.1) return false;
     lastTheta = theta;
   }
