@@ -6,6 +6,7 @@
 #include <future>
 #include <iostream>
 #include <sstream>
+#include <system_error>
 
 #include <nlohmann/json.hpp>
 
@@ -104,8 +105,15 @@ PaintSummary runPaint(const PaintRequest& req) {
   StrokeGuide guide;
   guide.direction = req.direction;
   Image photo;
+  std::future<Image> decoded;
   if (!req.design.empty() && resolveThreads(req.threads) > 1) {
-    std::future<Image> decoded = std::async(std::launch::async, decode);
+    try {
+      decoded = std::async(std::launch::async, decode);
+    } catch (const std::system_error&) {
+      // No thread to be had: one after the other.
+    }
+  }
+  if (decoded.valid()) {
     try {
       guide = designStrokeGuide(design, req.design, req.photo, W, H, req.direction, req.threads);
     } catch (...) {
