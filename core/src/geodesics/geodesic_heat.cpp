@@ -66,10 +66,25 @@ HeatGeodesics::HeatGeodesics(std::shared_ptr<const Mesh> mesh, const HeatGeodesi
     A.coeffRef(v, v) += mass_[v];
     B.coeffRef(v, v) += shift * mass_[v] / (h * h);
   }
-  heat_ = std::make_shared<const SparseCholesky<double>>(A, threads_);
+  // A and B have L's pattern: one ordering (METIS, the costliest step) for
+  // both, then both factorisations at once, each on one thread (so neither
+  // depends on the thread count); the factors are those of their own
+  // orderings (numerical/sparse_cholesky.hpp).
+  const std::vector<int> ordering = SparseCholesky<double>::fillReducingOrdering(L);
+  const std::vector<int>* given = ordering.empty() ? nullptr : &ordering;
+  std::shared_ptr<const SparseCholesky<double>> factors[2];
+  parallelChunks(
+      2, threads_,
+      [&](long long b, long long e, int) {
+        for (long long k = b; k < e; ++k)
+          factors[k] =
+              std::make_shared<const SparseCholesky<double>>(k == 0 ? A : B, threads_, given);
+      },
+      1);
+  heat_ = std::move(factors[0]);
+  poisson_ = std::move(factors[1]);
   if (!heat_->ok())
     throw SolverError("heat geodesics: factorising M + tL failed (degenerate mesh?)");
-  poisson_ = std::make_shared<const SparseCholesky<double>>(B, threads_);
   if (!poisson_->ok())
     throw SolverError("heat geodesics: factorising the cotangent Laplacian failed");
 
@@ -95,6 +110,10 @@ HeatGeodesics::HeatGeodesics(std::shared_ptr<const Mesh> mesh, const HeatGeodesi
   component_area_.assign(m.numComponents(), 0.0);
   for (int v = 0; v < m.numVertices(); ++v)
     if (vertex_component_[v] >= 0) component_area_[vertex_component_[v]] += mass_[v];
+}
+
+const std::vector<int>& HeatGeodesics::factorOrdering() const {
+  return heat_->ordering();
 }
 
 Eigen::VectorXd HeatGeodesics::diffuse(const Eigen::VectorXd& rhs) const {

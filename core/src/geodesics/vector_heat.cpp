@@ -64,7 +64,9 @@ VectorHeat::VectorHeat(std::shared_ptr<const Mesh> mesh, const VectorHeatOptions
   const double t = scalar_.time();
   Eigen::SparseMatrix<Complex> A = connectionLaplacian(m) * Complex(t, 0.0);
   for (int v = 0; v < m.numVertices(); ++v) A.coeffRef(v, v) += scalar_.mass()[v];
-  vector_ = std::make_shared<const SparseCholesky<Complex>>(A, options.threads);
+  // The connection Laplacian has the cotangent Laplacian's pattern.
+  vector_ = std::make_shared<const SparseCholesky<Complex>>(A, options.threads,
+                                                            &scalar_.factorOrdering());
   if (!vector_->ok())
     throw SolverError("vector heat: factorising M + t L_conn failed (degenerate mesh?)");
 }

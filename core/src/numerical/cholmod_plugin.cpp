@@ -21,20 +21,12 @@ struct CholmodType<std::complex<double>> {
   static constexpr int kXtype = CHOLMOD_COMPLEX;
 };
 
+// CHOLMOD's view of a (no copy).
 template <class Scalar>
-Factor<Scalar> factorise(const LowerTriangle<Scalar>& a) {
-  Factor<Scalar> out;
-  const int n = a.n;
-  cholmod_common c;
-  cholmod_start(&c);
-  c.nmethods = 1;
-  c.method[0].ordering = CHOLMOD_METIS;  // 5.0M entries in L on the bunny x4, 6.6M with AMD
-  c.supernodal = CHOLMOD_SIMPLICIAL;
-  c.final_ll = 1;
-  c.print = 0;
+cholmod_sparse view(const LowerTriangle<Scalar>& a) {
   cholmod_sparse A{};
-  A.nrow = A.ncol = static_cast<size_t>(n);
-  A.nzmax = static_cast<size_t>(a.colptr[n]);
+  A.nrow = A.ncol = static_cast<size_t>(a.n);
+  A.nzmax = static_cast<size_t>(a.colptr[a.n]);
   A.p = const_cast<int*>(a.colptr);
   A.i = const_cast<int*>(a.rows);
   A.x = const_cast<Scalar*>(a.values);
@@ -44,11 +36,53 @@ Factor<Scalar> factorise(const LowerTriangle<Scalar>& a) {
   A.dtype = CHOLMOD_DOUBLE;
   A.sorted = 1;
   A.packed = 1;
-  cholmod_factor* L = cholmod_analyze(&A, &c);
+  return A;
+}
+
+void startCommon(cholmod_common& c) {
+  cholmod_start(&c);
+  c.nmethods = 1;
+  c.method[0].ordering = CHOLMOD_METIS;  // 5.0M entries in L on the bunny x4, 6.6M with AMD
+  c.supernodal = CHOLMOD_SIMPLICIAL;
+  c.final_ll = 1;
+  c.print = 0;
+}
+
+std::vector<int> order(const LowerTriangle<double>& a) {
+  cholmod_common c;
+  startCommon(c);
+  cholmod_sparse A = view(a);
+  A.xtype = CHOLMOD_PATTERN;  // the pattern decides the ordering
+  std::vector<int> perm;
+  if (cholmod_factor* L = cholmod_analyze(&A, &c)) {
+    const int* p = static_cast<const int*>(L->Perm);
+    perm.assign(p, p + a.n);
+    cholmod_free_factor(&L, &c);
+  }
+  cholmod_finish(&c);
+  return perm;
+}
+
+template <class Scalar>
+Factor<Scalar> factorise(const LowerTriangle<Scalar>& a, const int* ordering) {
+  Factor<Scalar> out;
+  const int n = a.n;
+  cholmod_common c;
+  startCommon(c);
+  if (ordering) {
+    // METIS is most of a factorisation's time; a given ordering is final.
+    c.method[0].ordering = CHOLMOD_GIVEN;
+    c.postorder = 0;
+  }
+  cholmod_sparse A = view(a);
+  cholmod_factor* L = ordering ? cholmod_analyze_p(&A, const_cast<int*>(ordering), nullptr, 0, &c)
+                               : cholmod_analyze(&A, &c);
   if (L) {
     cholmod_factorize(&A, L, &c);
+    // LL^T, simplicial, columns in order but not packed: the copy below packs
+    // them, so CHOLMOD need not move 5M entries first.
     if (c.status == CHOLMOD_OK && L->minor == static_cast<size_t>(n) &&
-        cholmod_change_factor(L->xtype, 1, 0, 1, 1, L, &c)) {
+        cholmod_change_factor(L->xtype, 1, 0, 0, 1, L, &c)) {
       const int* p = static_cast<const int*>(L->p);
       const int* nz = static_cast<const int*>(L->nz);
       const int* i = static_cast<const int*>(L->i);
@@ -58,11 +92,11 @@ Factor<Scalar> factorise(const LowerTriangle<Scalar>& a) {
       out.colptr.resize(n + 1);
       out.colptr[0] = 0;
       for (int j = 0; j < n; ++j) out.colptr[j + 1] = out.colptr[j] + nz[j];
-      out.rows.resize(out.colptr[n]);
-      out.values.resize(out.colptr[n]);
+      out.rows.reserve(out.colptr[n]);  // appended, not zeroed and then overwritten
+      out.values.reserve(out.colptr[n]);
       for (int j = 0; j < n; ++j) {
-        std::copy(i + p[j], i + p[j] + nz[j], out.rows.begin() + out.colptr[j]);
-        std::copy(x + p[j], x + p[j] + nz[j], out.values.begin() + out.colptr[j]);
+        out.rows.insert(out.rows.end(), i + p[j], i + p[j] + nz[j]);
+        out.values.insert(out.values.end(), x + p[j], x + p[j] + nz[j]);
       }
       out.ok = true;
     }
@@ -72,7 +106,7 @@ Factor<Scalar> factorise(const LowerTriangle<Scalar>& a) {
   return out;
 }
 
-constexpr Api kApi{factorise<double>, factorise<std::complex<double>>};
+constexpr Api kApi{order, factorise<double>, factorise<std::complex<double>>};
 
 }  // namespace
 

@@ -32,10 +32,16 @@ struct LowerTriangle {
 };
 
 struct Api {
-  /// Simplicial LL^T with a METIS ordering; ok = false when the matrix is
-  /// not positive definite.
-  Factor<double> (*factorise_real)(const LowerTriangle<double>& a);
-  Factor<std::complex<double>> (*factorise_complex)(const LowerTriangle<std::complex<double>>& a);
+  /// The METIS ordering (postordered) that factorise_* would compute for a
+  /// matrix of a's pattern (a.values is not read); empty on failure.
+  std::vector<int> (*order)(const LowerTriangle<double>& a);
+  /// Simplicial LL^T; ok = false when the matrix is not positive definite.
+  /// ordering: null for a METIS ordering (postordered), else n entries used
+  /// as the permutation exactly as given (a Factor::perm of a matrix with
+  /// the same pattern gives the factor METIS would, without ordering again).
+  Factor<double> (*factorise_real)(const LowerTriangle<double>& a, const int* ordering);
+  Factor<std::complex<double>> (*factorise_complex)(const LowerTriangle<std::complex<double>>& a,
+                                                    const int* ordering);
 };
 
 /// The plugin's functions, loading it on first use. Thread-safe. Throws

@@ -33,7 +33,7 @@ template <class Scalar>
 using Factor = cholmod_plugin::Factor<Scalar>;
 
 template <class Scalar>
-Factor<Scalar> factorise(const Eigen::SparseMatrix<Scalar>& a) {
+Factor<Scalar> factorise(const Eigen::SparseMatrix<Scalar>& a, const std::vector<int>* ordering) {
   Factor<Scalar> out;
   const int n = static_cast<int>(a.rows());
 #ifdef VFD_HAVE_CHOLMOD
@@ -41,11 +41,14 @@ Factor<Scalar> factorise(const Eigen::SparseMatrix<Scalar>& a) {
   lower.makeCompressed();
   const cholmod_plugin::LowerTriangle<Scalar> triangle{n, lower.outerIndexPtr(),
                                                        lower.innerIndexPtr(), lower.valuePtr()};
+  const int* given =
+      ordering && static_cast<int>(ordering->size()) == n ? ordering->data() : nullptr;
   if constexpr (std::is_same_v<Scalar, double>)
-    out = cholmod_plugin::api().factorise_real(triangle);
+    out = cholmod_plugin::api().factorise_real(triangle, given);
   else
-    out = cholmod_plugin::api().factorise_complex(triangle);
+    out = cholmod_plugin::api().factorise_complex(triangle, given);
 #else
+  (void)ordering;
   Eigen::SimplicialLLT<Eigen::SparseMatrix<Scalar>, Eigen::Lower> llt(a);
   if (llt.info() != Eigen::Success) return out;
   // Eigen: L L^* = P A P^-1 with (P b)[P.indices()[i]] = b[i].
@@ -62,9 +65,26 @@ Factor<Scalar> factorise(const Eigen::SparseMatrix<Scalar>& a) {
 }  // namespace
 
 template <class Scalar>
-SparseCholesky<Scalar>::SparseCholesky(const Matrix& a, int threads) : threads_(threads) {
+std::vector<int> SparseCholesky<Scalar>::fillReducingOrdering(const Matrix& a) {
+#ifdef VFD_HAVE_CHOLMOD
+  if (a.rows() != a.cols()) return {};
+  Eigen::SparseMatrix<Scalar> lower = a.template triangularView<Eigen::Lower>();
+  lower.makeCompressed();
+  const int n = static_cast<int>(a.rows());
+  return cholmod_plugin::api().order(
+      {n, lower.outerIndexPtr(), lower.innerIndexPtr(), static_cast<const double*>(nullptr)});
+#else
+  (void)a;
+  return {};
+#endif
+}
+
+template <class Scalar>
+SparseCholesky<Scalar>::SparseCholesky(const Matrix& a, int threads,
+                                       const std::vector<int>* ordering)
+    : threads_(threads) {
   n_ = static_cast<int>(a.rows());
-  Factor<Scalar> f = factorise(a);
+  Factor<Scalar> f = factorise(a, ordering);
   if (!f.ok) return;
   for (int j = 0; j < n_; ++j)  // both sources store the diagonal first
     if (f.colptr[j] == f.colptr[j + 1] || f.rows[f.colptr[j]] != j) return;

@@ -23,10 +23,21 @@ class SparseCholesky {
 
   /// Factorises a (both triangles stored; the lower one is read). threads:
   /// workers for the solves (0 = all hardware threads; at most two are used).
-  explicit SparseCholesky(const Matrix& a, int threads = 0);
+  /// ordering: null to compute a fill-reducing one, or the ordering() of a
+  /// factor of a matrix with the same pattern, which gives the factor the
+  /// computed ordering would (the same bits) without computing it again
+  /// (with CHOLMOD; Eigen's fallback orders by AMD regardless).
+  explicit SparseCholesky(const Matrix& a, int threads = 0,
+                          const std::vector<int>* ordering = nullptr);
 
   /// False when the factorisation failed (not positive definite).
   bool ok() const { return ok_; }
+  /// The fill-reducing ordering a factorisation of a (its pattern: values
+  /// are not read) computes, for factorising several matrices of that
+  /// pattern at once with it. Empty without CHOLMOD or when a is not square.
+  static std::vector<int> fillReducingOrdering(const Matrix& a);
+  /// The permutation P (row k of P A P^T is row ordering()[k] of a).
+  const std::vector<int>& ordering() const { return perm_; }
   /// Entries of L.
   long long factorNonZeros() const { return static_cast<long long>(values_.size()); }
   /// Solves a x = b. Safe to call from several threads.

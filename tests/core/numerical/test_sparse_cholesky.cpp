@@ -99,5 +99,32 @@ TEST(SparseCholesky, SolveColumnsGivesTheBitsOfSolveComplex) {
   }
 }
 
+// The ordering of one matrix, given for another with the same pattern,
+// gives the factor that other's own ordering gives: the same solutions, bit
+// for bit, with one ordering computed instead of two (the heat method's two
+// systems, the vector heat method's complex one). Real and complex.
+template <class Scalar>
+void expectGivenOrderingGivesTheSameBits() {
+  const auto first = gridMatrix<Scalar>(120, 90, 5), second = gridMatrix<Scalar>(120, 90, 6);
+  const SparseCholesky<Scalar> a(first, 1), own(second, 1), given(second, 1, &a.ordering());
+  ASSERT_TRUE(a.ok() && own.ok() && given.ok());
+  EXPECT_EQ(own.ordering(), a.ordering());  // the pattern decides it
+  EXPECT_EQ(given.ordering(), a.ordering());
+  EXPECT_EQ(given.factorNonZeros(), own.factorNonZeros());
+  const int n = static_cast<int>(second.rows());
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> u(-1, 1);
+  typename SparseCholesky<Scalar>::Vector b(n);
+  for (int i = 0; i < n; ++i) b[i] = Scalar(u(rng));
+  const auto x_own = own.solve(b), x_given = given.solve(b);
+  for (int i = 0; i < n; ++i) ASSERT_EQ(x_own[i], x_given[i]) << "row " << i;
+  EXPECT_LT((second * x_given - b).norm(), 1e-9 * (1 + b.norm()));
+}
+
+TEST(SparseCholesky, GivenOrderingOfTheSamePatternGivesTheSameBits) {
+  expectGivenOrderingGivesTheSameBits<double>();
+  expectGivenOrderingGivesTheSameBits<std::complex<double>>();
+}
+
 }  // namespace
 }  // namespace vfd

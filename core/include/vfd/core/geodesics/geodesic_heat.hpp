@@ -61,6 +61,11 @@ class HeatGeodesics {
   /// Mass (lumped areas).
   const Eigen::VectorXd& mass() const { return mass_; }
 
+  /// The fill-reducing ordering of both factorisations (a permutation of the
+  /// vertices), for factorising another system with the cotangent
+  /// Laplacian's pattern without ordering it again (vector_heat.hpp).
+  const std::vector<int>& factorOrdering() const;
+
  private:
   std::shared_ptr<const Mesh> mesh_;
   int threads_ = 0;
