@@ -6,8 +6,10 @@
 #include <numbers>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "vfd/core/utilities/errors.hpp"
+#include "vfd/core/utilities/parallel.hpp"
 
 namespace vfd {
 
@@ -156,17 +158,23 @@ FastMarching::FastMarching(std::shared_ptr<const Mesh> mesh, const FastMarchingO
   struct CornerFrame {
     double la = 0, bx = 0, by = 0;
   };
+  // The per-corner and per-face passes below run in parallel chunks; every
+  // element gets the arithmetic of the sequential loop and per-chunk lists
+  // are joined in chunk order, so nothing depends on the thread count.
+  const int threads = options_.threads;
   std::vector<CornerFrame> frames(nh);
-  for (int h = 0; h < nh; ++h) {
-    const int f = Mesh::faceOf(h), c = Mesh::cornerOf(h);
-    const auto& t = m.face(f);
-    const Vec3 a = m.position(t[(c + 1) % 3]) - m.position(t[c]);
-    const Vec3 b = m.position(t[(c + 2) % 3]) - m.position(t[c]);
-    CornerFrame& k = frames[h];
-    k.la = a.norm();
-    k.bx = a.dot(b) / k.la;
-    k.by = std::sqrt(std::max(0.0, b.squaredNorm() - k.bx * k.bx));
-  }
+  parallelChunks(nh, threads, [&](long long hb, long long he, int) {
+    for (int h = static_cast<int>(hb); h < he; ++h) {
+      const int f = Mesh::faceOf(h), c = Mesh::cornerOf(h);
+      const auto& t = m.face(f);
+      const Vec3 a = m.position(t[(c + 1) % 3]) - m.position(t[c]);
+      const Vec3 b = m.position(t[(c + 2) % 3]) - m.position(t[c]);
+      CornerFrame& k = frames[h];
+      k.la = a.norm();
+      k.bx = a.dot(b) / k.la;
+      k.by = std::sqrt(std::max(0.0, b.squaredNorm() - k.bx * k.bx));
+    }
+  });
   // Obtuse corners: the virtual vertex D (original id, corner-frame position).
   struct RawSplit {
     int corner = -1, vertex = -1;
@@ -175,47 +183,53 @@ FastMarching::FastMarching(std::shared_ptr<const Mesh> mesh, const FastMarchingO
   std::vector<RawSplit> raw;
   if (options_.unfold_obtuse) {
     const double half_pi = 0.5 * std::numbers::pi;
-    for (int h = 0; h < nh; ++h) {
-      const int f = Mesh::faceOf(h), c = Mesh::cornerOf(h);
-      const double gamma = m.cornerAngle(f, c);
-      if (gamma <= half_pi) continue;
-      // Corner frame: C at the origin, A on +x, B at angle gamma.
-      Vec2 P(frames[h].la, 0.0), Q(frames[h].bx, frames[h].by);
-      int pv = m.face(f)[(c + 1) % 3], qv = m.face(f)[(c + 2) % 3];
-      const Vec2 lo(std::cos(gamma - half_pi), std::sin(gamma - half_pi));  // cone boundary near A
-      const Vec2 hi(0.0, 1.0);                                              // cone boundary near B
-      const Vec2 mid = (lo + hi).normalized();
-      int cur = 3 * f + (c + 1) % 3;  // half-edge A -> B, C on its left
-      for (int step = 0; step < options_.max_unfold_steps; ++step) {
-        const int tw = m.twin(cur);
-        if (tw < 0) break;
-        const int xv = m.head(Mesh::next(tw));
-        const Vec2 e = Q - P;
-        const double L = e.norm();
-        const double lp = (m.position(xv) - m.position(pv)).norm();
-        const double lq = (m.position(xv) - m.position(qv)).norm();
-        const double x = (lp * lp - lq * lq + L * L) / (2.0 * L);
-        const double y = std::sqrt(std::max(0.0, lp * lp - x * x));
-        const Vec2 eh = e / L;
-        const Vec2 X = P + x * eh + y * Vec2(eh.y(), -eh.x());  // right of P -> Q
-        if (X.dot(mid) <= 0.0) break;
-        const double cross_lo = lo.x() * X.y() - lo.y() * X.x();
-        const double cross_hi = X.x() * hi.y() - X.y() * hi.x();
-        if (cross_lo > 0.0 && cross_hi > 0.0) {
-          raw.push_back({h, xv, X});
-          break;
-        }
-        if (cross_lo <= 0.0) {  // X on A's side: the cone crosses edge X -> Q
-          cur = Mesh::prev(tw);
-          P = X;
-          pv = xv;
-        } else {  // X on B's side: the cone crosses edge P -> X
-          cur = Mesh::next(tw);
-          Q = X;
-          qv = xv;
+    std::vector<std::vector<RawSplit>> per_chunk(chunkWorkers(nh, threads));
+    parallelChunks(nh, threads, [&](long long hb, long long he, int chunk) {
+      std::vector<RawSplit>& found = per_chunk[chunk];
+      for (int h = static_cast<int>(hb); h < he; ++h) {
+        const int f = Mesh::faceOf(h), c = Mesh::cornerOf(h);
+        const double gamma = m.cornerAngle(f, c);
+        if (gamma <= half_pi) continue;
+        // Corner frame: C at the origin, A on +x, B at angle gamma.
+        Vec2 P(frames[h].la, 0.0), Q(frames[h].bx, frames[h].by);
+        int pv = m.face(f)[(c + 1) % 3], qv = m.face(f)[(c + 2) % 3];
+        const Vec2 lo(std::cos(gamma - half_pi),
+                      std::sin(gamma - half_pi));  // cone boundary near A
+        const Vec2 hi(0.0, 1.0);                   // cone boundary near B
+        const Vec2 mid = (lo + hi).normalized();
+        int cur = 3 * f + (c + 1) % 3;  // half-edge A -> B, C on its left
+        for (int step = 0; step < options_.max_unfold_steps; ++step) {
+          const int tw = m.twin(cur);
+          if (tw < 0) break;
+          const int xv = m.head(Mesh::next(tw));
+          const Vec2 e = Q - P;
+          const double L = e.norm();
+          const double lp = (m.position(xv) - m.position(pv)).norm();
+          const double lq = (m.position(xv) - m.position(qv)).norm();
+          const double x = (lp * lp - lq * lq + L * L) / (2.0 * L);
+          const double y = std::sqrt(std::max(0.0, lp * lp - x * x));
+          const Vec2 eh = e / L;
+          const Vec2 X = P + x * eh + y * Vec2(eh.y(), -eh.x());  // right of P -> Q
+          if (X.dot(mid) <= 0.0) break;
+          const double cross_lo = lo.x() * X.y() - lo.y() * X.x();
+          const double cross_hi = X.x() * hi.y() - X.y() * hi.x();
+          if (cross_lo > 0.0 && cross_hi > 0.0) {
+            found.push_back({h, xv, X});
+            break;
+          }
+          if (cross_lo <= 0.0) {  // X on A's side: the cone crosses edge X -> Q
+            cur = Mesh::prev(tw);
+            P = X;
+            pv = xv;
+          } else {  // X on B's side: the cone crosses edge P -> X
+            cur = Mesh::next(tw);
+            Q = X;
+            qv = xv;
+          }
         }
       }
-    }
+    });
+    for (const auto& part : per_chunk) raw.insert(raw.end(), part.begin(), part.end());
   }
   split_corners_ = static_cast<int>(raw.size());
 
@@ -263,36 +277,46 @@ FastMarching::FastMarching(std::shared_ptr<const Mesh> mesh, const FastMarchingO
   std::vector<int> corner_split(nh, -1);
   for (size_t i = 0; i < raw.size(); ++i) corner_split[raw[i].corner] = static_cast<int>(i);
   faces_.assign(face_original.size(), Face{});
-  std::vector<int> split_internal(raw.size(), -1);
-  splits_.clear();
-  splits_.reserve(raw.size());
-  for (size_t fi = 0; fi < face_original.size(); ++fi) {
-    const int f = face_original[fi];
-    const auto& t = m.face(f);
-    Face& face = faces_[fi];
-    for (int c = 0; c < 3; ++c) {
-      face.v[c] = to_internal_[t[c]];
-      face.len[c] = (m.position(t[(c + 1) % 3]) - m.position(t[c])).norm();
-    }
-    for (int c = 0; c < 3; ++c) {
-      const int h = 3 * f + c;
-      const CornerFrame& k = frames[h];
-      const Vec2 pa(k.la, 0.0), pb(k.bx, k.by);
-      face.tri[c] = makeTri<Tri>(pa, pb);
-      const int r = corner_split[h];
-      if (r < 0) continue;
-      Split sp;
-      sp.p = face.v[c];
-      sp.a = face.v[(c + 1) % 3];
-      sp.b = face.v[(c + 2) % 3];
-      sp.d = to_internal_[raw[r].vertex];
-      sp.ld = raw[r].at.norm();
-      sp.ad = makeTri<Tri>(pa, raw[r].at);
-      sp.db = makeTri<Tri>(raw[r].at, pb);
-      face.split[c] = static_cast<int>(splits_.size());
-      splits_.push_back(sp);
-    }
+  // Splits are numbered in face order, then corner order: each face's first
+  // is the number of split corners of the faces before it.
+  const int nfi = static_cast<int>(face_original.size());
+  std::vector<int> first_split(nfi + 1, 0);
+  for (int fi = 0; fi < nfi; ++fi) {
+    int count = 0;
+    for (int c = 0; c < 3; ++c) count += corner_split[3 * face_original[fi] + c] >= 0;
+    first_split[fi + 1] = first_split[fi] + count;
   }
+  splits_.assign(raw.size(), Split{});
+  parallelChunks(nfi, threads, [&](long long fb, long long fe, int) {
+    for (int fi = static_cast<int>(fb); fi < fe; ++fi) {
+      int next_split = first_split[fi];
+      const int f = face_original[fi];
+      const auto& t = m.face(f);
+      Face& face = faces_[fi];
+      for (int c = 0; c < 3; ++c) {
+        face.v[c] = to_internal_[t[c]];
+        face.len[c] = (m.position(t[(c + 1) % 3]) - m.position(t[c])).norm();
+      }
+      for (int c = 0; c < 3; ++c) {
+        const int h = 3 * f + c;
+        const CornerFrame& k = frames[h];
+        const Vec2 pa(k.la, 0.0), pb(k.bx, k.by);
+        face.tri[c] = makeTri<Tri>(pa, pb);
+        const int r = corner_split[h];
+        if (r < 0) continue;
+        Split sp;
+        sp.p = face.v[c];
+        sp.a = face.v[(c + 1) % 3];
+        sp.b = face.v[(c + 2) % 3];
+        sp.d = to_internal_[raw[r].vertex];
+        sp.ld = raw[r].at.norm();
+        sp.ad = makeTri<Tri>(pa, raw[r].at);
+        sp.db = makeTri<Tri>(raw[r].at, pb);
+        face.split[c] = next_split;
+        splits_[next_split++] = sp;
+      }
+    }
+  });
   fan_start_.assign(n + 1, 0);
   for (int i = 0; i < n; ++i)
     fan_start_[i + 1] = fan_start_[i] + static_cast<int>(m.outgoing(to_original_[i]).size());

@@ -37,6 +37,9 @@ struct FastMarchingOptions {
   /// Vertices farther than this (mesh units) are left at infinity and the
   /// sweep stops there. Infinity marches the whole component.
   double max_distance = std::numeric_limits<double>::infinity();
+  /// Worker threads for the constructor's per-corner and per-face set-up
+  /// (0 = all hardware threads); the result does not depend on it.
+  int threads = 0;
 };
 
 /// Fast marching solver for one mesh. The constructor precomputes the corner
