@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace vfd::painterly::detail {
 
@@ -19,7 +20,9 @@ bool limitDone(const std::vector<V>& l) {
     const double dx = l[i].x() - l[i - 1].x(), dy = l[i].y() - l[i - 1].y();
     // atan2(dy, dy): pi/4, -3pi/4 or 0 (dy is never -0 here).
     const double theta = dy > 0 ? kPi / 4 : dy < 0 ? -3 * kPi / 4 : 0.0;
-    const double diff = std::fmod(std::fabs(theta - lastTheta), kPi);
+    // fmod(d, pi) is d itself below pi (exactly): the libm call only above.
+    const double d = std::fabs(theta - lastTheta);
+    const double diff = d < kPi ? d : std::fmod(d, kPi);
     if ((dx >= 2 || dy >= 2) && diff > 0.1) return false;
     lastTheta = theta;
   }
@@ -83,6 +86,123 @@ void appendStamps(const V* limit, int n, std::vector<Stamp>& out) {
   }
 }
 
+namespace {
+
+/// Row i of a stroke's table: its hull [x0, x1], or a row without stamps
+/// (x0 > x1), as 16-bit offsets from x_min when table16 is given.
+void setStampRow(StampRow16* table16, StampRow* table, int x_min, int i, int x0, int x1) {
+  if (x0 > x1) {
+    if (table16)
+      table16[i] = StampRow16{};
+    else
+      table[i] = StampRow{};
+  } else if (table16) {
+    table16[i] = {static_cast<std::uint16_t>(x0 - x_min), static_cast<std::uint16_t>(x1 - x_min)};
+  } else {
+    table[i] = {x0, x1};
+  }
+}
+
+/// Takes the row table of the stroke whose bounds view.rows holds from `out`
+/// (16-bit offsets where its columns allow), empties scratch.runs, sizes
+/// scratch.first and starts view.rows.simple as true. Returns the table (one
+/// of the two pointers is null), for setStampRow.
+std::pair<StampRow16*, StampRow*> startStampTable(StampStrokeView& view, StampScratch& scratch,
+                                                  const StampWriters& out) {
+  const StampRows& r = view.rows;
+  const size_t rows = static_cast<size_t>(r.y_max - r.y_min + 1);
+  const bool narrow = static_cast<long long>(r.x_max) - r.x_min <= StampRow16::kMaxOffset;
+  StampRow16* table16 = narrow ? out.rows16->take(rows) : nullptr;
+  StampRow* table = narrow ? nullptr : out.rows->take(rows);
+  view.row16 = table16;
+  view.row = table;
+  scratch.runs.clear();
+  scratch.first.resize(rows + 1);
+  view.rows.simple = true;
+  return {table16, table};
+}
+
+/// Closes the runs of a stroke's `rows` rows (scratch.runs, scratch.first)
+/// and, when some row has several, keeps them in `out` for the view.
+void keepStampRuns(StampStrokeView& view, StampScratch& scratch, int rows,
+                   const StampWriters& out) {
+  std::vector<StampRun>& runs = scratch.runs;
+  std::vector<std::int32_t>& first = scratch.first;
+  first[rows] = static_cast<std::int32_t>(runs.size());
+  if (runs.empty()) return;
+  StampRun* keptRuns = out.runs->take(runs.size());
+  std::copy(runs.begin(), runs.end(), keptRuns);
+  std::int32_t* keptFirst = out.first->take(first.size());
+  std::copy(first.begin(), first.end(), keptFirst);
+  view.runs = keptRuns;
+  view.first = keptFirst;
+}
+
+/// buildStampRows through a bitmap of the stroke's box (view.rows holds its
+/// bounds): one bit per stamp, each row's runs then read off as runs of set
+/// bits, in place of sorting the stamps. The same tables and flags as the
+/// sorted path, decision for decision.
+StampStrokeView bitmapStampRows(const std::vector<Stamp>& stamps, StampScratch& scratch, int radius,
+                                const StampWriters& out, StampStrokeView view) {
+  StampRows& r = view.rows;
+  const int rows = r.y_max - r.y_min + 1;
+  const int words = ((r.x_max - r.x_min) >> 6) + 1;
+  std::vector<std::uint64_t>& bits = scratch.bits;
+  bits.assign(static_cast<size_t>(rows) * words, 0);
+  for (const Stamp& s : stamps) {
+    const int dx = s.x - r.x_min;
+    bits[static_cast<size_t>(s.y - r.y_min) * words + (dx >> 6)] |= 1ull << (dx & 63);
+  }
+  const auto [table16, table] = startStampTable(view, scratch, out);
+  std::vector<StampRun>& runs = scratch.runs;
+  std::vector<std::int32_t>& first = scratch.first;
+  int prevX0 = 0, prevX1 = 0;
+  bool havePrev = false;
+  const int end = words << 6;  // bits past the box's last column are clear
+  for (int i = 0; i < rows; ++i) {
+    first[i] = static_cast<std::int32_t>(runs.size());
+    const std::uint64_t* b = bits.data() + static_cast<size_t>(i) * words;
+    // The first bit >= p that is set (flip = 0) or clear (flip = ~0), else `end`.
+    const auto next = [&](int p, std::uint64_t flip) {
+      int w = p >> 6;
+      if (w >= words) return end;
+      std::uint64_t m = (b[w] ^ flip) & (~0ull << (p & 63));
+      while (!m) {
+        if (++w == words) return end;
+        m = b[w] ^ flip;
+      }
+      return (w << 6) + __builtin_ctzll(m);
+    };
+    const size_t rowRuns = runs.size();
+    int x0 = 0, x1 = 0, count = 0;
+    for (int p = next(0, 0); p < end; ++count) {
+      const int e = next(p, ~0ull) - 1;  // the run's last column
+      const int a = r.x_min + p, z = r.x_min + e;
+      if (count == 0) {
+        x0 = a;
+      } else {
+        if (a - x1 > 2 * radius) r.simple = false;
+        if (runs.size() == rowRuns) runs.push_back({x0, x1});  // the first run, deferred
+        runs.push_back({a, z});
+      }
+      x1 = z;
+      p = next(e + 1, 0);
+    }
+    if (count == 0) {
+      setStampRow(table16, table, r.x_min, i, 1, 0);
+      continue;
+    }
+    setStampRow(table16, table, r.x_min, i, x0, x1);
+    // Consecutive rows' squares must meet too.
+    if (havePrev && (x0 > prevX1 + 2 * radius || prevX0 > x1 + 2 * radius)) r.simple = false;
+    prevX0 = x0, prevX1 = x1, havePrev = true;
+  }
+  keepStampRuns(view, scratch, rows, out);
+  return view;
+}
+
+}  // namespace
+
 StampStrokeView buildStampRows(std::vector<Stamp>& stamps, StampScratch& scratch, int radius,
                                const StampWriters& out) {
   StampStrokeView view;
@@ -94,10 +214,12 @@ StampStrokeView buildStampRows(std::vector<Stamp>& stamps, StampScratch& scratch
     r.y_min = std::min(r.y_min, s.y), r.y_max = std::max(r.y_max, s.y);
     r.x_min = std::min(r.x_min, s.x), r.x_max = std::max(r.x_max, s.x);
   }
-  const bool narrow = static_cast<long long>(r.x_max) - r.x_min <= StampRow16::kMaxOffset;
+  const int rows = r.y_max - r.y_min + 1;
+  const long long words = ((static_cast<long long>(r.x_max) - r.x_min) >> 6) + 1;
+  if (rows * words <= scratch.max_bitmap_words)
+    return bitmapStampRows(stamps, scratch, radius, out, view);
   // Counting sort by row (rows span a few radii), then by column within a row
   // (a path's stamps come nearly sorted there).
-  const int rows = r.y_max - r.y_min + 1;
   std::vector<std::int32_t>& start = scratch.counts;
   start.assign(static_cast<size_t>(rows) + 1, 0);
   for (const Stamp& s : stamps) ++start[s.y - r.y_min + 1];
@@ -109,22 +231,9 @@ StampStrokeView buildStampRows(std::vector<Stamp>& stamps, StampScratch& scratch
     cursor.assign(start.begin(), start.end());
     for (const Stamp& s : stamps) sorted[cursor[s.y - r.y_min]++] = s;
   }
-  StampRow16* table16 = narrow ? out.rows16->take(static_cast<size_t>(rows)) : nullptr;
-  StampRow* table = narrow ? nullptr : out.rows->take(static_cast<size_t>(rows));
-  view.row16 = table16;
-  view.row = table;
-  const auto setRow = [&](int i, int x0, int x1) {
-    if (narrow)
-      table16[i] = {static_cast<std::uint16_t>(x0 - r.x_min),
-                    static_cast<std::uint16_t>(x1 - r.x_min)};
-    else
-      table[i] = {x0, x1};
-  };
+  const auto [table16, table] = startStampTable(view, scratch, out);
   std::vector<StampRun>& runs = scratch.runs;
   std::vector<std::int32_t>& first = scratch.first;
-  runs.clear();
-  first.resize(static_cast<size_t>(rows) + 1);
-  r.simple = true;
   int prevX0 = 0, prevX1 = 0;
   bool havePrev = false;
   for (int i = 0; i < rows; ++i) {
@@ -139,10 +248,7 @@ StampStrokeView buildStampRows(std::vector<Stamp>& stamps, StampScratch& scratch
     }
     first[i] = static_cast<std::int32_t>(runs.size());
     if (n == 0) {
-      if (narrow)
-        table16[i] = StampRow16{};
-      else
-        table[i] = StampRow{};
+      setStampRow(table16, table, r.x_min, i, 1, 0);
       continue;
     }
     // The row's runs; only a row of two or more keeps them (one run is the hull).
@@ -160,20 +266,12 @@ StampStrokeView buildStampRows(std::vector<Stamp>& stamps, StampScratch& scratch
       x1 = e;
       j = k;
     }
-    setRow(i, x0, x1);
+    setStampRow(table16, table, r.x_min, i, x0, x1);
     // Consecutive rows' squares must meet too.
     if (havePrev && (x0 > prevX1 + 2 * radius || prevX0 > x1 + 2 * radius)) r.simple = false;
     prevX0 = x0, prevX1 = x1, havePrev = true;
   }
-  first[rows] = static_cast<std::int32_t>(runs.size());
-  if (!runs.empty()) {
-    StampRun* keptRuns = out.runs->take(runs.size());
-    std::copy(runs.begin(), runs.end(), keptRuns);
-    std::int32_t* keptFirst = out.first->take(first.size());
-    std::copy(first.begin(), first.end(), keptFirst);
-    view.runs = keptRuns;
-    view.first = keptFirst;
-  }
+  keepStampRuns(view, scratch, rows, out);
   return view;
 }
 
@@ -185,9 +283,12 @@ StampMask::StampMask(int radius, double opacity) : radius_(radius), opacity_(opa
   inner2_ = f * f;
   // Keys K have squared distance K + 1/2 to the mask centre.
   for (int k = 0; k + 0.5 <= inner2_; ++k) inner_key_ = k;
+  const long long keys = std::min<long long>(static_cast<long long>(radius) * radius, kTableKeys);
+  table_.resize(static_cast<size_t>(std::max(0LL, keys)));
+  for (int k = 0; k < static_cast<int>(table_.size()); ++k) table_[k] = compute(k);
 }
 
-double StampMask::value(int key) const {
+double StampMask::compute(int key) const {
   const double d = key + 0.5;
   if (d > static_cast<double>(radius_) * radius_) return 0.0;
   double v = 1.0;

@@ -79,15 +79,21 @@ class StampMask {
  public:
   StampMask(int radius, double opacity);
   int radius() const { return radius_; }
-  /// Mask value times alpha at key K.
-  double value(int key) const;
+  /// Mask value times alpha at key K (from a table of the keys below R^2, up
+  /// to kTableKeys of them: the compositors read it per pixel).
+  double value(int key) const {
+    return key >= 0 && key < static_cast<int>(table_.size()) ? table_[key] : compute(key);
+  }
   /// The largest key of mask value 1 (before alpha); -1 if there is none.
   int innerKey() const { return inner_key_; }
 
  private:
+  static constexpr int kTableKeys = 1 << 16;
+  double compute(int key) const;
   int radius_;
   double opacity_, falloff_, inner2_;
   int inner_key_ = -1;
+  std::vector<double> table_;  // compute(k) for k < min(R^2, kTableKeys)
 };
 
 /// One stroke's stamps as the compositor reads them.
@@ -121,6 +127,11 @@ struct StampScratch {
   std::vector<Stamp> stamps;
   std::vector<StampRun> runs;
   std::vector<std::int32_t> counts, first;
+  std::vector<std::uint64_t> bits;
+  /// The largest bitmap (rows x 64-column words of the stroke's box) that
+  /// buildStampRows sets its stamps' bits in; a stroke whose box needs more is
+  /// sorted instead (0: always sorted). The tables are the same either way.
+  int max_bitmap_words = 4096;
 };
 
 /// Where buildStampRows puts a stroke's tables.
@@ -131,9 +142,9 @@ struct StampWriters {
   SlabArena<StampRun>::Writer* runs = nullptr;
 };
 
-/// Sorts and merges `stamps` (reordered in place) into the stroke's row table
-/// and runs, taken from `out`. `radius` is the brush radius (for
-/// StampRows::simple).
+/// Merges `stamps` into the stroke's row table and runs, taken from `out`:
+/// each row's stamp columns as their maximal runs of consecutive columns.
+/// `radius` is the brush radius (for StampRows::simple).
 StampStrokeView buildStampRows(std::vector<Stamp>& stamps, StampScratch& scratch, int radius,
                                const StampWriters& out);
 
