@@ -34,6 +34,7 @@ add_library(vfd_fuzz_readers STATIC
   ${vfd_core_src}/utilities/rotation.cpp
   ${vfd_core_src}/utilities/atomic_file.cpp
   ${vfd_core_src}/utilities/large_array.cpp
+  ${vfd_core_src}/utilities/repeated_sum.cpp
   ${vfd_core_src}/utilities/thread_limit.cpp
 )
 target_include_directories(vfd_fuzz_readers PUBLIC ${PROJECT_SOURCE_DIR}/core/include ${vfd_core_src})
