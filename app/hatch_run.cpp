@@ -81,8 +81,9 @@ HatchSummary runHatch(const HatchRequest& r) {
   options.seed = static_cast<std::uint32_t>(r.seed);
   options.threads = r.threads;
   if (flat && r.default_size) {
+    // The domain's size as built: a photo domain's is the photo's, known only now.
     const Eigen::Vector2i size =
-        planePictureSize(design.domain.size.x(), design.domain.size.y(), options.width);
+        planePictureSize(run.designed.size.x(), run.designed.size.y(), options.width);
     options.width = size.x();
     options.height = size.y();
   }

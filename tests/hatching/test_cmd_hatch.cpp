@@ -117,6 +117,16 @@ TEST(CmdHatch, APlaneIsHatchedFlatInItsAspect) {
     }
   EXPECT_EQ(differ_outside, 0);
   EXPECT_GT(differ_inside, 90 * 60 / 4);
+  // A photo domain takes the photo's aspect (its size is the photo's).
+  writeImage(dir / "photo.png", Image(80, 40, 3));
+  writeFile(dir / "photo.json", R"({"version": 1, "domain": {"kind": "image", "path": "photo.png",
+      "resolution": 16}, "elements": [{"type": "source", "at": [30, 20]}]})");
+  const CliResult photo = runVfd(
+      {"hatch", "--design", "photo.json", "-o", "c.png", "--steps", "4", "--quiet"}, dir.path());
+  ASSERT_EQ(photo.exit_code, 0) << photo.err;
+  const Image c = readImage(dir / "c.png");
+  EXPECT_EQ(c.width, 1024);
+  EXPECT_EQ(c.height, 512);
 }
 
 TEST(CmdHatch, BadInputExit2OneErrorLineNoOutput) {
