@@ -7,6 +7,7 @@ add_library(vfd_painterly
   src/author/author_blur.cpp
   src/author/java_color.cpp
   src/author/stamp_brush.cpp
+  src/author/stamp_key_lanes.cpp
   src/author/zbuffer_compositor.cpp
   src/blend_weight.cpp
   src/paint.cpp

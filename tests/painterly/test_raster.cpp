@@ -8,7 +8,8 @@
 #include <vector>
 
 #include "author/stamp_brush.hpp"  // internal (vfd_painterly_internal)
-#include "raster.hpp"              // internal
+#include "author/stamp_key_lanes.hpp"
+#include "raster.hpp"  // internal
 
 using namespace vfd::painterly::detail;
 using V = Eigen::Vector2f;
@@ -21,6 +22,21 @@ std::vector<Segment> spline(const std::vector<V>& points) {
   appendSpline(points.data(), static_cast<int>(points.size()), out);
   return out;
 }
+
+/// The arenas of a stroke's stamp tables, and buildStampRows into them.
+struct StampTables {
+  SlabArena<StampRow16> rows16;
+  SlabArena<StampRow> rows32;
+  SlabArena<std::int32_t> firsts;
+  SlabArena<StampRun> runs;
+  SlabArena<StampRow16>::Writer w16{rows16};
+  SlabArena<StampRow>::Writer w32{rows32};
+  SlabArena<std::int32_t>::Writer wf{firsts};
+  SlabArena<StampRun>::Writer wr{runs};
+  StampStrokeView build(std::vector<Stamp>& stamps, StampScratch& scratch, int radius) {
+    return buildStampRows(stamps, scratch, radius, {&w16, &w32, &wf, &wr});
+  }
+};
 
 struct Canvas {
   std::vector<float> rgb;
@@ -118,16 +134,9 @@ TEST(Raster, StampRowsOfNarrowAndWideStrokes) {
     stamps.push_back({7, 12});                                 // row 12: two runs, 7..8 and x1
     stamps.push_back({8, 12});
     stamps.push_back({x1, 12});
-    SlabArena<StampRow16> rows16;
-    SlabArena<StampRow> rows32;
-    SlabArena<std::int32_t> firsts;
-    SlabArena<StampRun> runs;
-    SlabArena<StampRow16>::Writer w16(rows16);
-    SlabArena<StampRow>::Writer w32(rows32);
-    SlabArena<std::int32_t>::Writer wf(firsts);
-    SlabArena<StampRun>::Writer wr(runs);
+    StampTables tables;
     StampScratch scratch;
-    const StampStrokeView v = buildStampRows(stamps, scratch, R, {&w16, &w32, &wf, &wr});
+    const StampStrokeView v = tables.build(stamps, scratch, R);
     SCOPED_TRACE(width);
     EXPECT_EQ(v.row16 != nullptr, width <= StampRow16::kMaxOffset);
     EXPECT_EQ(v.row != nullptr, width > StampRow16::kMaxOffset);
@@ -192,23 +201,12 @@ TEST(Raster, StampRowsFromTheBitmapEqualTheSortedOnes) {
       stamps.push_back({x, y});
     }
     StampStrokeView views[2];
-    SlabArena<StampRow16> rows16[2];
-    SlabArena<StampRow> rows32[2];
-    SlabArena<std::int32_t> firsts[2];
-    SlabArena<StampRun> runs[2];
-    std::vector<SlabArena<StampRow16>::Writer> w16;
-    std::vector<SlabArena<StampRow>::Writer> w32;
-    std::vector<SlabArena<std::int32_t>::Writer> wf;
-    std::vector<SlabArena<StampRun>::Writer> wr;
-    for (int m = 0; m < 2; ++m) {
-      w16.emplace_back(rows16[m]), w32.emplace_back(rows32[m]);
-      wf.emplace_back(firsts[m]), wr.emplace_back(runs[m]);
-    }
+    StampTables tables[2];
     for (int m = 0; m < 2; ++m) {
       StampScratch scratch;
       if (m == 1) scratch.max_bitmap_words = 0;  // sorted
       std::vector<Stamp> copy = stamps;
-      views[m] = buildStampRows(copy, scratch, R, {&w16[m], &w32[m], &wf[m], &wr[m]});
+      views[m] = tables[m].build(copy, scratch, R);
     }
     const StampStrokeView &a = views[0], &b = views[1];
     SCOPED_TRACE(trial);
@@ -228,4 +226,69 @@ TEST(Raster, StampRowsFromTheBitmapEqualTheSortedOnes) {
       }
     }
   }
+}
+
+// smallestKeys8, eight pixels of a row at once from a block's table of stamp
+// rows, gives smallestKey's key at every lane asked for (random paths,
+// several runs per row, blocks at any column; radii 1 to 9 in 16-bit lanes
+// and 130, past the lanes, in the scalar loop; blocks far from the stroke):
+// exactly, or both <= stopAt.
+TEST(Raster, EightKeysAtOnceAreTheKeysOfEachPixel) {
+  std::mt19937 rng(5);
+  std::vector<std::int32_t> start;
+  std::vector<StampRun> table;
+  int compared = 0, inside = 0, partial = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int R = trial % 10 == 9 ? 130 : 1 + trial % 9;
+    std::vector<Stamp> stamps;
+    int x = 1000 + static_cast<int>(rng() % 50), y = 40;
+    const int n = 1 + static_cast<int>(rng() % 200);
+    for (int k = 0; k < n; ++k) {
+      const int step = static_cast<int>(rng() % 16);
+      if (step < 9)
+        x += step % 3 - 1;
+      else if (step < 12)
+        y += step % 2 ? 1 : -1;
+      else if (step < 13)
+        x = 1000 + static_cast<int>(rng() % (6 * R + 40));  // a jump: rows of several runs
+      stamps.push_back({x, y});
+    }
+    StampTables tables;
+    StampScratch scratch;
+    const StampStrokeView v = tables.build(stamps, scratch, R);
+    // A block of 8 rows and 256 columns over part of the stroke, or (one
+    // trial in eight) far from it, where the table's columns saturate.
+    const int far = trial % 8 == 7 ? (trial % 16 == 7 ? 40000 : -40000) : 0;
+    const int bx0 = v.rows.x_min - R - static_cast<int>(rng() % 100) + far;
+    const int ya = v.rows.y_min - R + static_cast<int>(rng() % (2 * R + 4)), yb = ya + 8;
+    const KeyRows kr = keyRowsOf(v, ya - R + 1, (yb - ya) + 2 * R - 2, bx0, start, table);
+    const int limit = R * R;
+    const StampMask mask(R, 1.0);
+    SCOPED_TRACE(trial);
+    for (const int stopAt : {-1, mask.innerKey()}) {
+      for (int py = ya; py < yb; ++py) {
+        for (int g = 0; g < 256; g += 8) {
+          const unsigned lanes = trial % 3 == 0 ? 0xFFu : rng() & 0xFFu;
+          int keys[8];
+          smallestKeys8(kr, R, g, py, limit, stopAt, lanes, keys);
+          for (int l = 0; l < 8; ++l) {
+            if (!(lanes >> l & 1u)) continue;
+            const int want = smallestKey(v, R, bx0 + g + l, py, limit, stopAt);
+            ++compared;
+            if (want <= stopAt) {
+              ++inside;
+              ASSERT_LE(keys[l], stopAt) << g + l << ", " << py;
+            } else {
+              if (want <= limit) ++partial;
+              ASSERT_EQ(keys[l], want) << g + l << ", " << py;
+            }
+          }
+        }
+      }
+    }
+  }
+  // The keys compared cover all three kinds: inside, in the fall-off, outside.
+  EXPECT_GT(inside, 10000);
+  EXPECT_GT(partial, 10000);
+  EXPECT_GT(compared - inside - partial, 10000);
 }

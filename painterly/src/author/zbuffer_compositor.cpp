@@ -1,11 +1,13 @@
 #include "zbuffer_compositor.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 
 #include "../final_pixels.hpp"
 #include "../stroke_height.hpp"
+#include "stamp_key_lanes.hpp"
 
 namespace vfd::painterly::detail {
 
@@ -38,7 +40,7 @@ struct ZBufferCompositor::State {
   std::vector<std::uint64_t> claim_bits;      // one pixel row's claim
   std::vector<int> hull;                      // sliding hulls of stamp rows
   // The stroke's runs of stamp row keyBase + t, for the keys (see add()):
-  // key_runs[key_row_start[t], key_row_start[t + 1]).
+  // key_runs[key_row_start[t], key_row_start[t + 1]), as KeyRows holds them.
   std::vector<std::int32_t> key_row_start;
   std::vector<StampRun> key_runs;
   int words = 0, final_pixels = 0;
@@ -61,6 +63,7 @@ ZBufferCompositor::ZBufferCompositor(const CanvasView& canvas, const PixelBox& b
       x1_(box.col_end),
       cols_(box.col_end - box.col_begin),
       tiles_x_((cols_ + kTile - 1) / kTile) {
+  assert(cols_ <= kKeyColumns);
   State& z = z_;
   const int rows = y1_ - y0_;
   const size_t n = static_cast<size_t>(rows) * cols_;
@@ -98,71 +101,63 @@ void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
   const int r0 = std::max(sr.y_min, ya - R + 1), r1 = std::min(sr.y_max, yb - 1 + R);
   if (r0 > r1) return;
   const int words = z.words;
-  // A pixel's key is smallestKey's, its rows read from a table of the runs of
-  // the stamp rows that can hold a pixel of rows [ya, yb), [ya - R + 1,
-  // yb + R - 2] (a row of one run as its hull, a row without stamps or
-  // outside the stroke as none): per pixel and row no check of the stroke's
-  // rows, no 16-bit row decoding, no run index. Built on the first pixel that
-  // needs a key (most strokes show at no pixel of most blocks they reach).
+  // A pixel's key is smallestKey's, eight neighbouring pixels at a time
+  // (stamp_key_lanes.hpp), its rows read from a table (keyRowsOf) of the
+  // stamp rows that can hold a pixel of rows [ya, yb), [ya - R + 1,
+  // yb + R - 2]: per pixel and row no check of the stroke's rows, no 16-bit
+  // row decoding, no run index. Built on the first pixel that needs a key
+  // (most strokes show at no pixel of most blocks they reach).
   const int keyBase = ya - R + 1;
+  KeyRows keyRows;
   bool keyRowsBuilt = false;
-  const auto buildKeyRows = [&] {
-    const int count = (yb - ya) + 2 * R - 2;
-    z.key_row_start.resize(static_cast<size_t>(count) + 1);
-    z.key_runs.clear();
-    for (int t = 0; t < count; ++t) {
-      z.key_row_start[t] = static_cast<std::int32_t>(z.key_runs.size());
-      const int q = keyBase + t, i = q - sr.y_min;
-      if (q < sr.y_min || q > sr.y_max) continue;
-      const StampRow h = s.stamps.at(i);
-      if (h.x0 > h.x1) continue;
-      if (s.stamps.keptRuns(i) == 0)
-        z.key_runs.push_back({h.x0, h.x1});
-      else
-        z.key_runs.insert(z.key_runs.end(), s.stamps.runs + s.stamps.first[i],
-                          s.stamps.runs + s.stamps.first[i + 1]);
-    }
-    z.key_row_start[count] = static_cast<std::int32_t>(z.key_runs.size());
-  };
-  const auto keyAt = [&](int x, int y) {
-    if (!keyRowsBuilt) buildKeyRows(), keyRowsBuilt = true;
-    const std::int32_t* start = z.key_row_start.data();
-    const StampRun* runs = z.key_runs.data();
-    return smallestKeyOver(R, y, keyLimit, inner, [&](int row, int rowTerm, int& best) {
-      const int t = row - keyBase;
-      for (int i = start[t]; i < start[t + 1]; ++i)
-        lowerKey(x, runs[i].x0, runs[i].x1, R, rowTerm, best);
-    });
-  };
   // The pixels of word w of block row ry in `claim`: a stroke shows where its
   // cell comes before every stroke of smaller z seen there. Inlined into both
   // claim loops: called once per word it reloaded its captures every time
   // (about 2.5% of a painting's instructions).
   const auto visit = [&](int y, int ry, int w, std::uint64_t claim) __attribute__((always_inline)) {
     std::uint64_t* bits = z.final_bits.data() + static_cast<size_t>(ry) * words;
-    std::uint64_t m = claim & ~bits[w];
     const size_t off = static_cast<size_t>(ry) * cols_;
-    while (m) {
-      const int bx = (w << 6) + __builtin_ctzll(m);
-      m &= m - 1;
-      std::int32_t& b = z.bound[off + bx];
+    // The pixels where the stroke shows (its rank lowers the bound).
+    std::uint64_t shows = 0;
+    for (std::uint64_t m = claim & ~bits[w]; m; m &= m - 1) {
+      const int c = __builtin_ctzll(m);
+      std::int32_t& b = z.bound[off + (w << 6) + c];
       if (rank >= b) continue;
       b = rank;
-      const int x = x0_ + bx;
-      const int key = keyAt(x, y);
-      const bool full = key <= inner;
-      // A mask of 0 only matters on a bare pixel (which takes the colour).
-      if (!full && key >= keyLimit &&
-          (canvas_.flags[static_cast<size_t>(y) * canvas_.width + x] & kTouched))
-        continue;
-      std::int32_t& h = z.head[off + bx];
-      z.found.push_back({{s.color[0], s.color[1], s.color[2]}, full ? kFull : key, h, s.height});
-      h = static_cast<std::int32_t>(z.found.size() - 1);
-      if (full) {
-        bits[w] |= 1ull << (bx & 63);
-        ++z.tile_final[static_cast<unsigned>(ry) / kTile * tiles_x_ +
-                       static_cast<unsigned>(bx) / kTile];
-        ++z.final_pixels;
+      shows |= 1ull << c;
+    }
+    if (!shows) return;
+    if (!keyRowsBuilt) {
+      keyRows =
+          keyRowsOf(s.stamps, keyBase, (yb - ya) + 2 * R - 2, x0_, z.key_row_start, z.key_runs);
+      keyRowsBuilt = true;
+    }
+    const KeyRows rows = keyRows;  // a copy: its fields stay in registers
+    // Eight pixels from the first that shows, then on from the next.
+    while (shows) {
+      const int g = __builtin_ctzll(shows);
+      const unsigned lanes = static_cast<unsigned>(shows >> g) & 0xFFu;
+      shows &= g <= 56 ? ~(0xFFull << g) : 0;
+      int keys[8];
+      smallestKeys8(rows, R, (w << 6) + g, y, keyLimit, inner, lanes, keys);
+      for (unsigned l = lanes; l; l &= l - 1) {
+        const int lane = __builtin_ctz(l), bx = (w << 6) + g + lane;
+        const int x = x0_ + bx;
+        const int key = keys[lane];
+        const bool full = key <= inner;
+        // A mask of 0 only matters on a bare pixel (which takes the colour).
+        if (!full && key >= keyLimit &&
+            (canvas_.flags[static_cast<size_t>(y) * canvas_.width + x] & kTouched))
+          continue;
+        std::int32_t& h = z.head[off + bx];
+        z.found.push_back({{s.color[0], s.color[1], s.color[2]}, full ? kFull : key, h, s.height});
+        h = static_cast<std::int32_t>(z.found.size() - 1);
+        if (full) {
+          bits[w] |= 1ull << (bx & 63);
+          ++z.tile_final[static_cast<unsigned>(ry) / kTile * tiles_x_ +
+                         static_cast<unsigned>(bx) / kTile];
+          ++z.final_pixels;
+        }
       }
     }
   };

@@ -28,7 +28,8 @@ namespace vfd::painterly::detail {
 /// those that may touch the block, in increasing z (ties: larger index first).
 /// Flags: kTouched once a pixel is painted (a bare pixel takes the colour of
 /// the first stroke over it, whatever the mask), kCovered where a mask of 1 or
-/// a bare pixel was painted.
+/// a bare pixel was painted. A block is at most kKeyColumns
+/// (stamp_key_lanes.hpp) wide.
 class ZBufferCompositor {
  public:
   ZBufferCompositor(const CanvasView& canvas, const PixelBox& box, const StampMask& mask);
