@@ -1,8 +1,35 @@
 #include "author_blur.hpp"
+#include "../cpu_clones.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace vfd::painterly::detail {
+
+namespace blur_detail {
+
+VFD_CPU_CLONES void mulRow(double* a, const float* s, double w, int n) {
+  for (int j = 0; j < n; ++j) a[j] = s[j] * w;
+}
+VFD_CPU_CLONES void addRow(double* a, const float* s, double w, int n) {
+  for (int j = 0; j < n; ++j) a[j] += s[j] * w;
+}
+VFD_CPU_CLONES void mulRow(double* a, const std::uint8_t* s, double w, int n) {
+  for (int j = 0; j < n; ++j) a[j] = s[j] * w;
+}
+VFD_CPU_CLONES void addRow(double* a, const std::uint8_t* s, double w, int n) {
+  for (int j = 0; j < n; ++j) a[j] += s[j] * w;
+}
+// Sums are >= 0, so truncation is the floor.
+VFD_CPU_CLONES void finishRow(const double* acc, std::uint8_t* out, int n) {
+  for (int i = 0; i < n; ++i)
+    out[i] = static_cast<std::uint8_t>(std::min(static_cast<int>(acc[i]), 255));
+}
+VFD_CPU_CLONES void finishRow(const double* acc, float* out, int n) {
+  for (int i = 0; i < n; ++i) out[i] = static_cast<float>(std::min(static_cast<int>(acc[i]), 255));
+}
+
+}  // namespace blur_detail
 
 AuthorKernel authorKernel(double sigma) {
   AuthorKernel k;

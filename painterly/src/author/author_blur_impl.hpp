@@ -11,13 +11,16 @@ namespace vfd::painterly::detail {
 
 namespace blur_detail {
 
-/// The sums as 8-bit values (floor, at most 255) into out. The sums of a
-/// sample run over the taps in order, as there, so they match his to the bit.
-template <class T>
-inline void finishRow(const double* acc, T* out, int n) {
-  // Sums are >= 0, so truncation is the floor.
-  for (int i = 0; i < n; ++i) out[i] = static_cast<T>(std::min(static_cast<int>(acc[i]), 255));
-}
+// The row loops (author_blur.cpp): a[j] = s[j] * w, a[j] += s[j] * w, and the
+// sums as 8-bit values (floor, at most 255) for j in [0, n). Built for AVX2
+// too, chosen at load time: the same operations in the same order per sample
+// (no fused multiply-add), so the same bits, on twice the lanes of SSE2.
+void mulRow(double* a, const float* s, double w, int n);
+void addRow(double* a, const float* s, double w, int n);
+void mulRow(double* a, const std::uint8_t* s, double w, int n);
+void addRow(double* a, const std::uint8_t* s, double w, int n);
+void finishRow(const double* acc, std::uint8_t* out, int n);
+void finishRow(const double* acc, float* out, int n);
 
 }  // namespace blur_detail
 
@@ -63,16 +66,9 @@ void authorBlur(const float* in, T* out, std::uint8_t* tmp, int width, int heigh
     // Interior columns [c, width - (taps - 1 - c)): every tap inside.
     const int xa = std::min(width, c), xb = std::max(xa, width - (taps - 1 - c));
     const int ja = 3 * xa, jb = 3 * xb;
-    {
-      const double w = k.taps[0];
-      const float* s0 = src - 3 * c;
-      for (int j = ja; j < jb; ++j) a[j] = s0[j] * w;
-    }
-    for (int i = 1; i < taps; ++i) {
-      const double w = k.taps[i];
-      const float* si = src + 3 * (i - c);
-      for (int j = ja; j < jb; ++j) a[j] += si[j] * w;
-    }
+    blur_detail::mulRow(a + ja, src - 3 * c + ja, k.taps[0], jb - ja);
+    for (int i = 1; i < taps; ++i)
+      blur_detail::addRow(a + ja, src + 3 * (i - c) + ja, k.taps[i], jb - ja);
     blur_detail::finishRow(a, tmp + static_cast<size_t>(y) * row, row);
   });
   // Along columns: tap i reads row y + i - c, skipped outside the image.
@@ -87,10 +83,10 @@ void authorBlur(const float* in, T* out, std::uint8_t* tmp, int width, int heigh
       const double w = k.taps[i];
       const std::uint8_t* si = tmp + static_cast<size_t>(yi) * row;
       if (!started) {
-        for (int j = 0; j < row; ++j) a[j] = si[j] * w;
+        blur_detail::mulRow(a, si, w, row);
         started = true;
       } else {
-        for (int j = 0; j < row; ++j) a[j] += si[j] * w;
+        blur_detail::addRow(a, si, w, row);
       }
     }
     blur_detail::finishRow(a, out + static_cast<size_t>(y) * row, row);
