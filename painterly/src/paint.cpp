@@ -14,6 +14,7 @@
 #include "author/java_random.hpp"
 #include "author/stamp_brush.hpp"
 #include "author/zbuffer_compositor.hpp"
+#include "cpu_clones.hpp"
 #include "paper_filters.hpp"
 #include "random.hpp"
 #include "raster.hpp"
@@ -108,6 +109,36 @@ std::array<float, 3> jitterColor(const std::array<float, 3>& c, const ColorJitte
 inline float dist3(const float* a, const float* b) {
   const float d0 = a[0] - b[0], d1 = a[1] - b[1], d2 = a[2] - b[2];
   return std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+}
+
+/// A row of the layer's figures on the 8-bit canvas: dist[x] = dist3 of
+/// photo pixel x and canvas pixel x (`bare` where no stroke touched it), and
+/// the count of pixels not covered. The same float operations per pixel as
+/// dist3 (the caller sums dist in order).
+VFD_CPU_CLONES long long byteRowFigures(const float* photo, const std::uint8_t* canvas,
+                                        const std::uint8_t* flags, const float* bare, int n,
+                                        float* dist) {
+  long long uncovered = 0;
+  for (int x = 0; x < n; ++x) {
+    const bool touched = flags[x] & detail::kTouched;
+    const float c0 = touched ? canvas[3 * x] : bare[0], c1 = touched ? canvas[3 * x + 1] : bare[1],
+                c2 = touched ? canvas[3 * x + 2] : bare[2];
+    const float d0 = photo[3 * x] - c0, d1 = photo[3 * x + 1] - c1, d2 = photo[3 * x + 2] - c2;
+    dist[x] = std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+    uncovered += !(flags[x] & detail::kCovered);
+  }
+  return uncovered;
+}
+
+/// A row of the 8-bit canvas as the painting's RGB (0..1; `bare` where no
+/// stroke touched it).
+VFD_CPU_CLONES void byteRowOut(const std::uint8_t* canvas, const std::uint8_t* flags,
+                               const float* bare, int n, float* out) {
+  for (int x = 0; x < n; ++x) {
+    const bool touched = flags[x] & detail::kTouched;
+    for (int k = 0; k < 3; ++k)
+      out[3 * x + k] = std::clamp((touched ? canvas[3 * x + k] : bare[k]) / 255.0f, 0.0f, 1.0f);
+  }
 }
 
 /// The Sobel gradient of a reference's luminance (the paper's rule, through
@@ -960,9 +991,17 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
       const int y0 = b * kBandRows, y1 = std::min(H, y0 + kBandRows);
       double e = 0;
       long long u = 0;
+      thread_local std::vector<float> dist;
       for (int y = y0; y < y1; ++y) {
         const float* s = srcData + 3 * static_cast<size_t>(y) * W;
         const size_t row = static_cast<size_t>(y) * W;
+        if (byteCanvas) {
+          dist.resize(W);
+          u += byteRowFigures(s, canvasBytes.data() + 3 * row, flags.data() + row, bare, W,
+                              dist.data());
+          for (int x = 0; x < W; ++x) e += dist[x];
+          continue;
+        }
         for (int x = 0; x < W; ++x) {
           float c[3];
           canvasAt(row + x, c);
@@ -1011,6 +1050,9 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
   // The canvas into the output (the photo it held is no longer needed).
   pool.run(H, [&](int y) {
     const size_t row = static_cast<size_t>(y) * W;
+    if (byteCanvas && outC == 3)
+      return byteRowOut(canvasBytes.data() + 3 * row, flags.data() + row, bare, W,
+                        srcData + 3 * row);
     for (int x = 0; x < W; ++x) {
       const size_t i = row + x;
       float* d = srcData + i * outC;

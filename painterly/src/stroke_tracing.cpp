@@ -1,4 +1,5 @@
 #include "stroke_tracing.hpp"
+#include "cpu_clones.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -40,7 +41,22 @@ void AuthorGradient::resize(int width, int height) {
   lum_.resize(static_cast<size_t>(width) * height);
 }
 
+namespace {
+
+/// AuthorGradient::fill on an 8-bit reference (the same integers).
+VFD_CPU_CLONES void byteLuminance(const std::uint8_t* rgb, std::int16_t* lum, size_t begin,
+                                  size_t end) {
+  for (size_t i = begin; i < end; ++i)
+    lum[i] = static_cast<std::int16_t>(
+        (30 * rgb[3 * i] + 59 * rgb[3 * i + 1] + 11 * rgb[3 * i + 2]) / 100);
+}
+
+}  // namespace
+
 void AuthorGradient::fill(const RgbPixels& ref, int y0, int y1) {
+  if (ref.bytes)
+    return byteLuminance(ref.bytes, lum_.data(), static_cast<size_t>(y0) * width_,
+                         static_cast<size_t>(y1) * width_);
   for (size_t i = static_cast<size_t>(y0) * width_; i < static_cast<size_t>(y1) * width_; ++i) {
     float c[3];
     ref.load(i, c);
@@ -173,7 +189,25 @@ double authorError(const TraceInput& in, size_t i) {
   return dist3d(r, c);
 }
 
+namespace {
+
+/// authorErrors on 8-bit reference and canvas: there the differences are
+/// integers already (the float path's conversions are exact).
+VFD_CPU_CLONES void byteErrors(const std::uint8_t* ref, const std::uint8_t* canvas,
+                               const std::uint8_t* flags, size_t begin, size_t end,
+                               std::int32_t* error) {
+  for (size_t i = begin; i < end; ++i) {
+    const int d0 = ref[3 * i] - canvas[3 * i], d1 = ref[3 * i + 1] - canvas[3 * i + 1],
+              d2 = ref[3 * i + 2] - canvas[3 * i + 2];
+    error[i] = flags[i] & kTouched ? d0 * d0 + d1 * d1 + d2 * d2 : -1;
+  }
+}
+
+}  // namespace
+
 void authorErrors(const TraceInput& in, size_t begin, size_t end, std::int32_t* error) {
+  if (in.ref.bytes && in.canvas.bytes)
+    return byteErrors(in.ref.bytes, in.canvas.bytes, in.flags, begin, end, error);
   for (size_t i = begin; i < end; ++i) {
     if (!(in.flags[i] & kTouched)) {
       error[i] = -1;
