@@ -32,8 +32,10 @@ target_include_directories(vfd_painterly_cv SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS
 # Whatever uses vfd_painterly gets the plugin built too.
 add_dependencies(vfd_painterly vfd_painterly_cv)
 # The author reference reproduces his double-precision arithmetic bit for bit:
-# no fused multiply-adds.
-target_compile_options(vfd_painterly PRIVATE -ffp-contract=off)
+# no fused multiply-adds. Math functions need not set errno (nothing here
+# reads it): a square root is then one instruction, and loops with one
+# vectorise (the values are the same).
+target_compile_options(vfd_painterly PRIVATE -ffp-contract=off -fno-math-errno)
 
 # Internal headers for the tests that test them (raster.hpp), included by name:
 # painterly/src is painterly's one internal include folder.
