@@ -1,6 +1,7 @@
 #include "vfd/painterly/paint.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -111,6 +112,13 @@ inline float dist3(const float* a, const float* b) {
   return std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
 }
 
+/// a where mask m is all ones, b where it is zero (bitwise: a loop of these
+/// has no branches, so it vectorises; GCC keeps `touched ? a : b` a branch).
+inline float pick(std::uint32_t m, float a, float b) {
+  return std::bit_cast<float>((std::bit_cast<std::uint32_t>(a) & m) |
+                              (std::bit_cast<std::uint32_t>(b) & ~m));
+}
+
 /// A row of the layer's figures on the 8-bit canvas: dist[x] = dist3 of
 /// photo pixel x and canvas pixel x (`bare` where no stroke touched it), and
 /// the count of pixels not covered. The same float operations per pixel as
@@ -118,14 +126,16 @@ inline float dist3(const float* a, const float* b) {
 VFD_CPU_CLONES long long byteRowFigures(const float* photo, const std::uint8_t* canvas,
                                         const std::uint8_t* flags, const float* bare, int n,
                                         float* dist) {
+  const float b0 = bare[0], b1 = bare[1], b2 = bare[2];
   long long uncovered = 0;
   for (int x = 0; x < n; ++x) {
-    const bool touched = flags[x] & detail::kTouched;
-    const float c0 = touched ? canvas[3 * x] : bare[0], c1 = touched ? canvas[3 * x + 1] : bare[1],
-                c2 = touched ? canvas[3 * x + 2] : bare[2];
-    const float d0 = photo[3 * x] - c0, d1 = photo[3 * x + 1] - c1, d2 = photo[3 * x + 2] - c2;
+    const std::uint32_t touched =
+        0u - static_cast<std::uint32_t>((flags[x] & detail::kTouched) != 0);
+    const float d0 = photo[3 * x] - pick(touched, canvas[3 * x], b0),
+                d1 = photo[3 * x + 1] - pick(touched, canvas[3 * x + 1], b1),
+                d2 = photo[3 * x + 2] - pick(touched, canvas[3 * x + 2], b2);
     dist[x] = std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
-    uncovered += !(flags[x] & detail::kCovered);
+    uncovered += (flags[x] & detail::kCovered) == 0;
   }
   return uncovered;
 }
@@ -135,9 +145,10 @@ VFD_CPU_CLONES long long byteRowFigures(const float* photo, const std::uint8_t* 
 VFD_CPU_CLONES void byteRowOut(const std::uint8_t* canvas, const std::uint8_t* flags,
                                const float* bare, int n, float* out) {
   for (int x = 0; x < n; ++x) {
-    const bool touched = flags[x] & detail::kTouched;
+    const std::uint32_t touched =
+        0u - static_cast<std::uint32_t>((flags[x] & detail::kTouched) != 0);
     for (int k = 0; k < 3; ++k)
-      out[3 * x + k] = std::clamp((touched ? canvas[3 * x + k] : bare[k]) / 255.0f, 0.0f, 1.0f);
+      out[3 * x + k] = std::clamp(pick(touched, canvas[3 * x + k], bare[k]) / 255.0f, 0.0f, 1.0f);
   }
 }
 
