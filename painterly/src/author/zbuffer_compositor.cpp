@@ -276,13 +276,16 @@ void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
 }
 
 void ZBufferCompositor::finish() {
+  // Without a height field (the common case) no relief per pixel at all.
   if (canvas_.rgb8)
-    finishPixels(canvas_.rgb8);
+    canvas_.relief ? finishPixels<std::uint8_t, true>(canvas_.rgb8)
+                   : finishPixels<std::uint8_t, false>(canvas_.rgb8);
   else
-    finishPixels(canvas_.rgb);
+    canvas_.relief ? finishPixels<float, true>(canvas_.rgb)
+                   : finishPixels<float, false>(canvas_.rgb);
 }
 
-template <class P>
+template <class P, bool kRelief>
 void ZBufferCompositor::finishPixels(P* rgb) {
   const State& z = z_;
   const int R = mask_.radius();
@@ -295,15 +298,15 @@ void ZBufferCompositor::finishPixels(P* rgb) {
       const size_t i = static_cast<size_t>(y) * canvas_.width + x0_ + bx;
       P* px = rgb + 3 * i;
       std::uint8_t& fl = canvas_.flags[i];
-      float* relief = canvas_.relief ? canvas_.relief + i : nullptr;
+      float* relief = kRelief ? canvas_.relief + i : nullptr;
       const int x = x0_ + bx;
       // The list runs from the earliest cell (painted first) to the latest.
       for (; f >= 0; f = z.found[f].next) {
         const Found& r = z.found[f];
-        const float h = relief && r.height ? r.height->at(x, y) : 0.0f;
+        const float h = kRelief && r.height ? r.height->at(x, y) : 0.0f;
         if (!(fl & kTouched)) {
           for (int ch = 0; ch < 3; ++ch) px[ch] = static_cast<P>(r.color[ch]);
-          if (relief) *relief = h;
+          if (kRelief) *relief = h;
           fl |= kTouched | kCovered;
           continue;
         }
@@ -311,7 +314,7 @@ void ZBufferCompositor::finishPixels(P* rgb) {
         if (a <= 0) continue;
         if (a >= 1) {
           for (int ch = 0; ch < 3; ++ch) px[ch] = static_cast<P>(r.color[ch]);
-          if (relief) *relief = h;
+          if (kRelief) *relief = h;
           fl |= kCovered;
           continue;
         }
@@ -319,7 +322,7 @@ void ZBufferCompositor::finishPixels(P* rgb) {
         for (int ch = 0; ch < 3; ++ch)
           px[ch] = static_cast<P>(
               static_cast<int>(a * r.color[ch] + b * static_cast<double>(px[ch])));  // >= 0: floor
-        if (relief) *relief = static_cast<float>(a) * h + static_cast<float>(b) * *relief;
+        if (kRelief) *relief = static_cast<float>(a) * h + static_cast<float>(b) * *relief;
       }
     }
   }

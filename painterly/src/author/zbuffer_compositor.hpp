@@ -45,8 +45,9 @@ class ZBufferCompositor {
   struct State;  // per thread, reused from block to block
   static State& threadState();
   bool tilesFinal(int xa, int xb, int ya, int yb) const;
-  /// finish() on the canvas colour `rgb` (canvas_.rgb or canvas_.rgb8).
-  template <class P>
+  /// finish() on the canvas colour `rgb` (canvas_.rgb or canvas_.rgb8), with
+  /// a height field or without.
+  template <class P, bool kRelief>
   void finishPixels(P* rgb);
   CanvasView canvas_;
   const StampMask& mask_;
