@@ -3,12 +3,14 @@
 // canvas is cut into blocks (paint() relies on it to run blocks in parallel).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
 
 #include "author/stamp_brush.hpp"  // internal (vfd_painterly_internal)
 #include "author/stamp_key_lanes.hpp"
+#include "author/zbuffer_compositor.hpp"
 #include "raster.hpp"  // internal
 
 using namespace vfd::painterly::detail;
@@ -291,4 +293,78 @@ TEST(Raster, EightKeysAtOnceAreTheKeysOfEachPixel) {
   EXPECT_GT(inside, 10000);
   EXPECT_GT(partial, 10000);
   EXPECT_GT(compared - inside - partial, 10000);
+}
+
+// The z-buffer compositor claims a stroke's pixels row by row from its stamp
+// rows, or for wide brushes from sliding extremes (ZBufferOptions): the two
+// give the same canvas and flags, for strokes of one interval per row and of
+// several runs, fully opaque brushes (final pixels) and not, blocks of any
+// size.
+TEST(Raster, ZBufferClaimsDirectAndSlidingAreTheSame) {
+  const int W = 300, H = 90;
+  std::mt19937 rng(23);
+  int painted = 0;
+  for (const int R : {2, 3, 6, 12}) {
+    for (const double opacity : {1.0, 0.7}) {
+      // Random walks of stamps, some with jumps (rows of several runs).
+      std::vector<StampTables> tables(40);
+      std::vector<SequenceStroke> strokes(40);
+      for (int k = 0; k < 40; ++k) {
+        std::vector<Stamp> stamps;
+        int x = static_cast<int>(rng() % W), y = static_cast<int>(rng() % H);
+        const int n = 1 + static_cast<int>(rng() % 80);
+        for (int j = 0; j < n; ++j) {
+          const int step = static_cast<int>(rng() % 16);
+          if (step < 9)
+            x += step % 3 - 1;
+          else if (step < 13)
+            y += step % 2 ? 1 : -1;
+          else if (k % 3 == 0 && step == 13)
+            x += static_cast<int>(rng() % (5 * R)) - 2 * R;
+          stamps.push_back({std::clamp(x, 0, W - 1), std::clamp(y, 0, H - 1)});
+        }
+        StampScratch scratch;
+        SequenceStroke& s = strokes[k];
+        s.stamps = tables[k].build(stamps, scratch, R);
+        const StampRows& sr = s.stamps.rows;
+        s.box = {std::max(0, sr.y_min - R), std::min(H, sr.y_max + R), std::max(0, sr.x_min - R),
+                 std::min(W, sr.x_max + R)};
+        s.z = static_cast<std::int32_t>(rng() % 20);  // ties: the later stroke first
+        s.color = {static_cast<float>(rng() % 256), static_cast<float>(rng() % 256),
+                   static_cast<float>(rng() % 256)};
+      }
+      std::vector<int> byZ(strokes.size());
+      for (size_t i = 0; i < byZ.size(); ++i) byZ[i] = static_cast<int>(i);
+      std::sort(byZ.begin(), byZ.end(), [&](int a, int b) {
+        return strokes[a].z != strokes[b].z ? strokes[a].z < strokes[b].z : a > b;
+      });
+      const StampMask mask(R, opacity);
+      const auto paintAll = [&](int directRadius, int rows, int cols) {
+        Canvas c{{}, std::vector<std::uint8_t>(static_cast<size_t>(W) * H, 0)};
+        std::vector<std::uint8_t> rgb(3 * static_cast<size_t>(W) * H, 0);
+        CanvasView view{nullptr, c.flags.data(), W, H};
+        view.rgb8 = rgb.data();
+        for (int y = 0; y < H; y += rows)
+          for (int x = 0; x < W; x += cols) {
+            const PixelBox box{y, std::min(H, y + rows), x, std::min(W, x + cols)};
+            ZBufferCompositor block(view, box, mask, {directRadius});
+            for (size_t k = 0; k < byZ.size() && !block.done(); ++k)
+              block.add(strokes[byZ[k]], byZ[k]);
+            block.finish();
+          }
+        c.rgb.assign(rgb.begin(), rgb.end());
+        return c;
+      };
+      const Canvas direct = paintAll(1000, 32, 256);
+      for (std::uint8_t f : direct.flags) painted += (f & kTouched) != 0;
+      for (const auto& [rows, cols] : {std::pair{32, 256}, std::pair{17, 23}}) {
+        const Canvas sliding = paintAll(0, rows, cols);
+        SCOPED_TRACE(testing::Message()
+                     << "R " << R << ", opacity " << opacity << ", " << rows << "x" << cols);
+        EXPECT_EQ(sliding.rgb, direct.rgb);
+        EXPECT_EQ(sliding.flags, direct.flags);
+      }
+    }
+  }
+  EXPECT_GT(painted, W * H);  // most of the canvas, over the 8 paintings
 }

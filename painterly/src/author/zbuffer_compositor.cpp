@@ -53,7 +53,7 @@ ZBufferCompositor::State& ZBufferCompositor::threadState() {
 }
 
 ZBufferCompositor::ZBufferCompositor(const CanvasView& canvas, const PixelBox& box,
-                                     const StampMask& mask)
+                                     const StampMask& mask, const ZBufferOptions& options)
     : canvas_(canvas),
       mask_(mask),
       z_(threadState()),
@@ -62,7 +62,8 @@ ZBufferCompositor::ZBufferCompositor(const CanvasView& canvas, const PixelBox& b
       x0_(box.col_begin),
       x1_(box.col_end),
       cols_(box.col_end - box.col_begin),
-      tiles_x_((cols_ + kTile - 1) / kTile) {
+      tiles_x_((cols_ + kTile - 1) / kTile),
+      direct_radius_(options.direct_radius) {
   assert(cols_ <= kKeyColumns);
   State& z = z_;
   const int rows = y1_ - y0_;
@@ -164,11 +165,12 @@ void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
   if (sr.simple) {
     // One interval per row: the stamp rows [y - R + 1, y + R] reach row y
     // and their squares meet, so their hulls, widened, give the claim. The
-    // hull of those 2R rows is a sliding minimum and maximum: for wide brushes
-    // van Herk / Gil-Werman (prefix and suffix extremes within blocks of 2R
-    // rows), over padded index t = q - (ya - R + 1).
+    // hull of those 2R rows: directly, or for brushes wider than
+    // direct_radius_ (ZBufferOptions) a sliding minimum and maximum, van Herk /
+    // Gil-Werman (prefix and suffix extremes within blocks of 2R rows), over
+    // padded index t = q - (ya - R + 1).
     const int L = 2 * R, rows = yb - ya, T = rows + L - 1, base = ya - R + 1;
-    const bool sliding = R >= 3;
+    const bool sliding = R > direct_radius_;
     int *preLo = nullptr, *preHi = nullptr, *sufLo = nullptr, *sufHi = nullptr;
     if (sliding) {
       z.hull.resize(static_cast<size_t>(4) * T);
@@ -228,12 +230,14 @@ void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
   }
   // Otherwise the squares column by column, for each stamp row that reaches
   // rows [ya, yb) (stamp row q reaches rows [q - R, q + R - 1]), ORed over the
-  // 2R stamp rows of each pixel row (van Herk / Gil-Werman: prefix and suffix
-  // ORs within blocks of 2R rows). Only the words of columns [xa, xb).
+  // 2R stamp rows of each pixel row: directly, or for brushes wider than
+  // direct_radius_ (van Herk / Gil-Werman: prefix and suffix ORs within blocks
+  // of 2R rows). Only the words of columns [xa, xb).
   const int wa = (xa - x0_) >> 6, wb = (xb - 1 - x0_) >> 6, nw = wb - wa + 1;
   // Padded index t = q - (ya - R + 1): row y reads t in [y - ya, y - ya + 2R).
   const int L = 2 * R, rows = yb - ya, T = rows + L - 1, base = ya - R + 1;
-  z.stamp_row_bits.assign(static_cast<size_t>(3) * T * nw, 0);
+  const bool direct = R <= direct_radius_;  // see ZBufferOptions
+  z.stamp_row_bits.assign(static_cast<size_t>(direct ? 1 : 3) * T * nw, 0);
   std::uint64_t* rm = z.stamp_row_bits.data();
   std::uint64_t* pre = rm + static_cast<size_t>(T) * nw;
   std::uint64_t* suf = pre + static_cast<size_t>(T) * nw;
@@ -252,6 +256,20 @@ void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
       for (int k = s.stamps.first[i]; k < s.stamps.first[i + 1]; ++k)
         add(s.stamps.runs[k].x0, s.stamps.runs[k].x1);
     }
+  }
+  if (direct) {
+    for (int y = ya; y < yb; ++y) {
+      const int ry = y - y0_;
+      const std::uint64_t* bits = z.final_bits.data() + static_cast<size_t>(ry) * words;
+      if (allFinal(bits, xa - x0_, xb - 1 - x0_)) continue;
+      const std::uint64_t* m = rm + static_cast<size_t>(y - ya) * nw;
+      for (int w = 0; w < nw; ++w) {
+        std::uint64_t claim = 0;
+        for (int k = 0; k < L; ++k) claim |= m[static_cast<size_t>(k) * nw + w];
+        visit(y, ry, wa + w, claim);
+      }
+    }
+    return;
   }
   for (int t = 0, phase = 0; t < T; ++t, phase = phase + 1 == L ? 0 : phase + 1) {
     const std::uint64_t* m = rm + static_cast<size_t>(t) * nw;

@@ -30,9 +30,21 @@ namespace vfd::painterly::detail {
 /// the first stroke over it, whatever the mask), kCovered where a mask of 1 or
 /// a bare pixel was painted. A block is at most kKeyColumns
 /// (stamp_key_lanes.hpp) wide.
+/// How a ZBufferCompositor finds the pixels a stroke claims (the same pixels,
+/// so the same bytes, either way).
+struct ZBufferOptions {
+  /// Brushes up to this radius take a pixel row's claim from its 2R stamp
+  /// rows directly, and only for rows not final yet; wider ones from sliding
+  /// extremes over all of the stroke's rows (van Herk / Gil-Werman), whose
+  /// cost per row does not grow with the brush. Measured on the author's
+  /// R = 8, 4, 2: the direct loops take 2.5% fewer instructions of a painting.
+  int direct_radius = 8;
+};
+
 class ZBufferCompositor {
  public:
-  ZBufferCompositor(const CanvasView& canvas, const PixelBox& box, const StampMask& mask);
+  ZBufferCompositor(const CanvasView& canvas, const PixelBox& box, const StampMask& mask,
+                    const ZBufferOptions& options = {});
   /// Adds the next stroke in z order.
   void add(const SequenceStroke& s, std::int32_t rank);
   /// True when every pixel of the block is final.
@@ -52,7 +64,7 @@ class ZBufferCompositor {
   CanvasView canvas_;
   const StampMask& mask_;
   State& z_;
-  int y0_, y1_, x0_, x1_, cols_, tiles_x_;
+  int y0_, y1_, x0_, x1_, cols_, tiles_x_, direct_radius_;
 };
 
 }  // namespace vfd::painterly::detail
