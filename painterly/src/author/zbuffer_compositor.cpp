@@ -39,7 +39,7 @@ struct ZBufferCompositor::State {
   std::vector<std::uint64_t> stamp_row_bits;  // per stamp row: its squares' columns
   std::vector<std::uint64_t> claim_bits;      // one pixel row's claim
   std::vector<int> hull;                      // sliding hulls of stamp rows
-  // The stroke's runs of stamp row keyBase + t, for the keys (see add()):
+  // The stroke's runs of stamp row KeyRows::base + t, for the keys (add()):
   // key_runs[key_row_start[t], key_row_start[t + 1]), as KeyRows holds them.
   std::vector<std::int32_t> key_row_start;
   std::vector<StampRun> key_runs;
@@ -104,11 +104,11 @@ void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
   const int words = z.words;
   // A pixel's key is smallestKey's, eight neighbouring pixels at a time
   // (stamp_key_lanes.hpp), its rows read from a table (keyRowsOf) of the
-  // stamp rows that can hold a pixel of rows [ya, yb), [ya - R + 1,
-  // yb + R - 2]: per pixel and row no check of the stroke's rows, no 16-bit
-  // row decoding, no run index. Built on the first pixel that needs a key
-  // (most strokes show at no pixel of most blocks they reach).
-  const int keyBase = ya - R + 1;
+  // stamp rows that can hold a pixel of rows [y, yb), [y - R + 1, yb + R - 2]:
+  // per pixel and row no check of the stroke's rows, no 16-bit row decoding,
+  // no run index. Built on the first pixel that needs a key, in row y (most
+  // strokes show at no pixel of most blocks they reach; both claim loops go
+  // down the rows, so no later key reads a row above y - R + 1).
   KeyRows keyRows;
   bool keyRowsBuilt = false;
   // The pixels of word w of block row ry in `claim`: a stroke shows where its
@@ -130,7 +130,7 @@ void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
     if (!shows) return;
     if (!keyRowsBuilt) {
       keyRows =
-          keyRowsOf(s.stamps, keyBase, (yb - ya) + 2 * R - 2, x0_, z.key_row_start, z.key_runs);
+          keyRowsOf(s.stamps, y - R + 1, (yb - y) + 2 * R - 2, x0_, z.key_row_start, z.key_runs);
       keyRowsBuilt = true;
     }
     const KeyRows rows = keyRows;  // a copy: its fields stay in registers
