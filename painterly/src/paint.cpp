@@ -280,11 +280,9 @@ void makeStroke(const LayerContext& L, int x0, int y0, std::uint64_t cellId, std
   } else {
     detail::authorLimitCurve(out.author_points.data(), static_cast<int>(out.author_points.size()),
                              out.limit, out.limit_scratch);
-    out.stamps.clear();
-    detail::appendStamps(out.limit.data(), static_cast<int>(out.limit.size()), out.stamps);
-    out.stamp_views.push_back(detail::buildStampRows(
-        out.stamps, out.stamp_scratch, std::max(1, static_cast<int>(std::lround(L.radius))),
-        out.stamp_writers));
+    out.stamp_views.push_back(detail::curveStampRows(
+        out.limit.data(), static_cast<int>(out.limit.size()), out.stamps, out.stamp_scratch,
+        std::max(1, static_cast<int>(std::lround(L.radius))), out.stamp_writers));
   }
   out.z_index.push_back(z_index);
   out.strokes.push_back(s);

@@ -40,6 +40,25 @@ struct StampTables {
   }
 };
 
+/// Two stamp tables are the same, row for row and run for run.
+void expectSameTables(const StampStrokeView& a, const StampStrokeView& b) {
+  ASSERT_EQ(a.rows.y_min, b.rows.y_min);
+  ASSERT_EQ(a.rows.y_max, b.rows.y_max);
+  ASSERT_EQ(a.rows.x_min, b.rows.x_min);
+  ASSERT_EQ(a.rows.x_max, b.rows.x_max);
+  EXPECT_EQ(a.rows.simple, b.rows.simple);
+  ASSERT_EQ(a.first == nullptr, b.first == nullptr);
+  for (int i = 0; i <= a.rows.y_max - a.rows.y_min; ++i) {
+    ASSERT_EQ(a.at(i).x0, b.at(i).x0) << i;
+    ASSERT_EQ(a.at(i).x1, b.at(i).x1) << i;
+    ASSERT_EQ(a.keptRuns(i), b.keptRuns(i)) << i;
+    for (int k = 0; k < a.keptRuns(i); ++k) {
+      EXPECT_EQ(a.runs[a.first[i] + k].x0, b.runs[b.first[i] + k].x0);
+      EXPECT_EQ(a.runs[a.first[i] + k].x1, b.runs[b.first[i] + k].x1);
+    }
+  }
+}
+
 struct Canvas {
   std::vector<float> rgb;
   std::vector<std::uint8_t> flags;
@@ -210,23 +229,8 @@ TEST(Raster, StampRowsFromTheBitmapEqualTheSortedOnes) {
       std::vector<Stamp> copy = stamps;
       views[m] = tables[m].build(copy, scratch, R);
     }
-    const StampStrokeView &a = views[0], &b = views[1];
     SCOPED_TRACE(trial);
-    ASSERT_EQ(a.rows.y_min, b.rows.y_min);
-    ASSERT_EQ(a.rows.y_max, b.rows.y_max);
-    ASSERT_EQ(a.rows.x_min, b.rows.x_min);
-    ASSERT_EQ(a.rows.x_max, b.rows.x_max);
-    EXPECT_EQ(a.rows.simple, b.rows.simple);
-    ASSERT_EQ(a.first == nullptr, b.first == nullptr);
-    for (int i = 0; i <= a.rows.y_max - a.rows.y_min; ++i) {
-      ASSERT_EQ(a.at(i).x0, b.at(i).x0) << i;
-      ASSERT_EQ(a.at(i).x1, b.at(i).x1) << i;
-      ASSERT_EQ(a.keptRuns(i), b.keptRuns(i)) << i;
-      for (int k = 0; k < a.keptRuns(i); ++k) {
-        EXPECT_EQ(a.runs[a.first[i] + k].x0, b.runs[b.first[i] + k].x0);
-        EXPECT_EQ(a.runs[a.first[i] + k].x1, b.runs[b.first[i] + k].x1);
-      }
-    }
+    expectSameTables(views[0], views[1]);
   }
 }
 
@@ -367,4 +371,40 @@ TEST(Raster, ZBufferClaimsDirectAndSlidingAreTheSame) {
     }
   }
   EXPECT_GT(painted, W * H);  // most of the canvas, over the 8 paintings
+}
+
+// A limit curve's stamp tables set straight into a bitmap (curveStampRows)
+// are appendStamps' stamps through buildStampRows: random control points
+// (steep and flat segments, backtracks, single points), radii 1 to 8, and
+// with a bitmap too small for any stroke (the list path).
+TEST(Raster, StampRowsOfACurveEqualThoseOfItsStamps) {
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> step(-9.0, 9.0);
+  int bitmapped = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int R = 1 + trial % 8;
+    std::vector<Eigen::Vector2d> points{{200.0 + step(rng), 100.0 + step(rng)}};
+    const int n = static_cast<int>(rng() % 12);
+    for (int k = 0; k < n; ++k)
+      points.push_back(points.back() +
+                       Eigen::Vector2d(step(rng), trial % 5 == 0 ? 0.0 : step(rng)));
+    std::vector<Eigen::Vector2d> limit, scratchCurve;
+    authorLimitCurve(points.data(), static_cast<int>(points.size()), limit, scratchCurve);
+    std::vector<Stamp> stamps;
+    appendStamps(limit.data(), static_cast<int>(limit.size()), stamps);
+    StampTables tables[2];
+    StampScratch scratch[2];
+    if (trial % 7 == 6) scratch[1].max_bitmap_words = 1;
+    const StampStrokeView want = tables[0].build(stamps, scratch[0], R);
+    std::vector<Stamp> work;
+    SlabArena<StampRow16>::Writer& w16 = tables[1].w16;
+    const StampStrokeView got =
+        curveStampRows(limit.data(), static_cast<int>(limit.size()), work, scratch[1], R,
+                       {&w16, &tables[1].w32, &tables[1].wf, &tables[1].wr});
+    bitmapped += work.empty();
+    SCOPED_TRACE(trial);
+    expectSameTables(got, want);
+  }
+  EXPECT_GT(bitmapped, 200);  // most through the bitmap, some through the list
+  EXPECT_LT(bitmapped, 300);
 }

@@ -57,21 +57,22 @@ void authorLimitCurve(const V* P, int n, std::vector<V>& out, std::vector<V>& sc
   }
 }
 
-void appendStamps(const V* limit, int n, std::vector<Stamp>& out) {
-  const auto add = [&](int x, int y) {
-    if (!out.empty() && out.back().x == x && out.back().y == y) return;
-    out.push_back({x, y});
-  };
+namespace {
+
+/// Calls f(x, y) for the stamp points of a limit curve, in order (with
+/// repeats: appendStamps drops consecutive ones).
+template <class F>
+void forEachStamp(const V* limit, int n, F&& f) {
   if (n <= 0) return;
   if (n == 1) {
-    add(static_cast<int>(limit[0].x()), static_cast<int>(limit[0].y()));
+    f(static_cast<int>(limit[0].x()), static_cast<int>(limit[0].y()));
     return;
   }
   for (int i = 0; i + 1 < n; ++i) {
     const int x1 = static_cast<int>(limit[i].x()), y1 = static_cast<int>(limit[i].y());
     const int x2 = static_cast<int>(limit[i + 1].x()), y2 = static_cast<int>(limit[i + 1].y());
     if (x1 == x2) {
-      for (int y = std::min(y1, y2); y <= std::max(y1, y2); ++y) add(x1, y);
+      for (int y = std::min(y1, y2); y <= std::max(y1, y2); ++y) f(x1, y);
       continue;
     }
     const bool forward = x1 < x2;
@@ -80,10 +81,19 @@ void appendStamps(const V* limit, int n, std::vector<Stamp>& out) {
     const double m = (static_cast<double>(yb) - ya) / (xb - xa);
     double y = ya;
     for (int x = xa; x <= xb; ++x) {
-      add(x, static_cast<int>(y));
+      f(x, static_cast<int>(y));
       y += m;
     }
   }
+}
+
+}  // namespace
+
+void appendStamps(const V* limit, int n, std::vector<Stamp>& out) {
+  forEachStamp(limit, n, [&](int x, int y) {
+    if (!out.empty() && out.back().x == x && out.back().y == y) return;
+    out.push_back({x, y});
+  });
 }
 
 namespace {
@@ -138,30 +148,23 @@ void keepStampRuns(StampStrokeView& view, StampScratch& scratch, int rows,
   view.first = keptFirst;
 }
 
-/// buildStampRows through a bitmap of the stroke's box (view.rows holds its
-/// bounds): one bit per stamp, each row's runs then read off as runs of set
-/// bits, in place of sorting the stamps. The same tables and flags as the
-/// sorted path, decision for decision.
-StampStrokeView bitmapStampRows(const std::vector<Stamp>& stamps, StampScratch& scratch, int radius,
-                                const StampWriters& out, StampStrokeView view) {
+/// The stroke's tables from a bitmap of its box (view.rows holds its bounds;
+/// row i of the bitmap, `words` words, is stamp row y_min + i; bits past the
+/// box's last column are clear): each row's runs read off as runs of set
+/// bits. The same tables and flags as the sorted path, decision for decision.
+StampStrokeView rowsFromBits(const std::uint64_t* bits, int words, StampScratch& scratch,
+                             int radius, const StampWriters& out, StampStrokeView view) {
   StampRows& r = view.rows;
   const int rows = r.y_max - r.y_min + 1;
-  const int words = ((r.x_max - r.x_min) >> 6) + 1;
-  std::vector<std::uint64_t>& bits = scratch.bits;
-  bits.assign(static_cast<size_t>(rows) * words, 0);
-  for (const Stamp& s : stamps) {
-    const int dx = s.x - r.x_min;
-    bits[static_cast<size_t>(s.y - r.y_min) * words + (dx >> 6)] |= 1ull << (dx & 63);
-  }
   const auto [table16, table] = startStampTable(view, scratch, out);
   std::vector<StampRun>& runs = scratch.runs;
   std::vector<std::int32_t>& first = scratch.first;
   int prevX0 = 0, prevX1 = 0;
   bool havePrev = false;
-  const int end = words << 6;  // bits past the box's last column are clear
+  const int end = words << 6;
   for (int i = 0; i < rows; ++i) {
     first[i] = static_cast<std::int32_t>(runs.size());
-    const std::uint64_t* b = bits.data() + static_cast<size_t>(i) * words;
+    const std::uint64_t* b = bits + static_cast<size_t>(i) * words;
     // The first bit >= p that is set (flip = 0) or clear (flip = ~0), else `end`.
     const auto next = [&](int p, std::uint64_t flip) {
       int w = p >> 6;
@@ -199,6 +202,22 @@ StampStrokeView bitmapStampRows(const std::vector<Stamp>& stamps, StampScratch& 
   }
   keepStampRuns(view, scratch, rows, out);
   return view;
+}
+
+/// buildStampRows through a bitmap of the stroke's box (view.rows holds its
+/// bounds): one bit per stamp, then rowsFromBits, in place of sorting.
+StampStrokeView bitmapStampRows(const std::vector<Stamp>& stamps, StampScratch& scratch, int radius,
+                                const StampWriters& out, StampStrokeView view) {
+  const StampRows& r = view.rows;
+  const int rows = r.y_max - r.y_min + 1;
+  const int words = ((r.x_max - r.x_min) >> 6) + 1;
+  std::vector<std::uint64_t>& bits = scratch.bits;
+  bits.assign(static_cast<size_t>(rows) * words, 0);
+  for (const Stamp& s : stamps) {
+    const int dx = s.x - r.x_min;
+    bits[static_cast<size_t>(s.y - r.y_min) * words + (dx >> 6)] |= 1ull << (dx & 63);
+  }
+  return rowsFromBits(bits.data(), words, scratch, radius, out, view);
 }
 
 }  // namespace
@@ -273,6 +292,43 @@ StampStrokeView buildStampRows(std::vector<Stamp>& stamps, StampScratch& scratch
   }
   keepStampRuns(view, scratch, rows, out);
   return view;
+}
+
+StampStrokeView curveStampRows(const V* limit, int n, std::vector<Stamp>& stamps,
+                               StampScratch& scratch, int radius, const StampWriters& out) {
+  if (n <= 0) return {};
+  // The box from the curve's points: its columns are the stamps' exactly (a
+  // segment's stamps run over every column between its ends); its rows one
+  // more either side (a running slope can truncate to a row past an end).
+  int x_min = static_cast<int>(limit[0].x()), x_max = x_min;
+  int y_lo = static_cast<int>(limit[0].y()), y_hi = y_lo;
+  for (int i = 1; i < n; ++i) {
+    const int x = static_cast<int>(limit[i].x()), y = static_cast<int>(limit[i].y());
+    x_min = std::min(x_min, x), x_max = std::max(x_max, x);
+    y_lo = std::min(y_lo, y), y_hi = std::max(y_hi, y);
+  }
+  --y_lo, ++y_hi;
+  const long long words = ((static_cast<long long>(x_max) - x_min) >> 6) + 1;
+  if ((static_cast<long long>(y_hi) - y_lo + 1) * words > scratch.max_bitmap_words) {
+    stamps.clear();
+    appendStamps(limit, n, stamps);
+    return buildStampRows(stamps, scratch, radius, out);
+  }
+  // The stamps straight into the bitmap; their rows' extent on the way.
+  const int w = static_cast<int>(words);
+  std::vector<std::uint64_t>& bits = scratch.bits;
+  bits.assign(static_cast<size_t>(y_hi - y_lo + 1) * w, 0);
+  int y_min = y_hi, y_max = y_lo;
+  forEachStamp(limit, n, [&](int x, int y) {
+    const int dx = x - x_min;
+    bits[static_cast<size_t>(y - y_lo) * w + (dx >> 6)] |= 1ull << (dx & 63);
+    y_min = std::min(y_min, y), y_max = std::max(y_max, y);
+  });
+  StampStrokeView view;
+  view.rows.y_min = y_min, view.rows.y_max = y_max;
+  view.rows.x_min = x_min, view.rows.x_max = x_max;
+  return rowsFromBits(bits.data() + static_cast<size_t>(y_min - y_lo) * w, w, scratch, radius, out,
+                      view);
 }
 
 StampMask::StampMask(int radius, double opacity) : radius_(radius), opacity_(opacity) {

@@ -148,6 +148,12 @@ struct StampWriters {
 StampStrokeView buildStampRows(std::vector<Stamp>& stamps, StampScratch& scratch, int radius,
                                const StampWriters& out);
 
+/// buildStampRows of appendStamps' stamps of a limit curve (the same tables),
+/// without the list where the stroke's box allows a bitmap: the stamps are
+/// set in it as the curve is walked. `stamps` is scratch for the others.
+StampStrokeView curveStampRows(const Eigen::Vector2d* limit, int n, std::vector<Stamp>& stamps,
+                               StampScratch& scratch, int radius, const StampWriters& out);
+
 /// The loop of smallestKey over the stamp rows that can hold pixel (x, y), in
 /// order of their row term b(b-1) (b = -j and b = j + 1 share j(j + 1)), each
 /// row read through `visitRow(row, rowTerm, best)`, which lowers `best` to the
