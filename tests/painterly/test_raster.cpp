@@ -408,3 +408,58 @@ TEST(Raster, StampRowsOfACurveEqualThoseOfItsStamps) {
   EXPECT_GT(bitmapped, 200);  // most through the bitmap, some through the list
   EXPECT_LT(bitmapped, 300);
 }
+
+// The author's limit curve, one round in one pass, is his subdivision as
+// written: insert the midpoints, then smooth each inner point with 1/4, 1/2,
+// 1/4 of its neighbours, until his stopping test (the first direction a true
+// atan2, the rest atan2(dy, dy)) passes. Bit for bit, on random polygons.
+TEST(Raster, AuthorLimitCurveIsHisSubdivision) {
+  using V2 = Eigen::Vector2d;
+  const double pi = 3.14159265358979323846;
+  const auto done = [&](const std::vector<V2>& l) {
+    if (l.size() < 3) return true;
+    double last = std::atan2(l[1].y() - l[0].y(), l[1].x() - l[0].x());
+    for (size_t i = 2; i < l.size(); ++i) {
+      const double dx = l[i].x() - l[i - 1].x(), dy = l[i].y() - l[i - 1].y();
+      const double theta = std::atan2(dy, dy);
+      if ((dx >= 2 || dy >= 2) && std::fmod(std::fabs(theta - last), pi) > 0.1) return false;
+      last = theta;
+    }
+    return true;
+  };
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> step(-12.0, 12.0);
+  int several = 0;  // polygons of two rounds or more
+  for (int trial = 0; trial < 300; ++trial) {
+    int rounds = 0;
+    std::vector<V2> points{{300.0 + step(rng), 200.0 + step(rng)}};
+    const int n = static_cast<int>(rng() % 10);
+    for (int k = 0; k < n; ++k) points.push_back(points.back() + V2(step(rng), step(rng)));
+    std::vector<V2> want = points;
+    for (int round = 0; round < 24 && !done(want); ++round, ++rounds) {
+      std::vector<V2> refined;
+      for (size_t i = 0; i + 1 < want.size(); ++i) {
+        refined.push_back(want[i]);
+        refined.emplace_back((want[i].x() + want[i + 1].x()) / 2,
+                             (want[i].y() + want[i + 1].y()) / 2);
+      }
+      refined.push_back(want.back());
+      want = refined;
+      for (size_t i = 1; i + 1 < refined.size(); ++i) {
+        const V2 &a = refined[i - 1], &b = refined[i], &c = refined[i + 1];
+        want[i] = V2(a.x() * 0.25 + b.x() * 0.5 + c.x() * 0.25,
+                     a.y() * 0.25 + b.y() * 0.5 + c.y() * 0.25);
+      }
+    }
+    several += rounds >= 2;
+    std::vector<V2> got, scratch;
+    authorLimitCurve(points.data(), static_cast<int>(points.size()), got, scratch);
+    SCOPED_TRACE(trial);
+    ASSERT_EQ(got.size(), want.size());
+    for (size_t i = 0; i < got.size(); ++i) {
+      EXPECT_EQ(got[i].x(), want[i].x()) << i;
+      EXPECT_EQ(got[i].y(), want[i].y()) << i;
+    }
+  }
+  EXPECT_GT(several, 50);  // 84 of 300 here
+}

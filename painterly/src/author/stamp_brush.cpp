@@ -15,15 +15,20 @@ using V = Eigen::Vector2d;
 /// The author's stopping test of the subdivision (see authorLimitCurve).
 bool limitDone(const std::vector<V>& l) {
   if (l.size() < 3) return true;
-  double lastTheta = std::atan2(l[1].y() - l[0].y(), l[1].x() - l[0].x());
+  // The first direction, the one true atan2, is read only by the second
+  // segment's test, and only when that segment is long: computed then.
+  double lastTheta = 0;
   for (size_t i = 2; i < l.size(); ++i) {
     const double dx = l[i].x() - l[i - 1].x(), dy = l[i].y() - l[i - 1].y();
     // atan2(dy, dy): pi/4, -3pi/4 or 0 (dy is never -0 here).
     const double theta = dy > 0 ? kPi / 4 : dy < 0 ? -3 * kPi / 4 : 0.0;
-    // fmod(d, pi) is d itself below pi (exactly): the libm call only above.
-    const double d = std::fabs(theta - lastTheta);
-    const double diff = d < kPi ? d : std::fmod(d, kPi);
-    if ((dx >= 2 || dy >= 2) && diff > 0.1) return false;
+    if (dx >= 2 || dy >= 2) {
+      if (i == 2) lastTheta = std::atan2(l[1].y() - l[0].y(), l[1].x() - l[0].x());
+      // fmod(d, pi) is d itself below pi (exactly): the libm call only above.
+      const double d = std::fabs(theta - lastTheta);
+      const double diff = d < kPi ? d : std::fmod(d, kPi);
+      if (diff > 0.1) return false;
+    }
     lastTheta = theta;
   }
   return true;
@@ -34,26 +39,27 @@ bool limitDone(const std::vector<V>& l) {
 void authorLimitCurve(const V* P, int n, std::vector<V>& out, std::vector<V>& scratch,
                       int maxRounds) {
   out.assign(P, P + n);
+  // A round inserts the midpoints and smooths every inner point with 1/4,
+  // 1/2, 1/4 of its neighbours on the refined polygon; written in one pass
+  // from the old points (the same expressions on the same values).
+  const auto smooth = [](const V& a, const V& b, const V& c) {
+    return V(a.x() * 0.25 + b.x() * 0.5 + c.x() * 0.25, a.y() * 0.25 + b.y() * 0.5 + c.y() * 0.25);
+  };
   for (int round = 0; round < maxRounds && !limitDone(out); ++round) {
-    const size_t m = out.size();
-    scratch.resize(2 * m - 1);
-    for (size_t i = 0; i < scratch.size(); ++i) {
-      if (i % 2 == 0)
-        scratch[i] = out[i / 2];
-      else
-        scratch[i] =
-            V((out[i / 2].x() + out[i / 2 + 1].x()) / 2, (out[i / 2].y() + out[i / 2 + 1].y()) / 2);
+    scratch.swap(out);  // scratch: the old points
+    const size_t m = scratch.size();
+    out.resize(2 * m - 1);
+    const V* p = scratch.data();
+    V* o = out.data();
+    o[0] = p[0];
+    V before = p[0];  // the midpoint left of p[k] (unused at k = 0)
+    for (size_t k = 0; k + 1 < m; ++k) {
+      const V mid((p[k].x() + p[k + 1].x()) / 2, (p[k].y() + p[k + 1].y()) / 2);
+      if (k > 0) o[2 * k] = smooth(before, p[k], mid);
+      o[2 * k + 1] = smooth(p[k], mid, p[k + 1]);
+      before = mid;
     }
-    out.resize(scratch.size());
-    out.front() = scratch.front();
-    out.back() = scratch.back();
-    for (size_t i = 1; i + 1 < scratch.size(); ++i) {
-      const V& a = scratch[i - 1];
-      const V& b = scratch[i];
-      const V& c = scratch[i + 1];
-      out[i] =
-          V(a.x() * 0.25 + b.x() * 0.5 + c.x() * 0.25, a.y() * 0.25 + b.y() * 0.5 + c.y() * 0.25);
-    }
+    o[2 * m - 2] = p[m - 1];
   }
 }
 
