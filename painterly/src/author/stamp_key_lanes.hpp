@@ -40,7 +40,7 @@ inline constexpr int kLaneKeyMaxRadius = 127;
 /// every key is the one of the unsaturated runs: a saturated end is beyond the
 /// mask's reach either way, or its side of the clamp does not bind). A row of
 /// one run is its hull; a row without stamps or outside the stroke has none.
-/// `start` and `runs` hold the table (reused storage).
+/// `start` and `runs` hold the table (reused storage; `runs` only grows).
 KeyRows keyRowsOf(const StampStrokeView& s, int base, int count, int x0,
                   std::vector<std::int32_t>& start, std::vector<StampRun>& runs);
 

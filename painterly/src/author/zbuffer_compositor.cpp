@@ -263,6 +263,12 @@ void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
       const std::uint64_t* bits = z.final_bits.data() + static_cast<size_t>(ry) * words;
       if (allFinal(bits, xa - x0_, xb - 1 - x0_)) continue;
       const std::uint64_t* m = rm + static_cast<size_t>(y - ya) * nw;
+      if (nw == 1) {  // most strokes: one word, the 2R rows' words consecutive
+        std::uint64_t claim = 0;
+        for (int k = 0; k < L; ++k) claim |= m[k];
+        visit(y, ry, wa, claim);
+        continue;
+      }
       for (int w = 0; w < nw; ++w) {
         std::uint64_t claim = 0;
         for (int k = 0; k < L; ++k) claim |= m[static_cast<size_t>(k) * nw + w];
