@@ -112,6 +112,36 @@ inline float dist3(const float* a, const float* b) {
   return std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
 }
 
+/// A row of n RGB samples of the photo (0..1) on the painting's 0-255 scale,
+/// rounded to 8-bit values with `eightBit`, into d (which may be s); true
+/// when one falls outside 0..255. The conversion loop of paintInto, built for
+/// AVX2 too.
+VFD_CPU_CLONES bool photoRow(const float* s, float* d, int n, bool eightBit) {
+  // One pointer when in place, so that the loops vectorise without a check
+  // of overlap (which fails on equal pointers); no branch inside them.
+  int outOfRange = 0;
+  const auto convert = [&](const float* from, float* to) {
+    if (eightBit) {
+      for (int j = 0; j < n; ++j) {
+        const float v = static_cast<float>(static_cast<int>(255.0f * from[j] + 0.5f));  // >= 0
+        outOfRange += !((v >= 0.0f) & (v <= 255.0f));
+        to[j] = v;
+      }
+    } else {
+      for (int j = 0; j < n; ++j) {
+        const float v = 255.0f * from[j];
+        outOfRange += !((v >= 0.0f) & (v <= 255.0f));
+        to[j] = v;
+      }
+    }
+  };
+  if (s == d)
+    convert(d, d);
+  else
+    convert(s, d);
+  return outOfRange != 0;
+}
+
 /// a where mask m is all ones, b where it is zero (bitwise: a loop of these
 /// has no branches, so it vectorises; GCC keeps `touched ? a : b` a branch).
 inline float pick(std::uint32_t m, float a, float b) {
@@ -510,6 +540,13 @@ Painting paintInto(const Image& photo, std::vector<float>* storage, const Stroke
   pool.run(H, [&](int y) {
     const size_t row = static_cast<size_t>(y) * W;
     bool outOfRange = false;
+    if (C == 3) {  // sample by sample (in place or not), no flags read
+      outOfRange = photoRow(photoData + 3 * row, srcData + 3 * row, 3 * W, eightBitPhoto);
+      std::fill(flags.data() + row, flags.data() + row + W, 0);
+      if (textured) std::fill(relief.data() + row, relief.data() + row + W, 0.0f);
+      rowOutOfRange[y] = outOfRange;
+      return;
+    }
     for (int x = 0; x < W; ++x) {
       const float* s = photoData + (row + x) * C;  // is d when converted in place
       float* d = srcData + 3 * (row + x);
