@@ -167,6 +167,45 @@ StampStrokeView rowsFromBits(const std::uint64_t* bits, int words, StampScratch&
   std::vector<std::int32_t>& first = scratch.first;
   int prevX0 = 0, prevX1 = 0;
   bool havePrev = false;
+  // The runs (a, z) of a row in order, then its hull and the simple tests.
+  const auto runOf = [&](int a, int z, size_t rowRuns, int& x0, int& x1, int& count) {
+    if (count == 0) {
+      x0 = a;
+    } else {
+      if (a - x1 > 2 * radius) r.simple = false;
+      if (runs.size() == rowRuns) runs.push_back({x0, x1});  // the first run, deferred
+      runs.push_back({a, z});
+    }
+    x1 = z;
+    ++count;
+  };
+  const auto closeRow = [&](int i, int x0, int x1, int count) {
+    if (count == 0) {
+      setStampRow(table16, table, r.x_min, i, 1, 0);
+      return;
+    }
+    setStampRow(table16, table, r.x_min, i, x0, x1);
+    // Consecutive rows' squares must meet too.
+    if (havePrev && (x0 > prevX1 + 2 * radius || prevX0 > x1 + 2 * radius)) r.simple = false;
+    prevX0 = x0, prevX1 = x1, havePrev = true;
+  };
+  if (words == 1) {
+    // One word a row (most strokes): the runs' first and last columns are
+    // the bits that start and end runs of set bits.
+    for (int i = 0; i < rows; ++i) {
+      first[i] = static_cast<std::int32_t>(runs.size());
+      const std::uint64_t b = bits[i];
+      int x0 = 0, x1 = 0, count = 0;
+      std::uint64_t starts = b & ~(b << 1), ends = b & ~(b >> 1);
+      const size_t rowRuns = runs.size();
+      for (; starts; starts &= starts - 1, ends &= ends - 1)
+        runOf(r.x_min + __builtin_ctzll(starts), r.x_min + __builtin_ctzll(ends), rowRuns, x0, x1,
+              count);
+      closeRow(i, x0, x1, count);
+    }
+    keepStampRuns(view, scratch, rows, out);
+    return view;
+  }
   const int end = words << 6;
   for (int i = 0; i < rows; ++i) {
     first[i] = static_cast<std::int32_t>(runs.size());
@@ -184,27 +223,12 @@ StampStrokeView rowsFromBits(const std::uint64_t* bits, int words, StampScratch&
     };
     const size_t rowRuns = runs.size();
     int x0 = 0, x1 = 0, count = 0;
-    for (int p = next(0, 0); p < end; ++count) {
+    for (int p = next(0, 0); p < end;) {
       const int e = next(p, ~0ull) - 1;  // the run's last column
-      const int a = r.x_min + p, z = r.x_min + e;
-      if (count == 0) {
-        x0 = a;
-      } else {
-        if (a - x1 > 2 * radius) r.simple = false;
-        if (runs.size() == rowRuns) runs.push_back({x0, x1});  // the first run, deferred
-        runs.push_back({a, z});
-      }
-      x1 = z;
+      runOf(r.x_min + p, r.x_min + e, rowRuns, x0, x1, count);
       p = next(e + 1, 0);
     }
-    if (count == 0) {
-      setStampRow(table16, table, r.x_min, i, 1, 0);
-      continue;
-    }
-    setStampRow(table16, table, r.x_min, i, x0, x1);
-    // Consecutive rows' squares must meet too.
-    if (havePrev && (x0 > prevX1 + 2 * radius || prevX0 > x1 + 2 * radius)) r.simple = false;
-    prevX0 = x0, prevX1 = x1, havePrev = true;
+    closeRow(i, x0, x1, count);
   }
   keepStampRuns(view, scratch, rows, out);
   return view;
