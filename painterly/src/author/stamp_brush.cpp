@@ -349,11 +349,19 @@ StampStrokeView curveStampRows(const V* limit, int n, std::vector<Stamp>& stamps
   std::vector<std::uint64_t>& bits = scratch.bits;
   bits.assign(static_cast<size_t>(y_hi - y_lo + 1) * w, 0);
   int y_min = y_hi, y_max = y_lo;
-  forEachStamp(limit, n, [&](int x, int y) {
-    const int dx = x - x_min;
-    bits[static_cast<size_t>(y - y_lo) * w + (dx >> 6)] |= 1ull << (dx & 63);
-    y_min = std::min(y_min, y), y_max = std::max(y_max, y);
-  });
+  std::uint64_t* b = bits.data();
+  if (w == 1) {  // most strokes: a row is a word
+    forEachStamp(limit, n, [&](int x, int y) {
+      b[y - y_lo] |= 1ull << (x - x_min);
+      y_min = std::min(y_min, y), y_max = std::max(y_max, y);
+    });
+  } else {
+    forEachStamp(limit, n, [&](int x, int y) {
+      const int dx = x - x_min;
+      b[static_cast<size_t>(y - y_lo) * w + (dx >> 6)] |= 1ull << (dx & 63);
+      y_min = std::min(y_min, y), y_max = std::max(y_max, y);
+    });
+  }
   StampStrokeView view;
   view.rows.y_min = y_min, view.rows.y_max = y_max;
   view.rows.x_min = x_min, view.rows.x_max = x_max;
