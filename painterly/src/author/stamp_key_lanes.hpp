@@ -21,7 +21,7 @@ namespace vfd::painterly::detail {
 /// A stroke's stamp rows near a block: row `base + t` has the runs
 /// runs[start[t], start[t + 1]) (none for a row without stamps), their columns
 /// relative to the block's first column and saturated to
-/// [-kKeyRunSaturation, kKeyRunSaturation] (keyRunColumn).
+/// [-kKeyRunSaturation, kKeyRunSaturation] (see keyRowsOf).
 struct KeyRows {
   const std::int32_t* start = nullptr;
   const StampRun* runs = nullptr;

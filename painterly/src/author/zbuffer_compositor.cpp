@@ -112,8 +112,8 @@ void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
   KeyRows keyRows;
   bool keyRowsBuilt = false;
   // The pixels of word w of block row ry in `claim`: a stroke shows where its
-  // cell comes before every stroke of smaller z seen there. Inlined into both
-  // claim loops: called once per word it reloaded its captures every time
+  // cell comes before every stroke of smaller z seen there. Inlined into every
+  // claim loop: called once per word it reloaded its captures every time
   // (about 2.5% of a painting's instructions).
   const auto visit = [&](int y, int ry, int w, std::uint64_t claim) __attribute__((always_inline)) {
     std::uint64_t* bits = z.final_bits.data() + static_cast<size_t>(ry) * words;
