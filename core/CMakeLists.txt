@@ -55,6 +55,7 @@ add_library(vfd_core
   src/field/vector_field.cpp
   src/geodesics/geodesic_fmm.cpp
   src/geodesics/geodesic_heat.cpp
+  src/geodesics/laplacian_pattern.cpp
   src/geodesics/polar_map.cpp
   src/geodesics/vector_heat.cpp
   src/mesh/corner_transport.cpp

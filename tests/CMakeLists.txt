@@ -62,6 +62,7 @@ vfd_test_executable(vfd_core_tests
   core/field/test_trivial_connection.cpp
   core/field/test_vector_field.cpp
   core/geodesics/test_geodesics.cpp
+  core/geodesics/test_laplacian_pattern.cpp
   core/geodesics/test_polar_map.cpp
   core/mesh/io/test_mesh_io.cpp
   core/mesh/test_generators.cpp

@@ -6,6 +6,7 @@
 #include <string>
 #include <thread>
 
+#include "geodesics/laplacian_pattern.hpp"
 #include "numerical/sparse_cholesky.hpp"
 #include "vfd/core/utilities/errors.hpp"
 #include "vfd/core/utilities/parallel.hpp"
@@ -20,22 +21,7 @@ double halfCotangent(const Mesh& m, int f, int c) {
 }
 
 Eigen::SparseMatrix<double> cotanLaplacian(const Mesh& mesh) {
-  std::vector<Eigen::Triplet<double>> trip;
-  trip.reserve(static_cast<size_t>(mesh.numFaces()) * 12);
-  for (int f = 0; f < mesh.numFaces(); ++f) {
-    const auto& t = mesh.face(f);
-    for (int c = 0; c < 3; ++c) {
-      const double w = halfCotangent(mesh, f, c);  // weight of the opposite edge
-      const int i = t[(c + 1) % 3], j = t[(c + 2) % 3];
-      trip.emplace_back(i, j, -w);
-      trip.emplace_back(j, i, -w);
-      trip.emplace_back(i, i, w);
-      trip.emplace_back(j, j, w);
-    }
-  }
-  Eigen::SparseMatrix<double> L(mesh.numVertices(), mesh.numVertices());
-  L.setFromTriplets(trip.begin(), trip.end());
-  return L;
+  return LaplacianPattern(mesh).cotangent(cornerHalfCotangents(mesh));
 }
 
 Eigen::VectorXd vertexAreas(const Mesh& mesh) {
@@ -46,6 +32,10 @@ Eigen::VectorXd vertexAreas(const Mesh& mesh) {
 }
 
 HeatGeodesics::HeatGeodesics(std::shared_ptr<const Mesh> mesh, const HeatGeodesicOptions& options)
+    : HeatGeodesics(std::move(mesh), options, Companion{}) {}
+
+HeatGeodesics::HeatGeodesics(std::shared_ptr<const Mesh> mesh, const HeatGeodesicOptions& options,
+                             Companion companion)
     : mesh_(std::move(mesh)), threads_(options.threads) {
   if (!mesh_ || mesh_->numFaces() == 0) throw InvalidInputError("heat geodesics: empty mesh");
   if (!(options.time_factor > 0))
@@ -54,31 +44,60 @@ HeatGeodesics::HeatGeodesics(std::shared_ptr<const Mesh> mesh, const HeatGeodesi
   const Mesh& m = *mesh_;
   const double h = m.meanEdgeLength();
   t_ = options.time_factor * h * h;
-  mass_ = vertexAreas(m);
-  const Eigen::SparseMatrix<double> L = cotanLaplacian(m);
-  Eigen::SparseMatrix<double> A = L * t_;
-  Eigen::SparseMatrix<double> B = L;
-  // The Poisson system is singular (constants per component); a shift of a
-  // tiny multiple of the mass makes it definite without moving the solution
-  // of a zero-mean right-hand side noticeably.
-  const double shift = 1e-10;
-  for (int v = 0; v < m.numVertices(); ++v) {
-    A.coeffRef(v, v) += mass_[v];
-    B.coeffRef(v, v) += shift * mass_[v] / (h * h);
-  }
-  // A and B have L's pattern: one ordering (METIS, the costliest step) for
-  // both, then both factorisations at once, each on one thread (so neither
-  // depends on the thread count); the factors are those of their own
-  // orderings (numerical/sparse_cholesky.hpp).
-  const std::vector<int> ordering = SparseCholesky<double>::fillReducingOrdering(L);
-  const std::vector<int>* given = ordering.empty() ? nullptr : &ordering;
-  std::shared_ptr<const SparseCholesky<double>> factors[2];
+  const LaplacianPattern pattern(m, threads_);
+  const std::vector<double> half_cot = cornerHalfCotangents(m, threads_);
+  const Eigen::SparseMatrix<double> L = pattern.cotangent(half_cot);
+
+  // Every system has L's pattern: one ordering (METIS, the costliest step of
+  // the set-up) for all of them, computed on one thread while the other
+  // assembles everything that does not need it; then the factorisations at
+  // once, each on one thread (so that none depends on the thread count),
+  // with that ordering (the factors are those of their own orderings,
+  // numerical/sparse_cholesky.hpp). METIS thus never runs beside anything
+  // that could run METIS too.
+  std::vector<int> ordering;
+  Eigen::SparseMatrix<double> A, B;
+  auto assemble = [&] {
+    mass_ = vertexAreas(m);
+    A = L * t_;
+    B = L;
+    // The Poisson system is singular (constants per component); a shift of a
+    // tiny multiple of the mass makes it definite without moving the
+    // solution of a zero-mean right-hand side noticeably.
+    const double shift = 1e-10;
+    for (int v = 0; v < m.numVertices(); ++v) {
+      A.coeffRef(v, v) += mass_[v];
+      B.coeffRef(v, v) += shift * mass_[v] / (h * h);
+    }
+    if (companion.assemble) companion.assemble(pattern, half_cot, t_, mass_);
+    buildOperators(half_cot);
+  };
   parallelChunks(
       2, threads_,
       [&](long long b, long long e, int) {
-        for (long long k = b; k < e; ++k)
-          factors[k] =
-              std::make_shared<const SparseCholesky<double>>(k == 0 ? A : B, threads_, given);
+        for (long long k = b; k < e; ++k) {
+          if (k == 0)
+            ordering = SparseCholesky<double>::fillReducingOrdering(L);
+          else
+            assemble();
+        }
+      },
+      1);
+  const std::vector<int>* given = ordering.empty() ? nullptr : &ordering;
+  // The companion's factorisation (the largest) on one worker, M + tL and
+  // the shifted L after each other on the other.
+  const int first = companion.factorise ? 0 : 1;
+  std::shared_ptr<const SparseCholesky<double>> factors[2];
+  parallelChunks(
+      3 - first, threads_,
+      [&](long long b, long long e, int) {
+        for (long long k = b + first; k < e + first; ++k) {
+          if (k == 0)
+            companion.factorise(given);
+          else
+            factors[k - 1] =
+                std::make_shared<const SparseCholesky<double>>(k == 1 ? A : B, threads_, given);
+        }
       },
       1);
   heat_ = std::move(factors[0]);
@@ -87,15 +106,17 @@ HeatGeodesics::HeatGeodesics(std::shared_ptr<const Mesh> mesh, const HeatGeodesi
     throw SolverError("heat geodesics: factorising M + tL failed (degenerate mesh?)");
   if (!poisson_->ok())
     throw SolverError("heat geodesics: factorising the cotangent Laplacian failed");
+}
 
+void HeatGeodesics::buildOperators(const std::vector<double>& half_cotangents) {
+  const Mesh& m = *mesh_;
   grad_ops_.resize(m.numFaces());
   div_ops_.resize(m.numHalfedges());
   for (int f = 0; f < m.numFaces(); ++f) {
     const auto& t = m.face(f);
     const Vec3 p[3] = {m.position(t[0]), m.position(t[1]), m.position(t[2])};
     const Vec3& N = m.faceNormal(f);
-    double half_cot[3];
-    for (int c = 0; c < 3; ++c) half_cot[c] = halfCotangent(m, f, c);
+    const double* half_cot = half_cotangents.data() + 3 * static_cast<size_t>(f);
     for (int c = 0; c < 3; ++c) {
       const int c1 = (c + 1) % 3, c2 = (c + 2) % 3;
       grad_ops_[f][c] = N.cross(p[c2] - p[c1]);

@@ -7,6 +7,7 @@
 #include <string>
 #include <thread>
 
+#include "geodesics/laplacian_pattern.hpp"
 #include "numerical/sparse_cholesky.hpp"
 #include "vfd/core/mesh/corner_transport.hpp"
 #include "vfd/core/utilities/errors.hpp"
@@ -31,42 +32,51 @@ void checkFace(const Mesh& m, const SurfacePoint& p) {
     throw InvalidInputError("vector heat: center face " + std::to_string(p.face) +
                             " is out of range [0, " + std::to_string(m.numFaces()) + ")");
 }
+
+// Per corner k = 3f + c: the rotation carrying T_i to T_j along the edge
+// i -> j opposite corner c (half-edge 3f + (c + 1) % 3).
+std::vector<Complex> cornerRotations(const Mesh& mesh, int threads) {
+  std::vector<Complex> r(3 * static_cast<size_t>(mesh.numFaces()));
+  parallelChunks(mesh.numFaces(), threads, [&](long long lo, long long hi, int) {
+    for (long long f = lo; f < hi; ++f)
+      for (int c = 0; c < 3; ++c) {
+        const int h = static_cast<int>(3 * f + (c + 1) % 3);
+        const double rho = reverseAngle(mesh, h) + std::numbers::pi - mesh.halfedgeAngle(h);
+        r[3 * f + c] = std::polar(1.0, rho);
+      }
+  });
+  return r;
+}
 }  // namespace
 
 Eigen::SparseMatrix<Complex> connectionLaplacian(const Mesh& mesh) {
-  std::vector<Eigen::Triplet<Complex>> trip;
-  trip.reserve(static_cast<size_t>(mesh.numFaces()) * 12);
-  for (int f = 0; f < mesh.numFaces(); ++f) {
-    for (int c = 0; c < 3; ++c) {
-      const double w = halfCotangent(mesh, f, c);
-      const int h = 3 * f + (c + 1) % 3;  // i -> j, opposite corner c
-      const int i = mesh.tail(h), j = mesh.head(h);
-      // Rotation carrying T_i to T_j along the edge.
-      const double rho = reverseAngle(mesh, h) + std::numbers::pi - mesh.halfedgeAngle(h);
-      const Complex r_ij = std::polar(1.0, rho);
-      trip.emplace_back(i, i, w);
-      trip.emplace_back(j, j, w);
-      trip.emplace_back(i, j, -w * std::conj(r_ij));
-      trip.emplace_back(j, i, -w * r_ij);
-    }
-  }
-  Eigen::SparseMatrix<Complex> L(mesh.numVertices(), mesh.numVertices());
-  L.setFromTriplets(trip.begin(), trip.end());
-  return L;
+  return LaplacianPattern(mesh).connection(cornerHalfCotangents(mesh), cornerRotations(mesh, 0));
+}
+
+HeatGeodesics::Companion VectorHeat::companion() {
+  // The complex system lives between the two steps only.
+  auto system = std::make_shared<Eigen::SparseMatrix<Complex>>();
+  HeatGeodesics::Companion c;
+  c.assemble = [this, system](const LaplacianPattern& pattern,
+                              const std::vector<double>& half_cotangents, double t,
+                              const Eigen::VectorXd& mass) {
+    const Mesh& m = *mesh_;
+    *system = pattern.connection(half_cotangents, cornerRotations(m, 1)) * Complex(t, 0.0);
+    for (int v = 0; v < m.numVertices(); ++v) system->coeffRef(v, v) += mass[v];
+    gradients_.emplace(m);
+  };
+  // The connection Laplacian has the cotangent Laplacian's pattern.
+  c.factorise = [this, system](const std::vector<int>* ordering) {
+    vector_ = std::make_shared<const SparseCholesky<Complex>>(*system, threads_, ordering);
+    *system = Eigen::SparseMatrix<Complex>();
+  };
+  return c;
 }
 
 VectorHeat::VectorHeat(std::shared_ptr<const Mesh> mesh, const VectorHeatOptions& options)
     : mesh_(mesh),
       threads_(options.threads),
-      scalar_(mesh, HeatGeodesicOptions{options.time_factor, options.threads}),
-      gradients_(*mesh_) {
-  const Mesh& m = *mesh_;
-  const double t = scalar_.time();
-  Eigen::SparseMatrix<Complex> A = connectionLaplacian(m) * Complex(t, 0.0);
-  for (int v = 0; v < m.numVertices(); ++v) A.coeffRef(v, v) += scalar_.mass()[v];
-  // The connection Laplacian has the cotangent Laplacian's pattern.
-  vector_ = std::make_shared<const SparseCholesky<Complex>>(A, options.threads,
-                                                            &scalar_.factorOrdering());
+      scalar_(mesh, HeatGeodesicOptions{options.time_factor, options.threads}, companion()) {
   if (!vector_->ok())
     throw SolverError("vector heat: factorising M + t L_conn failed (degenerate mesh?)");
 }
@@ -129,12 +139,12 @@ LogMapResult VectorHeat::logMap(const SurfacePoint& center) const {
   // distance is not smooth, the tangent projection of the chord is used.
   const Vec3 xc = center.position(m);
   const double near = 2.0 * m.meanEdgeLength();
-  const std::vector<Vec2> grad = gradients_.faceGradients(res.radius, threads_);
+  const std::vector<Vec2> grad = gradients_->faceGradients(res.radius, threads_);
   res.angle.resize(n);
   parallelChunks(n, threads_, [&](long long lo, long long hi, int) {
     for (int v = static_cast<int>(lo); v < hi; ++v) {
       const Vec3 d = m.position(v) - xc;
-      const Vec2 dir = d.norm() < near ? m.vertexFrame(v).toLocal(d) : gradients_.at(grad, v);
+      const Vec2 dir = d.norm() < near ? m.vertexFrame(v).toLocal(d) : gradients_->at(grad, v);
       res.angle[v] =
           dir.squaredNorm() > 0.0 ? wrapToPi(std::atan2(dir.y(), dir.x()) - res.transport[v]) : 0.0;
     }

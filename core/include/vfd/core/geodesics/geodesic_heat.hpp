@@ -7,6 +7,7 @@
 // SimplicialLLT) and reused for every source.
 #include <Eigen/SparseCore>
 #include <array>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -16,6 +17,7 @@ namespace vfd {
 
 template <class Scalar>
 class SparseCholesky;
+class LaplacianPattern;
 
 struct HeatGeodesicOptions {
   /// Diffusion time t = time_factor * h^2, h the mean edge length (the paper's
@@ -67,6 +69,24 @@ class HeatGeodesics {
   const std::vector<int>& factorOrdering() const;
 
  private:
+  friend class VectorHeat;
+  // Set-up work of a solver built on top of this one (VectorHeat's complex
+  // system), done by the constructor beside its own: `assemble` beside the
+  // fill-reducing ordering (with the Laplacian's pattern and corner weights,
+  // the diffusion time and the mass), `factorise` with that ordering beside
+  // the two factorisations. Neither runs METIS (which is not safe to run
+  // twice at once) nor throws. Empty functions: no companion.
+  struct Companion {
+    std::function<void(const LaplacianPattern& pattern, const std::vector<double>& half_cotangents,
+                       double t, const Eigen::VectorXd& mass)>
+        assemble;
+    std::function<void(const std::vector<int>* ordering)> factorise;
+  };
+  HeatGeodesics(std::shared_ptr<const Mesh> mesh, const HeatGeodesicOptions& options,
+                Companion companion);
+  // The gradient and divergence operators and the components (needs mass_).
+  void buildOperators(const std::vector<double>& half_cotangents);
+
   std::shared_ptr<const Mesh> mesh_;
   int threads_ = 0;
   double t_ = 0;

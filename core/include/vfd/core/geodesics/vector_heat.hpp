@@ -14,6 +14,7 @@
 #include <Eigen/SparseCore>
 #include <complex>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "vfd/core/geodesics/geodesic_heat.hpp"
@@ -66,16 +67,20 @@ class VectorHeat {
 
   const HeatGeodesics& scalar() const { return scalar_; }
   /// Vertex gradients on this mesh (shared with callers that need them).
-  const VertexGradients& gradients() const { return gradients_; }
+  const VertexGradients& gradients() const { return *gradients_; }
 
  private:
   Eigen::VectorXcd diffuseVector(const Eigen::VectorXcd& rhs) const;
+  // The complex system's set-up, done by scalar_'s constructor beside its
+  // own (geodesic_heat.hpp): it fills vector_ and gradients_, hence their
+  // place before scalar_.
+  HeatGeodesics::Companion companion();
 
   std::shared_ptr<const Mesh> mesh_;
   int threads_ = 0;
-  HeatGeodesics scalar_;
-  VertexGradients gradients_;
   std::shared_ptr<const SparseCholesky<std::complex<double>>> vector_;
+  std::optional<VertexGradients> gradients_;
+  HeatGeodesics scalar_;
 };
 
 }  // namespace vfd
