@@ -4,11 +4,13 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <numeric>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "vfd/core/utilities/errors.hpp"
+#include "vfd/core/utilities/large_array.hpp"
 #include "vfd/core/utilities/parallel.hpp"
 
 namespace vfd {
@@ -156,13 +158,16 @@ FastMarching::FastMarching(std::shared_ptr<const Mesh> mesh, const FastMarchingO
   // Corner geometry in the corner's frame: P at the origin, A = (la, 0),
   // B = (bx, by) with by >= 0.
   struct CornerFrame {
-    double la = 0, bx = 0, by = 0;
+    double la, bx, by;  // every one written below: not zeroed first
   };
   // The per-corner and per-face passes below run in parallel chunks; every
   // element gets the arithmetic of the sequential loop and per-chunk lists
-  // are joined in chunk order, so nothing depends on the thread count.
+  // are joined in chunk order, so nothing depends on the thread count. The
+  // large arrays are LargeArrays: huge pages, and not zeroed where every
+  // element is written (utilities/large_array.hpp); their first touch was
+  // most of the set-up.
   const int threads = options_.threads;
-  std::vector<CornerFrame> frames(nh);
+  LargeArray<CornerFrame> frames(nh);
   parallelChunks(nh, threads, [&](long long hb, long long he, int) {
     for (int h = static_cast<int>(hb); h < he; ++h) {
       const int f = Mesh::faceOf(h), c = Mesh::cornerOf(h);
@@ -248,51 +253,89 @@ FastMarching::FastMarching(std::shared_ptr<const Mesh> mesh, const FastMarchingO
       x = (x | x << 2) & 0x1249249249249249ULL;
       return x;
     };
-    std::vector<std::pair<std::uint64_t, int>> keys(n);
-    for (int v = 0; v < n; ++v) {
-      const Vec3 q = (m.position(v) - lo) / extent * 2097151.0;
-      std::uint64_t code = 0;
-      for (int k = 0; k < 3; ++k)
-        code |= spread(static_cast<std::uint64_t>(std::clamp(q[k], 0.0, 2097151.0))) << k;
-      keys[v] = {code, v};
-    }
-    std::sort(keys.begin(), keys.end());
-    to_internal_.assign(n, -1);
+    LargeArray<std::pair<std::uint64_t, int>> keys(n);
+    parallelChunks(n, threads, [&](long long vb, long long ve, int) {
+      for (int v = static_cast<int>(vb); v < ve; ++v) {
+        const Vec3 q = (m.position(v) - lo) / extent * 2097151.0;
+        std::uint64_t code = 0;
+        for (int k = 0; k < 3; ++k)
+          code |= spread(static_cast<std::uint64_t>(std::clamp(q[k], 0.0, 2097151.0))) << k;
+        keys[v] = {code, v};
+      }
+    });
+    // The keys are distinct (the vertex breaks ties): any sort gives this
+    // order, so the chunks' sorted runs are merged.
+    const int workers = chunkWorkers(n, threads);
+    std::vector<long long> bounds(workers + 1);
+    for (int w = 0; w <= workers; ++w) bounds[w] = static_cast<long long>(n) * w / workers;
+    parallelChunks(n, threads, [&](long long b, long long e, int) {
+      std::sort(keys.begin() + b, keys.begin() + e);
+    });
+    for (int w = 1; w < workers; ++w)
+      std::inplace_merge(keys.begin(), keys.begin() + bounds[w], keys.begin() + bounds[w + 1]);
+    to_internal_.resize(n);
     to_original_.resize(n);
-    for (int i = 0; i < n; ++i) {
-      to_original_[i] = keys[i].second;
-      to_internal_[keys[i].second] = i;
-    }
+    parallelChunks(n, threads, [&](long long b, long long e, int) {
+      for (int i = static_cast<int>(b); i < e; ++i) {
+        to_original_[i] = keys[i].second;
+        to_internal_[keys[i].second] = i;
+      }
+    });
   }
-  // Faces in the order the renumbered vertices first reach them.
-  std::vector<int> face_internal(nf, -1), face_original;
-  face_original.reserve(nf);
-  for (int i = 0; i < n; ++i)
-    for (int h : m.outgoing(to_original_[i])) {
-      const int f = Mesh::faceOf(h);
-      if (face_internal[f] >= 0) continue;
-      face_internal[f] = static_cast<int>(face_original.size());
-      face_original.push_back(f);
-    }
-  std::vector<int> corner_split(nh, -1);
-  for (size_t i = 0; i < raw.size(); ++i) corner_split[raw[i].corner] = static_cast<int>(i);
-  faces_.assign(face_original.size(), Face{});
-  // Splits are numbered in face order, then corner order: each face's first
-  // is the number of split corners of the faces before it.
-  const int nfi = static_cast<int>(face_original.size());
-  std::vector<int> first_split(nfi + 1, 0);
-  for (int fi = 0; fi < nfi; ++fi) {
-    int count = 0;
-    for (int c = 0; c < 3; ++c) count += corner_split[3 * face_original[fi] + c] >= 0;
-    first_split[fi + 1] = first_split[fi] + count;
-  }
-  splits_.assign(raw.size(), Split{});
-  parallelChunks(nfi, threads, [&](long long fb, long long fe, int) {
-    for (int fi = static_cast<int>(fb); fi < fe; ++fi) {
-      int next_split = first_split[fi];
-      const int f = face_original[fi];
+  // Faces in the order the renumbered vertices first reach them: a face is
+  // reached first by its corner of smallest internal id, in that vertex's
+  // fan order. Each chunk of vertices lists the faces it reaches first; the
+  // lists are joined in chunk order.
+  LargeArray<int> first_corner(nf);
+  parallelChunks(nf, threads, [&](long long fb, long long fe, int) {
+    for (int f = static_cast<int>(fb); f < fe; ++f) {
       const auto& t = m.face(f);
-      Face& face = faces_[fi];
+      first_corner[f] = std::min({to_internal_[t[0]], to_internal_[t[1]], to_internal_[t[2]]});
+    }
+  });
+  std::vector<std::vector<int>> reached(chunkWorkers(n, threads));
+  parallelChunks(n, threads, [&](long long b, long long e, int w) {
+    std::vector<int>& list = reached[w];
+    list.reserve(static_cast<size_t>(2 * (e - b)) + 16);
+    for (int i = static_cast<int>(b); i < e; ++i)
+      for (int h : m.outgoing(to_original_[i]))
+        if (first_corner[Mesh::faceOf(h)] == i) list.push_back(Mesh::faceOf(h));
+  });
+  std::vector<int> list_start(reached.size() + 1, 0);
+  for (size_t w = 0; w < reached.size(); ++w)
+    list_start[w + 1] = list_start[w] + static_cast<int>(reached[w].size());
+  // Every face is reached once (by its first corner): both arrays are filled.
+  LargeArray<int> face_internal(nf), face_original(nf);
+  parallelChunks(
+      static_cast<long long>(reached.size()), threads,
+      [&](long long b, long long e, int) {
+        for (long long w = b; w < e; ++w)
+          for (size_t k = 0; k < reached[w].size(); ++k) {
+            const int fi = list_start[w] + static_cast<int>(k);
+            face_original[fi] = reached[w][k];
+            face_internal[reached[w][k]] = fi;
+          }
+      },
+      1);
+  // Splits are numbered in internal face order, then corner order.
+  std::vector<int> split_raw(raw.size());  // split number -> index into raw
+  std::iota(split_raw.begin(), split_raw.end(), 0);
+  auto splitKey = [&](int i) {
+    const int h = raw[i].corner;
+    return 3LL * face_internal[Mesh::faceOf(h)] + Mesh::cornerOf(h);
+  };
+  std::sort(split_raw.begin(), split_raw.end(),
+            [&](int x, int y) { return splitKey(x) < splitKey(y); });
+  LargeArray<int> corner_split(nh, -1);  // split number per corner, or -1
+  for (size_t k = 0; k < split_raw.size(); ++k)
+    corner_split[raw[split_raw[k]].corner] = static_cast<int>(k);
+  faces_.resize(nf);  // not zeroed: every field is written below
+  splits_.resize(raw.size());
+  // In the mesh's face order (its memory order), each written to its place.
+  parallelChunks(nf, threads, [&](long long fb, long long fe, int) {
+    for (int f = static_cast<int>(fb); f < fe; ++f) {
+      const auto& t = m.face(f);
+      Face& face = faces_[face_internal[f]];
       for (int c = 0; c < 3; ++c) {
         face.v[c] = to_internal_[t[c]];
         face.len[c] = (m.position(t[(c + 1) % 3]) - m.position(t[c])).norm();
@@ -302,30 +345,33 @@ FastMarching::FastMarching(std::shared_ptr<const Mesh> mesh, const FastMarchingO
         const CornerFrame& k = frames[h];
         const Vec2 pa(k.la, 0.0), pb(k.bx, k.by);
         face.tri[c] = makeTri<Tri>(pa, pb);
-        const int r = corner_split[h];
-        if (r < 0) continue;
-        Split sp;
+        const int number = corner_split[h];
+        face.split[c] = number;
+        if (number < 0) continue;
+        const RawSplit& r = raw[split_raw[number]];
+        Split& sp = splits_[number];
         sp.p = face.v[c];
         sp.a = face.v[(c + 1) % 3];
         sp.b = face.v[(c + 2) % 3];
-        sp.d = to_internal_[raw[r].vertex];
-        sp.ld = raw[r].at.norm();
-        sp.ad = makeTri<Tri>(pa, raw[r].at);
-        sp.db = makeTri<Tri>(raw[r].at, pb);
-        face.split[c] = next_split;
-        splits_[next_split++] = sp;
+        sp.d = to_internal_[r.vertex];
+        sp.ld = r.at.norm();
+        sp.ad = makeTri<Tri>(pa, r.at);
+        sp.db = makeTri<Tri>(r.at, pb);
       }
     }
   });
-  fan_start_.assign(n + 1, 0);
+  fan_start_.resize(n + 1);
+  fan_start_[0] = 0;
   for (int i = 0; i < n; ++i)
     fan_start_[i + 1] = fan_start_[i] + static_cast<int>(m.outgoing(to_original_[i]).size());
   fan_.resize(fan_start_.back());
-  for (int i = 0; i < n; ++i) {
-    int j = fan_start_[i];
-    for (int h : m.outgoing(to_original_[i]))
-      fan_[j++] = 4 * face_internal[Mesh::faceOf(h)] + Mesh::cornerOf(h);
-  }
+  parallelChunks(n, threads, [&](long long b, long long e, int) {
+    for (int i = static_cast<int>(b); i < e; ++i) {
+      int j = fan_start_[i];
+      for (int h : m.outgoing(to_original_[i]))
+        fan_[j++] = 4 * face_internal[Mesh::faceOf(h)] + Mesh::cornerOf(h);
+    }
+  });
   virtual_start_.assign(n + 1, 0);
   for (const Split& sp : splits_) ++virtual_start_[sp.d + 1];
   for (int v = 0; v < n; ++v) virtual_start_[v + 1] += virtual_start_[v];

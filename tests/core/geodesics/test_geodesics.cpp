@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <memory>
 
 #include "core/surface_test_meshes.hpp"
@@ -136,6 +137,32 @@ TEST(FastMarching, ObtuseUnfoldingImprovesPlanarUpdate) {
   RecordProperty("planar_split", std::to_string(planar_split));
   RecordProperty("planar_plain", std::to_string(planar_plain));
   RecordProperty("circular_split", std::to_string(circular_split));
+}
+
+// The set-up's parallel passes (corner frames, unfolding, Morton order, face
+// order, faces, fans) give the same solver on any thread count: the same
+// bits in every distance, planar and circular, with many obtuse corners.
+TEST(FastMarching, ResultDoesNotDependOnThreads) {
+  auto mesh = shearedGrid(96, 1.5);  // 18432 faces: several chunks per pass
+  const std::vector<SurfacePoint> sources = {{100, Vec3(0.2, 0.3, 0.5)},
+                                             {9000, Vec3(1.0 / 3, 1.0 / 3, 1.0 / 3)}};
+  for (const Wavefront w : {Wavefront::Circular, Wavefront::Planar}) {
+    std::vector<std::vector<double>> by_threads;
+    for (int threads : {1, 2, 3}) {
+      FastMarchingOptions o;
+      o.wavefront = w;
+      o.threads = threads;
+      const FastMarching fmm(mesh, o);
+      EXPECT_GT(fmm.splitCorners(), mesh->numFaces() / 2);
+      by_threads.push_back(fmm.distance(sources[0]));
+      const std::vector<double> second = fmm.distance(sources[1]);
+      by_threads.back().insert(by_threads.back().end(), second.begin(), second.end());
+    }
+    for (size_t k = 1; k < by_threads.size(); ++k)
+      for (size_t v = 0; v < by_threads[0].size(); ++v)
+        ASSERT_EQ(std::memcmp(&by_threads[0][v], &by_threads[k][v], sizeof(double)), 0)
+            << "entry " << v << ": " << by_threads[0][v] << " vs " << by_threads[k][v];
+  }
 }
 
 TEST(FastMarching, MaxDistanceStopsTheSweep) {

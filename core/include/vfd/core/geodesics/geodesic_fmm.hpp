@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "vfd/core/mesh/mesh.hpp"
+#include "vfd/core/utilities/large_array.hpp"
 
 namespace vfd {
 
@@ -70,17 +71,19 @@ class FastMarching {
   // A triangle update at vertex P from two known vertices X, Y (X then Y
   // counter-clockwise about P), in the frame of the edge X -> Y: X at the
   // origin, Y at (l, 0), P at (px, py) with py > 0 (P is left of X -> Y).
+  // Not initialised: the constructor writes every field (these fill tens
+  // of megabytes).
   struct Tri {
-    double l = 0, inv2l = 0;  // |Y - X| and 1 / (2 |Y - X|)
-    double px = 0, py = 0;
+    double l, inv2l;  // |Y - X| and 1 / (2 |Y - X|)
+    double px, py;
   };
   // Internal face (faces renumbered in the order the renumbered vertices
   // first touch them). Corner c is vertex v[c] = P, A = v[c+1], B = v[c+2].
   struct Face {
-    int v[3] = {-1, -1, -1};
-    int split[3] = {-1, -1, -1};  // per corner: index into splits_ or -1
-    double len[3] = {0, 0, 0};    // len[c] = |v[c+1] - v[c]|
-    Tri tri[3];                   // corner c's update from (A, B)
+    int v[3];
+    int split[3];   // per corner: index into splits_ or -1
+    double len[3];  // len[c] = |v[c+1] - v[c]|
+    Tri tri[3];     // corner c's update from (A, B)
   };
   // An obtuse corner P split by the virtual vertex D unfolded into its cone:
   // the virtual triangles (A, D) and (D, B).
@@ -95,10 +98,10 @@ class FastMarching {
   FastMarchingOptions options_;
   // Vertex ids below are internal: vertices are renumbered along a Morton
   // curve of their positions so that a sweep touches nearby memory.
-  std::vector<int> to_internal_, to_original_;
-  std::vector<Face> faces_;
+  LargeArray<int> to_internal_, to_original_;
+  LargeArray<Face> faces_;
   // For every internal vertex, its fan as 4 * internal face + its corner (CSR).
-  std::vector<int> fan_start_, fan_;
+  LargeArray<int> fan_start_, fan_;
   std::vector<Split> splits_;
   // For every internal vertex D, the splits that use D as virtual vertex (CSR).
   std::vector<int> virtual_start_, virtual_splits_;
