@@ -3,12 +3,14 @@
 // canvas is cut into blocks (paint() relies on it to run blocks in parallel).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
 
 #include "author/stamp_brush.hpp"  // internal (vfd_painterly_internal)
 #include "author/stamp_key_lanes.hpp"
+#include "author/zbuffer_compositor.hpp"
 #include "raster.hpp"  // internal
 
 using namespace vfd::painterly::detail;
@@ -37,6 +39,25 @@ struct StampTables {
     return buildStampRows(stamps, scratch, radius, {&w16, &w32, &wf, &wr});
   }
 };
+
+/// Two stamp tables are the same, row for row and run for run.
+void expectSameTables(const StampStrokeView& a, const StampStrokeView& b) {
+  ASSERT_EQ(a.rows.y_min, b.rows.y_min);
+  ASSERT_EQ(a.rows.y_max, b.rows.y_max);
+  ASSERT_EQ(a.rows.x_min, b.rows.x_min);
+  ASSERT_EQ(a.rows.x_max, b.rows.x_max);
+  EXPECT_EQ(a.rows.simple, b.rows.simple);
+  ASSERT_EQ(a.first == nullptr, b.first == nullptr);
+  for (int i = 0; i <= a.rows.y_max - a.rows.y_min; ++i) {
+    ASSERT_EQ(a.at(i).x0, b.at(i).x0) << i;
+    ASSERT_EQ(a.at(i).x1, b.at(i).x1) << i;
+    ASSERT_EQ(a.keptRuns(i), b.keptRuns(i)) << i;
+    for (int k = 0; k < a.keptRuns(i); ++k) {
+      EXPECT_EQ(a.runs[a.first[i] + k].x0, b.runs[b.first[i] + k].x0);
+      EXPECT_EQ(a.runs[a.first[i] + k].x1, b.runs[b.first[i] + k].x1);
+    }
+  }
+}
 
 struct Canvas {
   std::vector<float> rgb;
@@ -208,23 +229,8 @@ TEST(Raster, StampRowsFromTheBitmapEqualTheSortedOnes) {
       std::vector<Stamp> copy = stamps;
       views[m] = tables[m].build(copy, scratch, R);
     }
-    const StampStrokeView &a = views[0], &b = views[1];
     SCOPED_TRACE(trial);
-    ASSERT_EQ(a.rows.y_min, b.rows.y_min);
-    ASSERT_EQ(a.rows.y_max, b.rows.y_max);
-    ASSERT_EQ(a.rows.x_min, b.rows.x_min);
-    ASSERT_EQ(a.rows.x_max, b.rows.x_max);
-    EXPECT_EQ(a.rows.simple, b.rows.simple);
-    ASSERT_EQ(a.first == nullptr, b.first == nullptr);
-    for (int i = 0; i <= a.rows.y_max - a.rows.y_min; ++i) {
-      ASSERT_EQ(a.at(i).x0, b.at(i).x0) << i;
-      ASSERT_EQ(a.at(i).x1, b.at(i).x1) << i;
-      ASSERT_EQ(a.keptRuns(i), b.keptRuns(i)) << i;
-      for (int k = 0; k < a.keptRuns(i); ++k) {
-        EXPECT_EQ(a.runs[a.first[i] + k].x0, b.runs[b.first[i] + k].x0);
-        EXPECT_EQ(a.runs[a.first[i] + k].x1, b.runs[b.first[i] + k].x1);
-      }
-    }
+    expectSameTables(views[0], views[1]);
   }
 }
 
@@ -291,4 +297,114 @@ TEST(Raster, EightKeysAtOnceAreTheKeysOfEachPixel) {
   EXPECT_GT(inside, 10000);
   EXPECT_GT(partial, 10000);
   EXPECT_GT(compared - inside - partial, 10000);
+}
+
+// The z-buffer compositor claims a stroke's pixels row by row from its stamp
+// rows, or for wide brushes from sliding extremes (ZBufferOptions): the two
+// give the same canvas and flags, for strokes of one interval per row and of
+// several runs, fully opaque brushes (final pixels) and not, blocks of any
+// size.
+TEST(Raster, ZBufferClaimsDirectAndSlidingAreTheSame) {
+  const int W = 300, H = 90;
+  std::mt19937 rng(23);
+  int painted = 0;
+  for (const int R : {2, 3, 6, 12}) {
+    for (const double opacity : {1.0, 0.7}) {
+      // Random walks of stamps, some with jumps (rows of several runs).
+      std::vector<StampTables> tables(40);
+      std::vector<SequenceStroke> strokes(40);
+      for (int k = 0; k < 40; ++k) {
+        std::vector<Stamp> stamps;
+        int x = static_cast<int>(rng() % W), y = static_cast<int>(rng() % H);
+        const int n = 1 + static_cast<int>(rng() % 80);
+        for (int j = 0; j < n; ++j) {
+          const int step = static_cast<int>(rng() % 16);
+          if (step < 9)
+            x += step % 3 - 1;
+          else if (step < 13)
+            y += step % 2 ? 1 : -1;
+          else if (k % 3 == 0 && step == 13)
+            x += static_cast<int>(rng() % (5 * R)) - 2 * R;
+          stamps.push_back({std::clamp(x, 0, W - 1), std::clamp(y, 0, H - 1)});
+        }
+        StampScratch scratch;
+        SequenceStroke& s = strokes[k];
+        s.stamps = tables[k].build(stamps, scratch, R);
+        const StampRows& sr = s.stamps.rows;
+        s.box = {std::max(0, sr.y_min - R), std::min(H, sr.y_max + R), std::max(0, sr.x_min - R),
+                 std::min(W, sr.x_max + R)};
+        s.z = static_cast<std::int32_t>(rng() % 20);  // ties: the later stroke first
+        s.color = {static_cast<float>(rng() % 256), static_cast<float>(rng() % 256),
+                   static_cast<float>(rng() % 256)};
+      }
+      std::vector<int> byZ(strokes.size());
+      for (size_t i = 0; i < byZ.size(); ++i) byZ[i] = static_cast<int>(i);
+      std::sort(byZ.begin(), byZ.end(), [&](int a, int b) {
+        return strokes[a].z != strokes[b].z ? strokes[a].z < strokes[b].z : a > b;
+      });
+      const StampMask mask(R, opacity);
+      const auto paintAll = [&](int directRadius, int rows, int cols) {
+        Canvas c{{}, std::vector<std::uint8_t>(static_cast<size_t>(W) * H, 0)};
+        std::vector<std::uint8_t> rgb(3 * static_cast<size_t>(W) * H, 0);
+        CanvasView view{nullptr, c.flags.data(), W, H};
+        view.rgb8 = rgb.data();
+        for (int y = 0; y < H; y += rows)
+          for (int x = 0; x < W; x += cols) {
+            const PixelBox box{y, std::min(H, y + rows), x, std::min(W, x + cols)};
+            ZBufferCompositor block(view, box, mask, {directRadius});
+            for (size_t k = 0; k < byZ.size() && !block.done(); ++k)
+              block.add(strokes[byZ[k]], byZ[k]);
+            block.finish();
+          }
+        c.rgb.assign(rgb.begin(), rgb.end());
+        return c;
+      };
+      const Canvas direct = paintAll(1000, 32, 256);
+      for (std::uint8_t f : direct.flags) painted += (f & kTouched) != 0;
+      for (const auto& [rows, cols] : {std::pair{32, 256}, std::pair{17, 23}}) {
+        const Canvas sliding = paintAll(0, rows, cols);
+        SCOPED_TRACE(testing::Message()
+                     << "R " << R << ", opacity " << opacity << ", " << rows << "x" << cols);
+        EXPECT_EQ(sliding.rgb, direct.rgb);
+        EXPECT_EQ(sliding.flags, direct.flags);
+      }
+    }
+  }
+  EXPECT_GT(painted, W * H);  // most of the canvas, over the 8 paintings
+}
+
+// A limit curve's stamp tables set straight into a bitmap (curveStampRows)
+// are appendStamps' stamps through buildStampRows: random control points
+// (steep and flat segments, backtracks, single points), radii 1 to 8, and
+// with a bitmap too small for any stroke (the list path).
+TEST(Raster, StampRowsOfACurveEqualThoseOfItsStamps) {
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> step(-9.0, 9.0);
+  int bitmapped = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int R = 1 + trial % 8;
+    std::vector<Eigen::Vector2d> points{{200.0 + step(rng), 100.0 + step(rng)}};
+    const int n = static_cast<int>(rng() % 12);
+    for (int k = 0; k < n; ++k)
+      points.push_back(points.back() +
+                       Eigen::Vector2d(step(rng), trial % 5 == 0 ? 0.0 : step(rng)));
+    std::vector<Eigen::Vector2d> limit, scratchCurve;
+    authorLimitCurve(points.data(), static_cast<int>(points.size()), limit, scratchCurve);
+    std::vector<Stamp> stamps;
+    appendStamps(limit.data(), static_cast<int>(limit.size()), stamps);
+    StampTables tables[2];
+    StampScratch scratch[2];
+    if (trial % 7 == 6) scratch[1].max_bitmap_words = 1;
+    const StampStrokeView want = tables[0].build(stamps, scratch[0], R);
+    std::vector<Stamp> work;
+    SlabArena<StampRow16>::Writer& w16 = tables[1].w16;
+    const StampStrokeView got =
+        curveStampRows(limit.data(), static_cast<int>(limit.size()), work, scratch[1], R,
+                       {&w16, &tables[1].w32, &tables[1].wf, &tables[1].wr});
+    bitmapped += work.empty();
+    SCOPED_TRACE(trial);
+    expectSameTables(got, want);
+  }
+  EXPECT_GT(bitmapped, 200);  // most through the bitmap, some through the list
+  EXPECT_LT(bitmapped, 300);
 }

@@ -39,7 +39,7 @@ struct ZBufferCompositor::State {
   std::vector<std::uint64_t> stamp_row_bits;  // per stamp row: its squares' columns
   std::vector<std::uint64_t> claim_bits;      // one pixel row's claim
   std::vector<int> hull;                      // sliding hulls of stamp rows
-  // The stroke's runs of stamp row keyBase + t, for the keys (see add()):
+  // The stroke's runs of stamp row KeyRows::base + t, for the keys (add()):
   // key_runs[key_row_start[t], key_row_start[t + 1]), as KeyRows holds them.
   std::vector<std::int32_t> key_row_start;
   std::vector<StampRun> key_runs;
@@ -53,7 +53,7 @@ ZBufferCompositor::State& ZBufferCompositor::threadState() {
 }
 
 ZBufferCompositor::ZBufferCompositor(const CanvasView& canvas, const PixelBox& box,
-                                     const StampMask& mask)
+                                     const StampMask& mask, const ZBufferOptions& options)
     : canvas_(canvas),
       mask_(mask),
       z_(threadState()),
@@ -62,7 +62,8 @@ ZBufferCompositor::ZBufferCompositor(const CanvasView& canvas, const PixelBox& b
       x0_(box.col_begin),
       x1_(box.col_end),
       cols_(box.col_end - box.col_begin),
-      tiles_x_((cols_ + kTile - 1) / kTile) {
+      tiles_x_((cols_ + kTile - 1) / kTile),
+      direct_radius_(options.direct_radius) {
   assert(cols_ <= kKeyColumns);
   State& z = z_;
   const int rows = y1_ - y0_;
@@ -103,11 +104,11 @@ void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
   const int words = z.words;
   // A pixel's key is smallestKey's, eight neighbouring pixels at a time
   // (stamp_key_lanes.hpp), its rows read from a table (keyRowsOf) of the
-  // stamp rows that can hold a pixel of rows [ya, yb), [ya - R + 1,
-  // yb + R - 2]: per pixel and row no check of the stroke's rows, no 16-bit
-  // row decoding, no run index. Built on the first pixel that needs a key
-  // (most strokes show at no pixel of most blocks they reach).
-  const int keyBase = ya - R + 1;
+  // stamp rows that can hold a pixel of rows [y, yb), [y - R + 1, yb + R - 2]:
+  // per pixel and row no check of the stroke's rows, no 16-bit row decoding,
+  // no run index. Built on the first pixel that needs a key, in row y (most
+  // strokes show at no pixel of most blocks they reach; both claim loops go
+  // down the rows, so no later key reads a row above y - R + 1).
   KeyRows keyRows;
   bool keyRowsBuilt = false;
   // The pixels of word w of block row ry in `claim`: a stroke shows where its
@@ -129,7 +130,7 @@ void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
     if (!shows) return;
     if (!keyRowsBuilt) {
       keyRows =
-          keyRowsOf(s.stamps, keyBase, (yb - ya) + 2 * R - 2, x0_, z.key_row_start, z.key_runs);
+          keyRowsOf(s.stamps, y - R + 1, (yb - y) + 2 * R - 2, x0_, z.key_row_start, z.key_runs);
       keyRowsBuilt = true;
     }
     const KeyRows rows = keyRows;  // a copy: its fields stay in registers
@@ -164,11 +165,12 @@ void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
   if (sr.simple) {
     // One interval per row: the stamp rows [y - R + 1, y + R] reach row y
     // and their squares meet, so their hulls, widened, give the claim. The
-    // hull of those 2R rows is a sliding minimum and maximum: for wide brushes
-    // van Herk / Gil-Werman (prefix and suffix extremes within blocks of 2R
-    // rows), over padded index t = q - (ya - R + 1).
+    // hull of those 2R rows: directly, or for brushes wider than
+    // direct_radius_ (ZBufferOptions) a sliding minimum and maximum, van Herk /
+    // Gil-Werman (prefix and suffix extremes within blocks of 2R rows), over
+    // padded index t = q - (ya - R + 1).
     const int L = 2 * R, rows = yb - ya, T = rows + L - 1, base = ya - R + 1;
-    const bool sliding = R >= 3;
+    const bool sliding = R > direct_radius_;
     int *preLo = nullptr, *preHi = nullptr, *sufLo = nullptr, *sufHi = nullptr;
     if (sliding) {
       z.hull.resize(static_cast<size_t>(4) * T);
@@ -228,12 +230,14 @@ void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
   }
   // Otherwise the squares column by column, for each stamp row that reaches
   // rows [ya, yb) (stamp row q reaches rows [q - R, q + R - 1]), ORed over the
-  // 2R stamp rows of each pixel row (van Herk / Gil-Werman: prefix and suffix
-  // ORs within blocks of 2R rows). Only the words of columns [xa, xb).
+  // 2R stamp rows of each pixel row: directly, or for brushes wider than
+  // direct_radius_ (van Herk / Gil-Werman: prefix and suffix ORs within blocks
+  // of 2R rows). Only the words of columns [xa, xb).
   const int wa = (xa - x0_) >> 6, wb = (xb - 1 - x0_) >> 6, nw = wb - wa + 1;
   // Padded index t = q - (ya - R + 1): row y reads t in [y - ya, y - ya + 2R).
   const int L = 2 * R, rows = yb - ya, T = rows + L - 1, base = ya - R + 1;
-  z.stamp_row_bits.assign(static_cast<size_t>(3) * T * nw, 0);
+  const bool direct = R <= direct_radius_;  // see ZBufferOptions
+  z.stamp_row_bits.assign(static_cast<size_t>(direct ? 1 : 3) * T * nw, 0);
   std::uint64_t* rm = z.stamp_row_bits.data();
   std::uint64_t* pre = rm + static_cast<size_t>(T) * nw;
   std::uint64_t* suf = pre + static_cast<size_t>(T) * nw;
@@ -252,6 +256,20 @@ void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
       for (int k = s.stamps.first[i]; k < s.stamps.first[i + 1]; ++k)
         add(s.stamps.runs[k].x0, s.stamps.runs[k].x1);
     }
+  }
+  if (direct) {
+    for (int y = ya; y < yb; ++y) {
+      const int ry = y - y0_;
+      const std::uint64_t* bits = z.final_bits.data() + static_cast<size_t>(ry) * words;
+      if (allFinal(bits, xa - x0_, xb - 1 - x0_)) continue;
+      const std::uint64_t* m = rm + static_cast<size_t>(y - ya) * nw;
+      for (int w = 0; w < nw; ++w) {
+        std::uint64_t claim = 0;
+        for (int k = 0; k < L; ++k) claim |= m[static_cast<size_t>(k) * nw + w];
+        visit(y, ry, wa + w, claim);
+      }
+    }
+    return;
   }
   for (int t = 0, phase = 0; t < T; ++t, phase = phase + 1 == L ? 0 : phase + 1) {
     const std::uint64_t* m = rm + static_cast<size_t>(t) * nw;
@@ -276,13 +294,16 @@ void ZBufferCompositor::add(const SequenceStroke& s, std::int32_t rank) {
 }
 
 void ZBufferCompositor::finish() {
+  // Without a height field (the common case) no relief per pixel at all.
   if (canvas_.rgb8)
-    finishPixels(canvas_.rgb8);
+    canvas_.relief ? finishPixels<std::uint8_t, true>(canvas_.rgb8)
+                   : finishPixels<std::uint8_t, false>(canvas_.rgb8);
   else
-    finishPixels(canvas_.rgb);
+    canvas_.relief ? finishPixels<float, true>(canvas_.rgb)
+                   : finishPixels<float, false>(canvas_.rgb);
 }
 
-template <class P>
+template <class P, bool kRelief>
 void ZBufferCompositor::finishPixels(P* rgb) {
   const State& z = z_;
   const int R = mask_.radius();
@@ -295,15 +316,15 @@ void ZBufferCompositor::finishPixels(P* rgb) {
       const size_t i = static_cast<size_t>(y) * canvas_.width + x0_ + bx;
       P* px = rgb + 3 * i;
       std::uint8_t& fl = canvas_.flags[i];
-      float* relief = canvas_.relief ? canvas_.relief + i : nullptr;
+      float* relief = kRelief ? canvas_.relief + i : nullptr;
       const int x = x0_ + bx;
       // The list runs from the earliest cell (painted first) to the latest.
       for (; f >= 0; f = z.found[f].next) {
         const Found& r = z.found[f];
-        const float h = relief && r.height ? r.height->at(x, y) : 0.0f;
+        const float h = kRelief && r.height ? r.height->at(x, y) : 0.0f;
         if (!(fl & kTouched)) {
           for (int ch = 0; ch < 3; ++ch) px[ch] = static_cast<P>(r.color[ch]);
-          if (relief) *relief = h;
+          if (kRelief) *relief = h;
           fl |= kTouched | kCovered;
           continue;
         }
@@ -311,7 +332,7 @@ void ZBufferCompositor::finishPixels(P* rgb) {
         if (a <= 0) continue;
         if (a >= 1) {
           for (int ch = 0; ch < 3; ++ch) px[ch] = static_cast<P>(r.color[ch]);
-          if (relief) *relief = h;
+          if (kRelief) *relief = h;
           fl |= kCovered;
           continue;
         }
@@ -319,7 +340,7 @@ void ZBufferCompositor::finishPixels(P* rgb) {
         for (int ch = 0; ch < 3; ++ch)
           px[ch] = static_cast<P>(
               static_cast<int>(a * r.color[ch] + b * static_cast<double>(px[ch])));  // >= 0: floor
-        if (relief) *relief = static_cast<float>(a) * h + static_cast<float>(b) * *relief;
+        if (kRelief) *relief = static_cast<float>(a) * h + static_cast<float>(b) * *relief;
       }
     }
   }
