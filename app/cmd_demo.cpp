@@ -127,7 +127,7 @@ Image sideBySide(const Image& a, const Image& b, int gutter) {
 
 namespace {
 
-[[maybe_unused]] const bool registered = registerCommand(
+[[maybe_unused]] const bool demo_registered = registerCommand(
     {"demo", "Run the main job on the bundled samples and write a gallery", 90, setupDemo});
 
 }  // namespace

@@ -61,7 +61,7 @@ Action setupDesign(CLI::App& sub, const CommonOptions& common) {
   };
 }
 
-[[maybe_unused]] const bool registered = registerCommand(
+[[maybe_unused]] const bool design_registered = registerCommand(
     {"design", "Build, edit and analyse a designed field; write its report", 10, setupDesign});
 
 }  // namespace

@@ -90,7 +90,7 @@ Action setupHatch(CLI::App& sub, const CommonOptions& common) {
   };
 }
 
-[[maybe_unused]] const bool registered = registerCommand(
+[[maybe_unused]] const bool hatch_registered = registerCommand(
     {"hatch", "Hatch a mesh in pencil, ink or charcoal along the designed field (IBFV)", 30,
      setupHatch});
 

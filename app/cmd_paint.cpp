@@ -170,7 +170,7 @@ Action setupPaint(CLI::App& sub, const CommonOptions& common) {
   };
 }
 
-[[maybe_unused]] const bool registered = registerCommand(
+[[maybe_unused]] const bool paint_registered = registerCommand(
     {"paint", "Paint a photo with brush strokes along the designed field (Hertzmann 1998)", 20,
      setupPaint});
 

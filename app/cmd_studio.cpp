@@ -115,7 +115,7 @@ Action setupStudio(CLI::App& sub, const CommonOptions& common) {
   };
 }
 
-[[maybe_unused]] const bool registered = registerCommand(
+[[maybe_unused]] const bool studio_registered = registerCommand(
     {"studio", "Design fields interactively: live flow, topology and edits (window)", 50,
      setupStudio});
 

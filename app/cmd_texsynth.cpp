@@ -406,7 +406,7 @@ Action setupTexsynth(CLI::App& sub, const CommonOptions& common) {
   return [a, &common] { runTexsynth(*a, common); };
 }
 
-[[maybe_unused]] const bool registered = registerCommand(
+[[maybe_unused]] const bool texsynth_registered = registerCommand(
     {"texsynth", "Synthesise a texture oriented by the designed field (Wei-Levoy, Turk 2001)", 30,
      setupTexsynth});
 

@@ -74,7 +74,7 @@ Format formatOf(const fs::path& path) {
 /// One line of detail from an OpenImageIO or codec error text: the first non-empty
 /// line, without the file name OIIO likes to quote (the caller's message
 /// already starts with it).
-std::string detail(std::string text, const fs::path& path) {
+std::string failureDetail(std::string text, const fs::path& path) {
   for (const std::string& name :
        {"\"" + path.string() + "\"", path.string(), "\"" + path.filename().string() + "\"",
         path.filename().string()}) {
@@ -291,7 +291,7 @@ OpenedForeign openForeign(const fs::path& path, Format expected) {
   in.reader = oiio().open(path.string(), error);
   if (!in.reader)
     throw InvalidInputError(path.string() + ": not a valid " + info(expected).label + " file (" +
-                            detail(error, path) + ")");
+                            failureDetail(error, path) + ")");
   const oiio_plugin::Header& h = in.reader->header();
   const auto known = std::find_if(std::begin(kFormats), std::end(kFormats),
                                   [&](const FormatInfo& f) { return h.format == f.name; });
@@ -326,7 +326,7 @@ Image readForeign(const fs::path& path, Format expected) {
                        buffer, error))
     throw IoError(path.string() +
                   ": cannot read the pixel data, the file is truncated or damaged (" +
-                  detail(error, path) + ")");
+                  failureDetail(error, path) + ")");
   if (asU8) std::transform(u8.begin(), u8.end(), all.begin(), [](uint8_t v) { return v / 255.0f; });
   if (asU16)
     std::transform(u16.begin(), u16.end(), all.begin(), [](uint16_t v) { return v / 65535.0f; });
@@ -386,7 +386,7 @@ codec::Header decodeBuiltin(Format format, Format expected, const std::uint8_t* 
     header = decode(nullptr, nullptr);
   } catch (const codec::DecodeError& e) {
     throw InvalidInputError(path.string() + ": not a valid " + info(expected).label + " file (" +
-                            detail(e.what(), path) + ")");
+                            failureDetail(e.what(), path) + ")");
   }
   checkSize(path, header.width, header.height, 1, header.channels, limits.max_samples);
   if (!image) return header;
@@ -405,10 +405,10 @@ codec::Header decodeBuiltin(Format format, Format expected, const std::uint8_t* 
   } catch (const codec::DecodeError& e) {
     if (e.header())
       throw InvalidInputError(path.string() + ": not a valid " + info(expected).label + " file (" +
-                              detail(e.what(), path) + ")");
+                              failureDetail(e.what(), path) + ")");
     throw IoError(path.string() +
                   ": cannot read the pixel data, the file is truncated or damaged (" +
-                  detail(e.what(), path) + ")");
+                  failureDetail(e.what(), path) + ")");
   }
   if (image->pixels.size() != total)
     throw IoError(path.string() + ": cannot read the pixel data (rows missing)");
@@ -728,7 +728,7 @@ void writeImage(const fs::path& path, const Image& image, const WriteOptions& op
   writeAtomically(path, [&](const fs::path& tmp) {
     std::string error;
     if (!api.write(tmp.string(), request, error))
-      throw IoError(path.string() + ": cannot write (" + detail(error, tmp) + ")");
+      throw IoError(path.string() + ": cannot write (" + failureDetail(error, tmp) + ")");
   });
 }
 

@@ -48,7 +48,7 @@ PoincareIndexResult indicesOf(const std::vector<Singularity>& sings) {
   return r;
 }
 
-struct Attempt {
+struct CancelAttempt {
   TopologicalEditResult outcome;
   bool orbit = false;  // a connecting orbit was found in the rotated field
   std::string reason;
@@ -184,9 +184,9 @@ detail::GammaResult orbitBlock(
 }
 
 // PairCancellation in the field rotated by theta.
-Attempt cancelRotated(const VectorField& V, const std::vector<Singularity>& sings, int plus,
-                      int saddle, double theta, const CancelOptions& o, PairFaces& faces) {
-  Attempt out;
+CancelAttempt cancelRotated(const VectorField& V, const std::vector<Singularity>& sings, int plus,
+                            int saddle, double theta, const CancelOptions& o, PairFaces& faces) {
+  CancelAttempt out;
   const Mesh& m = V.mesh();
   const Mat2 A = rotationMatrix(theta);
   const VectorField W = applyMatrix(V, A);
@@ -323,7 +323,7 @@ TopologicalEditResult cancelPair(const VectorField& field,
   std::string first_reason;
   PairFaces faces(field.mesh(), singularities, plus, saddle, options);
   for (double theta : angles) {
-    Attempt t = cancelRotated(field, singularities, plus, saddle, theta, options, faces);
+    CancelAttempt t = cancelRotated(field, singularities, plus, saddle, theta, options, faces);
     if (t.outcome.ok) return std::move(t.outcome);
     orbit = orbit || t.orbit;
     if (first_reason.empty()) first_reason = t.reason;

@@ -177,7 +177,7 @@ bool deliverable(SingularityType arrived, SingularityType original, bool keep_ty
   return (c == ConleyClass::Repeller || c == ConleyClass::Attractor) && conleyClass(arrived) == c;
 }
 
-struct Attempt {
+struct MoveAttempt {
   TopologicalEditResult outcome;
   std::string reason;
 };
@@ -214,10 +214,10 @@ Shared sharedRegions(const Mesh& m, const std::vector<Singularity>& sings, int w
 // Movement in the field transformed by A (the singularity is a source there).
 // `valid` (empty: every face) holds the faces on which the transformed field
 // is meaningful; every region the movement uses stays inside it.
-Attempt moveTransformed(const VectorField& V, const std::vector<Singularity>& sings, int which,
-                        int T, const Vec3& target, const Working& A, const FaceRegion& valid,
-                        Shared& shared, const MoveOptions& o) {
-  Attempt out;
+MoveAttempt moveTransformed(const VectorField& V, const std::vector<Singularity>& sings, int which,
+                            int T, const Vec3& target, const Working& A, const FaceRegion& valid,
+                            Shared& shared, const MoveOptions& o) {
+  MoveAttempt out;
   const Mesh& m = V.mesh();
   const VectorField W = A.apply(V);
   const std::vector<Singularity> ws = detail::singularitiesAt(W, sings, o.singularities);
@@ -636,7 +636,7 @@ TopologicalEditResult moveSingularity(const VectorField& field,
   for (double theta : angles) {
     Working A = base;
     A.global = rotationMatrix(theta) * base.global;
-    Attempt a =
+    MoveAttempt a =
         moveTransformed(field, singularities, which, T, inside, A, disk.disk, shared, options);
     if (a.outcome.ok) {
       a.outcome.rotation = theta;
