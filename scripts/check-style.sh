@@ -46,10 +46,36 @@ units="$build/style-units"
 rm -rf "$units"; mkdir -p "$units"
 read -r nsrc nhdr nall < <(python3 scripts/style_units.py "$root" "$build" "$units" "$build-unity")
 
-python3 -c "import json,sys; [print(e['file']) for e in json.load(open(sys.argv[1]))]" \
-    "$units/compile_commands.json" |
-  xargs -P "$jobs" -I{} sh -c 'clang-tidy -p "$1" --quiet --header-filter="$2" "$3" 2>/dev/null; true' \
-    _ "$units" "^$root/[^/]+/" {} > "$units/tidy.log"
+# One log per unit ($units/logs: the unit's path with / as _), so that a merged unit that does
+# not compile can be replaced.
+mkdir -p "$units/logs"
+logof() { printf '%s/logs/%s.tidy' "$units" "$(printf %s "$1" | tr / _)"; }
+tidy() {  # tidy DB_DIR: every unit of DB_DIR/compile_commands.json, in parallel
+  python3 -c "import json,sys; [print(e['file']) for e in json.load(open(sys.argv[1]))]" \
+      "$1/compile_commands.json" |
+    xargs -P "$jobs" -I{} sh -c 'clang-tidy -p "$1" --quiet --header-filter="$2" "$3" \
+      > "$4/logs/$(printf %s "$3" | tr / _).tidy" 2>/dev/null; true' _ "$1" "^$root/[^/]+/" {} "$units"
+}
+tidy "$units"
+# The program's batches are checked as one merged unit (scripts/style_units.py says why); when
+# two of its targets' private names clash it does not compile, and its batches are checked one
+# by one instead, with the same result, only slower.
+python3 - "$units" <<'PY' | while IFS= read -r merged; do
+import json, os, re, sys
+units = sys.argv[1]
+for unit, parts in json.load(open(os.path.join(units, 'fallback.json'))).items():
+    log = os.path.join(units, 'logs', unit.replace('/', '_') + '.tidy')
+    if re.search(r'error: .*\[clang-diagnostic-error\]', open(log).read()):
+        os.makedirs(os.path.join(units, 'fallback'), exist_ok=True)
+        json.dump(parts, open(os.path.join(units, 'fallback', 'compile_commands.json'), 'w'))
+        print(unit)
+PY
+  first=$(grep -m1 -E 'error: .*\[clang-diagnostic-error\]' "$(logof "$merged")" | sed "s#^$root/##")
+  echo "style: the merged unit of the program's sources does not compile ($first); checking its batches one by one"
+  rm -f "$(logof "$merged")"
+  tidy "$units/fallback"
+done
+cat "$units"/logs/*.tidy > "$units/tidy.log"
 
 # A unit that does not compile checks nothing: a failure too.
 broken=$(grep -E 'error: .*\[clang-diagnostic-error\]' "$units/tidy.log" | sed "s#^$root/##" | sort -u || true)

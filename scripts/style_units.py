@@ -127,7 +127,13 @@ def main(root, build, units, unity=None):
     batches = {}
     for e in chosen:
         batches.setdefault(unity_batch.get(os.path.normpath(e['file']), e['file']), []).append(e)
+    # Only the modules' and the app's code merges (below): test, fuzz, script and benchmark
+    # programs may reuse a name another one has.
+    def mergeable(members):
+        return not any(h.startswith(('tests/', 'fuzz/', 'scripts/', 'bench/')) for h in members)
+
     chosen = []
+    members_of = {}  # a batch unit's sources
     for key, members in sorted(batches.items()):
         for j in range(0, len(members), 16):  # CMakeLists.txt's CMAKE_UNITY_BUILD_BATCH_SIZE
             part = members[j:j + 16]
@@ -140,6 +146,42 @@ def main(root, build, units, unity=None):
                 f.write(''.join('#include "%s"\n' % m['file'] for m in part))
             chosen.append({'directory': e['directory'], 'file': unit,
                            'command': ' '.join(unit if a == e['file'] else a for a in arguments(e))})
+            members_of[unit] = [m['file'] for m in part]
+
+    # The program's own batches (every module, plugin and the app) merged into one unit: they are
+    # one program in one namespace, and each batch parses the same third-party headers (measured,
+    # clang-tidy 14: 44 sources in 20 units 88 CPU-s, as one unit 14 s). Test, benchmark and fuzz
+    # programs keep their units: each reuses names another has (main, fixtures, test names). Two
+    # targets' private names may still clash (the unity build only keeps a target's own sources
+    # apart); then the merged unit does not compile and check-style.sh checks the batches it was
+    # made of one by one (UNITS_DIR/fallback.json lists them).
+    program = [u for u in chosen
+               if mergeable([os.path.relpath(f, root) for f in members_of.get(u['file'], [u['file']])])]
+    fallback = {}
+    if len(program) > 1:
+        e = program[0]
+        paths, defines, rest = split_flags(arguments(e))
+        kept = [e]
+        for u in program[1:]:
+            p, d, _ = split_flags(arguments(u))
+            if any(defines.get(name, value) != value for name, value in d.items()):
+                continue  # a macro defined differently: that batch keeps its unit
+            paths += [x for x in p if x not in paths]
+            defines.update(d)
+            kept.append(u)
+        if len(kept) > 1:
+            unit = os.path.join(os.path.abspath(units), 'program_sources.cpp')
+            with open(unit, 'w') as f:
+                f.write(''.join('#include "%s"\n' % m
+                                for u in kept for m in members_of.get(u['file'], [u['file']])))
+            union = [a for pair in paths for a in pair] + \
+                    ['-D' + n + v for n, v in sorted(defines.items())]
+            rest = [unit if a == e['file'] else a for a in rest]
+            chosen = [{'directory': e['directory'], 'file': unit,
+                       'command': ' '.join(rest[:1] + union + rest[1:])}] + \
+                     [u for u in chosen if not any(u is k for k in kept)]
+            fallback[unit] = kept
+    json.dump(fallback, open(os.path.join(units, 'fallback.json'), 'w'), indent=1)
 
     groups, first = {}, {}
     for header in headers:
@@ -154,9 +196,6 @@ def main(root, build, units, unity=None):
     # program, while each test program (and the fuzz and sanitizer helpers) may reuse a name
     # another one has. A group that defines a macro differently from every unit so far starts a
     # unit of its own.
-    def mergeable(members):
-        return not any(h.startswith(('tests/', 'fuzz/', 'scripts/', 'bench/')) for h in members)
-
     merged = []
     for key, members in sorted(groups.items()):
         e = first[key]
