@@ -173,19 +173,25 @@ TEST(TangentWalk, AFanGivesEveryStopTheWalksPointBitForBit) {
   int compared = 0;
   const Mesh plane = makePlaneGrid(10, 10, 10, 10);
   const Mesh sphere = makeIcosphere(1.0, 3);
-  for (const Mesh* m : {&plane, &sphere})
+  for (const Mesh* m : {&plane, &sphere}) {
+    // With the precomputed edge directions the walk is bit for bit the same.
+    const texsynth::EdgeDirections directions(*m, 2);
     for (int v = 0; v < m->numVertices(); v += 7) {
       const double base = 0.37 * v, step = m == &plane ? 0.9 : 0.05;
-      std::vector<SurfacePoint> got(fan.size());
+      std::vector<SurfacePoint> got(fan.size()), fast(fan.size());
       fan.walk(*m, v, base, step, got.data());
+      fan.walk(*m, v, base, step, fast.data(), &directions);
       for (size_t k = 0; k < stops.size(); ++k) {
         const SurfacePoint want = texsynth::walkFromVertex(
             *m, v, base + stops[k].angle, (stops[k].scale * step) * stops[k].length);
         ASSERT_EQ(got[k].face, want.face) << v << " " << k;
         ASSERT_EQ(got[k].bary, want.bary) << v << " " << k;
+        ASSERT_EQ(fast[k].face, want.face) << v << " " << k;
+        ASSERT_EQ(fast[k].bary, want.bary) << v << " " << k;
         ++compared;
       }
     }
+  }
   EXPECT_GT(compared, 10000);
 }
 

@@ -151,6 +151,7 @@ class SurfaceLevelSolver {
   void buildSamples() {
     samples_.resize(static_cast<size_t>(n_) * (fine_count_ + coarse_count_));
     const WalkFan fan = sampleFan();
+    const EdgeDirections directions(m_, o_.threads);
     parallelChunks(
         n_, o_.threads,
         [&](long long b, long long e, int) {
@@ -161,7 +162,7 @@ class SurfaceLevelSolver {
           for (long long vi = b; vi < e; ++vi) {
             const int v = static_cast<int>(vi);
             Sample* out = &samples_[static_cast<size_t>(v) * (fine_count_ + coarse_count_)];
-            fan.walk(m_, v, lv_.angle[v], lv_.spacing * lv_.scale[v], points.data());
+            fan.walk(m_, v, lv_.angle[v], lv_.spacing * lv_.scale[v], points.data(), &directions);
             const Sample centre = sample(walkFromVertex(m_, v, 0, 0));
             const SurfacePoint* p = points.data();
             for (int k = 0; k < fine_count_; ++k)

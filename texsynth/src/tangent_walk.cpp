@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "vfd/core/field/vector_field.hpp"
+#include "vfd/core/utilities/parallel.hpp"
 
 namespace vfd::texsynth {
 
@@ -45,8 +46,11 @@ SurfacePoint pointAt(const Mesh& mesh, int f, const Vec2& x) {
 /// the same crossings in the same order as a walk of its own would, and a
 /// stop ends where its own walk would: where the nearest crossing is at least
 /// its remaining length (so the shared walk gives the same bits).
+///
+/// `directions`, when given, holds every half-edge's unit vector (EdgeDirections): the same bits
+/// as computing them here, which is what a crossing would do twice otherwise.
 void walkRay(const Mesh& mesh, int v, double angle, const double* distances, int n,
-             SurfacePoint* out, double* left) {
+             SurfacePoint* out, double* left, const EdgeDirections* directions) {
   // The wedge (fan face) holding the direction, and the Euclidean angle in it.
   const auto fan = mesh.outgoing(v);
   // A direction exactly along an edge would run through vertices, where the
@@ -83,10 +87,10 @@ void walkRay(const Mesh& mesh, int v, double angle, const double* distances, int
       const Vec2 s = p1 - p0;
       const double den = cross2(dir, s);
       if (std::abs(den) < 1e-300) continue;
-      // pos + t dir = p0 + u s
+      // pos + t dir = p0 + u s (the edge's length only for a crossing inside it)
       const double t = cross2(p0 - pos, s) / den;
       const double u = cross2(p0 - pos, dir) / den;
-      if (t <= 1e-12 * s.norm() || u < -1e-9 || u > 1 + 1e-9) continue;
+      if (u < -1e-9 || u > 1 + 1e-9 || t <= 1e-12 * s.norm()) continue;
       if (t < best_t) {
         best_t = t;
         best_edge = e;
@@ -108,8 +112,10 @@ void walkRay(const Mesh& mesh, int v, double angle, const double* distances, int
     const Vec2 A = mesh.cornerLocal(f, best_edge), B = mesh.cornerLocal(f, (best_edge + 1) % 3);
     const int g = Mesh::faceOf(tw), gc = Mesh::cornerOf(tw);
     const Vec2 A2 = mesh.cornerLocal(g, (gc + 1) % 3), B2 = mesh.cornerLocal(g, gc);
-    const Vec2 u1 = (B - A).normalized(), w1(-u1.y(), u1.x());
-    const Vec2 u2 = (B2 - A2).normalized(), w2(-u2.y(), u2.x());
+    // The twin runs B2 -> A2: its unit vector negated is (B2 - A2)'s, exactly.
+    const Vec2 u1 = directions ? (*directions)[he] : Vec2((B - A).normalized());
+    const Vec2 u2 = directions ? Vec2(-(*directions)[tw]) : Vec2((B2 - A2).normalized());
+    const Vec2 w1(-u1.y(), u1.x()), w2(-u2.y(), u2.x());
     const Vec2 rel = pos - A;
     pos = A2 + rel.dot(u1) * u2 + rel.dot(w1) * w2;
     dir = dir.dot(u1) * u2 + dir.dot(w1) * w2;
@@ -146,7 +152,7 @@ double fanAngle(const Mesh& mesh, int v, const Vec3& direction) {
 SurfacePoint walkFromVertex(const Mesh& mesh, int v, double angle, double distance) {
   SurfacePoint p;
   double left;
-  walkRay(mesh, v, angle, &distance, 1, &p, &left);
+  walkRay(mesh, v, angle, &distance, 1, &p, &left, nullptr);
   return p;
 }
 
@@ -164,7 +170,20 @@ WalkFan::WalkFan(const std::vector<Stop>& stops) : stops_(stops) {
   }
 }
 
-void WalkFan::walk(const Mesh& mesh, int v, double base, double step, SurfacePoint* out) const {
+EdgeDirections::EdgeDirections(const Mesh& mesh, int threads) : unit_(3 * mesh.numFaces()) {
+  parallelChunks(
+      mesh.numFaces(), threads,
+      [&](long long b, long long e, int) {
+        for (int f = static_cast<int>(b); f < e; ++f)
+          for (int k = 0; k < 3; ++k)
+            unit_[3 * f + k] =
+                (mesh.cornerLocal(f, (k + 1) % 3) - mesh.cornerLocal(f, k)).normalized();
+      },
+      16384);
+}
+
+void WalkFan::walk(const Mesh& mesh, int v, double base, double step, SurfacePoint* out,
+                   const EdgeDirections* directions) const {
   std::vector<double> distances(longest_), left(longest_);
   std::vector<int> slot(longest_);
   std::vector<SurfacePoint> points(longest_);
@@ -181,7 +200,8 @@ void WalkFan::walk(const Mesh& mesh, int v, double base, double step, SurfacePoi
       distances[p] = d;
       slot[p] = k;
     }
-    walkRay(mesh, v, base + ray.angle, distances.data(), ray.count, points.data(), left.data());
+    walkRay(mesh, v, base + ray.angle, distances.data(), ray.count, points.data(), left.data(),
+            directions);
     for (int q = 0; q < ray.count; ++q) out[slot[q]] = points[q];
   }
 }

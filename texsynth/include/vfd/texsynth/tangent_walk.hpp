@@ -21,6 +21,19 @@ namespace vfd::texsynth {
 /// coordinates in [0, 1] that sum to 1.
 SurfacePoint walkFromVertex(const Mesh& mesh, int v, double angle, double distance);
 
+/// Every half-edge's unit vector in its face's frame (half-edge 3f + k runs
+/// from corner k to corner k + 1 of face f), for walks that cross each edge
+/// many times (a synthesis walks every vertex's neighbourhood): the walk
+/// would normalise the two edges of each crossing, these are the same bits.
+class EdgeDirections {
+ public:
+  explicit EdgeDirections(const Mesh& mesh, int threads = 0);
+  const Vec2& operator[](int h) const { return unit_[h]; }
+
+ private:
+  std::vector<Vec2> unit_;
+};
+
 /// A fixed set of walks from a vertex (a neighbourhood's sample pattern),
 /// done ray by ray: stops with the same angle share one walk, which emits each
 /// stop where it reaches that stop's distance. A K x K grid has about half as
@@ -38,7 +51,9 @@ class WalkFan {
   /// out[k] (one per stop, in the order given) is, bit for bit,
   /// walkFromVertex(mesh, v, base + stops[k].angle,
   /// (stops[k].scale * step) * stops[k].length).
-  void walk(const Mesh& mesh, int v, double base, double step, SurfacePoint* out) const;
+  /// `directions` (of this mesh) only saves time: the points are the same.
+  void walk(const Mesh& mesh, int v, double base, double step, SurfacePoint* out,
+            const EdgeDirections* directions = nullptr) const;
   size_t size() const { return stops_.size(); }
 
  private:
