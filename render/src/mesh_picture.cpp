@@ -6,6 +6,7 @@
 
 #include "vfd/core/utilities/errors.hpp"
 #include "vfd/core/utilities/hash.hpp"
+#include "vfd/core/utilities/parallel.hpp"
 #include "vfd/render/field_picture.hpp"
 
 namespace vfd {
@@ -85,37 +86,45 @@ Image meshFieldPicture(const VectorField& field, const FieldTopology& topology,
   // and backward, midpoint steps of one pixel), stopping at silhouettes and
   // where the surface jumps in depth.
   std::vector<float> lic(n, 0.5f);
-  for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x) {
-      const size_t k0 = static_cast<size_t>(y) * W + x;
-      if (g.face[k0] < 0) continue;
-      double sum = noise[k0];
-      int count = 1;
-      for (double sign : {1.0, -1.0}) {
-        Vec2 p(x + 0.5, y + 0.5);
-        size_t prev = k0;
-        for (int s = 0; s < o.lic_length; ++s) {
-          const Vec2 d0 = dir[prev];
-          if (d0.squaredNorm() == 0) break;
-          const Vec2 mid = p + 0.5 * sign * d0;
-          const int mx = static_cast<int>(mid.x()), my = static_cast<int>(mid.y());
-          if (mx < 0 || my < 0 || mx >= W || my >= H) break;
-          const size_t km = static_cast<size_t>(my) * W + mx;
-          if (g.face[km] < 0) break;
-          Vec2 d1 = dir[km];
-          if (d1.dot(d0) < 0) d1 = -d1;
-          p += sign * d1;
-          const int qx = static_cast<int>(p.x()), qy = static_cast<int>(p.y());
-          if (qx < 0 || qy < 0 || qx >= W || qy >= H) break;
-          const size_t kq = static_cast<size_t>(qy) * W + qx;
-          if (g.face[kq] < 0 || std::abs(g.depth[kq] - g.depth[prev]) > 0.02 * g.depth[prev]) break;
-          sum += noise[kq];
-          ++count;
-          prev = kq;
-        }
-      }
-      lic[k0] = static_cast<float>(sum / count);
-    }
+  // Each pixel reads only dir, noise and the G-buffer: rows in parallel give
+  // the same picture for any thread count.
+  parallelChunks(
+      H, o.threads,
+      [&](long long y0, long long y1, int) {
+        for (int y = static_cast<int>(y0); y < y1; ++y)
+          for (int x = 0; x < W; ++x) {
+            const size_t k0 = static_cast<size_t>(y) * W + x;
+            if (g.face[k0] < 0) continue;
+            double sum = noise[k0];
+            int count = 1;
+            for (double sign : {1.0, -1.0}) {
+              Vec2 p(x + 0.5, y + 0.5);
+              size_t prev = k0;
+              for (int s = 0; s < o.lic_length; ++s) {
+                const Vec2 d0 = dir[prev];
+                if (d0.squaredNorm() == 0) break;
+                const Vec2 mid = p + 0.5 * sign * d0;
+                const int mx = static_cast<int>(mid.x()), my = static_cast<int>(mid.y());
+                if (mx < 0 || my < 0 || mx >= W || my >= H) break;
+                const size_t km = static_cast<size_t>(my) * W + mx;
+                if (g.face[km] < 0) break;
+                Vec2 d1 = dir[km];
+                if (d1.dot(d0) < 0) d1 = -d1;
+                p += sign * d1;
+                const int qx = static_cast<int>(p.x()), qy = static_cast<int>(p.y());
+                if (qx < 0 || qy < 0 || qx >= W || qy >= H) break;
+                const size_t kq = static_cast<size_t>(qy) * W + qx;
+                if (g.face[kq] < 0 || std::abs(g.depth[kq] - g.depth[prev]) > 0.02 * g.depth[prev])
+                  break;
+                sum += noise[kq];
+                ++count;
+                prev = kq;
+              }
+            }
+            lic[k0] = static_cast<float>(sum / count);
+          }
+      },
+      16);
   // Contrast stretch of the texture (the box average narrows the noise).
   double mean = 0, var = 0;
   size_t cov = 0;

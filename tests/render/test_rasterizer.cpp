@@ -185,7 +185,9 @@ TEST(MeshPicture, DipoleOnSphere) {
   ao.threads = 1;
   const FieldTopology topo = analyze(field, ao);
   ASSERT_EQ(topo.singularities.size(), 2u);
+  o.threads = 1;
   const Image a = meshFieldPicture(field, topo, o);
+  o.threads = 3;  // the texture's rows in parallel: the same picture
   const Image b = meshFieldPicture(field, topo, o);
   ASSERT_EQ(a.width, 240);
   ASSERT_EQ(a.height, 200);

@@ -40,7 +40,7 @@ struct MeshPictureOptions {
   bool draw_periodic_orbits = true;
   /// Region outlines drawn on the surface under the topology, where visible.
   std::vector<RegionOutline> regions;
-  /// Worker threads for the G-buffer's field (0 = all cores); the picture
+  /// Worker threads for the G-buffer's field and the texture (0 = all cores); the picture
   /// does not depend on it.
   int threads = 0;
 };
