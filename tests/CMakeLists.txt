@@ -208,12 +208,15 @@ endif()
 # Texture synthesis (issue 13).
 if(TARGET vfd_texsynth)
   vfd_test_executable(vfd_texsynth_tests
+    texsynth/test_candidate_distances.cpp
     texsynth/test_planar_synthesis.cpp
     texsynth/test_surface_synthesis.cpp
     texsynth/test_synthesis_cancel.cpp
     texsynth/test_texture_scale.cpp
   )
   target_link_libraries(vfd_texsynth_tests PRIVATE vfd_texsynth)
+  # The searches' batched distances (texsynth/src/candidate_distances.hpp) are tested directly.
+  target_include_directories(vfd_texsynth_tests PRIVATE ${CMAKE_SOURCE_DIR}/texsynth/src)
   if(TARGET vfd)
     target_sources(vfd_texsynth_tests PRIVATE texsynth/test_cmd_texsynth.cpp
       texsynth/test_cmd_texsynth_surface.cpp app/cli_runner.cpp)

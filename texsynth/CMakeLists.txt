@@ -3,6 +3,7 @@
 # read in the field's frame) and the surface mode (a subdivision hierarchy of
 # points, neighbourhoods laid out in each tangent plane along the field).
 add_library(vfd_texsynth
+  src/candidate_distances.cpp
   src/exemplar_pyramid.cpp
   src/neighbourhood_index.cpp
   src/planar_synthesis.cpp

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "candidate_distances.hpp"
 #include "exemplar_pyramid.hpp"
 #include "neighbourhood_index.hpp"
 #include "vfd/core/utilities/errors.hpp"
@@ -74,6 +75,15 @@ class LevelSolver {
     lo_y_ = r_;
     hi_y_ = ex.h - 1 - r_;
     colour_.assign(static_cast<size_t>(w) * h * ex.c, 0.f);
+    // distance()'s terms, for the batched searches.
+    const int side = 2 * r_ + 1;
+    for (int dy = -r_; dy <= r_; ++dy) {
+      for (int dx = -r_; dx <= r_; ++dx)
+        terms_.addSample(((dy + r_) * side + dx + r_) * ex.c, dx, dy, ex.w, ex.c);
+      terms_.endRow();
+    }
+    terms_.coarse_radius = 1;
+    terms_.coarse_first = side * side * ex.c;
     if (!o.exact && o.coherence_set > 0)
       index_ = std::make_unique<detail::NeighbourhoodIndex>(ex, o.neighborhood, o.pca_dimensions,
                                                             o.coherence_set, o.threads);
@@ -180,26 +190,27 @@ class LevelSolver {
           rows, o_.threads,
           [&](long long r0, long long r1, int) {
             std::vector<float> n(k2c);
-            std::vector<ExemplarCoord> seen;
+            std::vector<ExemplarCoord> seen, cand;
             for (long long rr = r0; rr < r1; ++rr) {
               const int y = static_cast<int>(2 * rr + oy);
               for (int x = ox; x < w_; x += 2) {
                 if (cancelRequested(o_.cancel)) return;
                 const long long i = static_cast<long long>(y) * w_ + x;
                 gather(x, y, n.data());
-                ExemplarCoord best = old[i];
-                float bestD = distance(n.data(), best, std::numeric_limits<float>::max());
-                const auto tryq = [&](ExemplarCoord q) {
-                  const float d = distance(n.data(), q, bestD);
-                  if (d < bestD ||
-                      (d == bestD && (q.y < best.y || (q.y == best.y && q.x < best.x)))) {
-                    bestD = d;
-                    best = q;
-                  }
-                };
+                // The current coordinate, then the candidates in order; their
+                // distances in batches with the bits of distance().
+                detail::BestCandidate best{old[i], std::numeric_limits<float>::infinity()};
+                detail::offerCandidates(ex_, parent_, terms_, n.data(), &old[i], 1, best);
+                cand.clear();
+                const auto tryq = [&](ExemplarCoord q) { cand.push_back(q); };
                 if (o_.exact) {
-                  for (int qy = lo_y_; qy <= hi_y_; ++qy)
+                  for (int qy = lo_y_; qy <= hi_y_; ++qy) {  // row by row: adjacent pixels
+                    cand.clear();
                     for (int qx = lo_x_; qx <= hi_x_; ++qx) tryq({qx, qy});
+                    detail::offerCandidates(ex_, parent_, terms_, n.data(), cand.data(),
+                                            cand.size(), best);
+                  }
+                  cand.clear();
                 } else {
                   const PixelFrame& f = frames_[i];
                   seen.clear();
@@ -221,7 +232,9 @@ class LevelSolver {
                   for (int k = 0; k < o_.random_candidates; ++k)
                     tryq(interior().pick(hashOf(o_.seed, level_, pass * 4 + sub, i, k + 1)));
                 }
-                s[i] = best;
+                detail::offerCandidates(ex_, parent_, terms_, n.data(), cand.data(), cand.size(),
+                                        best);
+                s[i] = best.q;
               }
             }
           },
@@ -257,6 +270,7 @@ class LevelSolver {
 
  private:
   const Level& ex_;
+  detail::NeighbourhoodTerms terms_;
   int w_, h_;
   const std::vector<PixelFrame>& frames_;
   const PlanarSynthesisOptions& o_;

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "candidate_distances.hpp"
 #include "exemplar_pyramid.hpp"
 #include "neighbourhood_index.hpp"
 #include "vfd/core/utilities/errors.hpp"
@@ -278,12 +279,7 @@ class SurfaceLevelSolver {
   struct Scratch {
     std::vector<float> values;  // the gathered neighbourhood (gather)
     std::vector<char> mask;     // its known samples
-    // The known fine samples as distance terms, in distance()'s order: the
-    // value's index and the exemplar value's offset from the candidate's
-    // pixel (floats); row_end: one past each fine row's last term.
-    std::vector<int> term_value;
-    std::vector<std::ptrdiff_t> term_offset;
-    std::vector<int> row_end;
+    detail::NeighbourhoodTerms terms;
     std::vector<ExemplarCoord> candidates, seen;
   };
 
@@ -291,135 +287,46 @@ class SurfaceLevelSolver {
     Scratch s;
     s.values.resize(neighbourhoodValues());
     s.mask.resize(fine_count_ + coarse_count_);
+    s.terms.coarse_radius = rc_;
+    s.terms.coarse_first = fine_count_ * ex_.c;
     return s;
   }
 
+  /// The known fine samples as distance terms, in distance()'s order.
   void knownTerms(Scratch& s) const {
-    const int c = ex_.c;
-    s.term_value.clear();
-    s.term_offset.clear();
-    s.row_end.clear();
+    s.terms.clear();
     int k = 0;
     for (int j = -r_; j <= r_; ++j) {
-      for (int i = 0; i < side_; ++i, ++k) {
-        if (!s.mask[k]) continue;
-        for (int ch = 0; ch < c; ++ch) {
-          s.term_value.push_back(k * c + ch);
-          s.term_offset.push_back((static_cast<std::ptrdiff_t>(j) * ex_.w + (i - r_)) * c + ch);
-        }
-      }
-      s.row_end.push_back(static_cast<int>(s.term_value.size()));
+      for (int i = 0; i < side_; ++i, ++k)
+        if (s.mask[k]) s.terms.addSample(k * ex_.c, i - r_, j, ex_.w, ex_.c);
+      s.terms.endRow();
     }
-  }
-
-  static constexpr int kBatch = 8;
-
-  /// out[l] = distance(values, mask, q[l], bound) for l < count <= kBatch,
-  /// bit for bit: each candidate's sum is taken term by term in distance()'s
-  /// order, in float. The candidates are independent accumulators, which is
-  /// the gain: one candidate's sum is a chain of dependent additions. A sum
-  /// above `bound` may be partial (the rest skipped once every candidate's
-  /// is above it after a row), as distance()'s are.
-  void distances(const Scratch& s, const ExemplarCoord* q, int count, float bound,
-                 float* out) const {
-    const int c = ex_.c;
-    const float* n = s.values.data();
-    float sum[kBatch] = {};
-    const float* base[kBatch];
-    for (int l = 0; l < kBatch; ++l) {
-      const ExemplarCoord& ql = q[l < count ? l : 0];  // spare lanes repeat the first
-      base[l] = ex_.at(ql.x, ql.y);
-    }
-    // A row of consecutive pixels of a one-channel exemplar (the exhaustive
-    // search's candidates): the lanes' values are adjacent floats.
-    bool adjacent = c == 1 && count == kBatch;
-    for (int l = 1; l < count && adjacent; ++l) adjacent = q[l].y == q[0].y && q[l].x == q[0].x + l;
-    const int* value = s.term_value.data();
-    const std::ptrdiff_t* offset = s.term_offset.data();
-    int t = 0;
-    for (const int end : s.row_end) {
-      if (adjacent) {
-        for (; t < end; ++t) {
-          const float nv = n[value[t]];
-          const float* e = base[0] + offset[t];
-          for (int l = 0; l < kBatch; ++l) {
-            const float d = nv - e[l];
-            sum[l] += d * d;
-          }
-        }
-      } else {
-        for (; t < end; ++t) {
-          const float nv = n[value[t]];
-          const std::ptrdiff_t o = offset[t];
-          for (int l = 0; l < kBatch; ++l) {
-            const float d = nv - base[l][o];
-            sum[l] += d * d;
-          }
-        }
-      }
-      bool above = true;
-      for (int l = 0; l < count; ++l) above = above && sum[l] > bound;
-      if (above) {
-        std::copy(sum, sum + count, out);
-        return;
-      }
-    }
-    if (coarse_) {
-      int px[kBatch], py[kBatch];
-      for (int l = 0; l < kBatch; ++l) {
-        px[l] = q[l < count ? l : 0].x / 2;
-        py[l] = q[l < count ? l : 0].y / 2;
-      }
-      const float* cn = n + static_cast<std::ptrdiff_t>(fine_count_) * c;
-      for (int j = -rc_; j <= rc_; ++j)
-        for (int i = -rc_; i <= rc_; ++i, cn += c)
-          for (int l = 0; l < kBatch; ++l) {
-            const float* e = coarse_->at(std::clamp(px[l] + i, 0, coarse_->w - 1),
-                                         std::clamp(py[l] + j, 0, coarse_->h - 1));
-            for (int ch = 0; ch < c; ++ch) {
-              const float d = cn[ch] - e[ch];
-              sum[l] += d * d;
-            }
-          }
-    }
-    std::copy(sum, sum + count, out);
   }
 
   /// The best coordinate for v given the state in old/colour_/known_: of the
-  /// point's current coordinate and the candidates, in the order they are
-  /// listed, the least distance (ties to the lower row, then column), as
-  /// trying them one by one against the best so far gives.
+  /// point's current coordinate and the candidates, in that order, the least
+  /// distance (ties to the lower row, then column). The distances are taken
+  /// in batches (candidate_distances.hpp) with the bits of distance().
   ExemplarCoord solve(int v, const std::vector<ExemplarCoord>& old, int pass, Scratch& s) const {
     gather(v, s.values.data(), s.mask.data());
     bool any = coarse_count_ > 0;
     for (int k = 0; k < fine_count_ && !any; ++k) any = s.mask[k] != 0;
     if (!any) return randomCoord(pass, v, 0);
     knownTerms(s);
-    ExemplarCoord best = clampCoord(old[v].x, old[v].y);
-    float best_d =
-        distance(s.values.data(), s.mask.data(), best, std::numeric_limits<float>::max());
-    const auto tryBatch = [&](const ExemplarCoord* q, int count) {
-      float d[kBatch];
-      distances(s, q, count, best_d, d);
-      for (int l = 0; l < count; ++l)
-        if (d[l] < best_d ||
-            (d[l] == best_d && (q[l].y < best.y || (q[l].y == best.y && q[l].x < best.x)))) {
-          best_d = d[l];
-          best = q[l];
-        }
-    };
-    if (exhaustive_) {
-      ExemplarCoord row[kBatch];
-      for (int qy = lo_y_; qy <= hi_y_; ++qy)
-        for (int qx = lo_x_; qx <= hi_x_; qx += kBatch) {
-          const int count = std::min(kBatch, hi_x_ - qx + 1);
-          for (int l = 0; l < count; ++l) row[l] = {qx + l, qy};
-          tryBatch(row, count);
-        }
-      return best;
-    }
+    const float* n = s.values.data();
+    const ExemplarCoord current = clampCoord(old[v].x, old[v].y);
+    detail::BestCandidate best{current, std::numeric_limits<float>::infinity()};
+    detail::offerCandidates(ex_, coarse_, s.terms, n, &current, 1, best);
     std::vector<ExemplarCoord>& cand = s.candidates;
     cand.clear();
+    if (exhaustive_) {
+      for (int qy = lo_y_; qy <= hi_y_; ++qy) {  // row by row: adjacent pixels
+        cand.clear();
+        for (int qx = lo_x_; qx <= hi_x_; ++qx) cand.push_back({qx, qy});
+        detail::offerCandidates(ex_, coarse_, s.terms, n, cand.data(), cand.size(), best);
+      }
+      return best.q;
+    }
     s.seen.clear();
     const auto add = [&](ExemplarCoord q) { cand.push_back(q); };
     for (int k = nb_start_[v]; k < nb_start_[v + 1]; ++k) {
@@ -431,11 +338,10 @@ class SurfaceLevelSolver {
     // the whole neighbourhood is known.
     if (index_ &&
         std::all_of(s.mask.begin(), s.mask.begin() + fine_count_, [](char m) { return m != 0; }))
-      add(index_->nearest(s.values.data()));
+      add(index_->nearest(n));
     for (int k = 0; k < o_.random_candidates; ++k) add(randomCoord(pass, v, k + 1));
-    for (size_t i = 0; i < cand.size(); i += kBatch)
-      tryBatch(&cand[i], static_cast<int>(std::min<size_t>(kBatch, cand.size() - i)));
-    return best;
+    detail::offerCandidates(ex_, coarse_, s.terms, n, cand.data(), cand.size(), best);
+    return best.q;
   }
 
   /// A scalar that grows along the field: breadth first from the lowest
