@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "candidate_distances.hpp"
 #include "exemplar_pyramid.hpp"
 #include "neighbourhood_index.hpp"
 #include "vfd/core/utilities/errors.hpp"
@@ -151,6 +152,7 @@ class SurfaceLevelSolver {
   void buildSamples() {
     samples_.resize(static_cast<size_t>(n_) * (fine_count_ + coarse_count_));
     const WalkFan fan = sampleFan();
+    const EdgeDirections directions(m_, o_.threads);
     parallelChunks(
         n_, o_.threads,
         [&](long long b, long long e, int) {
@@ -161,7 +163,7 @@ class SurfaceLevelSolver {
           for (long long vi = b; vi < e; ++vi) {
             const int v = static_cast<int>(vi);
             Sample* out = &samples_[static_cast<size_t>(v) * (fine_count_ + coarse_count_)];
-            fan.walk(m_, v, lv_.angle[v], lv_.spacing * lv_.scale[v], points.data());
+            fan.walk(m_, v, lv_.angle[v], lv_.spacing * lv_.scale[v], points.data(), &directions);
             const Sample centre = sample(walkFromVertex(m_, v, 0, 0));
             const SurfacePoint* p = points.data();
             for (int k = 0; k < fine_count_; ++k)
@@ -273,40 +275,73 @@ class SurfaceLevelSolver {
     return interior().pick(hashOf(o_.seed, level_, pass, v, draw));
   }
 
-  /// The best coordinate for v given the state in old/colour_/known_.
-  ExemplarCoord solve(int v, const std::vector<ExemplarCoord>& old, int pass, float* buf,
-                      char* mask) const {
-    gather(v, buf, mask);
-    bool any = coarse_count_ > 0;
-    for (int k = 0; k < fine_count_ && !any; ++k) any = mask[k] != 0;
-    if (!any) return randomCoord(pass, v, 0);
-    ExemplarCoord best = clampCoord(old[v].x, old[v].y);
-    float best_d = distance(buf, mask, best, std::numeric_limits<float>::max());
-    const auto tryq = [&](ExemplarCoord q) {
-      const float d = distance(buf, mask, q, best_d);
-      if (d < best_d || (d == best_d && (q.y < best.y || (q.y == best.y && q.x < best.x)))) {
-        best_d = d;
-        best = q;
-      }
-    };
-    if (exhaustive_) {
-      for (int qy = lo_y_; qy <= hi_y_; ++qy)
-        for (int qx = lo_x_; qx <= hi_x_; ++qx) tryq({qx, qy});
-      return best;
+  /// Per-worker scratch of solve().
+  struct Scratch {
+    std::vector<float> values;  // the gathered neighbourhood (gather)
+    std::vector<char> mask;     // its known samples
+    detail::NeighbourhoodTerms terms;
+    std::vector<ExemplarCoord> candidates, seen;
+  };
+
+  Scratch scratch() const {
+    Scratch s;
+    s.values.resize(neighbourhoodValues());
+    s.mask.resize(fine_count_ + coarse_count_);
+    s.terms.coarse_radius = rc_;
+    s.terms.coarse_first = fine_count_ * ex_.c;
+    return s;
+  }
+
+  /// The known fine samples as distance terms, in distance()'s order.
+  void knownTerms(Scratch& s) const {
+    s.terms.clear();
+    int k = 0;
+    for (int j = -r_; j <= r_; ++j) {
+      for (int i = 0; i < side_; ++i, ++k)
+        if (s.mask[k]) s.terms.addSample(k * ex_.c, i - r_, j, ex_.w, ex_.c);
+      s.terms.endRow();
     }
-    std::vector<ExemplarCoord> seen;
-    seen.reserve(16);
+  }
+
+  /// The best coordinate for v given the state in old/colour_/known_: of the
+  /// point's current coordinate and the candidates, in that order, the least
+  /// distance (ties to the lower row, then column). The distances are taken
+  /// in batches (candidate_distances.hpp) with the bits of distance().
+  ExemplarCoord solve(int v, const std::vector<ExemplarCoord>& old, int pass, Scratch& s) const {
+    gather(v, s.values.data(), s.mask.data());
+    bool any = coarse_count_ > 0;
+    for (int k = 0; k < fine_count_ && !any; ++k) any = s.mask[k] != 0;
+    if (!any) return randomCoord(pass, v, 0);
+    knownTerms(s);
+    const float* n = s.values.data();
+    const ExemplarCoord current = clampCoord(old[v].x, old[v].y);
+    detail::BestCandidate best{current, std::numeric_limits<float>::infinity()};
+    detail::offerCandidates(ex_, coarse_, s.terms, n, &current, 1, best);
+    std::vector<ExemplarCoord>& cand = s.candidates;
+    cand.clear();
+    if (exhaustive_) {
+      for (int qy = lo_y_; qy <= hi_y_; ++qy) {  // row by row: adjacent pixels
+        cand.clear();
+        for (int qx = lo_x_; qx <= hi_x_; ++qx) cand.push_back({qx, qy});
+        detail::offerCandidates(ex_, coarse_, s.terms, n, cand.data(), cand.size(), best);
+      }
+      return best.q;
+    }
+    s.seen.clear();
+    const auto add = [&](ExemplarCoord q) { cand.push_back(q); };
     for (int k = nb_start_[v]; k < nb_start_[v + 1]; ++k) {
       const Neighbour& nb = nb_[k];
       detail::tryNeighbourCandidates(index_.get(), old[nb.vertex], nb.ex, nb.ey, nb.fx, nb.fy,
-                                     !o_.scale.empty(), interior(), seen, tryq);
+                                     !o_.scale.empty(), interior(), s.seen, add);
     }
     // The non-coherent fallback (kd-tree over PCA-reduced neighbourhoods), when
     // the whole neighbourhood is known.
-    if (index_ && std::all_of(mask, mask + fine_count_, [](char m) { return m != 0; }))
-      tryq(index_->nearest(buf));
-    for (int k = 0; k < o_.random_candidates; ++k) tryq(randomCoord(pass, v, k + 1));
-    return best;
+    if (index_ &&
+        std::all_of(s.mask.begin(), s.mask.begin() + fine_count_, [](char m) { return m != 0; }))
+      add(index_->nearest(n));
+    for (int k = 0; k < o_.random_candidates; ++k) add(randomCoord(pass, v, k + 1));
+    detail::offerCandidates(ex_, coarse_, s.terms, n, cand.data(), cand.size(), best);
+    return best.q;
   }
 
   /// A scalar that grows along the field: breadth first from the lowest
@@ -353,7 +388,6 @@ class SurfaceLevelSolver {
               [&](int a, int b) { return s[a] < s[b] || (s[a] == s[b] && a < b); });
     known_.assign(n_, 0);
     refresh(coords);
-    const int nv = neighbourhoodValues();
     const double smin = n_ ? s[order[0]] : 0;
     std::vector<ExemplarCoord> next = coords;
     size_t b = 0;
@@ -366,11 +400,10 @@ class SurfaceLevelSolver {
       parallelChunks(
           static_cast<long long>(e - b), o_.threads,
           [&](long long i0, long long i1, int) {
-            std::vector<float> buf(nv);
-            std::vector<char> mask(fine_count_ + coarse_count_);
+            Scratch scr = scratch();
             for (long long i = i0; i < i1 && !cancelRequested(o_.cancel); ++i) {
               const int v = order[b + i];
-              next[v] = solve(v, coords, 0, buf.data(), mask.data());
+              next[v] = solve(v, coords, 0, scr);
             }
           },
           exhaustive_ ? 4 : 32);
@@ -391,14 +424,12 @@ class SurfaceLevelSolver {
     known_.assign(n_, 1);
     refresh(coords);
     const std::vector<ExemplarCoord> old = coords;
-    const int nv = neighbourhoodValues();
     parallelChunks(
         n_, o_.threads,
         [&](long long b, long long e, int) {
-          std::vector<float> buf(nv);
-          std::vector<char> mask(fine_count_ + coarse_count_);
+          Scratch scr = scratch();
           for (long long v = b; v < e && !cancelRequested(o_.cancel); ++v)
-            coords[v] = solve(static_cast<int>(v), old, pass, buf.data(), mask.data());
+            coords[v] = solve(static_cast<int>(v), old, pass, scr);
         },
         exhaustive_ ? 4 : 64);
     throwIfCancelled(o_.cancel, "texsynth");
