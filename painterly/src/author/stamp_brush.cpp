@@ -162,7 +162,10 @@ StampStrokeView rowsFromBits(const std::uint64_t* bits, int words, StampScratch&
                              int radius, const StampWriters& out, StampStrokeView view) {
   StampRows& r = view.rows;
   const int rows = r.y_max - r.y_min + 1;
-  const auto [table16, table] = startStampTable(view, scratch, out);
+  // Not a structured binding: the lambdas below use them (clang 14 cannot).
+  const std::pair<StampRow16*, StampRow*> tables = startStampTable(view, scratch, out);
+  StampRow16* const table16 = tables.first;
+  StampRow* const table = tables.second;
   std::vector<StampRun>& runs = scratch.runs;
   std::vector<std::int32_t>& first = scratch.first;
   int prevX0 = 0, prevX1 = 0;

@@ -36,9 +36,12 @@ struct ZBufferOptions {
   /// Brushes up to this radius take a pixel row's claim from its 2R stamp
   /// rows directly, and only for rows not final yet; wider ones from sliding
   /// extremes over all of the stroke's rows (van Herk / Gil-Werman), whose
-  /// cost per row does not grow with the brush. Measured on the author's
-  /// R = 8, 4, 2: the direct loops take 2.5% fewer instructions of a painting.
-  int direct_radius = 8;
+  /// cost per row does not grow with the brush. At R = 8 and 4 the direct
+  /// loops take fewer instructions (-2.5% of a painting) but more time: their
+  /// row-by-row minima are chains of dependent loads (perf samples of add(),
+  /// the still life at --threads 1: 2,243 / 2,180 with 8 against 1,805 /
+  /// 1,788 with 2; the raccoon 2,343 / 2,315 against 2,307 / 2,307).
+  int direct_radius = 2;
 };
 
 class ZBufferCompositor {
