@@ -107,13 +107,16 @@ target_link_libraries(vfd_core_internal INTERFACE vfd_core)
 # nothing until then.
 find_path(VFD_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
 find_library(VFD_CHOLMOD_LIBRARY cholmod)
-if(VFD_CHOLMOD_INCLUDE_DIR AND VFD_CHOLMOD_LIBRARY)
+# SuiteSparse_config: the plugin sets CHOLMOD's allocator there.
+find_library(VFD_SUITESPARSECONFIG_LIBRARY suitesparseconfig)
+if(VFD_CHOLMOD_INCLUDE_DIR AND VFD_CHOLMOD_LIBRARY AND VFD_SUITESPARSECONFIG_LIBRARY)
   message(STATUS "CHOLMOD: ${VFD_CHOLMOD_LIBRARY}")
   target_compile_definitions(vfd_core PRIVATE VFD_HAVE_CHOLMOD)
   vfd_module(vfd_core_cholmod src/numerical/cholmod_plugin.cpp)
   target_include_directories(vfd_core_cholmod PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_include_directories(vfd_core_cholmod SYSTEM PRIVATE ${VFD_CHOLMOD_INCLUDE_DIR})
-  target_link_libraries(vfd_core_cholmod PRIVATE ${VFD_CHOLMOD_LIBRARY})
+  target_link_libraries(vfd_core_cholmod PRIVATE ${VFD_CHOLMOD_LIBRARY}
+                                                 ${VFD_SUITESPARSECONFIG_LIBRARY})
   # Whatever uses vfd_core gets the plugin built too.
   add_dependencies(vfd_core vfd_core_cholmod)
 else()

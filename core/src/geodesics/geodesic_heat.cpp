@@ -45,12 +45,11 @@ HeatGeodesics::HeatGeodesics(std::shared_ptr<const Mesh> mesh, const HeatGeodesi
   const double h = m.meanEdgeLength();
   t_ = options.time_factor * h * h;
   const LaplacianPattern pattern(m, threads_);
-  const std::vector<double> half_cot = cornerHalfCotangents(m, threads_);
-  const Eigen::SparseMatrix<double> L = pattern.cotangent(half_cot);
 
-  // Every system has L's pattern: one ordering (METIS, the costliest step of
-  // the set-up) for all of them, computed on one thread while the other
-  // assembles everything that does not need it; then the factorisations at
+  // Every system has the cotangent Laplacian's pattern: one ordering (METIS,
+  // the costliest step of the set-up) for all of them, computed from the
+  // pattern on one thread while the other assembles the values and
+  // everything else that does not need the ordering; then the factorisations at
   // once, each on one thread (so that none depends on the thread count),
   // with that ordering (the factors are those of their own orderings,
   // numerical/sparse_cholesky.hpp). METIS thus never runs beside anything
@@ -58,6 +57,9 @@ HeatGeodesics::HeatGeodesics(std::shared_ptr<const Mesh> mesh, const HeatGeodesi
   std::vector<int> ordering;
   Eigen::SparseMatrix<double> A, B;
   auto assemble = [&] {
+    // One worker: the other is ordering.
+    const std::vector<double> half_cot = cornerHalfCotangents(m, 1);
+    const Eigen::SparseMatrix<double> L = pattern.cotangent(half_cot);
     mass_ = vertexAreas(m);
     A = L * t_;
     B = L;
@@ -77,7 +79,8 @@ HeatGeodesics::HeatGeodesics(std::shared_ptr<const Mesh> mesh, const HeatGeodesi
       [&](long long b, long long e, int) {
         for (long long k = b; k < e; ++k) {
           if (k == 0)
-            ordering = SparseCholesky<double>::fillReducingOrdering(L);
+            ordering = SparseCholesky<double>::fillReducingOrdering(
+                pattern.size(), pattern.colptr(), pattern.rows());
           else
             assemble();
         }

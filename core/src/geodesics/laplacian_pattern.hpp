@@ -31,6 +31,10 @@ class LaplacianPattern {
   explicit LaplacianPattern(const Mesh& mesh, int threads = 0);
 
   int size() const { return static_cast<int>(colptr_.size()) - 1; }
+  /// The pattern in compressed columns: column j's rows (sorted) are
+  /// rows()[colptr()[j] .. colptr()[j + 1]).
+  const std::vector<int>& colptr() const { return colptr_; }
+  const std::vector<int>& rows() const { return rows_; }
   /// Position of entry (v, v) in the values of the matrices below.
   int diagonalEntry(int v) const { return diagonal_[v]; }
 

@@ -3,12 +3,58 @@
 #include "numerical/cholmod_plugin.hpp"
 
 #include <cholmod.h>
+#include <sys/mman.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <cstdlib>
 
 namespace vfd::cholmod_plugin {
 
 namespace {
+
+// A fresh 4 KiB page costs a fault on its first touch, and the factor and
+// CHOLMOD's workspace are tens of megabytes written once: blocks from 4 MiB
+// up are advised for transparent huge pages (one fault per 2 MiB) before
+// anything touches them. Advisory only: nothing changes but speed.
+constexpr std::size_t kHugePage = std::size_t{2} << 20;
+
+void* adviseHuge(void* p, std::size_t bytes) {
+  if (p && bytes >= 2 * kHugePage) {
+    const auto begin = reinterpret_cast<std::uintptr_t>(p);
+    const std::uintptr_t first = (begin + kHugePage - 1) / kHugePage * kHugePage;
+    const std::uintptr_t last = (begin + bytes) / kHugePage * kHugePage;
+    if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+  }
+  return p;
+}
+
+template <class Vector>
+void reserveHuge(Vector& v, std::size_t n) {
+  v.reserve(n);
+  adviseHuge(v.data(), n * sizeof(typename Vector::value_type));
+}
+
+void* hugeMalloc(std::size_t bytes) {
+  return adviseHuge(std::malloc(bytes), bytes);
+}
+void* hugeCalloc(std::size_t count, std::size_t size) {
+  return adviseHuge(std::calloc(count, size), count * size);
+}
+void* hugeRealloc(void* p, std::size_t bytes) {
+  return adviseHuge(std::realloc(p, bytes), bytes);
+}
+
+// CHOLMOD allocates through SuiteSparse_config (SuiteSparse 5: not reset by
+// cholmod_start). Set once, when the plugin's interface is first asked for,
+// before any CHOLMOD call; only this plugin uses CHOLMOD in the process, and
+// free() still frees every block.
+bool installAllocator() {
+  SuiteSparse_config.malloc_func = hugeMalloc;
+  SuiteSparse_config.calloc_func = hugeCalloc;
+  SuiteSparse_config.realloc_func = hugeRealloc;
+  return true;
+}
 
 template <class Scalar>
 struct CholmodType;
@@ -92,8 +138,8 @@ Factor<Scalar> factorise(const LowerTriangle<Scalar>& a, const int* ordering) {
       out.colptr.resize(n + 1);
       out.colptr[0] = 0;
       for (int j = 0; j < n; ++j) out.colptr[j + 1] = out.colptr[j] + nz[j];
-      out.rows.reserve(out.colptr[n]);  // appended, not zeroed and then overwritten
-      out.values.reserve(out.colptr[n]);
+      reserveHuge(out.rows, out.colptr[n]);  // appended, not zeroed and then overwritten
+      reserveHuge(out.values, out.colptr[n]);
       for (int j = 0; j < n; ++j) {
         out.rows.insert(out.rows.end(), i + p[j], i + p[j] + nz[j]);
         out.values.insert(out.values.end(), x + p[j], x + p[j] + nz[j]);
@@ -114,5 +160,7 @@ constexpr Api kApi{order, factorise<double>, factorise<std::complex<double>>};
 
 extern "C" __attribute__((visibility("default"))) const vfd::cholmod_plugin::Api*
 vfd_core_cholmod_api() {  // NOLINT(readability-identifier-naming): see cholmod_plugin.hpp
+  static const bool installed = vfd::cholmod_plugin::installAllocator();
+  (void)installed;
   return &vfd::cholmod_plugin::kApi;
 }

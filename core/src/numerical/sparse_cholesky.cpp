@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "numerical/cholmod_plugin.hpp"
+#include "vfd/core/utilities/large_array.hpp"
 #include "vfd/core/utilities/parallel.hpp"
 
 #ifdef VFD_HAVE_CHOLMOD
@@ -32,15 +33,47 @@ namespace {
 template <class Scalar>
 using Factor = cholmod_plugin::Factor<Scalar>;
 
+#ifdef VFD_HAVE_CHOLMOD
+// The lower triangle of a in compressed columns (a's order within a column),
+// in huge-page arrays (a copy of a big system is megabytes of fresh pages).
+template <class Scalar>
+struct LowerCopy {
+  LargeArray<int> colptr, rows;
+  LargeArray<Scalar> values;
+
+  explicit LowerCopy(const Eigen::SparseMatrix<Scalar>& a, bool with_values)
+      : colptr(a.cols() + 1) {
+    using It = typename Eigen::SparseMatrix<Scalar>::InnerIterator;
+    const int n = static_cast<int>(a.cols());
+    colptr[0] = 0;
+    for (int j = 0; j < n; ++j) {
+      int count = 0;
+      for (It it(a, j); it; ++it) count += it.row() >= j;
+      colptr[j + 1] = colptr[j] + count;
+    }
+    rows.resize(colptr[n]);
+    if (with_values) values.resize(colptr[n]);
+    for (int j = 0; j < n; ++j) {
+      int q = colptr[j];
+      for (It it(a, j); it; ++it)
+        if (it.row() >= j) {
+          rows[q] = static_cast<int>(it.row());
+          if (with_values) values[q] = it.value();
+          ++q;
+        }
+    }
+  }
+};
+#endif
+
 template <class Scalar>
 Factor<Scalar> factorise(const Eigen::SparseMatrix<Scalar>& a, const std::vector<int>* ordering) {
   Factor<Scalar> out;
   const int n = static_cast<int>(a.rows());
 #ifdef VFD_HAVE_CHOLMOD
-  Eigen::SparseMatrix<Scalar> lower = a.template triangularView<Eigen::Lower>();
-  lower.makeCompressed();
-  const cholmod_plugin::LowerTriangle<Scalar> triangle{n, lower.outerIndexPtr(),
-                                                       lower.innerIndexPtr(), lower.valuePtr()};
+  const LowerCopy<Scalar> lower(a, true);
+  const cholmod_plugin::LowerTriangle<Scalar> triangle{n, lower.colptr.data(), lower.rows.data(),
+                                                       lower.values.data()};
   const int* given =
       ordering && static_cast<int>(ordering->size()) == n ? ordering->data() : nullptr;
   if constexpr (std::is_same_v<Scalar, double>)
@@ -68,13 +101,35 @@ template <class Scalar>
 std::vector<int> SparseCholesky<Scalar>::fillReducingOrdering(const Matrix& a) {
 #ifdef VFD_HAVE_CHOLMOD
   if (a.rows() != a.cols()) return {};
-  Eigen::SparseMatrix<Scalar> lower = a.template triangularView<Eigen::Lower>();
-  lower.makeCompressed();
+  const LowerCopy<Scalar> lower(a, false);
   const int n = static_cast<int>(a.rows());
   return cholmod_plugin::api().order(
-      {n, lower.outerIndexPtr(), lower.innerIndexPtr(), static_cast<const double*>(nullptr)});
+      {n, lower.colptr.data(), lower.rows.data(), static_cast<const double*>(nullptr)});
 #else
   (void)a;
+  return {};
+#endif
+}
+
+template <class Scalar>
+std::vector<int> SparseCholesky<Scalar>::fillReducingOrdering(int n, const std::vector<int>& colptr,
+                                                              const std::vector<int>& rows) {
+#ifdef VFD_HAVE_CHOLMOD
+  if (n < 0 || static_cast<int>(colptr.size()) != n + 1) return {};
+  LargeArray<int> lower_colptr(n + 1), lower_rows(rows.size());
+  lower_colptr[0] = 0;
+  int q = 0;
+  for (int j = 0; j < n; ++j) {
+    for (int p = colptr[j]; p < colptr[j + 1]; ++p)
+      if (rows[p] >= j) lower_rows[q++] = rows[p];
+    lower_colptr[j + 1] = q;
+  }
+  return cholmod_plugin::api().order(
+      {n, lower_colptr.data(), lower_rows.data(), static_cast<const double*>(nullptr)});
+#else
+  (void)n;
+  (void)colptr;
+  (void)rows;
   return {};
 #endif
 }
@@ -161,25 +216,32 @@ SparseCholesky<Scalar>::SparseCholesky(const Matrix& a, int threads,
     }
   }
   for (int j = 0; j < n_; ++j) part_cols_[static_cast<int>(part[j])].push_back(j);
-  // Entries of each column: diagonal, rows inside its part, rows outside.
+  // Entries of each column: diagonal, rows inside its part, rows outside,
+  // each group in the factor's order. In place (the factor is tens of
+  // megabytes): the outside entries wait in a scratch buffer while the
+  // inside ones move up.
   colptr_ = std::move(f.colptr);
-  rows_.resize(f.rows.size());
-  values_.resize(f.values.size());
+  rows_ = std::move(f.rows);
+  values_ = std::move(f.values);
   inside_end_.resize(n_);
+  std::vector<int> outside_rows;
+  std::vector<Scalar> outside_values;
   for (int j = 0; j < n_; ++j) {
-    int q = colptr_[j];
-    rows_[q] = j;
-    values_[q] = f.values[q];
-    ++q;
-    for (int pass = 0; pass < 2; ++pass) {
-      if (pass == 1) inside_end_[j] = q;
-      for (int p = colptr_[j] + 1; p < colptr_[j + 1]; ++p)
-        if ((part[f.rows[p]] == part[j]) == (pass == 0)) {
-          rows_[q] = f.rows[p];
-          values_[q] = f.values[p];
-          ++q;
-        }
-    }
+    outside_rows.clear();
+    outside_values.clear();
+    int q = colptr_[j] + 1;
+    for (int p = colptr_[j] + 1; p < colptr_[j + 1]; ++p)
+      if (part[rows_[p]] == part[j]) {
+        rows_[q] = rows_[p];
+        values_[q] = values_[p];
+        ++q;
+      } else {
+        outside_rows.push_back(rows_[p]);
+        outside_values.push_back(values_[p]);
+      }
+    inside_end_[j] = q;
+    std::copy(outside_rows.begin(), outside_rows.end(), rows_.begin() + q);
+    std::copy(outside_values.begin(), outside_values.end(), values_.begin() + q);
   }
 }
 

@@ -36,6 +36,10 @@ class SparseCholesky {
   /// are not read) computes, for factorising several matrices of that
   /// pattern at once with it. Empty without CHOLMOD or when a is not square.
   static std::vector<int> fillReducingOrdering(const Matrix& a);
+  /// The same for an n x n pattern given in compressed columns (colptr: n +
+  /// 1 entries; rows: both triangles, sorted within each column).
+  static std::vector<int> fillReducingOrdering(int n, const std::vector<int>& colptr,
+                                               const std::vector<int>& rows);
   /// The permutation P (row k of P A P^T is row ordering()[k] of a).
   const std::vector<int>& ordering() const { return perm_; }
   /// Entries of L.
