@@ -158,28 +158,29 @@ FastMarching::FastMarching(std::shared_ptr<const Mesh> mesh, const FastMarchingO
   // Corner geometry in the corner's frame: P at the origin, A = (la, 0),
   // B = (bx, by) with by >= 0.
   struct CornerFrame {
-    double la, bx, by;  // every one written below: not zeroed first
+    double la, bx, by;
+  };
+  // Computed where needed (not stored: writing and rereading 24 bytes a
+  // corner cost more than the arithmetic). la is |A - P|, the edge length.
+  auto frameOf = [&m](int h) {
+    const int f = Mesh::faceOf(h), c = Mesh::cornerOf(h);
+    const auto& t = m.face(f);
+    const Vec3 a = m.position(t[(c + 1) % 3]) - m.position(t[c]);
+    const Vec3 b = m.position(t[(c + 2) % 3]) - m.position(t[c]);
+    CornerFrame k;
+    k.la = a.norm();
+    k.bx = a.dot(b) / k.la;
+    k.by = std::sqrt(std::max(0.0, b.squaredNorm() - k.bx * k.bx));
+    return k;
   };
   // The per-corner and per-face passes below run in parallel chunks; every
   // element gets the arithmetic of the sequential loop and per-chunk lists
   // are joined in chunk order, so nothing depends on the thread count. The
   // large arrays are LargeArrays: huge pages, and not zeroed where every
-  // element is written (utilities/large_array.hpp); their first touch was
-  // most of the set-up.
+  // element is written (utilities/large_array.hpp). What is left of the
+  // set-up's time is mostly the kernel clearing those pages: the fewer
+  // bytes, the faster.
   const int threads = options_.threads;
-  LargeArray<CornerFrame> frames(nh);
-  parallelChunks(nh, threads, [&](long long hb, long long he, int) {
-    for (int h = static_cast<int>(hb); h < he; ++h) {
-      const int f = Mesh::faceOf(h), c = Mesh::cornerOf(h);
-      const auto& t = m.face(f);
-      const Vec3 a = m.position(t[(c + 1) % 3]) - m.position(t[c]);
-      const Vec3 b = m.position(t[(c + 2) % 3]) - m.position(t[c]);
-      CornerFrame& k = frames[h];
-      k.la = a.norm();
-      k.bx = a.dot(b) / k.la;
-      k.by = std::sqrt(std::max(0.0, b.squaredNorm() - k.bx * k.bx));
-    }
-  });
   // Obtuse corners: the virtual vertex D (original id, corner-frame position).
   struct RawSplit {
     int corner = -1, vertex = -1;
@@ -196,7 +197,8 @@ FastMarching::FastMarching(std::shared_ptr<const Mesh> mesh, const FastMarchingO
         const double gamma = m.cornerAngle(f, c);
         if (gamma <= half_pi) continue;
         // Corner frame: C at the origin, A on +x, B at angle gamma.
-        Vec2 P(frames[h].la, 0.0), Q(frames[h].bx, frames[h].by);
+        const CornerFrame k = frameOf(h);
+        Vec2 P(k.la, 0.0), Q(k.bx, k.by);
         int pv = m.face(f)[(c + 1) % 3], qv = m.face(f)[(c + 2) % 3];
         const Vec2 lo(std::cos(gamma - half_pi),
                       std::sin(gamma - half_pi));  // cone boundary near A
@@ -326,26 +328,29 @@ FastMarching::FastMarching(std::shared_ptr<const Mesh> mesh, const FastMarchingO
   };
   std::sort(split_raw.begin(), split_raw.end(),
             [&](int x, int y) { return splitKey(x) < splitKey(y); });
-  LargeArray<int> corner_split(nh, -1);  // split number per corner, or -1
-  for (size_t k = 0; k < split_raw.size(); ++k)
-    corner_split[raw[split_raw[k]].corner] = static_cast<int>(k);
+  std::vector<int> number_of_raw(raw.size());
+  for (size_t k = 0; k < split_raw.size(); ++k) number_of_raw[split_raw[k]] = static_cast<int>(k);
   faces_.resize(nf);  // not zeroed: every field is written below
   splits_.resize(raw.size());
   // In the mesh's face order (its memory order), each written to its place.
+  // raw is in corner order: each chunk walks its part of it beside its faces.
   parallelChunks(nf, threads, [&](long long fb, long long fe, int) {
+    size_t next_raw =
+        std::lower_bound(raw.begin(), raw.end(), 3 * fb,
+                         [](const RawSplit& r, long long corner) { return r.corner < corner; }) -
+        raw.begin();
     for (int f = static_cast<int>(fb); f < fe; ++f) {
       const auto& t = m.face(f);
       Face& face = faces_[face_internal[f]];
-      for (int c = 0; c < 3; ++c) {
-        face.v[c] = to_internal_[t[c]];
-        face.len[c] = (m.position(t[(c + 1) % 3]) - m.position(t[c])).norm();
-      }
+      for (int c = 0; c < 3; ++c) face.v[c] = to_internal_[t[c]];
       for (int c = 0; c < 3; ++c) {
         const int h = 3 * f + c;
-        const CornerFrame& k = frames[h];
+        const CornerFrame k = frameOf(h);
+        face.len[c] = k.la;
         const Vec2 pa(k.la, 0.0), pb(k.bx, k.by);
         face.tri[c] = makeTri<Tri>(pa, pb);
-        const int number = corner_split[h];
+        int number = -1;
+        if (next_raw < raw.size() && raw[next_raw].corner == h) number = number_of_raw[next_raw++];
         face.split[c] = number;
         if (number < 0) continue;
         const RawSplit& r = raw[split_raw[number]];
