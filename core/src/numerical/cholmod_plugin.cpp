@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 
 namespace vfd::cholmod_plugin {
 
@@ -27,12 +28,6 @@ void* adviseHuge(void* p, std::size_t bytes) {
     if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
   }
   return p;
-}
-
-template <class Vector>
-void reserveHuge(Vector& v, std::size_t n) {
-  v.reserve(n);
-  adviseHuge(v.data(), n * sizeof(typename Vector::value_type));
 }
 
 void* hugeMalloc(std::size_t bytes) {
@@ -125,25 +120,32 @@ Factor<Scalar> factorise(const LowerTriangle<Scalar>& a, const int* ordering) {
                                : cholmod_analyze(&A, &c);
   if (L) {
     cholmod_factorize(&A, L, &c);
-    // LL^T, simplicial, columns in order but not packed: the copy below packs
-    // them, so CHOLMOD need not move 5M entries first.
+    // LL^T, simplicial, columns in order (monotonic) but not packed; packed
+    // below in place, each column moving towards the front (column j starts
+    // at or after the total length of the columns before it), and the
+    // arrays are taken over instead of copied.
     if (c.status == CHOLMOD_OK && L->minor == static_cast<size_t>(n) &&
-        cholmod_change_factor(L->xtype, 1, 0, 0, 1, L, &c)) {
+        cholmod_change_factor(L->xtype, 1, 0, 0, 1, L, &c) && L->is_monotonic) {
       const int* p = static_cast<const int*>(L->p);
       const int* nz = static_cast<const int*>(L->nz);
-      const int* i = static_cast<const int*>(L->i);
-      const Scalar* x = static_cast<const Scalar*>(L->x);
+      int* i = static_cast<int*>(L->i);
+      Scalar* x = static_cast<Scalar*>(L->x);
       const int* perm = static_cast<const int*>(L->Perm);
       out.perm.assign(perm, perm + n);
       out.colptr.resize(n + 1);
       out.colptr[0] = 0;
       for (int j = 0; j < n; ++j) out.colptr[j + 1] = out.colptr[j] + nz[j];
-      reserveHuge(out.rows, out.colptr[n]);  // appended, not zeroed and then overwritten
-      reserveHuge(out.values, out.colptr[n]);
-      for (int j = 0; j < n; ++j) {
-        out.rows.insert(out.rows.end(), i + p[j], i + p[j] + nz[j]);
-        out.values.insert(out.values.end(), x + p[j], x + p[j] + nz[j]);
-      }
+      for (int j = 0; j < n; ++j)
+        if (p[j] != out.colptr[j]) {
+          std::memmove(i + out.colptr[j], i + p[j], sizeof(int) * nz[j]);
+          std::memmove(x + out.colptr[j], x + p[j], sizeof(Scalar) * nz[j]);
+        }
+      // Allocated by hugeMalloc (std::malloc); cholmod_free_factor skips
+      // the null pointers left behind.
+      out.rows = MallocArray<int>(i, out.colptr[n]);
+      out.values = MallocArray<Scalar>(x, out.colptr[n]);
+      L->i = nullptr;
+      L->x = nullptr;
       out.ok = true;
     }
     cholmod_free_factor(&L, &c);

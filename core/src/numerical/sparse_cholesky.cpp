@@ -89,8 +89,10 @@ Factor<Scalar> factorise(const Eigen::SparseMatrix<Scalar>& a, const std::vector
   for (int i = 0; i < n; ++i) out.perm[llt.permutationP().indices()[i]] = i;
   const auto& L = llt.matrixL().nestedExpression();
   out.colptr.assign(L.outerIndexPtr(), L.outerIndexPtr() + n + 1);
-  out.rows.assign(L.innerIndexPtr(), L.innerIndexPtr() + L.nonZeros());
-  out.values.assign(L.valuePtr(), L.valuePtr() + L.nonZeros());
+  out.rows = cholmod_plugin::MallocArray<int>::allocate(L.nonZeros());
+  out.values = cholmod_plugin::MallocArray<Scalar>::allocate(L.nonZeros());
+  std::copy(L.innerIndexPtr(), L.innerIndexPtr() + L.nonZeros(), out.rows.data());
+  std::copy(L.valuePtr(), L.valuePtr() + L.nonZeros(), out.values.data());
   out.ok = true;
 #endif
   return out;
@@ -240,8 +242,8 @@ SparseCholesky<Scalar>::SparseCholesky(const Matrix& a, int threads,
         outside_values.push_back(values_[p]);
       }
     inside_end_[j] = q;
-    std::copy(outside_rows.begin(), outside_rows.end(), rows_.begin() + q);
-    std::copy(outside_values.begin(), outside_values.end(), values_.begin() + q);
+    std::copy(outside_rows.begin(), outside_rows.end(), rows_.data() + q);
+    std::copy(outside_values.begin(), outside_values.end(), values_.data() + q);
   }
 }
 
@@ -278,8 +280,7 @@ namespace {
 // Each column gets exactly the operations of the single backward().
 template <int K, class Scalar>
 void backwardColumnsOf(const std::vector<int>& cols, const std::vector<int>& colptr,
-                       const std::vector<int>& rows, const std::vector<Scalar>& values, int k,
-                       Scalar* y) {
+                       const int* rows, const Scalar* values, int k, Scalar* y) {
   constexpr int kFixed = K > 0 ? K : 1;
   const int n = K > 0 ? K : k;
   std::array<Scalar, kFixed> fixed{};
@@ -304,13 +305,13 @@ void backwardColumnsOf(const std::vector<int>& cols, const std::vector<int>& col
 
 template <class Scalar>
 void SparseCholesky<Scalar>::backwardColumns(int part, int k, Scalar* y) const {
-  using Loop = void (*)(const std::vector<int>&, const std::vector<int>&, const std::vector<int>&,
-                        const std::vector<Scalar>&, int, Scalar*);
+  using Loop = void (*)(const std::vector<int>&, const std::vector<int>&, const int*, const Scalar*,
+                        int, Scalar*);
   static constexpr Loop kLoops[] = {
       &backwardColumnsOf<0, Scalar>, &backwardColumnsOf<1, Scalar>, &backwardColumnsOf<2, Scalar>,
       &backwardColumnsOf<3, Scalar>, &backwardColumnsOf<4, Scalar>, &backwardColumnsOf<5, Scalar>,
       &backwardColumnsOf<6, Scalar>, &backwardColumnsOf<7, Scalar>, &backwardColumnsOf<8, Scalar>};
-  kLoops[k >= 1 && k <= 8 ? k : 0](part_cols_[part], colptr_, rows_, values_, k, y);
+  kLoops[k >= 1 && k <= 8 ? k : 0](part_cols_[part], colptr_, rows_.data(), values_.data(), k, y);
 }
 
 template <class Scalar>

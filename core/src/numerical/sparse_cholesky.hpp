@@ -12,6 +12,8 @@
 #include <memory>
 #include <vector>
 
+#include "numerical/cholmod_plugin.hpp"
+
 namespace vfd {
 
 template <class Scalar>
@@ -73,8 +75,10 @@ class SparseCholesky {
   std::vector<int> perm_;  // row k of P A P^T is row perm_[k] of a
   // L in compressed columns: the diagonal first, then the rows inside the
   // column's part, then (from inside_end_[j]) those outside it.
-  std::vector<int> colptr_, inside_end_, rows_;
-  std::vector<Scalar> values_;
+  // (rows_ and values_ are the factorisation's own arrays, taken over.)
+  std::vector<int> colptr_, inside_end_;
+  cholmod_plugin::MallocArray<int> rows_;
+  cholmod_plugin::MallocArray<Scalar> values_;
   // Columns of the two largest independent subtrees of the elimination tree
   // (parts 1 and 2) and of the rest, their common ancestors (part 0), each
   // in increasing order.
