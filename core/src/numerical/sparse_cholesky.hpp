@@ -12,6 +12,8 @@
 #include <memory>
 #include <vector>
 
+#include "numerical/cholmod_plugin.hpp"
+
 namespace vfd {
 
 template <class Scalar>
@@ -36,6 +38,10 @@ class SparseCholesky {
   /// are not read) computes, for factorising several matrices of that
   /// pattern at once with it. Empty without CHOLMOD or when a is not square.
   static std::vector<int> fillReducingOrdering(const Matrix& a);
+  /// The same for an n x n pattern given in compressed columns (colptr: n +
+  /// 1 entries; rows: both triangles, sorted within each column).
+  static std::vector<int> fillReducingOrdering(int n, const std::vector<int>& colptr,
+                                               const std::vector<int>& rows);
   /// The permutation P (row k of P A P^T is row ordering()[k] of a).
   const std::vector<int>& ordering() const { return perm_; }
   /// Entries of L.
@@ -69,8 +75,10 @@ class SparseCholesky {
   std::vector<int> perm_;  // row k of P A P^T is row perm_[k] of a
   // L in compressed columns: the diagonal first, then the rows inside the
   // column's part, then (from inside_end_[j]) those outside it.
-  std::vector<int> colptr_, inside_end_, rows_;
-  std::vector<Scalar> values_;
+  // (rows_ and values_ are the factorisation's own arrays, taken over.)
+  std::vector<int> colptr_, inside_end_;
+  cholmod_plugin::MallocArray<int> rows_;
+  cholmod_plugin::MallocArray<Scalar> values_;
   // Columns of the two largest independent subtrees of the elimination tree
   // (parts 1 and 2) and of the rest, their common ancestors (part 0), each
   // in increasing order.
