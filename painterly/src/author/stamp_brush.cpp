@@ -15,15 +15,20 @@ using V = Eigen::Vector2d;
 /// The author's stopping test of the subdivision (see authorLimitCurve).
 bool limitDone(const std::vector<V>& l) {
   if (l.size() < 3) return true;
-  double lastTheta = std::atan2(l[1].y() - l[0].y(), l[1].x() - l[0].x());
+  // The first direction, the one true atan2, is read only by the second
+  // segment's test, and only when that segment is long: computed then.
+  double lastTheta = 0;
   for (size_t i = 2; i < l.size(); ++i) {
     const double dx = l[i].x() - l[i - 1].x(), dy = l[i].y() - l[i - 1].y();
     // atan2(dy, dy): pi/4, -3pi/4 or 0 (dy is never -0 here).
     const double theta = dy > 0 ? kPi / 4 : dy < 0 ? -3 * kPi / 4 : 0.0;
-    // fmod(d, pi) is d itself below pi (exactly): the libm call only above.
-    const double d = std::fabs(theta - lastTheta);
-    const double diff = d < kPi ? d : std::fmod(d, kPi);
-    if ((dx >= 2 || dy >= 2) && diff > 0.1) return false;
+    if (dx >= 2 || dy >= 2) {
+      if (i == 2) lastTheta = std::atan2(l[1].y() - l[0].y(), l[1].x() - l[0].x());
+      // fmod(d, pi) is d itself below pi (exactly): the libm call only above.
+      const double d = std::fabs(theta - lastTheta);
+      const double diff = d < kPi ? d : std::fmod(d, kPi);
+      if (diff > 0.1) return false;
+    }
     lastTheta = theta;
   }
   return true;
@@ -34,26 +39,27 @@ bool limitDone(const std::vector<V>& l) {
 void authorLimitCurve(const V* P, int n, std::vector<V>& out, std::vector<V>& scratch,
                       int maxRounds) {
   out.assign(P, P + n);
+  // A round inserts the midpoints and smooths every inner point with 1/4,
+  // 1/2, 1/4 of its neighbours on the refined polygon; written in one pass
+  // from the old points (the same expressions on the same values).
+  const auto smooth = [](const V& a, const V& b, const V& c) {
+    return V(a.x() * 0.25 + b.x() * 0.5 + c.x() * 0.25, a.y() * 0.25 + b.y() * 0.5 + c.y() * 0.25);
+  };
   for (int round = 0; round < maxRounds && !limitDone(out); ++round) {
-    const size_t m = out.size();
-    scratch.resize(2 * m - 1);
-    for (size_t i = 0; i < scratch.size(); ++i) {
-      if (i % 2 == 0)
-        scratch[i] = out[i / 2];
-      else
-        scratch[i] =
-            V((out[i / 2].x() + out[i / 2 + 1].x()) / 2, (out[i / 2].y() + out[i / 2 + 1].y()) / 2);
+    scratch.swap(out);  // scratch: the old points
+    const size_t m = scratch.size();
+    out.resize(2 * m - 1);
+    const V* p = scratch.data();
+    V* o = out.data();
+    o[0] = p[0];
+    V before = p[0];  // the midpoint left of p[k] (unused at k = 0)
+    for (size_t k = 0; k + 1 < m; ++k) {
+      const V mid((p[k].x() + p[k + 1].x()) / 2, (p[k].y() + p[k + 1].y()) / 2);
+      if (k > 0) o[2 * k] = smooth(before, p[k], mid);
+      o[2 * k + 1] = smooth(p[k], mid, p[k + 1]);
+      before = mid;
     }
-    out.resize(scratch.size());
-    out.front() = scratch.front();
-    out.back() = scratch.back();
-    for (size_t i = 1; i + 1 < scratch.size(); ++i) {
-      const V& a = scratch[i - 1];
-      const V& b = scratch[i];
-      const V& c = scratch[i + 1];
-      out[i] =
-          V(a.x() * 0.25 + b.x() * 0.5 + c.x() * 0.25, a.y() * 0.25 + b.y() * 0.5 + c.y() * 0.25);
-    }
+    o[2 * m - 2] = p[m - 1];
   }
 }
 
@@ -156,11 +162,53 @@ StampStrokeView rowsFromBits(const std::uint64_t* bits, int words, StampScratch&
                              int radius, const StampWriters& out, StampStrokeView view) {
   StampRows& r = view.rows;
   const int rows = r.y_max - r.y_min + 1;
-  const auto [table16, table] = startStampTable(view, scratch, out);
+  // Not a structured binding: the lambdas below use them (clang 14 cannot).
+  const std::pair<StampRow16*, StampRow*> tables = startStampTable(view, scratch, out);
+  StampRow16* const table16 = tables.first;
+  StampRow* const table = tables.second;
   std::vector<StampRun>& runs = scratch.runs;
   std::vector<std::int32_t>& first = scratch.first;
   int prevX0 = 0, prevX1 = 0;
   bool havePrev = false;
+  // The runs (a, z) of a row in order, then its hull and the simple tests.
+  const auto runOf = [&](int a, int z, size_t rowRuns, int& x0, int& x1, int& count) {
+    if (count == 0) {
+      x0 = a;
+    } else {
+      if (a - x1 > 2 * radius) r.simple = false;
+      if (runs.size() == rowRuns) runs.push_back({x0, x1});  // the first run, deferred
+      runs.push_back({a, z});
+    }
+    x1 = z;
+    ++count;
+  };
+  const auto closeRow = [&](int i, int x0, int x1, int count) {
+    if (count == 0) {
+      setStampRow(table16, table, r.x_min, i, 1, 0);
+      return;
+    }
+    setStampRow(table16, table, r.x_min, i, x0, x1);
+    // Consecutive rows' squares must meet too.
+    if (havePrev && (x0 > prevX1 + 2 * radius || prevX0 > x1 + 2 * radius)) r.simple = false;
+    prevX0 = x0, prevX1 = x1, havePrev = true;
+  };
+  if (words == 1) {
+    // One word a row (most strokes): the runs' first and last columns are
+    // the bits that start and end runs of set bits.
+    for (int i = 0; i < rows; ++i) {
+      first[i] = static_cast<std::int32_t>(runs.size());
+      const std::uint64_t b = bits[i];
+      int x0 = 0, x1 = 0, count = 0;
+      std::uint64_t starts = b & ~(b << 1), ends = b & ~(b >> 1);
+      const size_t rowRuns = runs.size();
+      for (; starts; starts &= starts - 1, ends &= ends - 1)
+        runOf(r.x_min + __builtin_ctzll(starts), r.x_min + __builtin_ctzll(ends), rowRuns, x0, x1,
+              count);
+      closeRow(i, x0, x1, count);
+    }
+    keepStampRuns(view, scratch, rows, out);
+    return view;
+  }
   const int end = words << 6;
   for (int i = 0; i < rows; ++i) {
     first[i] = static_cast<std::int32_t>(runs.size());
@@ -178,27 +226,12 @@ StampStrokeView rowsFromBits(const std::uint64_t* bits, int words, StampScratch&
     };
     const size_t rowRuns = runs.size();
     int x0 = 0, x1 = 0, count = 0;
-    for (int p = next(0, 0); p < end; ++count) {
+    for (int p = next(0, 0); p < end;) {
       const int e = next(p, ~0ull) - 1;  // the run's last column
-      const int a = r.x_min + p, z = r.x_min + e;
-      if (count == 0) {
-        x0 = a;
-      } else {
-        if (a - x1 > 2 * radius) r.simple = false;
-        if (runs.size() == rowRuns) runs.push_back({x0, x1});  // the first run, deferred
-        runs.push_back({a, z});
-      }
-      x1 = z;
+      runOf(r.x_min + p, r.x_min + e, rowRuns, x0, x1, count);
       p = next(e + 1, 0);
     }
-    if (count == 0) {
-      setStampRow(table16, table, r.x_min, i, 1, 0);
-      continue;
-    }
-    setStampRow(table16, table, r.x_min, i, x0, x1);
-    // Consecutive rows' squares must meet too.
-    if (havePrev && (x0 > prevX1 + 2 * radius || prevX0 > x1 + 2 * radius)) r.simple = false;
-    prevX0 = x0, prevX1 = x1, havePrev = true;
+    closeRow(i, x0, x1, count);
   }
   keepStampRuns(view, scratch, rows, out);
   return view;
@@ -319,11 +352,19 @@ StampStrokeView curveStampRows(const V* limit, int n, std::vector<Stamp>& stamps
   std::vector<std::uint64_t>& bits = scratch.bits;
   bits.assign(static_cast<size_t>(y_hi - y_lo + 1) * w, 0);
   int y_min = y_hi, y_max = y_lo;
-  forEachStamp(limit, n, [&](int x, int y) {
-    const int dx = x - x_min;
-    bits[static_cast<size_t>(y - y_lo) * w + (dx >> 6)] |= 1ull << (dx & 63);
-    y_min = std::min(y_min, y), y_max = std::max(y_max, y);
-  });
+  std::uint64_t* b = bits.data();
+  if (w == 1) {  // most strokes: a row is a word
+    forEachStamp(limit, n, [&](int x, int y) {
+      b[y - y_lo] |= 1ull << (x - x_min);
+      y_min = std::min(y_min, y), y_max = std::max(y_max, y);
+    });
+  } else {
+    forEachStamp(limit, n, [&](int x, int y) {
+      const int dx = x - x_min;
+      b[static_cast<size_t>(y - y_lo) * w + (dx >> 6)] |= 1ull << (dx & 63);
+      y_min = std::min(y_min, y), y_max = std::max(y_max, y);
+    });
+  }
   StampStrokeView view;
   view.rows.y_min = y_min, view.rows.y_max = y_max;
   view.rows.x_min = x_min, view.rows.x_max = x_max;
