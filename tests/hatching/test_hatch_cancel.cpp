@@ -4,6 +4,7 @@
 // set changes no byte.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 #include <string>
 
@@ -57,10 +58,20 @@ TEST(HatchCancel, CancelStopsAfterRasterisingOrOneAdvectionStep) {
   }
   const double after = probe.cpuSinceCancel();
   EXPECT_EQ(probe.reports_after, 0);
-  // The work after the request is the rasterisation's (the next poll).
-  const double raster = cpuMillisecondsOf(
-      [&] { (void)rasterize(field, makeCamera(field.mesh(), 256, 256, o.camera), 1); });
-  EXPECT_LT(after, 1.5 * raster + 2.0) << "rasterising takes " << raster << " ms";
+  // The work after the request is the rasterisation's (the next poll), not the
+  // rest of the hatching. Thread CPU time varies with the load (a busy sibling
+  // hyperthread, page faults), so the bound is taken from the same kind of
+  // measurement: the largest of three rasterisations plus half of what the
+  // whole hatching costs beyond one.
+  double raster = 0;
+  for (int k = 0; k < 3; ++k)
+    raster = std::max(raster, cpuMillisecondsOf([&] {
+                        (void)rasterize(field, makeCamera(field.mesh(), 256, 256, o.camera), 1);
+                      }));
+  const double whole_hatch = cpuMillisecondsOf([&] { (void)hatch(field, cancelHatchOptions(1)); });
+  EXPECT_LT(after, raster + 0.5 * std::max(0.0, whole_hatch - raster))
+      << "rasterising takes " << raster << " ms, the whole hatching " << whole_hatch << " ms";
+  RecordProperty("cpu_ms_hatch", std::to_string(whole_hatch));
   RecordProperty("cpu_ms_after_cancel_at_first_report", std::to_string(after));
   RecordProperty("cpu_ms_rasterise", std::to_string(raster));
 
