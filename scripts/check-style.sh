@@ -75,7 +75,8 @@ PY
   rm -f "$(logof "$merged")"
   tidy "$units/fallback"
 done
-cat "$units"/logs/*.tidy > "$units/tidy.log"
+# (No logs at all when a landing's VFD_STYLE_ONLY names no unit.)
+find "$units/logs" -name '*.tidy' -exec cat {} + > "$units/tidy.log"
 
 # A unit that does not compile checks nothing: a failure too.
 broken=$(grep -E 'error: .*\[clang-diagnostic-error\]' "$units/tidy.log" | sed "s#^$root/##" | sort -u || true)
