@@ -75,7 +75,8 @@ class LevelSolver {
     lo_y_ = r_;
     hi_y_ = ex.h - 1 - r_;
     colour_.assign(static_cast<size_t>(w) * h * ex.c, 0.f);
-    // distance()'s terms, for the batched searches.
+    // The neighbourhood's distance terms (candidate_distances.hpp): its rows,
+    // then the parent's 3 x 3 block.
     const int side = 2 * r_ + 1;
     for (int dy = -r_; dy <= r_; ++dy) {
       for (int dx = -r_; dx <= r_; ++dx)
@@ -149,35 +150,6 @@ class LevelSolver {
     return ((2 * r_ + 1) * (2 * r_ + 1) + (parent_ ? 9 : 0)) * ex_.c;
   }
 
-  /// Squared distance between a gathered neighbourhood and the exemplar's at q,
-  /// stopping once it exceeds `bound`.
-  float distance(const float* n, ExemplarCoord q, float bound) const {
-    const int c = ex_.c, row = (2 * r_ + 1) * c;
-    float s = 0;
-    for (int dy = -r_; dy <= r_; ++dy) {
-      const float* e = ex_.at(q.x - r_, q.y + dy);
-      for (int k = 0; k < row; ++k) {
-        const float t = n[k] - e[k];
-        s += t * t;
-      }
-      n += row;
-      if (s > bound) return s;
-    }
-    if (!parent_) return s;
-    // The parent's exemplar neighbourhood (q / 2, edges clamped).
-    const int px = q.x / 2, py = q.y / 2;
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        const float* e = parent_->at(std::clamp(px + dx, 0, parent_->w - 1),
-                                     std::clamp(py + dy, 0, parent_->h - 1));
-        for (int k = 0; k < c; ++k) {
-          const float t = *n++ - e[k];
-          s += t * t;
-        }
-      }
-    return s;
-  }
-
   /// One correction pass (four parity sub-passes) over coordinates s.
   void correct(std::vector<ExemplarCoord>& s, int pass) {
     const int k2c = neighbourhoodSize();
@@ -198,7 +170,7 @@ class LevelSolver {
                 const long long i = static_cast<long long>(y) * w_ + x;
                 gather(x, y, n.data());
                 // The current coordinate, then the candidates in order; their
-                // distances in batches with the bits of distance().
+                // distances in batches (candidate_distances.hpp).
                 detail::BestCandidate best{old[i], std::numeric_limits<float>::infinity()};
                 detail::offerCandidates(ex_, parent_, terms_, n.data(), &old[i], 1, best);
                 cand.clear();
@@ -256,8 +228,11 @@ class LevelSolver {
             double row = 0;
             for (int x = 0; x < w_; ++x) {
               gather(x, static_cast<int>(y), n.data());
-              row += distance(n.data(), s[static_cast<size_t>(y) * w_ + x],
-                              std::numeric_limits<float>::max());
+              float d = 0;
+              detail::candidateDistances(ex_, parent_, terms_, n.data(),
+                                         &s[static_cast<size_t>(y) * w_ + x], 1,
+                                         std::numeric_limits<float>::infinity(), &d);
+              row += d;
             }
             rows[y] = row;
           }

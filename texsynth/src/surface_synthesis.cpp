@@ -110,23 +110,24 @@ class SurfaceLevelSolver {
   /// Mean squared difference per sample value of the full neighbourhoods.
   double meanError(const std::vector<ExemplarCoord>& coords) {
     refresh(coords);
-    const int nv = neighbourhoodValues();
     std::vector<double> part(n_, 0.0);
     parallelChunks(
         n_, o_.threads,
         [&](long long b, long long e, int) {
-          std::vector<float> buf(nv);
-          std::vector<char> mask(fine_count_ + coarse_count_);
+          Scratch s = scratch();
+          float d = 0;
           for (long long v = b; v < e; ++v) {
-            gather(static_cast<int>(v), buf.data(), mask.data());
-            part[v] =
-                distance(buf.data(), mask.data(), coords[v], std::numeric_limits<float>::max());
+            gather(static_cast<int>(v), s.values.data(), s.mask.data());
+            knownTerms(s);
+            detail::candidateDistances(ex_, coarse_, s.terms, s.values.data(), &coords[v], 1,
+                                       std::numeric_limits<float>::infinity(), &d);
+            part[v] = d;
           }
         },
         256);
     double total = 0;
     for (double p : part) total += p;
-    return total / (static_cast<double>(n_) * nv);
+    return total / (static_cast<double>(n_) * neighbourhoodValues());
   }
 
   const std::vector<float>& colours() const { return colour_; }
@@ -240,37 +241,6 @@ class SurfaceLevelSolver {
     }
   }
 
-  /// Sum of squared differences over the known samples against the exemplar
-  /// at q, stopping once above `bound`.
-  float distance(const float* n, const char* mask, ExemplarCoord q, float bound) const {
-    const int c = ex_.c;
-    float s = 0;
-    int k = 0;
-    for (int j = -r_; j <= r_; ++j) {
-      const float* e = ex_.at(q.x - r_, q.y + j);
-      for (int i = 0; i < side_; ++i, ++k, n += c, e += c) {
-        if (!mask[k]) continue;
-        for (int ch = 0; ch < c; ++ch) {
-          const float t = n[ch] - e[ch];
-          s += t * t;
-        }
-      }
-      if (s > bound) return s;
-    }
-    if (!coarse_) return s;
-    const int px = q.x / 2, py = q.y / 2;
-    for (int j = -rc_; j <= rc_; ++j)
-      for (int i = -rc_; i <= rc_; ++i, n += c) {
-        const float* e = coarse_->at(std::clamp(px + i, 0, coarse_->w - 1),
-                                     std::clamp(py + j, 0, coarse_->h - 1));
-        for (int ch = 0; ch < c; ++ch) {
-          const float t = n[ch] - e[ch];
-          s += t * t;
-        }
-      }
-    return s;
-  }
-
   ExemplarCoord randomCoord(int pass, int v, int draw) const {
     return interior().pick(hashOf(o_.seed, level_, pass, v, draw));
   }
@@ -292,7 +262,7 @@ class SurfaceLevelSolver {
     return s;
   }
 
-  /// The known fine samples as distance terms, in distance()'s order.
+  /// The known fine samples as distance terms, row by row.
   void knownTerms(Scratch& s) const {
     s.terms.clear();
     int k = 0;
@@ -306,7 +276,7 @@ class SurfaceLevelSolver {
   /// The best coordinate for v given the state in old/colour_/known_: of the
   /// point's current coordinate and the candidates, in that order, the least
   /// distance (ties to the lower row, then column). The distances are taken
-  /// in batches (candidate_distances.hpp) with the bits of distance().
+  /// in batches (candidate_distances.hpp).
   ExemplarCoord solve(int v, const std::vector<ExemplarCoord>& old, int pass, Scratch& s) const {
     gather(v, s.values.data(), s.mask.data());
     bool any = coarse_count_ > 0;
